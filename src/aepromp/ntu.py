@@ -51,21 +51,23 @@ class Body:
     """One tracked body (one ``bodyID``) of a file, over the frames it appears in.
 
     ``frames`` (n,) int64: 0-based frame indices in which the body appears.
-    ``info`` (n, 9) float64: the body line's fields after ``bodyID``
+    ``joints`` (n, 25, 3) float64: camera-space x, y, z in metres.
+    ``tracking`` (n, 25) int8: joint trackingState (0 not tracked, 1 inferred, 2 tracked).
+    ``info`` (n, 9) float64 or None: the body line's fields after ``bodyID``
         (clipedEdges, handLeftConfidence, handLeftState, handRightConfidence,
         handRightState, isResticted, leanX, leanY, trackingState).
-    ``joints`` (n, 25, 3) float64: camera-space x, y, z in metres.
-    ``joint_extra`` (n, 25, 8) float64: depthX, depthY, colorX, colorY,
+    ``joint_extra`` (n, 25, 8) float64 or None: depthX, depthY, colorX, colorY,
         orientationW, orientationX, orientationY, orientationZ.
-    ``tracking`` (n, 25) int8: joint trackingState (0 not tracked, 1 inferred, 2 tracked).
+    The reader always fills ``info`` and ``joint_extra``; code that only needs the
+    geometry (preprocessing, tables) may leave them None.
     """
 
     body_id: int
     frames: np.ndarray
-    info: np.ndarray
     joints: np.ndarray
-    joint_extra: np.ndarray
     tracking: np.ndarray
+    info: np.ndarray | None = None
+    joint_extra: np.ndarray | None = None
 
 
 @dataclass
