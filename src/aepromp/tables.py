@@ -11,10 +11,14 @@ Layouts (one row per observation, typed columns; see DESIGN.md section 3):
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
+import pyarrow.parquet as pq
 
 from .ntu import Body
 from .skeleton import JOINT_NAMES, N_JOINTS
@@ -75,3 +79,52 @@ def bodies_by_sample(frames: pd.DataFrame) -> dict[str, list[Body]]:
     for bodies in out.values():
         bodies.sort(key=lambda body: int(body.frames[0]))
     return out
+
+
+def provenance(**extra: object) -> dict[str, str]:
+    """Run metadata stored in a table's Parquet schema: package versions and ``extra``.
+
+    Deterministic (no timestamps), so that the same config gives identical files.
+    """
+    import pyarrow
+
+    from . import __version__
+
+    meta: dict[str, object] = {
+        "aepromp": __version__,
+        "numpy": np.__version__,
+        "pandas": pd.__version__,
+        "pyarrow": pyarrow.__version__,
+    }
+    meta.update(extra)
+    return {"aepromp.provenance": json.dumps(meta, sort_keys=True, default=str)}
+
+
+def write_table(df: pd.DataFrame, path: str | Path, **metadata: object) -> None:
+    """Write ``df`` as Parquet (zstd) with provenance metadata; creates parent folders."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    table = pa.Table.from_pandas(df, preserve_index=False)
+    schema_meta = dict(table.schema.metadata or {})
+    schema_meta.update({k.encode(): v.encode() for k, v in provenance(**metadata).items()})
+    pq.write_table(table.replace_schema_metadata(schema_meta), path, compression="zstd")
+
+
+def read_table(path: str | Path, columns: Sequence[str] | None = None) -> pd.DataFrame:
+    """Read a Parquet table written by :func:`write_table`."""
+    return pd.read_parquet(path, columns=list(columns) if columns is not None else None)
+
+
+def read_provenance(path: str | Path) -> dict[str, object]:
+    """The provenance metadata of a table written by :func:`write_table`."""
+    meta = pq.read_schema(path).metadata or {}
+    raw = meta.get(b"aepromp.provenance")
+    return json.loads(raw) if raw else {}
+
+
+def trajectory_tensor(trajectories: pd.DataFrame) -> tuple[list[str], np.ndarray]:
+    """Sample ids and the ``(N, T, 75)`` float32 tensor of a trajectories table."""
+    trajectories = trajectories.sort_values(["sample_id", "frame"], kind="stable")
+    ids = trajectories["sample_id"].drop_duplicates().tolist()
+    values = trajectories[COORD_COLUMNS].to_numpy(np.float32)
+    return ids, values.reshape(len(ids), -1, len(COORD_COLUMNS))

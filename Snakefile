@@ -1,0 +1,16 @@
+# aepromp: action representations of human motion with autoencoders and ProMPs.
+# Reproduction of Baierl (2020). Run `snakemake --cores 2`; see README.md.
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/data.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        get_final_outputs(),
+    default_target: True

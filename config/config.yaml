@@ -1,0 +1,44 @@
+# Default reproduction: the embedded synthetic NTU-format data set, sized for a 2-core machine.
+# Every key is documented in workflow/schemas/config.schema.yaml.
+data:
+  source: synthetic # synthetic | ntu (set ntu_dir to the directory of .skeleton files)
+  ntu_dir: null
+  missing_list: null # ntu: the release's samples_with_missing_skeletons.txt
+  exclusions: config/exclusions.tsv
+  actions: [A001, A007, A023, A032, A038]
+
+synthetic:
+  seed: 2020
+  n_performers: 40
+  n_replications: 2
+  cameras: [1, 2, 3]
+  keep_fraction: 0.85 # of the 40 x 3 x 2 x 5 = 1200 recordings, about 1000 files
+  fault_rate: 0.03
+
+filter:
+  min_frames: 30
+  max_untracked_fraction: 0.2
+  min_body_frames: 15
+  max_flatness: 2.0
+  min_body_motion: 0.01
+  fps: 30
+
+align_trim:
+  seq_len: 50 # thesis section 4.1
+  speed_threshold: 0.1 # m/s, mean joint speed that marks the end of the idle lead-in
+  smooth_frames: 3
+  fps: 30
+
+split:
+  # NTU RGB-D cross-subject training performers (Shahroudy et al. 2016)
+  train_performers: [1, 2, 4, 5, 8, 9, 13, 14, 15, 16, 17, 18, 19, 25, 27, 28, 31, 34, 35, 38]
+  n_promp_demos: 25 # per action (thesis section 4.4)
+  seed: 2020
+
+figures:
+  dpi: 150
+  poses_per_strip: 8
+
+threads:
+  synthesize: 2
+  ingest: 2

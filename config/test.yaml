@@ -1,0 +1,42 @@
+# Tiny configuration for CI: a small synthetic data set, the same stages.
+data:
+  source: synthetic
+  ntu_dir: null
+  missing_list: null
+  exclusions: config/exclusions.tsv
+  actions: [A001, A007, A023, A032, A038]
+
+synthetic:
+  seed: 7
+  n_performers: 6
+  n_replications: 1
+  cameras: [1, 2]
+  keep_fraction: 1.0
+  fault_rate: 0.05
+
+filter:
+  min_frames: 30
+  max_untracked_fraction: 0.2
+  min_body_frames: 15
+  max_flatness: 2.0
+  min_body_motion: 0.01
+  fps: 30
+
+align_trim:
+  seq_len: 50
+  speed_threshold: 0.1
+  smooth_frames: 3
+  fps: 30
+
+split:
+  train_performers: [1, 2, 4, 5]
+  n_promp_demos: 3
+  seed: 7
+
+figures:
+  dpi: 60
+  poses_per_strip: 5
+
+threads:
+  synthesize: 2
+  ingest: 2

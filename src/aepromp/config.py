@@ -1,0 +1,125 @@
+"""Validation of the pipeline configuration against ``workflow/schemas/config.schema.yaml``.
+
+Errors name the config key (dotted path) and what is allowed, e.g.
+``config key 'split.n_promp_demos': -1 is too small; expected an integer >= 2``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+
+class ConfigError(ValueError):
+    """The configuration is invalid; the message names the key and what is expected."""
+
+
+def load_schema(path: str | Path) -> dict[str, Any]:
+    """Read a YAML JSON-schema file."""
+    with open(path, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+def validate_config(config: dict[str, Any], schema: Mapping[str, Any]) -> dict[str, Any]:
+    """Fill schema defaults into ``config`` (in place) and validate it.
+
+    Raises :class:`ConfigError` listing every violation, one per line, each with its key.
+    Also checks what a schema cannot: the real-data directory must exist.
+    """
+    _fill_defaults(config, schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    problems = sorted(_describe(error) for error in validator.iter_errors(config))
+    problems += _check_paths(config)
+    if problems:
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
+    return config
+
+
+def config_hash(section: Any) -> str:
+    """A stable short hash of a config section (recorded in table metadata)."""
+    text = json.dumps(section, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _fill_defaults(config: dict[str, Any], schema: Mapping[str, Any]) -> None:
+    for key, sub in schema.get("properties", {}).items():
+        if key not in config and "default" in sub:
+            config[key] = json.loads(json.dumps(sub["default"]))
+        if isinstance(config.get(key), dict):
+            _fill_defaults(config[key], sub)
+
+
+def _key(path: Iterator[Any]) -> str:
+    parts = []
+    for part in path:
+        parts.append(f"[{part}]" if isinstance(part, int) else f".{part}")
+    return "".join(parts).lstrip(".") or "<top level>"
+
+
+def _describe(error: jsonschema.ValidationError) -> str:
+    key = _key(error.absolute_path)
+    schema = error.schema
+    value = error.instance
+    match error.validator:
+        case "additionalProperties":
+            allowed = ", ".join(sorted(schema.get("properties", {})))
+            unknown = ", ".join(sorted(set(value) - set(schema.get("properties", {}))))
+            return f"config key '{key}': unknown key(s) {unknown}; allowed: {allowed}"
+        case "enum":
+            allowed = ", ".join(map(str, schema["enum"]))
+            return f"config key '{key}': {value!r} is not allowed; expected one of {allowed}"
+        case "minimum" | "exclusiveMinimum" | "maximum" | "exclusiveMaximum":
+            return f"config key '{key}': {value!r} is out of range; expected {_range(schema)}"
+        case "type":
+            return f"config key '{key}': {value!r} has the wrong type; expected {schema['type']}"
+        case "required":
+            return f"config key '{key}': {error.message}"
+        case _:
+            return f"config key '{key}': {error.message}"
+
+
+def _range(schema: Mapping[str, Any]) -> str:
+    bounds = []
+    for name, op in (
+        ("minimum", ">="),
+        ("exclusiveMinimum", ">"),
+        ("maximum", "<="),
+        ("exclusiveMaximum", "<"),
+    ):
+        if name in schema:
+            bounds.append(f"{op} {schema[name]}")
+    kind = schema.get("type", "number")
+    article = "an" if str(kind)[0] in "aeiou" else "a"
+    return f"{article} {kind} " + " and ".join(bounds)
+
+
+def _check_paths(config: Mapping[str, Any]) -> list[str]:
+    data = config.get("data", {})
+    problems = []
+    exclusions = data.get("exclusions")
+    if exclusions and not Path(exclusions).is_file():
+        problems.append(
+            f"config key 'data.exclusions': {exclusions!r} does not exist; expected a TSV file"
+            " with columns sample_id and reason (or null)"
+        )
+    if data.get("source") != "ntu":
+        return problems
+    ntu_dir = data.get("ntu_dir")
+    if not ntu_dir or not Path(ntu_dir).is_dir():
+        problems.append(
+            f"config key 'data.ntu_dir': {ntu_dir!r} is not a directory; with data.source: ntu"
+            " it must name the directory of NTU RGB-D .skeleton files"
+        )
+    missing = data.get("missing_list")
+    if missing and not Path(missing).is_file():
+        problems.append(
+            f"config key 'data.missing_list': {missing!r} does not exist; expected the"
+            " release's samples_with_missing_skeletons.txt (or null)"
+        )
+    return problems

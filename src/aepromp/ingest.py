@@ -1,0 +1,178 @@
+"""Ingest a directory of ``.skeleton`` files into the samples and frames tables.
+
+Every input file becomes exactly one row of the samples table: a file that fails to
+parse is a row whose ``status`` is the parse error, never a crash and never lost.
+Also reads the two curation lists: the release's missing-skeleton list and the
+manual exclusions (thesis section 4.1: "we had to go through every single
+demonstration manually").
+"""
+
+from __future__ import annotations
+
+import csv
+import logging
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from functools import partial
+from pathlib import Path
+from typing import TypeVar
+
+import pandas as pd
+from tqdm import tqdm
+
+from .ntu import SampleName, SkeletonFormatError, read_skeleton
+from .skeleton import ACTIONS
+from .tables import empty_frames_table, frames_table
+
+log = logging.getLogger(__name__)
+T = TypeVar("T")
+R = TypeVar("R")
+
+PARSED = "parsed"
+SAMPLE_COLUMNS = (
+    "sample_id", "setup", "camera", "performer", "replication", "action", "action_name",
+    "n_frames", "n_bodies", "source", "status", "path",
+)  # fmt: skip
+
+
+def skeleton_files(directory: str | Path, actions: Iterable[str]) -> list[Path]:
+    """The ``.skeleton`` files of ``directory`` whose name is one of ``actions``, sorted.
+
+    Files whose name is not an NTU sample name are kept (they become rows with an
+    error status), so that nothing in the directory silently disappears.
+    """
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise FileNotFoundError(f"skeleton directory {directory} does not exist")
+    wanted = set(actions)
+    files = []
+    for path in sorted(directory.glob("*.skeleton")):
+        try:
+            action = SampleName.parse(path.stem).action_id
+        except ValueError:
+            files.append(path)
+            continue
+        if action in wanted:
+            files.append(path)
+    return files
+
+
+def ingest_file(path: str | Path, source: str) -> tuple[dict[str, object], pd.DataFrame]:
+    """Parse one file into its samples row and its frames-table rows."""
+    path = Path(path)
+    row: dict[str, object] = dict.fromkeys(SAMPLE_COLUMNS)
+    row.update(sample_id=path.stem, source=source, path=str(path), n_frames=0, n_bodies=0)
+    try:
+        name = SampleName.parse(path.stem)
+    except ValueError as err:
+        row["status"] = f"bad_name: {err}"
+        return row, empty_frames_table()
+    row.update(
+        sample_id=str(name), setup=name.setup, camera=name.camera, performer=name.performer,
+        replication=name.replication, action=name.action_id,
+        action_name=ACTIONS.get(name.action_id, ""),
+    )  # fmt: skip
+    try:
+        skeleton = read_skeleton(path)
+    except SkeletonFormatError as err:
+        row["status"] = f"parse_error: {err}"
+        return row, empty_frames_table()
+    row.update(n_frames=skeleton.n_frames, n_bodies=len(skeleton.bodies), status=PARSED)
+    return row, frames_table(str(name), skeleton.bodies)
+
+
+def ingest_directory(
+    directory: str | Path,
+    actions: Sequence[str],
+    source: str,
+    workers: int = 1,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Ingest every file of ``directory`` for ``actions``: (samples, frames) tables."""
+    files = skeleton_files(directory, actions)
+    if not files:
+        raise FileNotFoundError(
+            f"no .skeleton files of actions {', '.join(actions)} in {directory}"
+        )
+    rows, parts = [], []
+    results = parallel_map(partial(ingest_file, source=source), files, workers)
+    for row, frames in tqdm(results, total=len(files), desc="ingest", disable=None):
+        rows.append(row)
+        parts.append(frames)
+    samples = _typed_samples(pd.DataFrame(rows, columns=list(SAMPLE_COLUMNS)))
+    frames = pd.concat(parts, ignore_index=True)
+    n_bad = int((samples["status"] != PARSED).sum())
+    log.info("ingested %d files (%d failed to parse), %d frame rows", len(files), n_bad,
+             len(frames))  # fmt: skip
+    return samples, frames
+
+
+def _typed_samples(samples: pd.DataFrame) -> pd.DataFrame:
+    ints = ["setup", "camera", "performer", "replication"]
+    samples[ints] = samples[ints].astype("Int16")
+    samples[["n_frames", "n_bodies"]] = samples[["n_frames", "n_bodies"]].astype("int32")
+    text = ["sample_id", "action", "action_name", "source", "status", "path"]
+    samples[text] = samples[text].astype("string")
+    return samples
+
+
+def parallel_map(fn: Callable[[T], R], items: Sequence[T], workers: int) -> Iterator[R]:
+    """``map`` over a process pool of ``workers`` processes (in this process when 1), in order."""
+    if workers <= 1:
+        yield from map(fn, items)
+        return
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        yield from pool.map(fn, items, chunksize=max(1, len(items) // (8 * workers)))
+
+
+def read_missing_list(path: str | Path | None) -> set[str]:
+    """Sample names of the release's missing-skeleton list (3 header lines, then a name a line).
+
+    None or an empty path gives the empty set. A line that is not a sample name raises
+    ValueError naming the file and the line.
+    """
+    if not path:
+        return set()
+    names = set()
+    with open(path, encoding="utf-8") as fh:
+        lines = fh.read().splitlines()
+    for number, line in enumerate(lines[3:], start=4):
+        line = line.strip()
+        if not line:
+            continue
+        try:
+            names.add(str(SampleName.parse(line)))
+        except ValueError:
+            raise ValueError(
+                f"{path}, line {number}: expected a sample name SsssCcccPpppRrrrAaaa,"
+                f" got {line!r}"
+            ) from None
+    return names
+
+
+def read_exclusions(path: str | Path | None) -> dict[str, str]:
+    """The manual exclusions: ``{sample_id: reason}`` from a TSV with columns sample_id, reason."""
+    if not path:
+        return {}
+    with open(path, encoding="utf-8", newline="") as fh:
+        reader = csv.reader(fh, delimiter="\t")
+        header = next(reader, None)
+        if header != ["sample_id", "reason"]:
+            raise ValueError(
+                f"{path}, line 1: expected the header 'sample_id<TAB>reason', got {header!r}"
+            )
+        exclusions = {}
+        for number, fields in enumerate(reader, start=2):
+            if not fields or not "".join(fields).strip():
+                continue
+            if len(fields) != 2:
+                raise ValueError(f"{path}, line {number}: expected 2 tab-separated fields,"
+                                 f" got {len(fields)}")  # fmt: skip
+            try:
+                sample_id = str(SampleName.parse(fields[0].strip()))
+            except ValueError:
+                raise ValueError(
+                    f"{path}, line {number}: expected a sample name SsssCcccPpppRrrrAaaa,"
+                    f" got {fields[0]!r}"
+                ) from None
+            exclusions[sample_id] = fields[1].strip()
+    return exclusions

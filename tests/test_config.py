@@ -1,0 +1,91 @@
+"""Config validation: defaults, and errors that name the key and what is allowed."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from aepromp.config import ConfigError, load_schema, validate_config
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
+
+
+def load(name: str) -> dict:
+    return yaml.safe_load((ROOT / "config" / name).read_text())
+
+
+@pytest.fixture(autouse=True)
+def _in_repo(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)  # config paths are relative to the working directory
+
+
+@pytest.mark.parametrize("name", ["config.yaml", "test.yaml"])
+def test_shipped_configs_are_valid(name: str) -> None:
+    validate_config(load(name), SCHEMA)
+
+
+def test_defaults_are_filled() -> None:
+    config = load("test.yaml")
+    del config["figures"], config["filter"]["max_flatness"]
+    validate_config(config, SCHEMA)
+    assert config["figures"] == {"dpi": 150, "poses_per_strip": 8}
+    assert config["filter"]["max_flatness"] == 2.0
+
+
+def errors_of(config: dict) -> str:
+    with pytest.raises(ConfigError) as info:
+        validate_config(config, SCHEMA)
+    return str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("edit", "expected"),
+    [
+        (lambda c: c["data"].update(bogus=1), "config key 'data': unknown key(s) bogus; allowed:"),
+        (lambda c: c.update(extra={}), "config key '<top level>': unknown key(s) extra"),
+        (
+            lambda c: c["split"].update(n_promp_demos=-1),
+            "config key 'split.n_promp_demos': -1 is out of range; expected an integer >= 2",
+        ),
+        (
+            lambda c: c["synthetic"].update(n_performers=0),
+            "config key 'synthetic.n_performers': 0 is out of range",
+        ),
+        (
+            lambda c: c["data"].update(actions=["A001", "A099"]),
+            "config key 'data.actions[1]': 'A099' is not allowed; expected one of A001, A007",
+        ),
+        (
+            lambda c: c["data"].update(source="kinect"),
+            "config key 'data.source': 'kinect' is not allowed; expected one of synthetic, ntu",
+        ),
+        (
+            lambda c: c["align_trim"].update(seq_len="fifty"),
+            "config key 'align_trim.seq_len': 'fifty' has the wrong type; expected integer",
+        ),
+        (
+            lambda c: c["data"].update(source="ntu", ntu_dir="/no/such/dir"),
+            "config key 'data.ntu_dir': '/no/such/dir' is not a directory",
+        ),
+        (
+            lambda c: c["data"].update(exclusions="nowhere.tsv"),
+            "config key 'data.exclusions': 'nowhere.tsv' does not exist",
+        ),
+    ],
+)
+def test_bad_values_name_the_key(edit, expected: str) -> None:
+    config = copy.deepcopy(load("test.yaml"))
+    edit(config)
+    assert expected in errors_of(config)
+
+
+def test_every_problem_is_reported() -> None:
+    config = load("test.yaml")
+    config["split"]["seed"] = -3
+    config["filter"]["min_frames"] = 0
+    message = errors_of(config)
+    assert "'split.seed'" in message and "'filter.min_frames'" in message

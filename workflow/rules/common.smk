@@ -1,0 +1,49 @@
+import json
+from pathlib import Path
+
+from aepromp.config import config_hash, load_schema, validate_config
+
+validate_config(config, load_schema(workflow.source_path("../schemas/config.schema.yaml")))
+
+DATA = "results/data"
+TABLES = "results/tables"
+FIGURES = "results/figures"
+LOGS = "results/logs"
+BENCHMARKS = "results/benchmarks"
+
+
+wildcard_constraints:
+    action="A\\d{3}",
+
+
+def settings(section):
+    """A config section as a JSON string for the `aepromp --settings` option."""
+    return json.dumps(config[section], sort_keys=True)
+
+
+def get_skeleton_dir(wildcards):
+    """The directory of .skeleton files: the synthetic set, or the user's NTU RGB-D files."""
+    if config["data"]["source"] == "ntu":
+        return config["data"]["ntu_dir"]
+    return rules.synthesize.output.skeletons
+
+
+def get_missing_list(wildcards):
+    """The release's missing-skeleton list: the user's (ntu) or the one synthesize writes."""
+    if config["data"]["source"] == "ntu":
+        return config["data"]["missing_list"] or []
+    return rules.synthesize.output.missing
+
+
+def get_exclusions(wildcards):
+    return config["data"]["exclusions"] or []
+
+
+def get_final_outputs():
+    return [
+        f"{DATA}/trajectories.parquet",
+        f"{DATA}/split.parquet",
+        f"{TABLES}/filter_summary.parquet",
+        f"{FIGURES}/filter_summary.png",
+        f"{FIGURES}/figA_1_skeleton_samples.png",
+    ]

@@ -1,0 +1,89 @@
+rule synthesize:
+    output:
+        skeletons=directory("resources/synthetic/skeletons"),
+        missing="resources/synthetic/samples_with_missing_skeletons.txt",
+        manifest="resources/synthetic/manifest.parquet",
+    params:
+        settings=settings("synthetic"),
+        actions=config["data"]["actions"],
+    threads: config["threads"]["synthesize"]
+    log:
+        f"{LOGS}/synthesize.log",
+    shell:
+        "aepromp synthesize {output.skeletons} --settings {params.settings:q}"
+        " --actions {params.actions} --missing-list {output.missing}"
+        " --manifest {output.manifest} --workers {threads} 2> {log}"
+
+
+rule ingest:
+    input:
+        get_skeleton_dir,
+    output:
+        samples=f"{DATA}/samples.parquet",
+        frames=f"{DATA}/frames.parquet",
+    params:
+        actions=config["data"]["actions"],
+        source=config["data"]["source"],
+    threads: config["threads"]["ingest"]
+    log:
+        f"{LOGS}/ingest.log",
+    benchmark:
+        f"{BENCHMARKS}/ingest.tsv"
+    shell:
+        "aepromp ingest {input:q} --actions {params.actions} --source {params.source}"
+        " --samples {output.samples} --frames {output.frames} --workers {threads} 2> {log}"
+
+
+rule filter:
+    input:
+        samples=rules.ingest.output.samples,
+        frames=rules.ingest.output.frames,
+        missing=get_missing_list,
+        exclusions=get_exclusions,
+    output:
+        report=f"{DATA}/filter_report.parquet",
+        kept=f"{DATA}/kept.parquet",
+        dropped=f"{DATA}/dropped_bodies.parquet",
+        summary=f"{TABLES}/filter_summary.parquet",
+    params:
+        settings=settings("filter"),
+    log:
+        f"{LOGS}/filter.log",
+    benchmark:
+        f"{BENCHMARKS}/filter.tsv"
+    shell:
+        "aepromp filter --samples {input.samples} --frames {input.frames}"
+        " --missing-list '{input.missing}' --exclusions '{input.exclusions}'"
+        " --settings {params.settings:q} --report {output.report} --kept {output.kept}"
+        " --dropped-bodies {output.dropped} --summary {output.summary} 2> {log}"
+
+
+rule align_trim:
+    input:
+        kept=rules.filter.output.kept,
+    output:
+        trajectories=f"{DATA}/trajectories.parquet",
+        trims=f"{DATA}/trims.parquet",
+    params:
+        settings=settings("align_trim"),
+    log:
+        f"{LOGS}/align_trim.log",
+    benchmark:
+        f"{BENCHMARKS}/align_trim.tsv"
+    shell:
+        "aepromp align-trim --kept {input.kept} --settings {params.settings:q}"
+        " --trajectories {output.trajectories} --trims {output.trims} 2> {log}"
+
+
+rule split:
+    input:
+        report=rules.filter.output.report,
+    output:
+        f"{DATA}/split.parquet",
+    params:
+        settings=settings("split"),
+    log:
+        f"{LOGS}/split.log",
+    shell:
+        "aepromp split --report {input.report} --settings {params.settings:q}"
+        " --out {output} 2> {log}"
