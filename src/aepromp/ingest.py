@@ -143,8 +143,7 @@ def read_missing_list(path: str | Path | None) -> set[str]:
             names.add(str(SampleName.parse(line)))
         except ValueError:
             raise ValueError(
-                f"{path}, line {number}: expected a sample name SsssCcccPpppRrrrAaaa,"
-                f" got {line!r}"
+                f"{path}, line {number}: expected a sample name SsssCcccPpppRrrrAaaa, got {line!r}"
             ) from None
     return names
 

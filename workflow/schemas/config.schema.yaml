@@ -65,6 +65,25 @@ properties:
       min_body_frames: {type: integer, minimum: 1, default: 15}
       max_flatness: {type: number, exclusiveMinimum: 0, default: 2.0}
       min_body_motion: {type: number, minimum: 0, default: 0.01}
+      throw_action:
+        description: The action whose samples must be right-handed overhead throws
+        type: string
+        default: A007
+      throw_min_right_peak:
+        description: Lowest allowed peak of the right wrist relative to the head, in head heights
+        type: number
+        default: -0.5
+      throw_min_peak_margin:
+        description: Right wrist peak must exceed the left's by this many head heights
+        type: number
+        minimum: 0
+        default: 0.5
+      throw_min_path_ratio:
+        description: Right wrist path length must be this many times the left's
+        type: number
+        exclusiveMinimum: 0
+        default: 1.2
+      throw_smooth_frames: {type: integer, minimum: 1, default: 5}
       fps: {type: number, exclusiveMinimum: 0, default: 30}
   align_trim:
     description: Alignment, idle trimming and fixed length (aepromp.preprocess.AlignTrimConfig)
@@ -74,6 +93,11 @@ properties:
       seq_len: {type: integer, minimum: 2, maximum: 1000, default: 50}
       speed_threshold: {type: number, exclusiveMinimum: 0, default: 0.1}
       smooth_frames: {type: integer, minimum: 1, default: 3}
+      reference_frames:
+        description: First frames averaged for the alignment reference pose
+        type: integer
+        minimum: 1
+        default: 5
       fps: {type: number, exclusiveMinimum: 0, default: 30}
   split:
     description: Cross-subject split and ProMP demonstrations
