@@ -65,14 +65,16 @@ def bodies_by_sample(frames: pd.DataFrame) -> dict[str, list[Body]]:
     ``joint_extra`` are not stored in the table and come back as None.
     """
     out: dict[str, list[Body]] = {}
+    if frames.empty:
+        return out
     frames = frames.sort_values(["sample_id", "body_id", "frame"], kind="stable")
     coords = frames[COORD_COLUMNS].to_numpy(np.float64).reshape(len(frames), N_JOINTS, 3)
     states = frames[STATE_COLUMNS].to_numpy(np.int8)
     frame_idx = frames["frame"].to_numpy(np.int64)
-    keys = frames[["sample_id", "body_id"]]
-    starts = np.flatnonzero((keys != keys.shift()).any(axis=1).to_numpy()).tolist() + [len(frames)]
-    sample_ids = keys["sample_id"].to_numpy()
-    body_ids = keys["body_id"].to_numpy()
+    sample_ids = frames["sample_id"].to_numpy()
+    body_ids = frames["body_id"].to_numpy(np.int64)
+    new_body = (sample_ids[1:] != sample_ids[:-1]) | (body_ids[1:] != body_ids[:-1])
+    starts = [0, *(np.flatnonzero(new_body) + 1).tolist(), len(frames)]
     for a, b in zip(starts[:-1], starts[1:], strict=True):
         body = Body(int(body_ids[a]), frame_idx[a:b], coords[a:b], states[a:b])
         out.setdefault(str(sample_ids[a]), []).append(body)
