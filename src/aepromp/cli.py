@@ -197,7 +197,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         format="%(asctime)s %(levelname)s %(name)s: %(message)s",
         stream=sys.stderr,
     )
-    COMMANDS[args.command](args)
+    try:
+        COMMANDS[args.command](args)
+    except (ValueError, OSError) as err:
+        if args.verbose:
+            raise
+        log.error("%s failed: %s", args.command, err)
+        return 2
     return 0
 
 

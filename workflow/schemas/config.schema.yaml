@@ -67,7 +67,7 @@ properties:
       min_body_motion: {type: number, minimum: 0, default: 0.01}
       throw_action:
         description: The action whose samples must be right-handed overhead throws
-        type: string
+        $ref: "#/$defs/action_id"
         default: A007
       throw_min_right_peak:
         description: Lowest allowed peak of the right wrist relative to the head, in head heights
