@@ -1,4 +1,4 @@
-"""The code base is ruff clean (lint and format) and the workflow passes snakemake --lint."""
+"""The code base is ruff clean (lint and format) and the workflow is snakefmt-formatted."""
 
 from __future__ import annotations
 
@@ -20,4 +20,9 @@ def test_ruff_check() -> None:
 
 def test_ruff_format() -> None:
     result = run("ruff", "format", "--check", "src", "tests", "benchmarks")
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_snakefmt() -> None:
+    result = run("snakefmt", "--check", "Snakefile", "workflow/rules")
     assert result.returncode == 0, result.stdout + result.stderr

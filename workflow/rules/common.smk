@@ -1,9 +1,10 @@
 import json
-from pathlib import Path
 
-from aepromp.config import config_hash, load_schema, validate_config
+from aepromp.config import load_schema, validate_config
 
-validate_config(config, load_schema(workflow.source_path("../schemas/config.schema.yaml")))
+validate_config(
+    config, load_schema(workflow.source_path("../schemas/config.schema.yaml"))
+)
 
 DATA = "results/data"
 TABLES = "results/tables"

@@ -3,12 +3,12 @@ rule synthesize:
         skeletons=directory("resources/synthetic/skeletons"),
         missing="resources/synthetic/samples_with_missing_skeletons.txt",
         manifest="resources/synthetic/manifest.parquet",
+    log:
+        f"{LOGS}/synthesize.log",
+    threads: config["threads"]["synthesize"]
     params:
         settings=settings("synthetic"),
         actions=config["data"]["actions"],
-    threads: config["threads"]["synthesize"]
-    log:
-        f"{LOGS}/synthesize.log",
     shell:
         "aepromp synthesize {output.skeletons} --settings {params.settings:q}"
         " --actions {params.actions} --missing-list {output.missing}"
@@ -21,14 +21,14 @@ rule ingest:
     output:
         samples=f"{DATA}/samples.parquet",
         frames=f"{DATA}/frames.parquet",
-    params:
-        actions=config["data"]["actions"],
-        source=config["data"]["source"],
-    threads: config["threads"]["ingest"]
     log:
         f"{LOGS}/ingest.log",
     benchmark:
         f"{BENCHMARKS}/ingest.tsv"
+    threads: config["threads"]["ingest"]
+    params:
+        actions=config["data"]["actions"],
+        source=config["data"]["source"],
     shell:
         "aepromp ingest {input:q} --actions {params.actions} --source {params.source}"
         " --samples {output.samples} --frames {output.frames} --workers {threads} 2> {log}"
@@ -45,12 +45,12 @@ rule filter:
         kept=f"{DATA}/kept.parquet",
         dropped=f"{DATA}/dropped_bodies.parquet",
         summary=f"{TABLES}/filter_summary.parquet",
-    params:
-        settings=settings("filter"),
     log:
         f"{LOGS}/filter.log",
     benchmark:
         f"{BENCHMARKS}/filter.tsv"
+    params:
+        settings=settings("filter"),
     shell:
         "aepromp filter --samples {input.samples} --frames {input.frames}"
         " --missing-list '{input.missing}' --exclusions '{input.exclusions}'"
@@ -64,12 +64,12 @@ rule align_trim:
     output:
         trajectories=f"{DATA}/trajectories.parquet",
         trims=f"{DATA}/trims.parquet",
-    params:
-        settings=settings("align_trim"),
     log:
         f"{LOGS}/align_trim.log",
     benchmark:
         f"{BENCHMARKS}/align_trim.tsv"
+    params:
+        settings=settings("align_trim"),
     shell:
         "aepromp align-trim --kept {input.kept} --settings {params.settings:q}"
         " --trajectories {output.trajectories} --trims {output.trims} 2> {log}"
@@ -80,10 +80,10 @@ rule split:
         report=rules.filter.output.report,
     output:
         f"{DATA}/split.parquet",
-    params:
-        settings=settings("split"),
     log:
         f"{LOGS}/split.log",
+    params:
+        settings=settings("split"),
     shell:
         "aepromp split --report {input.report} --settings {params.settings:q}"
         " --out {output} 2> {log}"

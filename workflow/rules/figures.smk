@@ -7,10 +7,10 @@ rule fig_filter_summary:
             caption="../report/filter_summary.rst",
             category="Data",
         ),
-    params:
-        dpi=config["figures"]["dpi"],
     log:
         f"{LOGS}/fig_filter_summary.log",
+    params:
+        dpi=config["figures"]["dpi"],
     shell:
         "aepromp plot-filter-summary --summary {input.summary} --out {output}"
         " --dpi {params.dpi} 2> {log}"
@@ -26,11 +26,11 @@ rule fig_a1:
             caption="../report/figA_1.rst",
             category="Data",
         ),
+    log:
+        f"{LOGS}/fig_a1.log",
     params:
         dpi=config["figures"]["dpi"],
         poses=config["figures"]["poses_per_strip"],
-    log:
-        f"{LOGS}/fig_a1.log",
     shell:
         "aepromp plot-fig-a1 --trajectories {input.trajectories} --split {input.split}"
         " --out {output} --poses {params.poses} --dpi {params.dpi} 2> {log}"
