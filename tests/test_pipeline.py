@@ -59,7 +59,7 @@ def run_ok(workdir: Path, *args: str) -> subprocess.CompletedProcess:
 @pytest.fixture(scope="module")
 def test_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     workdir = copy_workflow(tmp_path_factory.mktemp("pipeline"))
-    run_ok(workdir, "--configfile", "config/test.yaml")
+    run_ok(workdir, "--configfile=config/test.yaml")
     return workdir
 
 
@@ -69,7 +69,7 @@ def test_builds_every_table_and_figure(test_run: Path) -> None:
 
 
 def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
-    result = run_ok(test_run, "--configfile", "config/test.yaml", "-n")
+    result = run_ok(test_run, "--configfile=config/test.yaml", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
@@ -104,7 +104,7 @@ def test_trajectories_contract(test_run: Path) -> None:
 
 def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> None:
     again = copy_workflow(tmp_path / "again")
-    run_ok(again, "--configfile", "config/test.yaml", *DATA_TABLES)
+    run_ok(again, "--configfile=config/test.yaml", *DATA_TABLES)
     for name in DATA_TABLES:
         a = pd.read_parquet(test_run / name).drop(columns=["path"], errors="ignore")
         b = pd.read_parquet(again / name).drop(columns=["path"], errors="ignore")
@@ -113,7 +113,7 @@ def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> Non
 
 def test_bad_config_stops_before_any_job(tmp_path: Path) -> None:
     workdir = copy_workflow(tmp_path)
-    result = snakemake(workdir, "--configfile", "config/test.yaml", "--config",
+    result = snakemake(workdir, "--configfile=config/test.yaml", "--config",
                        "split={'n_promp_demos': -1}")  # fmt: skip
     assert result.returncode != 0
     assert "config key 'split.n_promp_demos'" in result.stdout + result.stderr
@@ -147,9 +147,9 @@ def test_real_data_source_runs_the_same_stages(tmp_path: Path) -> None:
     assert b"\r\n" in raw and b"72057594037944731" in raw
     config = yaml.safe_load((workdir / "config/test.yaml").read_text())
     config["data"].update(source="ntu", ntu_dir=str(tmp_path / "ntu"))
-    config["split"].update(train_performers=[1, 2, 3, 4], n_promp_demos=1)
+    config["split"].update(train_performers=[1, 2, 3, 4], n_promp_demos=2)
     (workdir / "config/ntu.yaml").write_text(yaml.safe_dump(config))
-    run_ok(workdir, "--configfile", "config/ntu.yaml", "results/data/trajectories.parquet")
+    run_ok(workdir, "--configfile=config/ntu.yaml", "results/data/trajectories.parquet")
     samples = pd.read_parquet(workdir / "results/data/samples.parquet")
     assert sorted(samples["sample_id"]) == sorted(names)
     assert (samples["source"] == "ntu").all()

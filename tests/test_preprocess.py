@@ -14,6 +14,7 @@ from aepromp.preprocess import (
     align,
     align_trim_samples,
     alignment_transform,
+    fill_frame_gaps,
     filter_samples,
     fix_length,
     idle_onset,
@@ -410,7 +411,7 @@ def test_filter_then_align_trim_round_trip() -> None:
         "n_padded",
         "speed_crossed",
         "yaw_deg",
-        "n_missing_frames",
+        "n_interpolated_frames",
     ]
     assert trims["speed_crossed"].dtype == bool and trims["speed_crossed"].all()
     wave_trim = trims.set_index("sample_id").loc["S001C001P002R001A023"]
@@ -431,8 +432,22 @@ def test_align_trim_records_no_crossing_and_frame_gaps() -> None:
     trajectories, trims = align_trim_samples(table, AlignTrimConfig(seq_len=30))
     row = trims.iloc[0]
     assert not row["speed_crossed"] and row["trim_frame"] == 0
-    assert row["n_missing_frames"] == 5 and row["n_padded"] == 0
+    assert row["n_interpolated_frames"] == 5 and row["n_frames_in"] == 45
+    assert row["n_padded"] == 0
     assert len(trajectories) == 30
+
+
+def test_frame_gaps_are_interpolated_linearly() -> None:
+    frames = np.array([3, 4, 7, 8])
+    joints = np.zeros((4, N_JOINTS, 3))
+    joints[:, 11, 1] = [0.0, 0.1, 0.4, 0.5]  # right hand rising 0.1 m per frame
+    filled = fill_frame_gaps(frames, joints)
+    assert filled.shape == (6, N_JOINTS, 3)
+    np.testing.assert_allclose(filled[:, 11, 1], [0.0, 0.1, 0.2, 0.3, 0.4, 0.5])
+    np.testing.assert_array_equal(filled[[0, 1, 4, 5]], joints)
+    np.testing.assert_array_equal(fill_frame_gaps(np.arange(4), joints), joints)
+    with pytest.raises(ValueError, match="strictly increasing"):
+        fill_frame_gaps(np.array([3, 3, 4, 5]), joints)
 
 
 def test_align_trim_of_no_samples_gives_typed_empty_tables() -> None:

@@ -69,13 +69,17 @@ def _filter(args: argparse.Namespace) -> None:
     from .ingest import read_exclusions, read_missing_list
     from .preprocess import FilterConfig, filter_samples, summarise_filter
 
-    cfg = FilterConfig(**args.settings)
+    samples = tables.read_table(args.samples)
+    exclusions = read_exclusions(args.exclusions)
+    unmatched = sorted(set(exclusions) - set(samples["sample_id"]))
+    if unmatched:
+        log.warning("%d exclusions match no input sample: %s", len(unmatched), unmatched)
     report, kept, dropped = filter_samples(
-        tables.read_table(args.samples),
+        samples,
         tables.read_table(args.frames),
         missing=read_missing_list(args.missing_list),
-        exclusions=read_exclusions(args.exclusions),
-        cfg=cfg,
+        exclusions=exclusions,
+        cfg=FilterConfig(**args.settings),
     )
     meta = {"step": "filter", "settings": args.settings}
     tables.write_table(report, args.report, **meta)

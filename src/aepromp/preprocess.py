@@ -559,14 +559,14 @@ def align_trim_samples(
 
     ``kept_frames`` must hold one body per sample (as returned by
     :func:`filter_samples`); its rows are taken in frame order as the sequence, frame
-    gaps included (counted in ``n_missing_frames``).
+    frames missing inside a body's span are interpolated (:func:`fill_frame_gaps`).
 
     Returns ``(trajectories, trims)``: ``trajectories`` has ``sample_id``, ``frame``
     (int32, 0..seq_len-1) and the 75 float32 coordinate columns, seq_len rows per sample;
     ``trims`` one row per sample with ``n_frames_in``, ``trim_frame`` (0 if the speed
     never crossed the threshold), ``n_frames_after_trim``, ``n_padded``,
     ``speed_crossed``, ``yaw_deg`` (:func:`yaw_degrees` of the applied rotation) and
-    ``n_missing_frames`` (frame indices absent between the body's first and last frame).
+    ``n_interpolated_frames`` (frames absent between the body's first and last frame).
     """
     _require_columns(kept_frames, ("sample_id", "body_id", "frame", *COORD_COLUMNS), "kept_frames")
     ordered = kept_frames.sort_values(["sample_id", "frame"], kind="stable")
@@ -582,18 +582,36 @@ def align_trim_samples(
     outputs, trims = [], []
     for a, b in zip(bounds[:-1], bounds[1:], strict=True):
         try:
-            output, trim = _align_trim_one(coords[a:b], cfg)
+            joints = fill_frame_gaps(frame_idx[a:b], coords[a:b])
+            output, trim = _align_trim_one(joints, cfg)
         except ValueError as err:
             raise ValueError(f"sample {sample_ids[a]}: {err}") from err
         outputs.append(output)
         trims.append(
-            {
-                "sample_id": sample_ids[a],
-                **trim,
-                "n_missing_frames": int(frame_idx[b - 1] - frame_idx[a] + 1 - (b - a)),
-            }
+            {"sample_id": sample_ids[a], **trim, "n_interpolated_frames": len(joints) - (b - a)}
         )
     return _trajectories_table(sample_ids[starts], outputs, cfg.seq_len), _trims_table(trims)
+
+
+def fill_frame_gaps(frames: np.ndarray, joints: np.ndarray) -> np.ndarray:
+    """Joints at every frame from the first to the last observed one.
+
+    Frames in which Kinect lost the body (absent from the file) are linearly
+    interpolated between their observed neighbours, so that speeds, the idle trim and
+    the 50-frame cut see real time. ``frames`` must be strictly increasing.
+    """
+    joints = _check_joints(joints)
+    frames = np.asarray(frames, dtype=np.int64)
+    if len(frames) != len(joints) or np.any(np.diff(frames) <= 0):
+        raise ValueError(
+            f"frames must be {len(joints)} strictly increasing indices, got {frames.tolist()}"
+        )
+    full = np.arange(frames[0], frames[-1] + 1)
+    if len(full) == len(frames):
+        return joints
+    flat = joints.reshape(len(frames), -1)
+    filled = np.column_stack([np.interp(full, frames, column) for column in flat.T])
+    return filled.reshape(len(full), N_JOINTS, 3)
 
 
 def _align_trim_one(joints: np.ndarray, cfg: AlignTrimConfig) -> tuple[np.ndarray, dict]:
@@ -637,6 +655,6 @@ def _trims_table(trims: Sequence[dict]) -> pd.DataFrame:
         "n_padded": np.int64,
         "speed_crossed": bool,
         "yaw_deg": np.float64,
-        "n_missing_frames": np.int64,
+        "n_interpolated_frames": np.int64,
     }
     return pd.DataFrame(list(trims), columns=list(dtypes)).astype(dtypes)

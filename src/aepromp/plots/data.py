@@ -9,12 +9,15 @@ import seaborn as sns
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
+from ..preprocess import STATUSES
 from ..skeleton import ACTIONS, BONES
 
 
 def filter_summary_figure(summary: pd.DataFrame) -> Figure:
     """Counts of samples per action and filter status (``kept`` or the drop reason)."""
-    order = ["kept"] + sorted(s for s in summary["status"].unique() if s != "kept")
+    present = set(summary["status"])
+    order = ["kept"] + [s for s in STATUSES if s in present and s != "kept"]
+    order += sorted(present - set(order))
     height = 1.2 + 0.35 * len(order)
     fig, ax = plt.subplots(figsize=(7, height))
     sns.barplot(
