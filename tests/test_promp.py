@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import torch
 
-from aepromp.promp import ProMP
+from aepromp.promp import ProMP, robust_cholesky
 
 BASES = ("gaussian", "vonmises")
 # Widths where the basis over T = 50 frames is well conditioned (cond(Phi) < 30).
@@ -633,3 +633,14 @@ def test_good_inputs_next_to_the_bad_ones_work():
     ProMP(n_basis=5, width=1e-2).fit(GOOD_DEMOS[:2])
     ProMP(n_basis=5, width=1e-2, basis="vonmises").fit(GOOD_DEMOS)
     ProMP.from_distribution(np.zeros(15), K15, 5, 1e-2, basis="vonmises")
+
+
+def test_robust_cholesky_adds_jitter_only_when_needed() -> None:
+    spd = torch.tensor([[4.0, 2.0], [2.0, 3.0]], dtype=torch.float64)
+    np.testing.assert_allclose(robust_cholesky(spd).numpy(), np.linalg.cholesky(spd.numpy()))
+    singular = torch.ones(3, 3, dtype=torch.float64)  # rank 1, PSD
+    factor = robust_cholesky(singular)
+    assert torch.isfinite(factor).all()
+    np.testing.assert_allclose((factor @ factor.T).numpy(), singular.numpy(), atol=1e-6)
+    with pytest.raises(ValueError, match="the test matrix is not positive definite"):
+        robust_cholesky(-torch.eye(3, dtype=torch.float64), "the test matrix")

@@ -16,14 +16,21 @@ Numerics (float64 throughout):
   underflows or overflows: the thesis' instability with small widths and with the Von
   Mises basis came from normalising raw exponentials;
 - every linear system is solved with a Cholesky factorisation (with growing jitter if a
-  factorisation fails), never with an explicit inverse;
+  factorisation fails), or, for the small ``r x r`` blocks that all dimensions share, with a
+  symmetric eigendecomposition; no matrix is ever inverted explicitly;
 - the structure of ``Psi`` is exploited: products with it cost ``O(D * n_basis)`` per row,
   never a dense ``(k D) x (D n_basis)`` matrix product;
 - when more frames are observed than there are basis functions, the observations are
   first compressed without loss onto the basis (a thin QR of the observed basis rows):
   ``k`` frames of isotropic noise carry exactly the information of ``n_basis`` projected
-  ones, so the system to factorise never exceeds the weight dimension (this is the
-  weight-space form's saving, without forming an inverse of the prior covariance).
+  ones, so the system to factorise never exceeds the weight dimension;
+- a fitted ProMP keeps its covariance as ``F F^T + s I`` (``F`` the scaled, centred
+  demonstration weights, rank <= N - 1): conditioning then works with Woodbury's identity
+  on an ``N x N`` capacitance matrix and never forms a ``K x K`` or ``kD x kD`` system
+  (the weight-space form's saving without an inverse of the prior covariance), and its
+  posterior covariance is assembled as a sum of positive semi-definite terms;
+- any other covariance (``from_distribution``, a posterior) takes the general path: a
+  Cholesky factorisation of ``H Sigma H^T + noise I`` with the block structure of ``H``.
 """
 
 from __future__ import annotations
@@ -238,7 +245,7 @@ class ProMP:
     @property
     def weight_mean(self) -> torch.Tensor:
         """``mu_w``: ``(K,)``, or ``(B, K)`` for a batch, ``K = D * n_basis``."""
-        return self._fitted()[0]
+        return self._fitted()
 
     @property
     def weight_cov(self) -> torch.Tensor:
@@ -408,10 +415,10 @@ class ProMP:
 
     # ------------------------------------------------------------------ helpers
 
-    def _fitted(self) -> tuple[torch.Tensor, torch.Tensor | None]:
+    def _fitted(self) -> torch.Tensor:
         if self._mean is None:
             raise ValueError("this ProMP has no weight distribution yet: call fit(demos) first")
-        return self._mean, self._cov
+        return self._mean
 
     def _cov_blocks(self) -> torch.Tensor:
         """``Sigma_w`` as ``(D, n_basis, D, n_basis)`` blocks."""
