@@ -42,3 +42,29 @@ figures:
 threads:
   synthesize: 2
   ingest: 2
+
+autoencoders:
+  # Sized for a 2-core machine (see README); config/paper.yaml has the thesis-scale grid.
+  epochs: 30
+  lr: 0.001
+  threads: 1 # torch threads per job: `--cores 2` trains two models side by side
+  grid_seed: 0
+  models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+  seeds: [0, 1, 2] # main models and init-state comparison: the spread over initialisations
+  main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: zeros}
+  latent_hidden: # figure 4.2
+    models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+    latent: [2, 8, 16, 20]
+    hidden: [30, 60, 90]
+  batch_seq: # figure 4.3
+    models: [rnn, lstm, linear]
+    batch_size: [5, 10, 40]
+    seq_len: [10, 30, 50]
+  kl: # figures 4.4 and 4.5
+    models: [lstm_vae, lstm_vae_linear]
+    kl_factor: [0, 1.0e-6, 1.0e-4, 1.0e-2, 1]
+  latent2d: # figures 4.6, A.2, A.3
+    models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+    n_trajectories: 30
+  init_state: # decoder initial state: zeros (thesis) vs learned from the first latent frame
+    models: [rnn, lstm, lstm_vae]

@@ -40,3 +40,28 @@ figures:
 threads:
   synthesize: 2
   ingest: 2
+
+autoencoders:
+  epochs: 2
+  lr: 0.003
+  threads: 1
+  grid_seed: 0
+  models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+  seeds: [0, 1]
+  main: {latent: 4, hidden: 8, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: zeros}
+  latent_hidden:
+    models: [linear, lstm]
+    latent: [2, 4]
+    hidden: [8]
+  batch_seq:
+    models: [rnn, linear]
+    batch_size: [10]
+    seq_len: [20, 50]
+  kl:
+    models: [lstm_vae, lstm_vae_linear]
+    kl_factor: [0, 1.0e-3]
+  latent2d:
+    models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+    n_trajectories: 3
+  init_state:
+    models: [rnn, lstm]

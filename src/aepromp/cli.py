@@ -14,9 +14,14 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+import numpy as np
+import pandas as pd
+
 from . import tables
 
 log = logging.getLogger("aepromp")
+#: Actions of the 2D latent pictures: salute (fig. 4.6), throw (A.2), hand waving (A.3).
+LATENT2D_ACTIONS = ("A038", "A007", "A023")
 MISSING_LIST = "samples_with_missing_skeletons.txt"
 MANIFEST = "manifest.parquet"
 COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {}
@@ -137,6 +142,107 @@ def _plot_fig_a1(args: argparse.Namespace) -> None:
     save_figure(skeleton_strips_figure(strips, args.poses), args.out, args.dpi)
 
 
+@command("train-ae")
+def _train_ae(args: argparse.Namespace) -> None:
+    from .grid import RUN_DTYPES
+    from .models import AEConfig, save_model
+    from .train import TrainConfig, train_autoencoder
+
+    run = pd.DataFrame([args.run]).astype(RUN_DTYPES).iloc[0].to_dict()
+    train, test = _split_tensors(args.trajectories, args.split)
+    model_cfg = AEConfig(
+        model=run["model"], latent=run["latent"], hidden=run["hidden"],
+        init_state=run["init_state"],
+    )  # fmt: skip
+    train_cfg = TrainConfig(
+        epochs=args.settings["epochs"], lr=args.settings["lr"], batch_size=run["batch_size"],
+        seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"],
+        threads=args.threads,
+    )  # fmt: skip
+    log.info("training %s on %d trajectories, testing on %d", model_cfg, len(train), len(test))
+    result = train_autoencoder(model_cfg, train_cfg, train, test)
+    out = Path(args.out_dir)
+    save_model(result.model, out)
+    meta = {"step": "train_ae", "run": run, "settings": args.settings}
+    metrics = result.metrics.assign(**run, epochs=train_cfg.epochs)
+    tables.write_table(metrics, out / "metrics.parquet", **meta)
+    tables.write_table(result.history.assign(**run), out / "history.parquet", **meta)
+    log.info("done in %.1f s", result.seconds)
+
+
+def _split_tensors(trajectories: str, split: str) -> tuple[np.ndarray, np.ndarray]:
+    """The (train, test) trajectory tensors of the cross-subject split."""
+    ids, tensor = tables.trajectory_tensor(tables.read_table(trajectories))
+    split_of = tables.read_table(split).set_index("sample_id")["split"]
+    labels = split_of.reindex(ids).to_numpy()
+    return tensor[labels == "train"], tensor[labels == "test"]
+
+
+@command("gather-ae")
+def _gather_ae(args: argparse.Namespace) -> None:
+    from .grid import experiment_runs
+
+    grid = pd.concat([tables.read_table(path) for path in args.metrics], ignore_index=True)
+    meta = {"step": "gather_ae", "settings": args.settings}
+    tables.write_table(grid, args.grid, **meta)
+    tables.write_table(experiment_runs(args.settings), args.runs, **meta)
+    log.info("gathered %d runs, %d metric rows", len(args.metrics), len(grid))
+
+
+@command("encode-latent2d")
+def _encode_latent2d(args: argparse.Namespace) -> None:
+    import torch
+
+    from .models import load_model
+    from .skeleton import ACTIONS
+
+    ids, tensor = tables.trajectory_tensor(tables.read_table(args.trajectories))
+    split = tables.read_table(args.split).set_index("sample_id").reindex(ids)
+    parts = []
+    for action in LATENT2D_ACTIONS:
+        chosen = split.index[(split["split"] == "test") & (split["action"] == action)]
+        chosen = sorted(chosen)[: args.n_trajectories]
+        index = [ids.index(sample_id) for sample_id in chosen]
+        for model_path in args.models:
+            model = load_model(Path(model_path).parent)
+            with torch.no_grad():
+                z = model.encode(torch.as_tensor(tensor[index])).numpy()
+            n, n_frames, _ = z.shape
+            parts.append(pd.DataFrame({
+                "model": model.config.model, "action": action, "action_name": ACTIONS[action],
+                "sample_id": np.repeat(chosen, n_frames), "frame": np.tile(np.arange(n_frames), n),
+                "z0": z[..., 0].ravel(), "z1": z[..., 1].ravel(),
+            }))  # fmt: skip
+    tables.write_table(pd.concat(parts, ignore_index=True), args.out, step="encode_latent2d")
+
+
+@command("plot-ae")
+def _plot_ae(args: argparse.Namespace) -> None:
+    from .grid import RUN_PARAMS
+    from .plots import autoencoders as figs
+    from .plots import save_figure
+
+    experiment, draw = {
+        "fig4_2": ("latent_hidden", figs.fig4_2_latent_hidden),
+        "fig4_3": ("batch_seq", figs.fig4_3_batch_seq),
+        "fig4_4": ("kl", figs.fig4_4_kl),
+        "fig4_5": ("kl", figs.fig4_5_kl),
+        "fig_init_state": ("init_state", figs.fig_init_state),
+    }[args.figure]
+    runs = tables.read_table(args.runs)
+    wanted = runs.loc[runs["experiment"] == experiment, list(RUN_PARAMS)]
+    rows = tables.read_table(args.grid).merge(wanted, on=list(RUN_PARAMS))
+    save_figure(draw(rows), args.out, args.dpi)
+
+
+@command("plot-latent2d")
+def _plot_latent2d(args: argparse.Namespace) -> None:
+    from .plots import save_figure
+    from .plots.autoencoders import fig_latent2d
+
+    save_figure(fig_latent2d(tables.read_table(args.latent), args.action), args.out, args.dpi)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every sub-command."""
     parser = argparse.ArgumentParser(prog="aepromp", description=__doc__)
@@ -189,6 +295,41 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--split", required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--poses", type=int, default=8)
+    p.add_argument("--dpi", type=int, default=150)
+
+    p = sub.add_parser("train-ae", help="train and evaluate one autoencoder run")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--run", type=settings, required=True, help="JSON: the run's parameters")
+    p.add_argument("--settings", type=settings, required=True, help="JSON: epochs, lr")
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--out-dir", required=True, help="model.pt, model.json, metrics, history")
+
+    p = sub.add_parser("gather-ae", help="gather the metrics of all autoencoder runs")
+    p.add_argument("metrics", nargs="+", help="metrics.parquet of every run")
+    p.add_argument("--settings", type=settings, required=True, help="JSON: autoencoders config")
+    p.add_argument("--grid", required=True, help="output: ae_grid.parquet")
+    p.add_argument("--runs", required=True, help="output: ae_runs.parquet (experiment, run)")
+
+    p = sub.add_parser("encode-latent2d", help="2D latent trajectories for figures 4.6, A.2, A.3")
+    p.add_argument("models", nargs="+", help="model.pt of the latent-2 runs")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--n-trajectories", type=int, default=30, help="test trajectories per action")
+    p.add_argument("--out", required=True)
+
+    p = sub.add_parser("plot-ae", help="figures of the autoencoder grid")
+    p.add_argument("--figure", required=True,
+                   choices=["fig4_2", "fig4_3", "fig4_4", "fig4_5", "fig_init_state"])  # fmt: skip
+    p.add_argument("--grid", required=True)
+    p.add_argument("--runs", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--dpi", type=int, default=150)
+
+    p = sub.add_parser("plot-latent2d", help="2D latent trajectories of one action")
+    p.add_argument("--latent", required=True)
+    p.add_argument("--action", required=True, choices=list(LATENT2D_ACTIONS))
+    p.add_argument("--out", required=True)
     p.add_argument("--dpi", type=int, default=150)
     return parser
 

@@ -1,4 +1,5 @@
 import json
+from pathlib import Path
 
 from aepromp.config import load_schema, validate_config
 
@@ -47,4 +48,7 @@ def get_final_outputs():
         f"{TABLES}/filter_summary.parquet",
         f"{FIGURES}/filter_summary.png",
         f"{FIGURES}/figA_1_skeleton_samples.png",
+        f"{TABLES}/ae_grid.parquet",
+        *[f"{FIGURES}/{name}.png" for name in AE_FIGURES.values()],
+        *[f"{FIGURES}/{name}.png" for name, _ in LATENT2D_FIGURES.values()],
     ]

@@ -34,3 +34,64 @@ rule fig_a1:
     shell:
         "aepromp plot-fig-a1 --trajectories {input.trajectories} --split {input.split}"
         " --out {output} --poses {params.poses} --dpi {params.dpi} 2> {log}"
+
+
+AE_FIGURES = {
+    "fig4_2": "fig4_2_ae_latent_hidden",
+    "fig4_3": "fig4_3_ae_batch_seq",
+    "fig4_4": "fig4_4_kl_lstm_vae",
+    "fig4_5": "fig4_5_kl_lstm_vae_linear",
+    "fig_init_state": "fig_init_state_first_frames",
+}
+LATENT2D_FIGURES = {
+    "fig4_6": ("fig4_6_latent2d_salute", "A038"),
+    "figA_2": ("figA_2_latent2d_throw", "A007"),
+    "figA_3": ("figA_3_latent2d_hand_waving", "A023"),
+}
+
+
+for figure, name in AE_FIGURES.items():
+
+    rule:
+        name:
+            figure
+        input:
+            grid=rules.gather_ae.output.grid,
+            runs=rules.gather_ae.output.runs,
+        output:
+            report(
+                f"{FIGURES}/{name}.png",
+                caption=f"../report/{figure}.rst",
+                category="Autoencoders",
+            ),
+        log:
+            f"{LOGS}/{figure}.log",
+        params:
+            figure=figure,
+            dpi=config["figures"]["dpi"],
+        shell:
+            "aepromp plot-ae --figure {params.figure} --grid {input.grid} --runs {input.runs}"
+            " --out {output} --dpi {params.dpi} 2> {log}"
+
+
+for figure, (name, action) in LATENT2D_FIGURES.items():
+
+    rule:
+        name:
+            figure
+        input:
+            latent=rules.encode_latent2d.output[0],
+        output:
+            report(
+                f"{FIGURES}/{name}.png",
+                caption=f"../report/{figure}.rst",
+                category="Autoencoders",
+            ),
+        log:
+            f"{LOGS}/{figure}.log",
+        params:
+            action=action,
+            dpi=config["figures"]["dpi"],
+        shell:
+            "aepromp plot-latent2d --latent {input.latent} --action {params.action}"
+            " --out {output} --dpi {params.dpi} 2> {log}"

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the aepromp pipeline (config/config.yaml, config/test.yaml, config/paper.yaml)
 type: object
 additionalProperties: false
-required: [data, synthetic, filter, align_trim, split]
+required: [data, synthetic, filter, align_trim, split, autoencoders]
 $defs:
   action_id:
     type: string
@@ -10,6 +10,19 @@ $defs:
   seed:
     type: integer
     minimum: 0
+  model_name:
+    type: string
+    enum: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+  model_list:
+    type: array
+    items: {$ref: "#/$defs/model_name"}
+    minItems: 1
+    uniqueItems: true
+  int_list:
+    type: array
+    items: {type: integer, minimum: 1}
+    minItems: 1
+    uniqueItems: true
 properties:
   data:
     type: object
@@ -112,6 +125,86 @@ properties:
         default: [1, 2, 4, 5, 8, 9, 13, 14, 15, 16, 17, 18, 19, 25, 27, 28, 31, 34, 35, 38]
       n_promp_demos: {type: integer, minimum: 2, default: 25}
       seed: {$ref: "#/$defs/seed", default: 2020}
+  autoencoders:
+    description: Autoencoder training and the experiments of thesis section 4.3 (aepromp.grid)
+    type: object
+    additionalProperties: false
+    required: [models, seeds, main, latent_hidden, batch_seq, kl, latent2d, init_state]
+    properties:
+      epochs: {type: integer, minimum: 1, default: 30}
+      lr: {type: number, exclusiveMinimum: 0, default: 0.001}
+      threads: {description: torch threads per training job, type: integer, minimum: 1, default: 1}
+      grid_seed: {$ref: "#/$defs/seed", default: 0}
+      models: {$ref: "#/$defs/model_list"}
+      seeds:
+        description: Seeds of the main models and of the init-state comparison
+        type: array
+        items: {$ref: "#/$defs/seed"}
+        minItems: 1
+        uniqueItems: true
+      main:
+        description: The main setting (thesis section 4.3.5)
+        type: object
+        additionalProperties: false
+        properties:
+          latent: {type: integer, minimum: 1, default: 16}
+          hidden: {type: integer, minimum: 1, default: 60}
+          batch_size: {type: integer, minimum: 1, default: 10}
+          seq_len: {type: integer, minimum: 2, default: 50}
+          kl_factor: {type: number, minimum: 0, default: 1.0e-6}
+          init_state: {type: string, enum: [zeros, learned], default: zeros}
+      latent_hidden:
+        type: object
+        additionalProperties: false
+        required: [models, latent, hidden]
+        properties:
+          models: {$ref: "#/$defs/model_list"}
+          latent: {$ref: "#/$defs/int_list"}
+          hidden: {$ref: "#/$defs/int_list"}
+      batch_seq:
+        type: object
+        additionalProperties: false
+        required: [models, batch_size, seq_len]
+        properties:
+          models: {$ref: "#/$defs/model_list"}
+          batch_size: {$ref: "#/$defs/int_list"}
+          seq_len:
+            type: array
+            items: {type: integer, minimum: 2}
+            minItems: 1
+            uniqueItems: true
+      kl:
+        type: object
+        additionalProperties: false
+        required: [models, kl_factor]
+        properties:
+          models:
+            type: array
+            items: {type: string, enum: [lstm_vae, lstm_vae_linear]}
+            minItems: 1
+            uniqueItems: true
+          kl_factor:
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 1
+            uniqueItems: true
+      latent2d:
+        type: object
+        additionalProperties: false
+        required: [models]
+        properties:
+          models: {$ref: "#/$defs/model_list"}
+          n_trajectories: {type: integer, minimum: 1, default: 30}
+      init_state:
+        type: object
+        additionalProperties: false
+        required: [models]
+        properties:
+          models:
+            type: array
+            items: {type: string, enum: [rnn, lstm, lstm_vae]}
+            minItems: 1
+            uniqueItems: true
   figures:
     type: object
     additionalProperties: false

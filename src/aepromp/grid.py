@@ -1,0 +1,64 @@
+"""The autoencoder experiments of thesis section 4.3 as a table of training runs.
+
+Every experiment (figures 4.2-4.6, A.2, A.3, the init-state comparison, and the main
+models used downstream) is a set of runs that vary some hyper-parameters around the
+main setting (hidden 60, latent 16, batch 10, sequence length 50, KL factor 1e-6;
+thesis section 4.3.5). A run that several experiments share is trained once: the
+Snakemake grid is the set of unique runs (:func:`unique_runs`), and
+:func:`experiment_runs` says which experiment uses which run.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from typing import Any
+
+import pandas as pd
+
+#: The parameters that identify a training run, in the order of the run directories.
+RUN_PARAMS = (
+    "model", "latent", "hidden", "batch_size", "seq_len", "kl_factor", "init_state", "seed",
+)  # fmt: skip
+RUN_DTYPES = {
+    "model": "string", "latent": "int64", "hidden": "int64", "batch_size": "int64",
+    "seq_len": "int64", "kl_factor": "float64", "init_state": "string", "seed": "int64",
+}  # fmt: skip
+EXPERIMENTS = ("main", "latent_hidden", "batch_seq", "kl", "latent2d", "init_state")
+
+
+def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
+    """Every (experiment, run) pair of the ``autoencoders`` config section."""
+    main = dict(cfg["main"])
+    seed = cfg["grid_seed"]
+    rows: list[dict[str, Any]] = []
+
+    def add(experiment: str, **changes: Any) -> None:
+        rows.append({"experiment": experiment, **main, "seed": seed, **changes})
+
+    for model, run_seed in itertools.product(cfg["models"], cfg["seeds"]):
+        add("main", model=model, seed=run_seed)
+    grid = cfg["latent_hidden"]
+    for model, latent, hidden in itertools.product(grid["models"], grid["latent"], grid["hidden"]):
+        add("latent_hidden", model=model, latent=latent, hidden=hidden)
+    grid = cfg["batch_seq"]
+    for model, batch, seq in itertools.product(grid["models"], grid["batch_size"], grid["seq_len"]):
+        add("batch_seq", model=model, batch_size=batch, seq_len=seq)
+    grid = cfg["kl"]
+    for model, factor in itertools.product(grid["models"], grid["kl_factor"]):
+        add("kl", model=model, kl_factor=float(factor))
+    for model in cfg["latent2d"]["models"]:
+        add("latent2d", model=model, latent=2)
+    grid = cfg["init_state"]
+    for model, init, run_seed in itertools.product(
+        grid["models"], ("zeros", "learned"), cfg["seeds"]
+    ):
+        add("init_state", model=model, init_state=init, seed=run_seed)
+    table = pd.DataFrame(rows, columns=["experiment", *RUN_PARAMS])
+    return table.astype(RUN_DTYPES).astype({"experiment": "string"})
+
+
+def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
+    """The training runs to execute: :func:`experiment_runs` without repeats, sorted."""
+    runs = experiment_runs(cfg)[list(RUN_PARAMS)].drop_duplicates()
+    return runs.sort_values(list(RUN_PARAMS), kind="stable").reset_index(drop=True)

@@ -1,0 +1,327 @@
+"""Frame-wise autoencoders of skeleton trajectories (Baierl 2020, chapter 3, fig. 3.1).
+
+Every model maps a batch of trajectories ``(B, T, n_input)`` to one latent vector per frame
+``(B, T, latent)`` and back to ``(B, T, n_input)``. The six architectures of fig. 3.1:
+
+==================  ==========================================  =================
+name                encoder                                     decoder
+==================  ==========================================  =================
+``linear``          linear model (3.1a)                         linear model
+``rnn``             Elman RNN (eq. 2.3) + linear head (3.1b)    Elman RNN + head
+``lstm``            LSTM (eq. 2.4) + linear head (3.1b)         LSTM + head
+``lstm_vae``        LSTM + mean / log-variance heads (3.1c)     LSTM + head
+``lstm_ae_linear``  LSTM + linear head (3.1d)                   linear model
+``lstm_vae_linear`` LSTM + mean / log-variance heads (3.1e)     linear model
+==================  ==========================================  =================
+
+A *linear model* is ``Linear(in, hidden) -> LeakyReLU -> Linear(hidden, out)`` applied frame
+by frame (chapter 3). The variational encoders parameterise ``q(z_t | x_{1:t}) =
+N(mu_t, diag(exp(logvar_t)))`` per frame and are trained with the reparameterised sample
+and the KL term of eq. 2.2 against the prior ``N(0, I)`` (section 2.2).
+
+Recurrent decoders start from ``h_0 = c_0 = 0`` (``init_state="zeros"``, the thesis
+setting, whose first decoded frames are poor, section 4.4) or from a state computed from the
+first latent frame (``init_state="learned"``: ``h_0 = tanh(W_h z_1 + b_h)`` and, for the
+LSTM, ``c_0 = W_c z_1 + b_c``). The linear decoders have no state: for them any
+``init_state`` other than ``"zeros"`` is *rejected* with a ``ValueError``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import numbers
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import Tensor, nn
+
+MODEL_NAMES: tuple[str, ...] = (
+    "linear",
+    "rnn",
+    "lstm",
+    "lstm_vae",
+    "lstm_ae_linear",
+    "lstm_vae_linear",
+)
+INIT_STATES: tuple[str, ...] = ("zeros", "learned")
+
+#: (encoder kind, decoder kind) of every model; kinds are "linear", "rnn", "lstm", "vae".
+_ARCHITECTURES: dict[str, tuple[str, str]] = {
+    "linear": ("linear", "linear"),
+    "rnn": ("rnn", "rnn"),
+    "lstm": ("lstm", "lstm"),
+    "lstm_vae": ("vae", "lstm"),
+    "lstm_ae_linear": ("lstm", "linear"),
+    "lstm_vae_linear": ("vae", "linear"),
+}
+_RECURRENT: dict[str, type[nn.RNNBase]] = {"rnn": nn.RNN, "lstm": nn.LSTM}
+
+#: Seed of the posterior samples that ``encode`` averages when no generator is given.
+DEFAULT_ENCODE_SEED = 0
+
+
+@dataclass(frozen=True)
+class AEConfig:
+    """Architecture of one autoencoder; validated on construction (``ValueError``).
+
+    ``vae_samples`` is the number of posterior samples averaged per frame by
+    ``Autoencoder.encode`` of the variational models (10 in the thesis, chapter 3). Integer
+    fields accept numpy integers (e.g. from a pandas row) and are stored as ``int``.
+    """
+
+    model: str
+    latent: int = 16
+    hidden: int = 60
+    n_input: int = 75
+    init_state: str = "zeros"
+    vae_samples: int = 10
+
+    def __post_init__(self) -> None:
+        if self.model not in MODEL_NAMES:
+            raise ValueError(f"model must be one of {MODEL_NAMES}, got {self.model!r}")
+        for name in ("latent", "hidden", "n_input", "vae_samples"):
+            object.__setattr__(self, name, positive_int(name, getattr(self, name)))
+        if self.init_state not in INIT_STATES:
+            raise ValueError(f"init_state must be one of {INIT_STATES}, got {self.init_state!r}")
+        if self.init_state != "zeros" and not self.recurrent_decoder:
+            raise ValueError(
+                f"init_state={self.init_state!r} needs a recurrent decoder; "
+                f"model {self.model!r} has a linear decoder (use 'zeros')"
+            )
+
+    @property
+    def variational(self) -> bool:
+        """Whether the encoder is variational (fig. 3.1c, 3.1e)."""
+        return _ARCHITECTURES[self.model][0] == "vae"
+
+    @property
+    def recurrent_decoder(self) -> bool:
+        """Whether the decoder is an RNN or LSTM (fig. 3.1b, 3.1c)."""
+        return _ARCHITECTURES[self.model][1] in _RECURRENT
+
+
+def positive_int(name: str, value: object) -> int:
+    """``value`` as an ``int`` if it is a positive integer (numpy ones too), else ValueError."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
+        raise ValueError(f"{name} must be a positive integer, got {value!r}")
+    return int(value)
+
+
+@dataclass
+class AEOutput:
+    """Result of ``Autoencoder.forward``: ``z`` is the reparameterised sample for VAEs."""
+
+    recon: Tensor
+    z: Tensor
+    mu: Tensor | None = None
+    logvar: Tensor | None = None
+
+
+def linear_model(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
+    """The thesis' "linear model": two linear layers with a leaky ReLU between (chapter 3)."""
+    return nn.Sequential(nn.Linear(n_in, hidden), nn.LeakyReLU(), nn.Linear(hidden, n_out))
+
+
+class LinearEncoder(nn.Module):
+    """Frame-by-frame encoder of the linear AE (fig. 3.1a); returns ``(z, None)``."""
+
+    def __init__(self, n_input: int, hidden: int, latent: int) -> None:
+        super().__init__()
+        self.net = linear_model(n_input, hidden, latent)
+
+    def forward(self, x: Tensor) -> tuple[Tensor, None]:
+        return self.net(x), None
+
+
+class RecurrentEncoder(nn.Module):
+    """RNN (eq. 2.3) or LSTM (eq. 2.4) encoder with a linear head per step (fig. 3.1b, d).
+
+    With ``variational=True`` a second head gives the log-variance (fig. 3.1c, e) and the
+    forward pass returns ``(mu, logvar)``; otherwise ``(z, None)``.
+    """
+
+    def __init__(self, cell: str, n_input: int, hidden: int, latent: int, variational: bool):
+        super().__init__()
+        self.rnn = _RECURRENT[cell](n_input, hidden, batch_first=True)
+        self.head = nn.Linear(hidden, latent)
+        self.logvar_head = nn.Linear(hidden, latent) if variational else None
+
+    def forward(self, x: Tensor) -> tuple[Tensor, Tensor | None]:
+        h, _ = self.rnn(x)
+        logvar = None if self.logvar_head is None else self.logvar_head(h)
+        return self.head(h), logvar
+
+
+class LinearDecoder(nn.Module):
+    """Frame-by-frame decoder of the linear AE (fig. 3.1a, d, e)."""
+
+    def __init__(self, latent: int, hidden: int, n_output: int) -> None:
+        super().__init__()
+        self.net = linear_model(latent, hidden, n_output)
+
+    def forward(self, z: Tensor) -> Tensor:
+        return self.net(z)
+
+
+class RecurrentDecoder(nn.Module):
+    """RNN (eq. 2.3) or LSTM (eq. 2.4) decoder of latent frames with a linear output head.
+
+    ``init_state="zeros"`` starts from ``h_0 = c_0 = 0`` (thesis); ``"learned"`` computes
+    ``h_0 = tanh(W_h z_1 + b_h)`` and (LSTM) ``c_0 = W_c z_1 + b_c`` from the first frame.
+    """
+
+    def __init__(self, cell: str, latent: int, hidden: int, n_output: int, init_state: str):
+        super().__init__()
+        self.cell = cell
+        self.hidden = hidden
+        self.rnn = _RECURRENT[cell](latent, hidden, batch_first=True)
+        self.head = nn.Linear(hidden, n_output)
+        learned = init_state == "learned"
+        self.init_h = nn.Linear(latent, hidden) if learned else None
+        self.init_c = nn.Linear(latent, hidden) if learned and cell == "lstm" else None
+
+    def initial_state(self, z: Tensor) -> tuple[Tensor, ...]:
+        """``(h_0,)`` for the RNN, ``(h_0, c_0)`` for the LSTM, each ``(1, B, hidden)``."""
+        if self.init_h is None:
+            zeros = z.new_zeros(1, z.shape[0], self.hidden)
+            return (zeros,) if self.cell == "rnn" else (zeros, zeros.clone())
+        first = z[:, 0]
+        h0 = torch.tanh(self.init_h(first)).unsqueeze(0)
+        if self.init_c is None:
+            return (h0,)
+        return h0, self.init_c(first).unsqueeze(0)
+
+    def forward(self, z: Tensor) -> Tensor:
+        state = self.initial_state(z)
+        h, _ = self.rnn(z, state[0] if self.cell == "rnn" else state)
+        return self.head(h)
+
+
+def kl_to_standard_normal(mu: Tensor, logvar: Tensor) -> Tensor:
+    """Closed-form ``KL(N(mu, diag exp(logvar)) || N(0, I))`` (eq. 2.2).
+
+    Summed over the latent dimensions, averaged over batch and frames.
+    """
+    per_frame = -0.5 * (1.0 + logvar - mu.pow(2) - logvar.exp()).sum(dim=-1)
+    return per_frame.mean()
+
+
+class Autoencoder(nn.Module):
+    """One of the six autoencoders of fig. 3.1; build it with ``build_autoencoder``.
+
+    ``forward`` and ``loss`` are the differentiable training path. ``encode`` and ``decode``
+    run without gradients, accept float32 tensors or numpy arrays ``(B, T, .)`` and are
+    deterministic: the VAEs' ``encode`` averages ``config.vae_samples`` posterior samples
+    per frame (chapter 3) drawn from ``generator`` (default: seed ``DEFAULT_ENCODE_SEED``).
+    """
+
+    def __init__(self, config: AEConfig) -> None:
+        super().__init__()
+        self.config = config
+        self.variational = config.variational
+        self.encoder = _build_encoder(config)
+        self.decoder = _build_decoder(config)
+
+    def posterior(self, x: Tensor | np.ndarray) -> tuple[Tensor, Tensor | None]:
+        """Encoder output: ``(mu, logvar)`` for VAEs, ``(z, None)`` otherwise."""
+        return self.encoder(self._as_batch(x, self.config.n_input))
+
+    def forward(self, x: Tensor | np.ndarray) -> AEOutput:
+        mu, logvar = self.posterior(x)
+        if logvar is None:
+            return AEOutput(recon=self.decoder(mu), z=mu)
+        z = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)
+        return AEOutput(recon=self.decoder(z), z=z, mu=mu, logvar=logvar)
+
+    def loss(self, x: Tensor | np.ndarray, kl_factor: float = 0.0) -> tuple[Tensor, Tensor, Tensor]:
+        """``(total, recon MSE, KL)`` with ``total = MSE + kl_factor * KL`` (eq. 2.2).
+
+        The KL term is zero for the non-variational models.
+        """
+        x = self._as_batch(x, self.config.n_input)
+        out = self.forward(x)
+        mse = torch.mean((out.recon - x) ** 2)
+        if out.mu is None or out.logvar is None:
+            kl = mse.new_zeros(())
+        else:
+            kl = kl_to_standard_normal(out.mu, out.logvar)
+        return mse + kl_factor * kl, mse, kl
+
+    @torch.no_grad()
+    def encode(self, x: Tensor | np.ndarray, generator: torch.Generator | None = None) -> Tensor:
+        """Latent trajectories ``(B, T, latent)``.
+
+        For VAEs the mean of ``vae_samples`` samples ``mu + exp(logvar / 2) * eps`` with
+        ``eps = torch.randn((vae_samples, B, T, latent), generator=generator)``.
+        """
+        mu, logvar = self.posterior(x)
+        if logvar is None:
+            return mu
+        if generator is None:
+            generator = torch.Generator(device=mu.device).manual_seed(DEFAULT_ENCODE_SEED)
+        shape = (self.config.vae_samples, *mu.shape)
+        eps = torch.randn(shape, generator=generator, device=mu.device, dtype=mu.dtype)
+        return (mu + torch.exp(0.5 * logvar) * eps).mean(dim=0)
+
+    @torch.no_grad()
+    def decode(self, z: Tensor | np.ndarray) -> Tensor:
+        """Joint-space trajectories ``(B, T, n_input)`` of latent trajectories."""
+        return self.decoder(self._as_batch(z, self.config.latent))
+
+    def reconstruct(
+        self, x: Tensor | np.ndarray, generator: torch.Generator | None = None
+    ) -> Tensor:
+        """``decode(encode(x))``: the deterministic reconstruction used for evaluation."""
+        return self.decode(self.encode(x, generator=generator))
+
+    def _as_batch(self, x: Tensor | np.ndarray, features: int) -> Tensor:
+        """``x`` as a float32 tensor on the model's device, checked to be ``(B, T, features)``."""
+        device = next(self.parameters()).device
+        t = torch.as_tensor(x, dtype=torch.float32, device=device)
+        if t.ndim != 3 or t.shape[-1] != features:
+            raise ValueError(f"expected a (B, T, {features}) batch, got shape {tuple(t.shape)}")
+        return t
+
+
+def _build_encoder(cfg: AEConfig) -> nn.Module:
+    kind = _ARCHITECTURES[cfg.model][0]
+    if kind == "linear":
+        return LinearEncoder(cfg.n_input, cfg.hidden, cfg.latent)
+    cell = "lstm" if kind == "vae" else kind
+    return RecurrentEncoder(cell, cfg.n_input, cfg.hidden, cfg.latent, variational=kind == "vae")
+
+
+def _build_decoder(cfg: AEConfig) -> nn.Module:
+    kind = _ARCHITECTURES[cfg.model][1]
+    if kind == "linear":
+        return LinearDecoder(cfg.latent, cfg.hidden, cfg.n_input)
+    return RecurrentDecoder(kind, cfg.latent, cfg.hidden, cfg.n_input, cfg.init_state)
+
+
+def build_autoencoder(cfg: AEConfig) -> Autoencoder:
+    """A freshly initialised autoencoder (weights from torch's global RNG)."""
+    if not isinstance(cfg, AEConfig):
+        raise ValueError(f"cfg must be an AEConfig, got {type(cfg).__name__}")
+    return Autoencoder(cfg)
+
+
+def save_model(model: Autoencoder, directory: str | Path) -> None:
+    """Write ``directory/model.pt`` (state dict) and ``directory/model.json`` (config)."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    torch.save(model.state_dict(), directory / "model.pt")
+    config = json.dumps(dataclasses.asdict(model.config), indent=2, sort_keys=True)
+    (directory / "model.json").write_text(config + "\n")
+
+
+def load_model(directory: str | Path) -> Autoencoder:
+    """The autoencoder saved by ``save_model`` in ``directory``, in eval mode."""
+    directory = Path(directory)
+    config = AEConfig(**json.loads((directory / "model.json").read_text()))
+    model = build_autoencoder(config)
+    state = torch.load(directory / "model.pt", map_location="cpu", weights_only=True)
+    model.load_state_dict(state)
+    return model.eval()

@@ -1,0 +1,269 @@
+"""Training and evaluation of the autoencoders (Baierl 2020, section 4.3).
+
+One loop serves every model of fig. 3.1: Adam on shuffled mini-batches, each sample a random
+crop of ``seq_len`` frames when ``seq_len < T`` (section 4.3.2 compares sequence lengths and
+batch sizes; the thesis settles on 50 frames and batches of 10), the loss of eq. 2.2 with a
+``kl_factor`` for the VAEs (section 4.4.5). Everything random (initial weights, VAE
+sampling, shuffling, crops) derives from ``TrainConfig.seed``, so a config and seed give
+identical weights and metrics on the same machine and thread count.
+
+Evaluation reconstructs full sequences deterministically, ``decode(encode(x))`` (for the
+VAEs ``encode`` averages posterior samples, chapter 3), and reports errors in joint space.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import numbers
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import torch
+from tqdm.auto import tqdm
+
+from aepromp.models import AEConfig, Autoencoder, build_autoencoder
+from aepromp.models.autoencoders import positive_int
+from aepromp.skeleton import JOINT_NAMES
+
+logger = logging.getLogger("aepromp.train")
+
+#: Columns of the tidy metric tables of ``evaluate`` and ``TrainResult.metrics``.
+METRIC_COLUMNS: tuple[str, ...] = ("metric", "frame", "joint", "value")
+HISTORY_COLUMNS: tuple[str, ...] = (
+    "epoch",
+    "train_loss",
+    "train_mse",
+    "train_kl",
+    "test_mse",
+    "seconds",
+)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Optimisation settings; defaults are the thesis' (section 4.3: batch 10, 50 frames).
+
+    Validated on construction (``ValueError`` naming the field); numpy scalars are stored as
+    Python numbers. ``seq_len`` is checked against the data by ``train_autoencoder``.
+    """
+
+    epochs: int = 30
+    lr: float = 1e-3
+    batch_size: int = 10
+    seq_len: int = 50
+    kl_factor: float = 1e-6
+    seed: int = 0
+    threads: int = 1
+
+    def __post_init__(self) -> None:
+        for name in ("epochs", "batch_size", "seq_len", "threads"):
+            object.__setattr__(self, name, positive_int(name, getattr(self, name)))
+        if isinstance(self.seed, bool) or not isinstance(self.seed, numbers.Integral):
+            raise ValueError(f"seed must be an integer, got {self.seed!r}")
+        object.__setattr__(self, "seed", int(self.seed))
+        if not isinstance(self.lr, numbers.Real) or not self.lr > 0:
+            raise ValueError(f"lr must be a positive number, got {self.lr!r}")
+        if not isinstance(self.kl_factor, numbers.Real) or not self.kl_factor >= 0:
+            raise ValueError(f"kl_factor must be a non-negative number, got {self.kl_factor!r}")
+        object.__setattr__(self, "lr", float(self.lr))
+        object.__setattr__(self, "kl_factor", float(self.kl_factor))
+
+
+@dataclass
+class TrainResult:
+    """A trained model, its per-epoch history, final metrics and training wall time (s)."""
+
+    model: Autoencoder
+    history: pd.DataFrame
+    metrics: pd.DataFrame
+    seconds: float
+
+
+def _check_data(name: str, data: np.ndarray, n_input: int) -> None:
+    if not isinstance(data, np.ndarray) or data.ndim != 3 or data.shape[-1] != n_input:
+        shape = getattr(data, "shape", None)
+        raise ValueError(f"{name} must be an (N, T, {n_input}) array, got shape {shape}")
+    if data.shape[0] < 1 or data.shape[1] < 1:
+        raise ValueError(f"{name} must hold at least one frame of one trajectory")
+
+
+def _batches(
+    data: torch.Tensor, batch_size: int, seq_len: int, generator: torch.Generator
+) -> Iterator[torch.Tensor]:
+    """Shuffled mini-batches; every sample a random crop of ``seq_len`` frames if shorter."""
+    n, n_frames = data.shape[:2]
+    order = torch.randperm(n, generator=generator)
+    for start in range(0, n, batch_size):
+        batch = data[order[start : start + batch_size]]
+        if seq_len < n_frames:
+            offsets = torch.randint(0, n_frames - seq_len + 1, (len(batch), 1), generator=generator)
+            frames = offsets + torch.arange(seq_len)
+            batch = batch[torch.arange(len(batch)).unsqueeze(1), frames]
+        yield batch
+
+
+def _train_epoch(
+    model: Autoencoder,
+    optimizer: torch.optim.Optimizer,
+    data: torch.Tensor,
+    cfg: TrainConfig,
+    generator: torch.Generator,
+) -> dict[str, float]:
+    """One pass over ``data``; returns sample-weighted means of loss, MSE and KL."""
+    model.train()
+    sums = np.zeros(3)
+    for batch in _batches(data, cfg.batch_size, cfg.seq_len, generator):
+        total, mse, kl = model.loss(batch, kl_factor=cfg.kl_factor)
+        optimizer.zero_grad()
+        total.backward()
+        optimizer.step()
+        sums += len(batch) * np.array([total.item(), mse.item(), kl.item()])
+    means = sums / len(data)
+    return {"train_loss": means[0], "train_mse": means[1], "train_kl": means[2]}
+
+
+def reconstruction_mse(model: Autoencoder, data: np.ndarray) -> float:
+    """Joint-space MSE (m^2) of the deterministic reconstruction of full sequences."""
+    return float(np.mean(_squared_errors(model, data)))
+
+
+def _squared_errors(model: Autoencoder, data: np.ndarray) -> np.ndarray:
+    model.eval()
+    recon = model.reconstruct(data).cpu().numpy().astype(np.float64)
+    return (recon - np.asarray(data, dtype=np.float64)) ** 2
+
+
+def _rows(
+    metric: str,
+    values: np.ndarray | float,
+    *,
+    frame: list[int] | None = None,
+    joint: list[str] | None = None,
+) -> pd.DataFrame:
+    """Rows of the tidy metric table; ``frame`` / ``joint`` null unless given."""
+    values = np.atleast_1d(np.asarray(values, dtype=np.float64))
+    frames = pd.array([None] * len(values) if frame is None else frame, dtype="Int64")
+    joints = pd.array([None] * len(values) if joint is None else joint, dtype="string")
+    return pd.DataFrame({"metric": metric, "frame": frames, "joint": joints, "value": values})
+
+
+def _tidy(parts: list[pd.DataFrame]) -> pd.DataFrame:
+    table = pd.concat(parts, ignore_index=True)
+    table["metric"] = table["metric"].astype("string")
+    return table[list(METRIC_COLUMNS)]
+
+
+def evaluate(model: Autoencoder, data: np.ndarray, n_first: int = 5) -> pd.DataFrame:
+    """Reconstruction errors of full sequences ``data`` ``(N, T, 75)`` in metres.
+
+    A tidy table (``metric``, ``frame`` Int64, ``joint`` string, ``value``) with
+
+    - ``mse``: mean squared error (m^2) over trajectories, frames, joints and coordinates;
+    - ``mse_first`` / ``mse_rest``: the same over frames ``< n_first`` / ``>= n_first``
+      (the recurrent decoders' poor first frames, section 4.4);
+    - ``rmse_mm``: per joint, ``1000 * sqrt(mean squared coordinate error)`` over
+      trajectories, frames and x/y/z (so the mean of its squares is ``1e6 * mse``), plus a
+      row with null joint holding the mean of the 25 per-joint values;
+    - ``mse_frame``: one row per frame index, the MSE at that frame.
+    """
+    _check_data("data", data, model.config.n_input)
+    n_frames = data.shape[1]
+    if isinstance(n_first, bool) or not isinstance(n_first, int) or not 0 < n_first < n_frames:
+        raise ValueError(f"n_first must be an integer in [1, {n_frames - 1}], got {n_first!r}")
+    err = _squared_errors(model, data)
+    per_joint = err.reshape(*err.shape[:2], -1, 3)
+    if per_joint.shape[2] != len(JOINT_NAMES):
+        raise ValueError(f"data must hold {len(JOINT_NAMES)} joints x 3 coordinates")
+    rmse_mm = 1000.0 * np.sqrt(per_joint.mean(axis=(0, 1, 3)))
+    return _tidy(
+        [
+            _rows("mse", err.mean()),
+            _rows("mse_first", err[:, :n_first].mean()),
+            _rows("mse_rest", err[:, n_first:].mean()),
+            _rows("rmse_mm", rmse_mm, joint=list(JOINT_NAMES)),
+            _rows("rmse_mm", rmse_mm.mean()),
+            _rows("mse_frame", err.mean(axis=(0, 2)), frame=list(range(n_frames))),
+        ]
+    )
+
+
+def _log_epoch(epoch: int, cfg: TrainConfig, row: dict[str, float]) -> None:
+    logger.info(
+        "epoch %d/%d train_loss %.6g train_mse %.6g train_kl %.6g test_mse %.6g (%.2fs)",
+        epoch,
+        cfg.epochs,
+        row["train_loss"],
+        row["train_mse"],
+        row["train_kl"],
+        row["test_mse"],
+        row["seconds"],
+    )
+
+
+def train_autoencoder(
+    model_cfg: AEConfig,
+    train_cfg: TrainConfig,
+    train: np.ndarray,
+    test: np.ndarray,
+    *,
+    progress: bool | None = None,
+) -> TrainResult:
+    """Train a fresh ``model_cfg`` autoencoder on ``train``, evaluating on ``test`` per epoch.
+
+    ``progress=None`` shows a tqdm bar only when stderr is a terminal; every epoch is also
+    logged to ``aepromp.train`` at INFO level. Sets torch's thread count to
+    ``train_cfg.threads`` for the run and restores it afterwards.
+    """
+    _check_data("train", train, model_cfg.n_input)
+    _check_data("test", test, model_cfg.n_input)
+    if train_cfg.seq_len > train.shape[1]:
+        raise ValueError(f"seq_len={train_cfg.seq_len} exceeds the {train.shape[1]} data frames")
+    threads = torch.get_num_threads()
+    torch.set_num_threads(train_cfg.threads)
+    try:
+        return _fit(model_cfg, train_cfg, train, test, progress)
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _fit(
+    model_cfg: AEConfig,
+    train_cfg: TrainConfig,
+    train: np.ndarray,
+    test: np.ndarray,
+    progress: bool | None,
+) -> TrainResult:
+    torch.manual_seed(train_cfg.seed)
+    generator = torch.Generator().manual_seed(train_cfg.seed)
+    model = build_autoencoder(model_cfg)
+    optimizer = torch.optim.Adam(model.parameters(), lr=train_cfg.lr)
+    data = torch.as_tensor(train, dtype=torch.float32)
+    show = sys.stderr.isatty() if progress is None else progress
+    history = []
+    start = time.perf_counter()
+    epochs = tqdm(range(1, train_cfg.epochs + 1), desc=model_cfg.model, disable=not show)
+    for epoch in epochs:
+        tic = time.perf_counter()
+        row = {"epoch": epoch, **_train_epoch(model, optimizer, data, train_cfg, generator)}
+        row["test_mse"] = reconstruction_mse(model, test)
+        row["seconds"] = time.perf_counter() - tic
+        history.append(row)
+        epochs.set_postfix(loss=f"{row['train_loss']:.3g}", test_mse=f"{row['test_mse']:.3g}")
+        _log_epoch(epoch, train_cfg, row)
+    seconds = time.perf_counter() - start
+    if not all(math.isfinite(row["train_loss"]) for row in history):
+        logger.warning("non-finite training loss for %s", model_cfg.model)
+    metrics = _tidy(
+        [
+            evaluate(model, test),
+            _rows("train_mse", reconstruction_mse(model, train)),
+            _rows("seconds", seconds),
+        ]
+    )
+    table = pd.DataFrame(history, columns=list(HISTORY_COLUMNS))
+    return TrainResult(model=model.eval(), history=table, metrics=metrics, seconds=seconds)
