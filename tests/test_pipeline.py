@@ -18,6 +18,7 @@ import pytest
 import yaml
 
 from aepromp import ntu
+from aepromp.grid import RUN_PARAMS, unique_runs
 from aepromp.tables import COORD_COLUMNS, read_provenance
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -31,7 +32,19 @@ DATA_TABLES = [
     "results/data/split.parquet",
     "results/tables/filter_summary.parquet",
 ]
-FIGURES = ["results/figures/filter_summary.png", "results/figures/figA_1_skeleton_samples.png"]
+AE_GRID = "results/tables/ae_grid.parquet"
+FIGURES = [
+    "results/figures/filter_summary.png",
+    "results/figures/figA_1_skeleton_samples.png",
+    "results/figures/fig4_2_ae_latent_hidden.png",
+    "results/figures/fig4_3_ae_batch_seq.png",
+    "results/figures/fig4_4_kl_lstm_vae.png",
+    "results/figures/fig4_5_kl_lstm_vae_linear.png",
+    "results/figures/fig4_6_latent2d_salute.png",
+    "results/figures/figA_2_latent2d_throw.png",
+    "results/figures/figA_3_latent2d_hand_waving.png",
+    "results/figures/fig_init_state_first_frames.png",
+]
 
 
 def copy_workflow(dest: Path) -> Path:
@@ -64,8 +77,18 @@ def test_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_builds_every_table_and_figure(test_run: Path) -> None:
-    for name in DATA_TABLES + FIGURES:
+    for name in [*DATA_TABLES, AE_GRID, *FIGURES]:
         assert (test_run / name).stat().st_size > 0, name
+
+
+def test_ae_grid_holds_every_run(test_run: Path) -> None:
+    config = yaml.safe_load((test_run / "config/test.yaml").read_text())
+    grid = pd.read_parquet(test_run / AE_GRID)
+    runs = grid[list(RUN_PARAMS)].drop_duplicates()
+    assert len(runs) == len(unique_runs(config["autoencoders"]))
+    mse = grid[grid["metric"] == "mse"]
+    assert len(mse) == len(runs) and np.isfinite(mse["value"]).all() and (mse["value"] > 0).all()
+    assert (grid["epochs"] == config["autoencoders"]["epochs"]).all()
 
 
 def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
@@ -104,11 +127,18 @@ def test_trajectories_contract(test_run: Path) -> None:
 
 def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> None:
     again = copy_workflow(tmp_path / "again")
-    run_ok(again, "--configfile=config/test.yaml", *DATA_TABLES)
-    for name in DATA_TABLES:
-        a = pd.read_parquet(test_run / name).drop(columns=["path"], errors="ignore")
-        b = pd.read_parquet(again / name).drop(columns=["path"], errors="ignore")
+    run_ok(again, "--configfile=config/test.yaml", *DATA_TABLES, AE_GRID)
+    for name in [*DATA_TABLES, AE_GRID]:
+        a, b = (read_deterministic(root / name) for root in (test_run, again))
         pd.testing.assert_frame_equal(a, b, obj=name)
+
+
+def read_deterministic(path: Path) -> pd.DataFrame:
+    """A table without what may differ between runs: file paths and wall-clock timings."""
+    table = pd.read_parquet(path).drop(columns=["path"], errors="ignore")
+    if "metric" in table:
+        table = table[table["metric"] != "seconds"].reset_index(drop=True)
+    return table
 
 
 def test_bad_config_stops_before_any_job(tmp_path: Path) -> None:

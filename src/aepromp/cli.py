@@ -198,13 +198,16 @@ def _encode_latent2d(args: argparse.Namespace) -> None:
 
     ids, tensor = tables.trajectory_tensor(tables.read_table(args.trajectories))
     split = tables.read_table(args.split).set_index("sample_id").reindex(ids)
+    models = [load_model(Path(path).parent) for path in args.models]
+    names = [model.config.model for model in models]
+    if len(set(names)) != len(names):
+        raise ValueError(f"expected one latent-2 model per architecture, got {sorted(names)}")
     parts = []
     for action in LATENT2D_ACTIONS:
         chosen = split.index[(split["split"] == "test") & (split["action"] == action)]
         chosen = sorted(chosen)[: args.n_trajectories]
         index = [ids.index(sample_id) for sample_id in chosen]
-        for model_path in args.models:
-            model = load_model(Path(model_path).parent)
+        for model in models:
             with torch.no_grad():
                 z = model.encode(torch.as_tensor(tensor[index])).numpy()
             n, n_frames, _ = z.shape

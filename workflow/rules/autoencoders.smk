@@ -1,18 +1,22 @@
 from snakemake.utils import Paramspace
 
-from aepromp.grid import RUN_PARAMS, unique_runs
+from aepromp.grid import RUN_PARAMS, experiment_runs, unique_runs
 
 AE = "results/ae"
 AE_RUNS = Paramspace(unique_runs(config["autoencoders"]))
-AE_LATENT2D = [
-    f"{AE}/{pattern}"
-    for pattern, run in zip(
-        AE_RUNS.instance_patterns, AE_RUNS.dataframe.itertuples(), strict=True
+
+
+def latent2d_runs():
+    """Run directories of the latent-2 models of figures 4.6, A.2, A.3."""
+    runs = experiment_runs(config["autoencoders"])
+    wanted = runs.loc[runs["experiment"] == "latent2d", list(RUN_PARAMS)]
+    chosen = AE_RUNS.dataframe.reset_index(drop=True).merge(
+        wanted.assign(chosen=True), how="left"
     )
-    if run.latent == 2
-    and run.model in config["autoencoders"]["latent2d"]["models"]
-    and run.seed == config["autoencoders"]["grid_seed"]
-]
+    patterns = AE_RUNS.instance_patterns
+    return [
+        f"{AE}/{p}" for p, hit in zip(patterns, chosen["chosen"].fillna(False)) if hit
+    ]
 
 
 def get_run(wildcards):
@@ -66,7 +70,7 @@ rule gather_ae:
 
 rule encode_latent2d:
     input:
-        models=[f"{run}/model.pt" for run in AE_LATENT2D],
+        models=[f"{run}/model.pt" for run in latent2d_runs()],
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:

@@ -368,7 +368,7 @@ def _first_frames_gap(grid: pd.DataFrame, frames: pd.DataFrame, model: str) -> s
         return ""
     zeros, learned = means["zeros"], means["learned"]
     ratio = f", ratio {zeros / learned:.2g}" if learned > 0 else ""
-    return f"first frames ({source}): zeros {zeros:.2g}, learned {learned:.2g}{ratio}"
+    return f"first frames ({source}):\nzeros {zeros:.2g}, learned {learned:.2g}{ratio}"
 
 
 def fig_init_state(grid: pd.DataFrame) -> Figure:
