@@ -1,0 +1,80 @@
+"""Estimate the wall time of an autoencoder grid from the runs already trained.
+
+Fits, per model, the seconds per optimiser step of the measured runs (training time of each
+run in ``results/tables/ae_grid.parquet`` over its epochs x steps per epoch, steps scaled by
+the crop length ``seq_len / 50``), then sums the predicted time of every run of another
+config's grid and divides by the number of parallel jobs::
+
+    python benchmarks/ae_grid_estimate.py --config config/paper.yaml --jobs 2
+
+Steps per epoch need the training-set size, taken from ``results/data/split.parquet``. The
+fixed cost of a job (starting Python and torch, reading the data, evaluating, writing) is the
+median difference between the Snakemake benchmark of each ``train_ae`` job
+(``results/benchmarks/train_ae/``) and its training time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from aepromp.config import load_schema, validate_config
+from aepromp.grid import RUN_PARAMS, unique_runs
+
+
+def steps(runs: pd.DataFrame, n_train: int, epochs: int) -> pd.Series:
+    """Optimiser steps of each run, weighted by the crop length (cost ~ frames per step)."""
+    per_epoch = (n_train / runs["batch_size"]).apply(math.ceil)
+    return per_epoch * epochs * runs["seq_len"] / 50
+
+
+def job_overhead(benchmarks: Path, measured: pd.DataFrame) -> float:
+    """Median seconds of a ``train_ae`` job spent outside its training loop."""
+    rows = []
+    for path in benchmarks.rglob("*.tsv"):
+        parts = dict(part.split("~", 1) for part in path.relative_to(benchmarks).parts)
+        parts["seed"] = parts["seed"].removesuffix(".tsv")
+        rows.append({**parts, "job_seconds": float(pd.read_csv(path, sep="\t")["s"].iloc[0])})
+    jobs = pd.DataFrame(rows).astype({"latent": int, "hidden": int, "batch_size": int,
+                                      "seq_len": int, "kl_factor": float, "seed": int})  # fmt: skip
+    both = jobs.merge(measured.astype({"model": str, "init_state": str}), on=list(RUN_PARAMS))
+    return float((both["job_seconds"] - both["value"]).median())
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--grid", default="results/tables/ae_grid.parquet")
+    parser.add_argument("--split", default="results/data/split.parquet")
+    parser.add_argument("--benchmarks", default="results/benchmarks/train_ae")
+    parser.add_argument("--config", default="config/paper.yaml")
+    parser.add_argument("--jobs", type=int, default=2, help="jobs running side by side")
+    args = parser.parse_args()
+
+    grid = pd.read_parquet(args.grid)
+    n_train = int((pd.read_parquet(args.split)["split"] == "train").sum())
+    measured = grid[grid["metric"] == "seconds"][[*RUN_PARAMS, "epochs", "value"]]
+    measured = measured.assign(steps=steps(measured, n_train, measured["epochs"]))
+    per_step = (measured["value"] / measured["steps"]).groupby(measured["model"]).median()
+
+    schema = load_schema(Path("workflow/schemas/config.schema.yaml"))
+    config = validate_config(yaml.safe_load(Path(args.config).read_text()), schema)
+    runs = unique_runs(config["autoencoders"])
+    predicted = steps(runs, n_train, config["autoencoders"]["epochs"]) * runs["model"].map(per_step)
+
+    overhead = job_overhead(Path(args.benchmarks), measured)
+    print(f"measured: {len(measured)} runs, {measured['value'].sum() / 3600:.2f} h of training,"
+          f" {overhead:.1f} s fixed cost per job")  # fmt: skip
+    print("median seconds per step (50-frame crops):")
+    for model, value in per_step.items():
+        print(f"  {model:16s} {1000 * value:6.2f} ms")
+    hours = (predicted.sum() + overhead * len(runs)) / 3600
+    print(f"{args.config}: {len(runs)} runs, {hours:.1f} h of job time,")
+    print(f"  about {hours / args.jobs:.1f} h wall time with {args.jobs} parallel jobs")
+
+
+if __name__ == "__main__":
+    main()
