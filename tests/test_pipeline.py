@@ -44,6 +44,7 @@ FIGURES = [
     "results/figures/figA_2_latent2d_throw.png",
     "results/figures/figA_3_latent2d_hand_waving.png",
     "results/figures/fig_init_state_first_frames.png",
+    "results/figures/fig_ae_main_seeds.png",
 ]
 
 

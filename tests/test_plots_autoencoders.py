@@ -222,3 +222,22 @@ def test_mixed_settings_raise(grid_latent_hidden, grid_kl):
     with pytest.raises(ValueError, match="batch_size"):
         ae.fig4_2_latent_hidden(pd.concat([grid_latent_hidden,
                                            grid_latent_hidden.assign(batch_size=40)]))  # fmt: skip
+
+
+def test_main_seeds_shows_every_seed_and_the_mean(grid_latent_hidden, tmp_path):
+    main = grid_latent_hidden[
+        (grid_latent_hidden["latent"] == 16) & (grid_latent_hidden["hidden"] == 60)
+    ]
+    fig = ae.fig_main_seeds(main)
+    (ax,) = fig.axes
+    mse = main[main["metric"] == "mse"]
+    dots = np.concatenate([c.get_offsets()[:, 1] for c in ax.collections])
+    np.testing.assert_allclose(np.sort(dots), np.sort(mse["value"].to_numpy()))
+    order = [ae.model_label(m) for m in ae.MODEL_NAMES]
+    means = mse.groupby("model")["value"].mean().rename(ae.model_label).reindex(order)
+    drawn = [line.get_ydata() for line in ax.lines if len(line.get_ydata()) == len(order)]
+    assert any(np.allclose(y, means.to_numpy()) for y in drawn)
+    plots.save_figure(fig, tmp_path / "seeds.png")
+    assert (tmp_path / "seeds.png").stat().st_size > 0
+    with pytest.raises(ValueError, match=r"mix several values of \['hidden', 'latent'\]"):
+        ae.fig_main_seeds(grid_latent_hidden)

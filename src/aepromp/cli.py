@@ -231,6 +231,7 @@ def _plot_ae(args: argparse.Namespace) -> None:
         "fig4_4": ("kl", figs.fig4_4_kl),
         "fig4_5": ("kl", figs.fig4_5_kl),
         "fig_init_state": ("init_state", figs.fig_init_state),
+        "fig_ae_seeds": ("main", figs.fig_main_seeds),
     }[args.figure]
     runs = tables.read_table(args.runs)
     wanted = runs.loc[runs["experiment"] == experiment, list(RUN_PARAMS)]
@@ -323,7 +324,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("plot-ae", help="figures of the autoencoder grid")
     p.add_argument("--figure", required=True,
-                   choices=["fig4_2", "fig4_3", "fig4_4", "fig4_5", "fig_init_state"])  # fmt: skip
+                   choices=["fig4_2", "fig4_3", "fig4_4", "fig4_5", "fig_init_state",
+                            "fig_ae_seeds"])  # fmt: skip
     p.add_argument("--grid", required=True)
     p.add_argument("--runs", required=True)
     p.add_argument("--out", required=True)

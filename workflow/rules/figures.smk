@@ -42,6 +42,7 @@ AE_FIGURES = {
     "fig4_4": "fig4_4_kl_lstm_vae",
     "fig4_5": "fig4_5_kl_lstm_vae_linear",
     "fig_init_state": "fig_init_state_first_frames",
+    "fig_ae_seeds": "fig_ae_main_seeds",
 }
 LATENT2D_FIGURES = {
     "fig4_6": ("fig4_6_latent2d_salute", "A038"),

@@ -415,3 +415,29 @@ def fig_init_state(grid: pd.DataFrame) -> Figure:
         fontsize=10,
     )
     return fig
+
+
+def fig_main_seeds(grid: pd.DataFrame) -> Figure:
+    """The main models (section 4.3.5 setting) over random initialisations.
+
+    The thesis stresses that "all the recurrent models are initialized randomly" and that
+    the initialisation changes the results (section 4.3.1); this shows the reconstruction
+    MSE of every seed (dots) and the mean with a 95 % bootstrap interval (seed 0) per model.
+    """
+    rows = _select(grid, "mse", "fig_main_seeds")
+    _check_single_setting(rows, ["model"], "fig_main_seeds")
+    order = _order_models(rows["model"].unique())
+    rows["label"] = rows["model"].map(model_label)
+    labels = [model_label(m) for m in order]
+    fig, ax = plt.subplots(figsize=(7.0, 3.2), layout="constrained")
+    sns.stripplot(data=rows, x="label", y="value", order=labels, color="0.55", size=4, ax=ax,
+                  jitter=0.15)  # fmt: skip
+    sns.pointplot(data=rows, x="label", y="value", order=labels, estimator="mean",
+                  errorbar=("ci", 95), seed=BOOT_SEED, linestyle="none", color="C0",
+                  markers="D", capsize=0.2, ax=ax)  # fmt: skip
+    ax.set_xlabel("")
+    ax.set_ylabel("test reconstruction MSE (m$^2$)")
+    seeds = rows.groupby("model")["seed"].nunique()
+    ax.set_title(f"Main models over {_count_range(seeds)} seeds (mean, 95 % CI)", fontsize=9)
+    ax.tick_params(axis="x", labelsize=8)
+    return fig
