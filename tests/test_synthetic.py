@@ -9,11 +9,12 @@ import pandas as pd
 import pytest
 
 from aepromp import synthetic
+from aepromp.actions import THESIS_ACTIONS
 from aepromp.ntu import SampleName, SkeletonFormatError, read_skeleton
-from aepromp.skeleton import ACTIONS, BONES, JOINT, NOT_TRACKED, TRACKED
+from aepromp.skeleton import BONES, JOINT, NOT_TRACKED, TRACKED
 
 SEED = 11
-ACTION_IDS = list(ACTIONS)
+ACTION_IDS = list(THESIS_ACTIONS)
 SMALL = dict(n_performers=3, n_replications=1, cameras=(1, 2), keep_fraction=1.0)
 
 

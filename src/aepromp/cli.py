@@ -193,8 +193,8 @@ def _gather_ae(args: argparse.Namespace) -> None:
 def _encode_latent2d(args: argparse.Namespace) -> None:
     import torch
 
+    from .actions import ACTION_NAMES
     from .models import load_model
-    from .skeleton import ACTIONS
 
     ids, tensor = tables.trajectory_tensor(tables.read_table(args.trajectories))
     split = tables.read_table(args.split).set_index("sample_id").reindex(ids)
@@ -212,7 +212,7 @@ def _encode_latent2d(args: argparse.Namespace) -> None:
                 z = model.encode(torch.as_tensor(tensor[index])).numpy()
             n, n_frames, _ = z.shape
             parts.append(pd.DataFrame({
-                "model": model.config.model, "action": action, "action_name": ACTIONS[action],
+                "model": model.config.model, "action": action, "action_name": ACTION_NAMES[action],
                 "sample_id": np.repeat(chosen, n_frames), "frame": np.tile(np.arange(n_frames), n),
                 "z0": z[..., 0].ravel(), "z1": z[..., 1].ravel(),
             }))  # fmt: skip

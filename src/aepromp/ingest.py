@@ -20,8 +20,8 @@ from typing import TypeVar
 import pandas as pd
 from tqdm import tqdm
 
+from .actions import ACTION_NAMES
 from .ntu import SampleName, SkeletonFormatError, read_skeleton
-from .skeleton import ACTIONS
 from .tables import empty_frames_table, frames_table
 
 log = logging.getLogger(__name__)
@@ -70,7 +70,7 @@ def ingest_file(path: str | Path, source: str) -> tuple[dict[str, object], pd.Da
     row.update(
         sample_id=str(name), setup=name.setup, camera=name.camera, performer=name.performer,
         replication=name.replication, action=name.action_id,
-        action_name=ACTIONS.get(name.action_id, ""),
+        action_name=ACTION_NAMES.get(name.action_id, ""),
     )  # fmt: skip
     try:
         skeleton = read_skeleton(path)

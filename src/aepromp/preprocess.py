@@ -27,8 +27,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from .actions import ACTION_NAMES
 from .ntu import Body
-from .skeleton import ACTIONS, JOINT, N_JOINTS, NOT_TRACKED
+from .skeleton import JOINT, N_JOINTS, NOT_TRACKED
 from .tables import COORD_COLUMNS, bodies_by_sample
 
 #: Final sample statuses: "kept" or the reason for dropping, in the order they are checked.
@@ -544,7 +545,7 @@ def summarise_filter(report: pd.DataFrame) -> pd.DataFrame:
     """
     _require_columns(report, ("action", "status"), "report")
     counts = report.groupby(["action", "status"]).size().rename("count").reset_index()
-    counts["action_name"] = counts["action"].map(lambda a: ACTIONS.get(str(a), "")).astype(str)
+    counts["action_name"] = counts["action"].map(lambda a: ACTION_NAMES.get(str(a), "")).astype(str)
     order = {status: i for i, status in enumerate(STATUSES)}
     counts["_order"] = counts["status"].map(lambda s: order.get(s, len(order)))
     counts = counts.sort_values(["action", "_order", "status"], kind="stable")

@@ -69,14 +69,5 @@ BONES: tuple[tuple[int, int], ...] = tuple(
     )
 )
 
-#: NTU RGB-D action ids studied by the thesis and their names (thesis section 4.1).
-ACTIONS: dict[str, str] = {
-    "A001": "drink water",
-    "A007": "throw",
-    "A023": "hand waving",
-    "A032": "taking a selfie",
-    "A038": "salute",
-}
-
 #: Kinect joint tracking states as written in ``.skeleton`` files.
 NOT_TRACKED, INFERRED, TRACKED = 0, 1, 2

@@ -39,8 +39,9 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
+from .actions import THESIS_ACTIONS
 from .ntu import Body, SampleName, SkeletonFile, write_skeleton
-from .skeleton import ACTIONS, BONES, INFERRED, JOINT, JOINT_NAMES, N_JOINTS, NOT_TRACKED, TRACKED
+from .skeleton import BONES, INFERRED, JOINT, JOINT_NAMES, N_JOINTS, NOT_TRACKED, TRACKED
 
 # ---------------------------------------------------------------- constants: recordings
 
@@ -538,7 +539,7 @@ ACTION_SCRIPTS: dict[str, Callable[[np.random.Generator], list[Key]]] = {
     "A032": _selfie,
     "A038": _salute,
 }
-assert set(ACTION_SCRIPTS) == set(ACTIONS)
+assert tuple(ACTION_SCRIPTS) == THESIS_ACTIONS
 
 #: Secondary motion: amplitude (degrees) of the slow sway of the trunk and head bones,
 #: made of two sinusoids per angle with frequencies in SWAY_HZ.
@@ -664,7 +665,9 @@ def script_performance(name: SampleName, *, seed: int) -> Performance:
     script, the idle lead-in and the performer's place in the room.
     """
     if name.action_id not in ACTION_SCRIPTS:
-        raise ValueError(f"action {name.action_id} has no script; expected one of {list(ACTIONS)}")
+        raise ValueError(
+            f"action {name.action_id} has no script; expected one of {list(ACTION_SCRIPTS)}"
+        )
     rng = np.random.default_rng(
         [seed, _PERFORMANCE_STREAM, name.setup, name.performer, name.replication, name.action]
     )
@@ -1155,9 +1158,10 @@ def _check_arguments(
         raise ValueError(
             f"cameras must be distinct camera ids out of {sorted(CAMERA_VIEW_DEG)}, got {cameras!r}"
         )
-    if not actions or len(set(actions)) != len(actions) or set(actions) - set(ACTIONS):
+    if not actions or len(set(actions)) != len(actions) or set(actions) - set(ACTION_SCRIPTS):
         raise ValueError(
-            f"actions must be distinct action ids out of {list(ACTIONS)}, got {actions!r}"
+            f"actions must be distinct action ids out of {list(ACTION_SCRIPTS)} (the scripted"
+            f" thesis actions), got {actions!r}"
         )
     if not 0.0 < keep_fraction <= 1.0:
         raise ValueError(f"keep_fraction must be in (0, 1], got {keep_fraction!r}")
@@ -1174,7 +1178,7 @@ def generate_dataset(
     n_performers: int = 40,
     n_replications: int = 2,
     cameras: Sequence[int] = (1, 2, 3),
-    actions: Sequence[str] = tuple(ACTIONS),
+    actions: Sequence[str] = THESIS_ACTIONS,
     keep_fraction: float = 0.85,
     fault_rate: float = 0.03,
     workers: int = 1,

@@ -9,8 +9,9 @@ import seaborn as sns
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
+from ..actions import ACTION_NAMES
 from ..preprocess import STATUSES
-from ..skeleton import ACTIONS, BONES
+from ..skeleton import BONES
 
 
 def filter_summary_figure(summary: pd.DataFrame) -> Figure:
@@ -57,7 +58,7 @@ def skeleton_strips_figure(
                     fontsize=6)  # fmt: skip
         ax.set_aspect("equal")
         ax.autoscale_view()
-        ax.set_title(f"{action} {ACTIONS.get(action, '')}", fontsize=8, loc="left")
+        ax.set_title(f"{action} {ACTION_NAMES.get(action, '')}", fontsize=8, loc="left")
         ax.set_axis_off()
     fig.tight_layout()
     return fig
