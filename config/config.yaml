@@ -21,6 +21,10 @@ filter:
   min_body_frames: 15
   max_flatness: 2.0
   min_body_motion: 0.01
+  # Per-action checks of the motion (aepromp.preprocess.ActionRule); other actions: none.
+  # The thesis keeps only right-handed overhead throws (section 4.1).
+  action_rules:
+    A007: {hand: right, overhead: true}
   fps: 30
 
 align_trim:
@@ -35,9 +39,25 @@ split:
   n_promp_demos: 25 # per action (thesis section 4.4)
   seed: 2020
 
+realism:
+  # Kinect v2 reference ranges for results/tables/data_realism.parquet: the per-sample statistics
+  # (defined in aepromp.realism) of five real NTU RGB-D .skeleton files (70-124 frames, the main
+  # body) as measured for issue 7; each range spans the five samples.
+  reference:
+    bone_length_std_mm: [8, 19] # per-bone length std over the sample, mean over the 24 bones
+    bone_length_cv: [0.08, 0.15] # the same relative to the bone's mean length
+    jitter_mm: [0.5, 4.6] # distance to the centred 5-frame moving average, all joints
+    hand_jitter_mm: [7, 18] # the same, the four hand joints (hands and hand tips)
+    acceleration_m_s2: [0.9, 7.5] # second difference x fps^2
+    height_m: [1.2, 1.4] # head minus mean of the two feet, standing performers
+
 figures:
   dpi: 150
   poses_per_strip: 8
+  actions: # the action of each single-action figure (thesis choices)
+    fig4_6: A038 # salute
+    figA_2: A007 # throw
+    figA_3: A023 # hand waving
 
 threads:
   synthesize: 2

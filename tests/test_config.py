@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from snakemake.utils import update_config
 
 from aepromp.config import ConfigError, load_schema, validate_config
 
@@ -15,7 +16,11 @@ SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
 
 
 def load(name: str) -> dict:
-    return yaml.safe_load((ROOT / "config" / name).read_text())
+    """A shipped config as the pipeline sees it: ``--configfile`` values merged over
+    config/config.yaml, the Snakefile's ``configfile``."""
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    update_config(config, yaml.safe_load((ROOT / "config" / name).read_text()))
+    return config
 
 
 @pytest.fixture(autouse=True)
@@ -32,7 +37,7 @@ def test_defaults_are_filled() -> None:
     config = load("test.yaml")
     del config["figures"], config["filter"]["max_flatness"]
     validate_config(config, SCHEMA)
-    assert config["figures"] == {"dpi": 150, "poses_per_strip": 8}
+    assert config["figures"] == {"dpi": 150, "poses_per_strip": 8, "actions": {}}
     assert config["filter"]["max_flatness"] == 2.0
 
 
@@ -56,8 +61,31 @@ def errors_of(config: dict) -> str:
             "config key 'synthetic.n_performers': 0 is out of range",
         ),
         (
-            lambda c: c["data"].update(actions=["A001", "A099"]),
-            "config key 'data.actions[1]': 'A099' is not allowed; expected one of A001, A007",
+            lambda c: c["data"].update(actions=["A001", "A121"]),
+            "config key 'data.actions[1]': 'A121' is not allowed; expected an NTU RGB-D 120"
+            " action id, A001..A120",
+        ),
+        (
+            lambda c: c["data"].update(actions=["A001", "A099", "A120"]),
+            "config key 'data.actions': A099, A120 cannot be synthesized; with data.source:"
+            " synthetic expected actions out of A001, A007, A023, A032, A038",
+        ),
+        (
+            lambda c: c["filter"]["action_rules"].update(A000={"hand": "right"}),
+            "config key 'filter.action_rules': 'A000' is not allowed; expected an NTU RGB-D 120",
+        ),
+        (
+            lambda c: c["filter"]["action_rules"].update(A023={"hand": "both"}),
+            "config key 'filter.action_rules.A023.hand': 'both' is not allowed; expected one of"
+            " right, left, any",
+        ),
+        (
+            lambda c: c["figures"]["actions"].update(fig4_6="salute"),
+            "config key 'figures.actions.fig4_6': 'salute' is not allowed; expected an NTU",
+        ),
+        (
+            lambda c: c["realism"]["reference"].update(jitter_mm=[1]),
+            "config key 'realism.reference.jitter_mm'",
         ),
         (
             lambda c: c["data"].update(source="kinect"),
@@ -89,3 +117,10 @@ def test_every_problem_is_reported() -> None:
     config["filter"]["min_frames"] = 0
     message = errors_of(config)
     assert "'split.seed'" in message and "'filter.min_frames'" in message
+
+
+def test_real_data_accepts_any_ntu_rgbd_120_action(tmp_path: Path) -> None:
+    config = load("test.yaml")
+    config["data"].update(source="ntu", ntu_dir=str(tmp_path), actions=["A003", "A058", "A120"])
+    config["filter"]["action_rules"] = {"A058": {"hand": "right"}}
+    validate_config(config, SCHEMA)

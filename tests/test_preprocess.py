@@ -9,20 +9,22 @@ import pytest
 from aepromp.ntu import Body
 from aepromp.preprocess import (
     STATUSES,
+    ActionRule,
     AlignTrimConfig,
     FilterConfig,
     align,
     align_trim_samples,
+    alignment_problem,
     alignment_transform,
     fill_frame_gaps,
     filter_samples,
     fix_length,
     idle_onset,
-    idle_trim_frame,
+    rule_failures,
     sample_status,
     select_main_body,
     summarise_filter,
-    throw_metrics,
+    wrist_metrics,
     yaw_degrees,
 )
 from aepromp.skeleton import BONES, JOINT, JOINT_NAMES, N_JOINTS, TRACKED
@@ -61,6 +63,8 @@ def counterpart(name: str) -> str:
 
 MIRROR = [JOINT[counterpart(name)] for name in JOINT_NAMES]
 ONSET = 20
+#: The thesis' throw rule, as config/config.yaml sets it.
+THROW_RULES = FilterConfig(action_rules={"A007": {"hand": "right", "overhead": True}})
 
 
 def rot_y(degrees: float) -> np.ndarray:
@@ -176,9 +180,38 @@ def test_wrong_shapes_raise(shape: tuple[int, ...]) -> None:
         align(np.zeros(shape))
 
 
-def test_degenerate_skeleton_cannot_be_aligned() -> None:
-    with pytest.raises(ValueError, match="cannot align"):
-        alignment_transform(np.zeros((5, N_JOINTS, 3)))
+def degenerate(kind: str, n_frames: int = 60) -> np.ndarray:
+    """A waving figure spoilt in one of the ways a Kinect file can be."""
+    joints = to_camera(wave(n_frames))
+    if kind == "zeros":
+        joints[:] = 0.0
+    elif kind == "shoulders_and_hips":  # hips and shoulders collapsed onto the spine
+        for part in ("shoulder", "hip"):
+            for side in ("left", "right"):
+                joints[:, JOINT[f"{part}_{side}"]] = joints[:, JOINT["spine_mid"]]
+    elif kind == "spine":  # spine_shoulder on spine_base
+        joints[:, JOINT["spine_shoulder"]] = joints[:, JOINT["spine_base"]]
+    elif kind == "nan":
+        joints[30, 4, 1] = np.nan
+    return joints
+
+
+@pytest.mark.parametrize(
+    ("kind", "message"),
+    [
+        ("zeros", "spine_base and spine_shoulder are 0 m apart"),
+        ("shoulders_and_hips", "hip/shoulder axis across the spine is 0 m"),
+        ("spine", "spine_base and spine_shoulder are 0 m apart"),
+        ("nan", "non-finite coordinates in 1 frames"),
+    ],
+)
+def test_degenerate_skeletons_cannot_be_aligned_and_say_why(kind: str, message: str) -> None:
+    joints = degenerate(kind)
+    assert message in alignment_problem(joints)
+    if kind != "nan":  # a NaN after the reference frames only spoils the whole trajectory
+        with pytest.raises(ValueError, match="cannot align"):
+            alignment_transform(joints)
+    assert alignment_problem(to_camera(wave())) == ""
 
 
 # ---------------------------------------------------------------- trimming and length
@@ -189,13 +222,12 @@ def test_idle_trim_finds_the_motion_onset(onset: int) -> None:
     rng = np.random.default_rng(onset)
     joints = to_camera(wave(n_frames=80, onset=onset))
     joints += rng.normal(scale=3e-4, size=joints.shape)
-    assert abs(idle_trim_frame(joints, AlignTrimConfig()) - onset) <= 2
+    found = idle_onset(joints, AlignTrimConfig())
+    assert found is not None and abs(found - onset) <= 2
 
 
-def test_idle_trim_is_zero_when_the_speed_never_crosses() -> None:
-    joints = static_person()
-    assert idle_onset(joints, AlignTrimConfig()) is None
-    assert idle_trim_frame(joints, AlignTrimConfig()) == 0
+def test_idle_onset_is_none_when_the_speed_never_crosses() -> None:
+    assert idle_onset(static_person(), AlignTrimConfig()) is None
 
 
 def test_fix_length_cuts_or_repeats_the_last_frame() -> None:
@@ -233,11 +265,48 @@ def test_selection_prefers_the_body_that_moves_most() -> None:
     assert select_main_body([body(1, furniture())], FilterConfig()) == (None, [(1, "too_flat")])
 
 
-def test_throw_metrics_tell_right_from_left_handed() -> None:
-    right = throw_metrics(to_camera(right_throw()))
-    left = throw_metrics(to_camera(mirrored(right_throw())))
+def test_wrist_metrics_tell_right_from_left_handed() -> None:
+    right = wrist_metrics(to_camera(right_throw()))
+    left = wrist_metrics(to_camera(mirrored(right_throw())))
     assert right.right_peak > 0 > left.right_peak
-    assert right.path_ratio > 5 and left.path_ratio < 0.2
+    assert right.left_peak == pytest.approx(left.right_peak, abs=1e-9)
+    assert right.path_ratio("right") > 5 and left.path_ratio("right") < 0.2
+    assert left.path_ratio("left") > 5 and right.path_ratio("left") < 0.2
+
+
+def test_action_rules_check_the_configured_hand_and_height() -> None:
+    throw, mirror = (wrist_metrics(to_camera(j)) for j in (right_throw(), mirrored(right_throw())))
+    cfg = FilterConfig()
+    right_overhead, left_overhead = ActionRule("right", True), ActionRule("left", True)
+    assert rule_failures(throw, right_overhead, cfg) == []
+    assert rule_failures(mirror, left_overhead, cfg) == []
+    failures = rule_failures(mirror, right_overhead, cfg)
+    assert [f.split(" ")[0] for f in failures] == ["right", "right-left", "right/left"]
+    assert rule_failures(mirror, ActionRule("any", True), cfg) == []
+    low = wrist_metrics(to_camera(arm_motion(60, [(20, 0), (40, 45)])))
+    assert rule_failures(low, ActionRule("any", True), cfg)[0].startswith("right wrist peak")
+    assert rule_failures(low, ActionRule("right", False), cfg) == []
+    assert rule_failures(low, ActionRule(), cfg) == []
+    assert ActionRule("right", True).describe() == "right-handed overhead"
+    with pytest.raises(ValueError, match="hand must be one of right, left, any"):
+        ActionRule("both")
+
+
+def test_only_the_configured_actions_are_checked() -> None:
+    left_throw = [body(1, to_camera(mirrored(right_throw())))]
+    for action, cfg, expected in [
+        ("A007", THROW_RULES, "action_misfit"),
+        ("A007", FilterConfig(), "kept"),  # no rule configured: neutral
+        ("A058", THROW_RULES, "kept"),
+        ("A058", FilterConfig(action_rules={"A058": ActionRule("left")}), "kept"),
+        ("A058", FilterConfig(action_rules={"A058": {"hand": "right"}}), "action_misfit"),
+    ]:
+        decision = sample_status(
+            f"S001C001P001R001{action}", action, "parsed", left_throw,
+            missing=set(), exclusions={}, cfg=cfg,
+        )  # fmt: skip
+        assert decision.status == expected, (action, cfg)
+    assert "not a right-handed A058" in decision.detail
 
 
 # ---------------------------------------------------------------- sample status
@@ -280,6 +349,12 @@ def sample_table() -> tuple[pd.DataFrame, pd.DataFrame, dict[str, str], dict[str
             [body(91, to_camera(wave()))],
             "performer leaves the view",
         ),
+        "S001C001P010R001A038": (
+            "parsed",
+            "degenerate_skeleton",
+            [body(101, degenerate("shoulders_and_hips"))],
+            "",
+        ),
     }
     rng = np.random.default_rng(3)
     tracking = np.where(rng.random((60, N_JOINTS)) < 0.3, 0, TRACKED).astype(np.int8)
@@ -306,7 +381,7 @@ MISSING = {"S001C001P003R001A001", "S017C003P020R002A060"}
 def test_every_status_is_produced_once_per_input_row() -> None:
     samples, frames, expected, exclusions = sample_table()
     report, kept_frames, dropped = filter_samples(
-        samples, frames, missing=MISSING, exclusions=exclusions, cfg=FilterConfig()
+        samples, frames, missing=MISSING, exclusions=exclusions, cfg=THROW_RULES
     )
     assert len(report) == len(samples)
     assert report["sample_id"].tolist() == samples["sample_id"].tolist()
@@ -317,7 +392,8 @@ def test_every_status_is_produced_once_per_input_row() -> None:
     assert details["S001C001P004R001A001"] == "SkeletonFormatError: line 2: bad count"
     assert details["S001C001P009R001A038"] == "performer leaves the view"
     assert details["S001C001P008R001A032"].startswith("untracked fraction 0.")
-    assert "right wrist peak" in details["S001C001P001R002A007"]
+    assert details["S001C001P001R002A007"].startswith("not a right-handed overhead A007: right")
+    assert "hip/shoulder axis" in details["S001C001P010R001A038"]
     assert report["main_body_id"].dtype == "Int64" and report["n_frames_main"].dtype == "Int64"
     by_id = report.set_index("sample_id")
     assert by_id.loc["S001C001P001R001A007", "main_body_id"] == 12
@@ -355,7 +431,7 @@ def test_sample_status_order_missing_before_parse_error() -> None:
 def test_summary_counts_per_action_and_status() -> None:
     samples, frames, _, exclusions = sample_table()
     report, _, _ = filter_samples(
-        samples, frames, missing=MISSING, exclusions=exclusions, cfg=FilterConfig()
+        samples, frames, missing=MISSING, exclusions=exclusions, cfg=THROW_RULES
     )
     summary = summarise_filter(report)
     assert list(summary.columns) == ["action", "action_name", "status", "count"]
@@ -386,7 +462,7 @@ def test_filter_then_align_trim_round_trip() -> None:
         frames.sample(frac=1.0, random_state=0),
         missing=MISSING,
         exclusions=exclusions,
-        cfg=FilterConfig(),
+        cfg=THROW_RULES,
     )
     cfg = AlignTrimConfig()
     trajectories, trims = align_trim_samples(kept_frames, cfg)
@@ -405,15 +481,18 @@ def test_filter_then_align_trim_round_trip() -> None:
     )
     assert list(trims.columns) == [
         "sample_id",
+        "status",
+        "detail",
         "n_frames_in",
+        "n_interpolated_frames",
         "trim_frame",
         "n_frames_after_trim",
         "n_padded",
         "speed_crossed",
         "yaw_deg",
-        "n_interpolated_frames",
     ]
-    assert trims["speed_crossed"].dtype == bool and trims["speed_crossed"].all()
+    assert (trims["status"] == "aligned").all() and (trims["detail"] == "").all()
+    assert trims["speed_crossed"].dtype == "boolean" and trims["speed_crossed"].all()
     wave_trim = trims.set_index("sample_id").loc["S001C001P002R001A023"]
     assert abs(wave_trim["trim_frame"] - ONSET) <= 2
     assert wave_trim["n_frames_in"] == 60
@@ -448,6 +527,23 @@ def test_frame_gaps_are_interpolated_linearly() -> None:
     np.testing.assert_array_equal(fill_frame_gaps(np.arange(4), joints), joints)
     with pytest.raises(ValueError, match="strictly increasing"):
         fill_frame_gaps(np.array([3, 3, 4, 5]), joints)
+
+
+def test_align_trim_records_degenerate_samples_and_goes_on() -> None:
+    kinds = ["zeros", "shoulders_and_hips", "spine", "nan"]
+    bodies = {
+        f"S003C001P00{k}R001A023": [body(k, degenerate(kind))] for k, kind in enumerate(kinds)
+    }
+    bodies["S003C001P009R001A023"] = [body(9, to_camera(wave()))]
+    table = pd.concat([frames_table(sid, b) for sid, b in bodies.items()], ignore_index=True)
+    trajectories, trims = align_trim_samples(table, AlignTrimConfig())
+    assert trajectories["sample_id"].unique().tolist() == ["S003C001P009R001A023"]
+    by_id = trims.set_index("sample_id")
+    assert len(by_id) == 5 and by_id.loc["S003C001P009R001A023", "status"] == "aligned"
+    bad = by_id.drop(index="S003C001P009R001A023")
+    assert (bad["status"] == "degenerate_skeleton").all()
+    assert bad["detail"].str.startswith("cannot align: ").all()
+    assert bad["trim_frame"].isna().all() and (bad["n_frames_in"] == 60).all()
 
 
 def test_align_trim_of_no_samples_gives_typed_empty_tables() -> None:

@@ -6,7 +6,6 @@ Errors name the config key (dotted path) and what is allowed, e.g.
 
 from __future__ import annotations
 
-import hashlib
 import json
 from collections.abc import Iterator, Mapping
 from pathlib import Path
@@ -30,21 +29,16 @@ def validate_config(config: dict[str, Any], schema: Mapping[str, Any]) -> dict[s
     """Fill schema defaults into ``config`` (in place) and validate it.
 
     Raises :class:`ConfigError` listing every violation, one per line, each with its key.
-    Also checks what a schema cannot: the real-data directory must exist.
+    Also checks what a schema cannot: the real-data directory must exist, and the
+    synthetic source can only generate the actions it has scripts for.
     """
     _fill_defaults(config, schema)
     validator = jsonschema.Draft202012Validator(schema)
     problems = sorted(_describe(error) for error in validator.iter_errors(config))
-    problems += _check_paths(config)
+    problems += _check_paths(config) + _check_synthetic_actions(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
     return config
-
-
-def config_hash(section: Any) -> str:
-    """A stable short hash of a config section (recorded in table metadata)."""
-    text = json.dumps(section, sort_keys=True, default=str)
-    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def _fill_defaults(config: dict[str, Any], schema: Mapping[str, Any]) -> None:
@@ -80,6 +74,8 @@ def _describe(error: jsonschema.ValidationError) -> str:
             return f"config key '{key}': {value!r} has the wrong type; expected {schema['type']}"
         case "required":
             return f"config key '{key}': {error.message}"
+        case "pattern" if "description" in schema:
+            return f"config key '{key}': {value!r} is not allowed; expected {schema['description']}"
         case _:
             return f"config key '{key}': {error.message}"
 
@@ -123,3 +119,19 @@ def _check_paths(config: Mapping[str, Any]) -> list[str]:
             " release's samples_with_missing_skeletons.txt (or null)"
         )
     return problems
+
+
+def _check_synthetic_actions(config: Mapping[str, Any]) -> list[str]:
+    from .actions import THESIS_ACTIONS
+
+    data = config.get("data", {})
+    if data.get("source", "synthetic") != "synthetic":
+        return []
+    unscripted = [a for a in data.get("actions", []) if a not in THESIS_ACTIONS]
+    if not unscripted:
+        return []
+    return [
+        f"config key 'data.actions': {', '.join(map(str, unscripted))} cannot be synthesized;"
+        f" with data.source: synthetic expected actions out of {', '.join(THESIS_ACTIONS)}"
+        " (the generator's scripts), or set data.source: ntu for real files of any action"
+    ]

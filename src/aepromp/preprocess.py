@@ -7,8 +7,10 @@ right-handed overhead throws are discarded; "all skeletons were moved to the sam
 position and rotated in the same direction"; leading frames are cut "depending on when
 the average joint velocity first reaches a certain threshold"; sequences are cut off or
 extended to 50 frames. The thesis discarded demonstrations by hand; here the same
-decisions are made by the documented, configurable criteria below, plus a manual
-exclusion list.
+decisions are made by the documented, configurable criteria below (per action where the
+action demands it, :class:`ActionRule`), plus a manual exclusion list. A sample whose
+skeleton is too degenerate to be aligned (coinciding shoulders or hips, all-zero or
+non-finite coordinates) is dropped with that reason instead of stopping the step.
 
 Array functions take and return numpy arrays (``joints`` of shape ``(frames, 25, 3)``,
 metres); the DataFrame functions at the bottom orchestrate them over tables in the
@@ -22,7 +24,7 @@ frames), ``+y`` up the spine, ``+x`` from the performer's right side to their le
 from __future__ import annotations
 
 from collections.abc import Collection, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -39,12 +41,46 @@ STATUSES: tuple[str, ...] = (
     "no_body",
     "too_short",
     "untracked_joints",
+    "degenerate_skeleton",
     "action_misfit",
     "excluded",
     "kept",
 )
+#: Shortest spine (spine_base to spine_shoulder) and hip+shoulder axis (m) that define the
+#: aligned frame; real adults have about 0.45 m and 0.5 m, so shorter means degenerate.
+MIN_AXIS_LENGTH = 0.05
 #: Reasons for dropping one body of a multi-body sample, in the order they are checked.
 BODY_REASONS: tuple[str, ...] = ("too_short_body", "too_flat", "too_static")
+
+
+#: The wrist that must lead an action's motion (:class:`ActionRule`).
+HANDS: tuple[str, ...] = ("right", "left", "any")
+
+
+@dataclass(frozen=True)
+class ActionRule:
+    """What the performed motion of one action must look like (``filter.action_rules``).
+
+    ``hand``: the wrist that must lead the motion, "right" or "left": its peak (relative
+        to the head) must exceed the other wrist's by ``wrist_min_peak_margin`` and its
+        path be ``wrist_min_path_ratio`` times as long; "any" checks neither.
+    ``overhead``: the leading wrist (for "any": the higher one) must rise to at least
+        ``wrist_min_peak`` head heights from the head.
+    The thesis keeps only right-handed overhead throws (section 4.1); the default rule
+    checks nothing, which is what every action without an entry gets.
+    """
+
+    hand: str = "any"
+    overhead: bool = False
+
+    def __post_init__(self) -> None:
+        if self.hand not in HANDS:
+            raise ValueError(f"hand must be one of {', '.join(HANDS)}, got {self.hand!r}")
+
+    def describe(self) -> str:
+        """The rule as the report's detail names it, e.g. "right-handed overhead"."""
+        parts = [] if self.hand == "any" else [f"{self.hand}-handed"]
+        return " ".join(parts + (["overhead"] if self.overhead else [])) or "any"
 
 
 @dataclass(frozen=True)
@@ -62,16 +98,20 @@ class FilterConfig:
         ``min_frames``: fewer frames make the sample "too_short".
         ``max_untracked_fraction``: a larger fraction of joint observations with tracking
             state 0 makes the sample "untracked_joints".
-    Right-handed overhead throw (only samples of ``throw_action``), measured in the
-    body's aligned frame on wrist paths smoothed over ``throw_smooth_frames`` frames,
+    Degenerate skeletons: a main body that :func:`alignment_problem` cannot align from
+        its first ``reference_frames`` frames (the ``align_trim`` setting, passed on by
+        the pipeline) is "degenerate_skeleton".
+    Per-action rules: ``action_rules`` maps an action id to its :class:`ActionRule`
+    (a mapping of its fields is accepted); other actions are not checked. Measured in
+    the body's aligned frame on wrist paths smoothed over ``wrist_smooth_frames`` frames,
     heights in units of the median spine_shoulder→head distance ("head heights"):
-        ``throw_min_right_peak``: the right wrist's highest point minus the head's height
-            at that frame must be at least this (-0.5: at most half a head height below
-            the head; positive values demand it above the head).
-        ``throw_min_peak_margin``: the right wrist's peak (relative to the head) must
-            exceed the left wrist's by at least this.
-        ``throw_min_path_ratio``: the right wrist's path length must be at least this
-            times the left wrist's.
+        ``wrist_min_peak``: the leading wrist's highest point minus the head's height at
+            that frame must be at least this (-0.5: at most half a head height below the
+            head; positive values demand it above the head).
+        ``wrist_min_peak_margin``: the leading wrist's peak (relative to the head) must
+            exceed the other wrist's by at least this.
+        ``wrist_min_path_ratio``: the leading wrist's path length must be at least this
+            times the other's.
     ``fps``: frame rate of the recordings (Kinect v2: 30).
     """
 
@@ -80,15 +120,29 @@ class FilterConfig:
     min_body_frames: int = 15
     max_flatness: float = 2.0
     min_body_motion: float = 0.01
-    throw_action: str = "A007"
-    throw_min_right_peak: float = -0.5
-    throw_min_peak_margin: float = 0.5
-    throw_min_path_ratio: float = 1.2
-    throw_smooth_frames: int = 5
+    reference_frames: int = 5
+    action_rules: Mapping[str, ActionRule] = field(default_factory=dict)
+    wrist_min_peak: float = -0.5
+    wrist_min_peak_margin: float = 0.5
+    wrist_min_path_ratio: float = 1.2
+    wrist_smooth_frames: int = 5
     fps: float = 30.0
 
     def __post_init__(self) -> None:
-        _check_positive(fps=self.fps, throw_smooth_frames=self.throw_smooth_frames)
+        _check_positive(
+            fps=self.fps,
+            wrist_smooth_frames=self.wrist_smooth_frames,
+            reference_frames=self.reference_frames,
+        )
+        rules = {
+            str(action): rule if isinstance(rule, ActionRule) else ActionRule(**rule)
+            for action, rule in dict(self.action_rules).items()
+        }
+        object.__setattr__(self, "action_rules", rules)
+
+    def rule_for(self, action: str) -> ActionRule:
+        """The rule of ``action``: its entry in ``action_rules``, else the neutral rule."""
+        return self.action_rules.get(action, ActionRule())
 
 
 @dataclass(frozen=True)
@@ -135,12 +189,28 @@ class SampleDecision:
 
 
 @dataclass(frozen=True)
-class ThrowMetrics:
-    """Handedness and height of a throw; heights in head heights relative to the head."""
+class WristMetrics:
+    """Which wrist leads a motion and how high: each wrist's peak (head heights from the
+    head) and path length (m)."""
 
     right_peak: float
     left_peak: float
-    path_ratio: float
+    right_path: float
+    left_path: float
+
+    def peak(self, hand: str) -> float:
+        return self.right_peak if hand == "right" else self.left_peak
+
+    def path_ratio(self, hand: str) -> float:
+        """The path of ``hand``'s wrist over the other's (inf if only it moves, 1 if neither)."""
+        lead, other = (
+            (self.right_path, self.left_path)
+            if hand == "right"
+            else (self.left_path, self.right_path)
+        )
+        if other > 0:
+            return lead / other
+        return np.inf if lead > 0 else 1.0
 
 
 def _check_positive(**values: float) -> None:
@@ -253,17 +323,20 @@ def select_main_body(
     return max(survivors, key=lambda body: total_motion(body.joints)), dropped
 
 
-# ---------------------------------------------------------------- throw check
+# ---------------------------------------------------------------- action rules
 
 
-def throw_metrics(joints: np.ndarray, smooth_frames: int = 5) -> ThrowMetrics:
-    """Wrist peaks relative to the head and the right/left wrist path ratio of a throw.
+def wrist_metrics(
+    joints: np.ndarray, smooth_frames: int = 5, reference_frames: int = 5
+) -> WristMetrics:
+    """Wrist peaks relative to the head and the right/left wrist path ratio of a motion.
 
-    Computed in the body's aligned frame (see :func:`align`) on positions smoothed by a
-    ``smooth_frames`` moving average, so that jitter spikes neither raise the peaks nor
-    lengthen the paths; heights are divided by the median spine_shoulder→head distance.
+    Computed in the body's aligned frame (:func:`align` with ``reference_frames``) on
+    positions smoothed by a ``smooth_frames`` moving average, so that jitter spikes
+    neither raise the peaks nor lengthen the paths; heights are divided by the median
+    spine_shoulder→head distance.
     """
-    aligned = _moving_average(align(joints), smooth_frames)
+    aligned = _moving_average(align(joints, reference_frames), smooth_frames)
     head_height = np.median(
         np.linalg.norm(aligned[:, JOINT["head"]] - aligned[:, JOINT["spine_shoulder"]], axis=1)
     )
@@ -271,34 +344,37 @@ def throw_metrics(joints: np.ndarray, smooth_frames: int = 5) -> ThrowMetrics:
     head_y = aligned[:, JOINT["head"], 1]
     right = aligned[:, JOINT["wrist_right"]]
     left = aligned[:, JOINT["wrist_left"]]
-    right_path = float(np.linalg.norm(np.diff(right, axis=0), axis=1).sum())
-    left_path = float(np.linalg.norm(np.diff(left, axis=0), axis=1).sum())
-    if left_path > 0:
-        path_ratio = right_path / left_path
-    else:
-        path_ratio = np.inf if right_path > 0 else 0.0
-    return ThrowMetrics(
+    return WristMetrics(
         right_peak=float(np.max(right[:, 1] - head_y)) / scale,
         left_peak=float(np.max(left[:, 1] - head_y)) / scale,
-        path_ratio=float(path_ratio),
+        right_path=float(np.linalg.norm(np.diff(right, axis=0), axis=1).sum()),
+        left_path=float(np.linalg.norm(np.diff(left, axis=0), axis=1).sum()),
     )
 
 
-def throw_failures(metrics: ThrowMetrics, cfg: FilterConfig) -> list[str]:
-    """The right-handed-overhead criteria of ``cfg`` that a throw fails, as text."""
+def rule_failures(metrics: WristMetrics, rule: ActionRule, cfg: FilterConfig) -> list[str]:
+    """The criteria of ``rule`` (thresholds from ``cfg``) that a motion fails, as text."""
+    if rule.hand == "any":
+        lead = "right" if metrics.right_peak >= metrics.left_peak else "left"
+    else:
+        lead = rule.hand
+    other = "left" if lead == "right" else "right"
     failures = []
-    if metrics.right_peak < cfg.throw_min_right_peak:
+    if rule.overhead and metrics.peak(lead) < cfg.wrist_min_peak:
         failures.append(
-            f"right wrist peak {metrics.right_peak:.2f} < {cfg.throw_min_right_peak} "
-            "head heights from the head"
+            f"{lead} wrist peak {metrics.peak(lead):.2f} < {cfg.wrist_min_peak}"
+            " head heights from the head"
         )
-    margin = metrics.right_peak - metrics.left_peak
-    if margin < cfg.throw_min_peak_margin:
-        failures.append(f"right-left wrist peak margin {margin:.2f} < {cfg.throw_min_peak_margin}")
-    if metrics.path_ratio < cfg.throw_min_path_ratio:
+    if rule.hand == "any":
+        return failures
+    margin = metrics.peak(lead) - metrics.peak(other)
+    if margin < cfg.wrist_min_peak_margin:
         failures.append(
-            f"right/left wrist path ratio {metrics.path_ratio:.2f} < {cfg.throw_min_path_ratio}"
+            f"{lead}-{other} wrist peak margin {margin:.2f} < {cfg.wrist_min_peak_margin}"
         )
+    ratio = metrics.path_ratio(lead)
+    if ratio < cfg.wrist_min_path_ratio:
+        failures.append(f"{lead}/{other} wrist path ratio {ratio:.2f} < {cfg.wrist_min_path_ratio}")
     return failures
 
 
@@ -352,10 +428,17 @@ def _main_body_status(main: Body, action: str, cfg: FilterConfig) -> tuple[str, 
             "untracked_joints",
             f"untracked fraction {untracked:.2f} > {cfg.max_untracked_fraction}",
         )
-    if action == cfg.throw_action:
-        failures = throw_failures(throw_metrics(main.joints, cfg.throw_smooth_frames), cfg)
-        if failures:
-            return "action_misfit", "not a right-handed overhead throw: " + "; ".join(failures)
+    joints = fill_frame_gaps(main.frames, main.joints)
+    problem = alignment_problem(joints, cfg.reference_frames)
+    if problem:
+        return "degenerate_skeleton", problem
+    rule = cfg.rule_for(action)
+    if rule == ActionRule():
+        return "kept", ""
+    metrics = wrist_metrics(joints, cfg.wrist_smooth_frames, cfg.reference_frames)
+    failures = rule_failures(metrics, rule, cfg)
+    if failures:
+        return "action_misfit", f"not a {rule.describe()} {action}: " + "; ".join(failures)
     return "kept", ""
 
 
@@ -372,26 +455,55 @@ def alignment_transform(
     along spine_base→spine_shoulder; ``x`` along (hip_left - hip_right) +
     (shoulder_left - shoulder_right) made orthogonal to ``y`` (the performer's right to
     left); ``z = x × y`` (the direction the performer faces).
+
+    Raises ValueError ("cannot align: ...") when the reference pose is degenerate: any
+    coordinate not finite, or the spine or the lateral axis shorter than
+    :data:`MIN_AXIS_LENGTH` (coinciding joints, all-zero coordinates).
     """
     joints = _check_joints(joints)
     if reference_frames < 1:
         raise ValueError(f"reference_frames must be positive, got {reference_frames}")
     ref = joints[:reference_frames].mean(axis=0)
+    if not np.isfinite(ref).all():
+        raise ValueError("cannot align: non-finite coordinates in the reference frames")
     up = ref[JOINT["spine_shoulder"]] - ref[JOINT["spine_base"]]
     lateral = (ref[JOINT["hip_left"]] - ref[JOINT["hip_right"]]) + (
         ref[JOINT["shoulder_left"]] - ref[JOINT["shoulder_right"]]
     )
     up_norm = np.linalg.norm(up)
-    if not up_norm > 1e-9:
-        raise ValueError("cannot align: spine_base and spine_shoulder coincide")
+    if not up_norm >= MIN_AXIS_LENGTH:
+        raise ValueError(
+            f"cannot align: spine_base and spine_shoulder are {up_norm:.3g} m apart"
+            f" (< {MIN_AXIS_LENGTH} m)"
+        )
     y_axis = up / up_norm
     lateral = lateral - (lateral @ y_axis) * y_axis
     lateral_norm = np.linalg.norm(lateral)
-    if not lateral_norm > 1e-9:
-        raise ValueError("cannot align: the hip/shoulder axis is parallel to the spine")
+    if not lateral_norm >= MIN_AXIS_LENGTH:
+        raise ValueError(
+            f"cannot align: the hip/shoulder axis across the spine is {lateral_norm:.3g} m"
+            f" (< {MIN_AXIS_LENGTH} m; coinciding or spine-parallel hips and shoulders)"
+        )
     x_axis = lateral / lateral_norm
     z_axis = np.cross(x_axis, y_axis)
     return np.stack([x_axis, y_axis, z_axis]), ref[JOINT["spine_base"]].copy()
+
+
+def alignment_problem(joints: np.ndarray, reference_frames: int = 5) -> str:
+    """Why ``joints`` cannot be aligned (:func:`alignment_transform`), or "" if they can.
+
+    Beyond the reference pose, every frame must be finite: the trajectory is aligned
+    and scored as a whole.
+    """
+    joints = _check_joints(joints)
+    bad_frames = int((~np.isfinite(joints).all(axis=(1, 2))).sum())
+    if bad_frames:
+        return f"cannot align: non-finite coordinates in {bad_frames} frames"
+    try:
+        alignment_transform(joints, reference_frames)
+    except ValueError as err:
+        return str(err)
+    return ""
 
 
 def align(joints: np.ndarray, reference_frames: int = 5) -> np.ndarray:
@@ -429,12 +541,6 @@ def idle_onset(joints: np.ndarray, cfg: AlignTrimConfig) -> int | None:
     speed = smoothed_speed(joints, cfg.fps, cfg.smooth_frames)
     crossed = np.flatnonzero(speed > cfg.speed_threshold)
     return int(crossed[0]) if crossed.size else None
-
-
-def idle_trim_frame(joints: np.ndarray, cfg: AlignTrimConfig) -> int:
-    """The frame at which motion starts (:func:`idle_onset`), 0 if it never does."""
-    onset = idle_onset(joints, cfg)
-    return 0 if onset is None else onset
 
 
 def fix_length(joints: np.ndarray, seq_len: int) -> tuple[np.ndarray, int]:
@@ -563,11 +669,14 @@ def align_trim_samples(
     frames missing inside a body's span are interpolated (:func:`fill_frame_gaps`).
 
     Returns ``(trajectories, trims)``: ``trajectories`` has ``sample_id``, ``frame``
-    (int32, 0..seq_len-1) and the 75 float32 coordinate columns, seq_len rows per sample;
-    ``trims`` one row per sample with ``n_frames_in``, ``trim_frame`` (0 if the speed
-    never crossed the threshold), ``n_frames_after_trim``, ``n_padded``,
-    ``speed_crossed``, ``yaw_deg`` (:func:`yaw_degrees` of the applied rotation) and
-    ``n_interpolated_frames`` (frames absent between the body's first and last frame).
+    (int32, 0..seq_len-1) and the 75 float32 coordinate columns, seq_len rows per aligned
+    sample; ``trims`` one row per input sample with ``status`` ("aligned", or
+    "degenerate_skeleton" when :func:`alignment_problem` finds one: the sample then has
+    no trajectory and the step goes on), ``detail`` (the problem, "" if aligned),
+    ``n_frames_in``, ``n_interpolated_frames`` (frames absent between the body's first
+    and last frame), and for aligned samples ``trim_frame`` (0 if the speed never crossed
+    the threshold), ``n_frames_after_trim``, ``n_padded``, ``speed_crossed`` and
+    ``yaw_deg`` (:func:`yaw_degrees` of the applied rotation); these are null otherwise.
     """
     _require_columns(kept_frames, ("sample_id", "body_id", "frame", *COORD_COLUMNS), "kept_frames")
     ordered = kept_frames.sort_values(["sample_id", "frame"], kind="stable")
@@ -580,18 +689,28 @@ def align_trim_samples(
     frame_idx = ordered["frame"].to_numpy(np.int64)
     starts = np.flatnonzero(np.r_[True, sample_ids[1:] != sample_ids[:-1]]) if len(ordered) else []
     bounds = [*starts, len(ordered)]
-    outputs, trims = [], []
+    outputs, aligned_ids, trims = [], [], []
     for a, b in zip(bounds[:-1], bounds[1:], strict=True):
         try:
             joints = fill_frame_gaps(frame_idx[a:b], coords[a:b])
-            output, trim = _align_trim_one(joints, cfg)
         except ValueError as err:
             raise ValueError(f"sample {sample_ids[a]}: {err}") from err
+        row = {
+            "sample_id": sample_ids[a],
+            "n_frames_in": len(joints),
+            "n_interpolated_frames": len(joints) - (b - a),
+        }
+        problem = alignment_problem(joints, cfg.reference_frames)
+        if problem:
+            trims.append({**row, "status": "degenerate_skeleton", "detail": problem})
+            continue
+        output, trim = _align_trim_one(joints, cfg)
         outputs.append(output)
-        trims.append(
-            {"sample_id": sample_ids[a], **trim, "n_interpolated_frames": len(joints) - (b - a)}
-        )
-    return _trajectories_table(sample_ids[starts], outputs, cfg.seq_len), _trims_table(trims)
+        aligned_ids.append(sample_ids[a])
+        trims.append({**row, **trim, "status": "aligned", "detail": ""})
+    return _trajectories_table(np.asarray(aligned_ids, dtype=str), outputs, cfg.seq_len), (
+        _trims_table(trims)
+    )
 
 
 def fill_frame_gaps(frames: np.ndarray, joints: np.ndarray) -> np.ndarray:
@@ -623,7 +742,6 @@ def _align_trim_one(joints: np.ndarray, cfg: AlignTrimConfig) -> tuple[np.ndarra
     trim = 0 if onset is None else onset
     output, n_padded = fix_length(aligned[trim:], cfg.seq_len)
     return output, {
-        "n_frames_in": len(joints),
         "trim_frame": trim,
         "n_frames_after_trim": len(joints) - trim,
         "n_padded": n_padded,
@@ -649,13 +767,15 @@ def _trajectories_table(
 
 def _trims_table(trims: Sequence[dict]) -> pd.DataFrame:
     dtypes = {
-        "sample_id": str,
-        "n_frames_in": np.int64,
-        "trim_frame": np.int64,
-        "n_frames_after_trim": np.int64,
-        "n_padded": np.int64,
-        "speed_crossed": bool,
-        "yaw_deg": np.float64,
-        "n_interpolated_frames": np.int64,
+        "sample_id": "string",
+        "status": "string",
+        "detail": "string",
+        "n_frames_in": "int64",
+        "n_interpolated_frames": "int64",
+        "trim_frame": "Int64",
+        "n_frames_after_trim": "Int64",
+        "n_padded": "Int64",
+        "speed_crossed": "boolean",
+        "yaw_deg": "Float64",
     }
     return pd.DataFrame(list(trims), columns=list(dtypes)).astype(dtypes)

@@ -50,7 +50,14 @@ rule filter:
     benchmark:
         f"{BENCHMARKS}/filter.tsv"
     params:
-        settings=settings("filter"),
+        # alignability is judged from the same reference frames that align_trim uses
+        settings=json.dumps(
+            {
+                **config["filter"],
+                "reference_frames": config["align_trim"]["reference_frames"],
+            },
+            sort_keys=True,
+        ),
     shell:
         "aepromp filter --samples {input.samples} --frames {input.frames}"
         " --missing-list '{input.missing}' --exclusions '{input.exclusions}'"

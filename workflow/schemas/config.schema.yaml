@@ -2,11 +2,12 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the aepromp pipeline (config/config.yaml, config/test.yaml, config/paper.yaml)
 type: object
 additionalProperties: false
-required: [data, synthetic, filter, align_trim, split, autoencoders]
+required: [data, synthetic, filter, align_trim, split, realism, autoencoders]
 $defs:
   action_id:
+    description: an NTU RGB-D 120 action id, A001..A120 (names in aepromp.actions)
     type: string
-    enum: [A001, A007, A023, A032, A038]
+    pattern: "^A(0[0-9][1-9]|0[1-9]0|1[01][0-9]|120)$"
   seed:
     type: integer
     minimum: 0
@@ -18,6 +19,11 @@ $defs:
     items: {$ref: "#/$defs/model_name"}
     minItems: 1
     uniqueItems: true
+  range:
+    type: array
+    items: {type: number, minimum: 0}
+    minItems: 2
+    maxItems: 2
   int_list:
     type: array
     items: {type: integer, minimum: 1}
@@ -78,25 +84,41 @@ properties:
       min_body_frames: {type: integer, minimum: 1, default: 15}
       max_flatness: {type: number, exclusiveMinimum: 0, default: 2.0}
       min_body_motion: {type: number, minimum: 0, default: 0.01}
-      throw_action:
-        description: The action whose samples must be right-handed overhead throws
-        $ref: "#/$defs/action_id"
-        default: A007
-      throw_min_right_peak:
-        description: Lowest allowed peak of the right wrist relative to the head, in head heights
+      action_rules:
+        description: >-
+          Per-action checks of the performed motion (aepromp.preprocess.ActionRule); actions
+          without an entry are not checked
+        type: object
+        default: {}
+        propertyNames: {$ref: "#/$defs/action_id"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          properties:
+            hand:
+              description: The wrist that must lead the motion (any - no handedness check)
+              type: string
+              enum: [right, left, any]
+              default: any
+            overhead:
+              description: The leading wrist must rise to the head (wrist_min_peak)
+              type: boolean
+              default: false
+      wrist_min_peak:
+        description: Overhead rules - lowest allowed peak of the leading wrist relative to the head, in head heights
         type: number
         default: -0.5
-      throw_min_peak_margin:
-        description: Right wrist peak must exceed the left's by this many head heights
+      wrist_min_peak_margin:
+        description: Handedness rules - the leading wrist's peak must exceed the other's by this many head heights
         type: number
         minimum: 0
         default: 0.5
-      throw_min_path_ratio:
-        description: Right wrist path length must be this many times the left's
+      wrist_min_path_ratio:
+        description: Handedness rules - the leading wrist's path must be this many times the other's
         type: number
         exclusiveMinimum: 0
         default: 1.2
-      throw_smooth_frames: {type: integer, minimum: 1, default: 5}
+      wrist_smooth_frames: {type: integer, minimum: 1, default: 5}
       fps: {type: number, exclusiveMinimum: 0, default: 30}
   align_trim:
     description: Alignment, idle trimming and fixed length (aepromp.preprocess.AlignTrimConfig)
@@ -205,6 +227,24 @@ properties:
             items: {type: string, enum: [rnn, lstm, lstm_vae]}
             minItems: 1
             uniqueItems: true
+  realism:
+    description: Kinect realism statistics of the data (aepromp.realism, results/tables/data_realism.parquet)
+    type: object
+    additionalProperties: false
+    required: [reference]
+    properties:
+      reference:
+        description: Reference range [low, high] of every statistic, measured on real NTU RGB-D files
+        type: object
+        additionalProperties: false
+        required: [bone_length_std_mm, bone_length_cv, jitter_mm, hand_jitter_mm, acceleration_m_s2, height_m]
+        properties:
+          bone_length_std_mm: {$ref: "#/$defs/range"}
+          bone_length_cv: {$ref: "#/$defs/range"}
+          jitter_mm: {$ref: "#/$defs/range"}
+          hand_jitter_mm: {$ref: "#/$defs/range"}
+          acceleration_m_s2: {$ref: "#/$defs/range"}
+          height_m: {$ref: "#/$defs/range"}
   figures:
     type: object
     additionalProperties: false
@@ -212,6 +252,13 @@ properties:
     properties:
       dpi: {type: integer, minimum: 30, maximum: 600, default: 150}
       poses_per_strip: {type: integer, minimum: 2, maximum: 30, default: 8}
+      actions:
+        description: >-
+          The action that each single-action figure shows (figure id -> action id); a figure
+          whose action is not among data.actions is left out of rule all
+        type: object
+        default: {}
+        additionalProperties: {$ref: "#/$defs/action_id"}
   threads:
     description: Threads per job of the parallel rules
     type: object
