@@ -30,7 +30,7 @@ filter:
 align_trim:
   seq_len: 50 # thesis section 4.1
   speed_threshold: 0.1 # m/s, mean joint speed that marks the end of the idle lead-in
-  smooth_frames: 3
+  smooth_frames: 7 # positions averaged before the idle-trim speed (Kinect noise)
   fps: 30
 
 split:
@@ -46,9 +46,9 @@ realism:
   reference:
     bone_length_std_mm: [8, 19] # per-bone length std over the sample, mean over the 24 bones
     bone_length_cv: [0.08, 0.15] # the same relative to the bone's mean length
-    jitter_mm: [0.5, 4.6] # distance to the centred 5-frame moving average, all joints
+    jitter_mm: [0.5, 4.6] # median distance to the centred 5-frame moving average, all joints
     hand_jitter_mm: [7, 18] # the same, the four hand joints (hands and hand tips)
-    acceleration_m_s2: [0.9, 7.5] # second difference x fps^2
+    acceleration_m_s2: [0.9, 7.5] # median norm of the second difference x fps^2
     height_m: [1.2, 1.4] # head minus mean of the two feet, standing performers
 
 figures:

@@ -27,7 +27,7 @@ filter:
 align_trim:
   seq_len: 50 # thesis section 4.1
   speed_threshold: 0.1 # m/s, mean joint speed that marks the end of the idle lead-in
-  smooth_frames: 3
+  smooth_frames: 7
   fps: 30
 
 split:

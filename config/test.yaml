@@ -25,7 +25,7 @@ filter:
 align_trim:
   seq_len: 50
   speed_threshold: 0.1
-  smooth_frames: 3
+  smooth_frames: 7
   fps: 30
 
 split:

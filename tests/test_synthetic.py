@@ -11,11 +11,16 @@ import pytest
 from aepromp import synthetic
 from aepromp.actions import THESIS_ACTIONS
 from aepromp.ntu import SampleName, SkeletonFormatError, read_skeleton
-from aepromp.skeleton import BONES, JOINT, NOT_TRACKED, TRACKED
+from aepromp.preprocess import AlignTrimConfig, smoothed_speed
+from aepromp.skeleton import BONES, JOINT, JOINT_NAMES, NOT_TRACKED, TRACKED
+from aepromp.synthetic import sensor
+from aepromp.synthetic.performers import HEIGHT_RANGE
 
 SEED = 11
 ACTION_IDS = list(THESIS_ACTIONS)
 SMALL = dict(n_performers=3, n_replications=1, cameras=(1, 2), keep_fraction=1.0)
+#: Positions smoothed over this many frames before the idle-trim speed (align_trim.smooth_frames).
+TRIM_SMOOTH_FRAMES = AlignTrimConfig().smooth_frames
 
 
 def sample(performer: int, action: str, camera: int = 2, replication: int = 1) -> SampleName:
@@ -88,28 +93,75 @@ def test_bone_lengths_are_constant_and_per_performer() -> None:
     assert not np.allclose(other, synthetic.performer_bone_lengths(1, seed=SEED))
 
 
-def test_noisy_bone_lengths_of_tracked_joints_stay_close() -> None:
-    name = sample(4, "A023")
-    skeleton, _ = synthetic.generate_sample(name, seed=SEED, fault_rate=0.0)
-    body = skeleton.bodies[0]
-    expected = synthetic.performer_bone_lengths(name.performer, seed=SEED)
-    lengths = bone_lengths(body.joints)
-    for bone, (parent, child) in enumerate(BONES):
-        tracked = (body.tracking[:, parent] == TRACKED) & (body.tracking[:, child] == TRACKED)
-        assert tracked.mean() > 0.5
-        assert abs(np.median(lengths[tracked, bone]) - expected[bone]) < 0.01
-        assert lengths[tracked, bone].std() < 0.01
+def test_noisy_bone_lengths_of_tracked_joints_scatter_about_the_performers() -> None:
+    """The Kinect places every joint on its own: tracked bones are not rigid (a std of a few mm
+    to a few cm, as in real NTU RGB-D files) but stay about the performer's length."""
+    for action in ACTION_IDS:
+        name = sample(4, action)
+        skeleton, _ = synthetic.generate_sample(name, seed=SEED, fault_rate=0.0)
+        body = skeleton.bodies[0]
+        expected = synthetic.performer_bone_lengths(name.performer, seed=SEED)
+        lengths = bone_lengths(body.joints)
+        stds = []
+        for bone, (parent, child) in enumerate(BONES):
+            tracked = (body.tracking[:, parent] == TRACKED) & (body.tracking[:, child] == TRACKED)
+            assert tracked.mean() > 0.5
+            assert abs(np.median(lengths[tracked, bone]) - expected[bone]) < 0.05
+            stds.append(lengths[tracked, bone].std())
+        assert 0.001 < min(stds) and max(stds) < 0.05
+        assert np.mean(stds) > 0.005  # the exact (FK) bones are rigid
 
 
 def test_performer_heights_and_anthropometrics() -> None:
     heights = [synthetic.make_performer(p, seed=SEED).height for p in range(1, 41)]
-    assert min(heights) >= 1.5 and max(heights) <= 1.95
-    assert max(heights) - min(heights) > 0.25
+    assert HEIGHT_RANGE[0] <= min(heights) and max(heights) <= HEIGHT_RANGE[1]
+    assert max(heights) - min(heights) > 0.2
     spine_to_head = [
         synthetic.performer_bone_lengths(p, seed=SEED)[:4].sum() / h
         for p, h in enumerate(heights, start=1)
     ]
     assert np.std(spine_to_head) > 0.0  # proportions differ, not only the scale
+
+
+def test_the_kinect_skeleton_is_smaller_than_the_performer() -> None:
+    """Kinect joints sit inside the body: head to feet is about 0.76 of the stature."""
+    feet = [JOINT["foot_left"], JOINT["foot_right"]]
+    for name in performances("A038", count=10, sitting=False):
+        joints = synthetic.clean_joints(name, seed=SEED)[0]
+        head_to_feet = np.linalg.norm(joints[JOINT["head"]] - joints[feet].mean(axis=0))
+        stature = synthetic.make_performer(name.performer, seed=SEED).height
+        assert 0.72 < head_to_feet / stature < 0.8
+
+
+def test_sensor_noise_is_worst_at_the_hands_and_grows_with_depth() -> None:
+    """White joint noise: hand tips noisier than hands, hands than the torso; twice as far
+    from the camera, twice as large."""
+    near, far = np.full((4000, 25, 3), 2.0), np.full((4000, 25, 3), 4.0)
+    std_near = sensor.white_noise(np.random.default_rng(0), near).std(axis=0)
+    std_far = sensor.white_noise(np.random.default_rng(0), far).std(axis=0)
+    np.testing.assert_allclose(std_far, 2.0 * std_near)
+    tip, hand, torso = (
+        std_near[JOINT[name], 0] for name in ("hand_tip_left", "hand_left", "spine_mid")
+    )
+    assert tip > hand > 5 * torso
+    assert (std_near[:, 2] > std_near[:, 0]).all()  # depth is the noisiest axis
+
+
+def test_hand_flips_are_short_jumps_of_one_hands_joints() -> None:
+    flips = sensor.hand_flips(np.random.default_rng(1), 3000)
+    moved = np.abs(flips).sum(axis=(0, 2)) > 0
+    hand_joints = {
+        f"{name}_{side}" for name in sensor.HAND_FLIP_JOINTS for side in ("left", "right")
+    }
+    assert {JOINT_NAMES[j] for j in np.flatnonzero(moved)} == hand_joints
+    jump = np.linalg.norm(flips[:, JOINT["hand_left"]], axis=1)
+    assert np.allclose(flips[:, JOINT["hand_left"]], flips[:, JOINT["thumb_left"]])
+    starts = np.flatnonzero(np.diff((jump > 0).astype(int)) == 1)
+    per_second = len(starts) / (3000 / synthetic.FPS)
+    assert 0.5 * sensor.HAND_FLIP_RATE < per_second < 1.5 * sensor.HAND_FLIP_RATE
+    assert jump.max() < 2 * sensor.HAND_FLIP_SIZE[1]  # overlapping flips at most add up
+    displaced = sensor.HAND_FLIP_RATE * np.mean(sensor.HAND_FLIP_FRAMES) / synthetic.FPS
+    assert 0.5 * displaced < (jump > 0).mean() < 1.5 * displaced  # about 8 % of the frames
 
 
 def test_all_cameras_see_the_same_performance() -> None:
@@ -177,26 +229,27 @@ def test_sitting_performers_have_a_lower_pelvis() -> None:
         floor = joints[:, [JOINT["foot_left"], JOINT["foot_right"]], 1].min(axis=1)
         return float(np.median(joints[:, JOINT["spine_base"], 1] - floor))
 
-    sitting = [pelvis_height(n) for n in performances("A023", count=2, sitting=True)]
-    standing = [pelvis_height(n) for n in performances("A023", count=2, sitting=False)]
-    assert max(sitting) < 0.6 < 0.8 < min(standing)
+    sitting = [pelvis_height(n) for n in performances("A023", count=5, sitting=True)]
+    standing = [pelvis_height(n) for n in performances("A023", count=5, sitting=False)]
+    assert max(sitting) < 0.5 < 0.62 < min(standing)
 
 
 def test_idle_lead_in_is_still_and_the_action_onset_is_fast() -> None:
-    """Measured on the noisy file data of 15 samples: the idle lead-in's mean joint speed is
-    about 0.02 m/s (at most about 0.045), the peak 25-joint mean speed in the first second
-    of the action at least about 0.2 m/s (median about 0.55)."""
+    """As the idle trim sees the noisy file data of 15 samples (the 25-joint mean speed of
+    the positions smoothed over TRIM_SMOOTH_FRAMES frames): the idle lead-in moves at about
+    0.04 m/s (at most about 0.065), the peak in the first second of the action is at least
+    about 0.22 m/s (median about 0.4), on either side of the 0.1 m/s threshold."""
     idle_speeds = []
     for action in ACTION_IDS:
         for name in performances(action):
             skeleton, row = synthetic.generate_sample(name, seed=SEED, fault_rate=0.0)
-            speed = mean_speed(skeleton.bodies[0].joints)
+            speed = smoothed_speed(skeleton.bodies[0].joints, synthetic.FPS, TRIM_SMOOTH_FRAMES)
             start = row["idle_frames"]
             assert 5 <= start <= 40
             idle_speeds.append(speed[: start - 1].mean())
-            assert idle_speeds[-1] < 0.05
+            assert idle_speeds[-1] < 0.08
             assert speed[start : start + 30].max() > 0.15
-    assert np.mean(idle_speeds) < 0.035
+    assert np.mean(idle_speeds) < 0.05
 
 
 # ---------------------------------------------------------------- files
@@ -210,7 +263,7 @@ def test_files_read_back_with_the_manifest(dataset: tuple[Path, pd.DataFrame]) -
     assert sorted(p.stem for p in out.glob("*.skeleton")) == sorted(manifest["sample_id"])
     assert (manifest["setup"] == 1 + (manifest["performer"] - 1) % 17).all()
     for row in manifest.itertuples():
-        assert 1.5 <= row.performer_height <= 1.95
+        assert HEIGHT_RANGE[0] <= row.performer_height <= HEIGHT_RANGE[1]
         assert 60 <= row.n_frames <= 150
         path = out / f"{row.sample_id}.skeleton"
         data = path.read_bytes()

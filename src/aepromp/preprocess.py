@@ -152,7 +152,8 @@ class AlignTrimConfig:
     ``seq_len``: frames per output sequence (thesis: 50).
     ``speed_threshold``: m/s; trimming starts at the first frame where the smoothed mean
         joint speed (mean over the 25 joints) exceeds it.
-    ``smooth_frames``: width of the centred moving average applied to that speed.
+    ``smooth_frames``: width of the centred moving average applied to the joint positions
+        before their speed is taken (:func:`smoothed_speed`).
     ``reference_frames``: the alignment reference pose is the mean of this many first
         frames of the untrimmed sample.
     ``fps``: frame rate of the recordings (Kinect v2: 30).
@@ -160,7 +161,7 @@ class AlignTrimConfig:
 
     seq_len: int = 50
     speed_threshold: float = 0.1
-    smooth_frames: int = 3
+    smooth_frames: int = 7
     reference_frames: int = 5
     fps: float = 30.0
 
@@ -525,15 +526,19 @@ def yaw_degrees(rotation: np.ndarray) -> float:
 # ---------------------------------------------------------------- trimming and length
 
 
-def smoothed_speed(joints: np.ndarray, fps: float = 30.0, smooth_frames: int = 3) -> np.ndarray:
-    """Mean over the 25 joints of the joint speed (m/s) between consecutive frames.
+def smoothed_speed(joints: np.ndarray, fps: float = 30.0, smooth_frames: int = 7) -> np.ndarray:
+    """Mean over the 25 joints of the speed (m/s) of the smoothed joint positions.
 
-    Shape (n - 1,): element t is the motion from frame t to t + 1, smoothed by a centred
-    ``smooth_frames`` moving average.
+    Shape (n - 1,): element t is the motion from frame t to t + 1 of the positions smoothed
+    by a centred ``smooth_frames`` moving average. Smoothing the positions before
+    differencing averages the sensor's frame-to-frame noise out of the velocity (its speed
+    falls about ``smooth_frames``-fold), whereas smoothing the speeds would keep its size:
+    with Kinect v2 noise (several mm per frame at the hands) the mean joint speed of a
+    performer standing still would exceed a 0.1 m/s threshold.
     """
     joints = _check_joints(joints)
-    speed = np.linalg.norm(np.diff(joints, axis=0), axis=2).mean(axis=1) * fps
-    return _moving_average(speed, smooth_frames)
+    smoothed = _moving_average(joints, smooth_frames)
+    return np.linalg.norm(np.diff(smoothed, axis=0), axis=2).mean(axis=1) * fps
 
 
 def idle_onset(joints: np.ndarray, cfg: AlignTrimConfig) -> int | None:

@@ -127,7 +127,7 @@ properties:
     properties:
       seq_len: {type: integer, minimum: 2, maximum: 1000, default: 50}
       speed_threshold: {type: number, exclusiveMinimum: 0, default: 0.1}
-      smooth_frames: {type: integer, minimum: 1, default: 3}
+      smooth_frames: {type: integer, minimum: 1, default: 7}
       reference_frames:
         description: First frames averaged for the alignment reference pose
         type: integer
