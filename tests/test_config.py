@@ -6,21 +6,15 @@ import copy
 from pathlib import Path
 
 import pytest
-import yaml
-from snakemake.utils import update_config
 
 from aepromp.config import ConfigError, load_schema, validate_config
+from shipped import shipped_config
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
 
 
-def load(name: str) -> dict:
-    """A shipped config as the pipeline sees it: ``--configfile`` values merged over
-    config/config.yaml, the Snakefile's ``configfile``."""
-    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    update_config(config, yaml.safe_load((ROOT / "config" / name).read_text()))
-    return config
+load = shipped_config
 
 
 @pytest.fixture(autouse=True)
@@ -82,6 +76,11 @@ def errors_of(config: dict) -> str:
         (
             lambda c: c["figures"]["actions"].update(fig4_6="salute"),
             "config key 'figures.actions.fig4_6': 'salute' is not allowed; expected an NTU",
+        ),
+        (
+            lambda c: c["figures"]["actions"].update(fig4_2="A001"),
+            "config key 'figures.actions': unknown figure(s) fig4_2; expected single-action"
+            " figures out of fig4_6, figA_2, figA_3",
         ),
         (
             lambda c: c["realism"]["reference"].update(jitter_mm=[1]),

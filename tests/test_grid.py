@@ -7,18 +7,17 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-import yaml
 
 from aepromp.config import load_schema, validate_config
 from aepromp.grid import RUN_PARAMS, experiment_runs, unique_runs
+from shipped import shipped_config
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def autoencoders(name: str) -> dict:
-    config = yaml.safe_load((ROOT / "config" / name).read_text())
     schema = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
-    return validate_config(config, schema)["autoencoders"]
+    return validate_config(shipped_config(name), schema)["autoencoders"]
 
 
 @pytest.fixture(autouse=True)

@@ -16,10 +16,13 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from snakemake.utils import Paramspace, update_config
 
-from aepromp import ntu
+from aepromp import ntu, synthetic
+from aepromp.figures import FIGURES, figure_file, wanted_figures
 from aepromp.grid import RUN_PARAMS, unique_runs
 from aepromp.tables import COORD_COLUMNS, read_provenance
+from shipped import shipped_config
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA_TABLES = [
@@ -31,21 +34,9 @@ DATA_TABLES = [
     "results/data/trims.parquet",
     "results/data/split.parquet",
     "results/tables/filter_summary.parquet",
+    "results/tables/data_realism.parquet",
 ]
 AE_GRID = "results/tables/ae_grid.parquet"
-FIGURES = [
-    "results/figures/filter_summary.png",
-    "results/figures/figA_1_skeleton_samples.png",
-    "results/figures/fig4_2_ae_latent_hidden.png",
-    "results/figures/fig4_3_ae_batch_seq.png",
-    "results/figures/fig4_4_kl_lstm_vae.png",
-    "results/figures/fig4_5_kl_lstm_vae_linear.png",
-    "results/figures/fig4_6_latent2d_salute.png",
-    "results/figures/figA_2_latent2d_throw.png",
-    "results/figures/figA_3_latent2d_hand_waving.png",
-    "results/figures/fig_init_state_first_frames.png",
-    "results/figures/fig_ae_main_seeds.png",
-]
 
 
 def copy_workflow(dest: Path) -> Path:
@@ -77,9 +68,15 @@ def test_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return workdir
 
 
-def test_builds_every_table_and_figure(test_run: Path) -> None:
-    for name in [*DATA_TABLES, AE_GRID, *FIGURES]:
+def test_builds_every_table_and_every_registered_figure_with_its_caption(test_run: Path) -> None:
+    for name in [*DATA_TABLES, AE_GRID]:
         assert (test_run / name).stat().st_size > 0, name
+    names = wanted_figures(shipped_config("test.yaml"))
+    assert len(names) == len(FIGURES), "the test config shows every registered figure"
+    for name in names:
+        assert (test_run / f"results/figures/{name}.png").stat().st_size > 0, name
+        caption = (test_run / f"results/figures/{name}.rst").read_text()
+        assert len(caption) > 100 and "{" not in caption and "}" not in caption, name
 
 
 def test_ae_grid_holds_every_run(test_run: Path) -> None:
@@ -151,38 +148,84 @@ def test_bad_config_stops_before_any_job(tmp_path: Path) -> None:
     assert not (workdir / "results").exists()
 
 
+#: NTU RGB-D 120 actions outside the thesis' five, for the real-data test.
+OTHER_ACTIONS = {"A003": "A023", "A058": "A032"}  # real action: synthetic motion standing in
+#: Two bodyIDs that are equal as float64 (2**56 + 1 and 2**56 + 2 round alike).
+BODY_IDS = (72057594037927937, 72057594037927938)
+
+
 def write_real_format_files(directory: Path) -> list[str]:
-    """A few NTU-format files as the release has them: CRLF, multi-body, int64 body IDs."""
+    """NTU-format files of two actions outside the thesis' five, as the release has them:
+    CRLF, written by the writer, with a second, motionless person whose int64 bodyID
+    collides with the performer's as a float; the motion is a synthetic performance of
+    another action."""
     directory.mkdir()
-    rng = np.random.default_rng(0)
     names = []
-    base = 72057594037944730
-    for k, action in enumerate(["A001", "A007", "A023", "A032", "A038"] * 2):
-        name = f"S001C00{1 + k % 3}P00{1 + k % 4}R001{action}"
-        bodies = []
-        for j, body_id in enumerate((base + k, base + k + 1)[: 1 + k % 2]):
-            n = 60
-            t = np.linspace(0, 1, n)[:, None, None]
-            pose = rng.normal(0, 0.2, (1, 25, 3)) * np.array([1, 3, 0.2]) + [0.5 * j, 0, 3]
-            joints = pose + 0.3 * np.sin(4 * t) * (np.arange(25) % 3 == 0)[None, :, None]
-            bodies.append(ntu.Body(body_id, np.arange(n), joints, np.full((n, 25), 2, np.int8)))
-        ntu.write_skeleton(directory / f"{name}.skeleton", ntu.SkeletonFile(60, bodies))
-        names.append(name)
+    for action, stand_in in OTHER_ACTIONS.items():
+        for performer in range(1, 6):
+            motion = ntu.SampleName(
+                synthetic.setup_of(performer), 1, performer, 1, int(stand_in[1:])
+            )
+            skeleton, _ = synthetic.generate_sample(motion, seed=3, fault_rate=0.0)
+            performer_body = skeleton.bodies[0]
+            still = synthetic.generate_sample(
+                ntu.SampleName(motion.setup, 2, performer, 1, 38), seed=3, fault_rate=0.0
+            )[0].bodies[0]
+            n = len(performer_body.frames)
+            bodies = [
+                ntu.Body(BODY_IDS[0], performer_body.frames, performer_body.joints,
+                         performer_body.tracking),
+                ntu.Body(BODY_IDS[1], np.arange(n), np.repeat(still.joints[:1], n, axis=0)
+                         + [1.2, 0, 0.5], np.repeat(still.tracking[:1], n, axis=0)),
+            ]  # fmt: skip
+            name = ntu.SampleName(motion.setup, 1, performer, 1, int(action[1:]))
+            ntu.write_skeleton(
+                directory / f"{name}.skeleton", ntu.SkeletonFile(len(performer_body.frames), bodies)
+            )
+            names.append(str(name))
     return names
 
 
-def test_real_data_source_runs_the_same_stages(tmp_path: Path) -> None:
+def test_real_data_of_other_actions_runs_through_the_pipeline(tmp_path: Path) -> None:
+    """Real-format files of A003 and A058 (no thesis action): ingest, filter, align_trim,
+    split, the realism table, one autoencoder; figures of unconfigured actions say so."""
+    assert BODY_IDS[0] != BODY_IDS[1] and float(BODY_IDS[0]) == float(BODY_IDS[1])
     workdir = copy_workflow(tmp_path / "wf")
     names = write_real_format_files(tmp_path / "ntu")
-    raw = (tmp_path / "ntu" / f"{names[1]}.skeleton").read_bytes()
-    assert b"\r\n" in raw and b"72057594037944731" in raw
+    raw = (tmp_path / "ntu" / f"{names[0]}.skeleton").read_bytes()
+    assert b"\r\n" in raw and str(BODY_IDS[1]).encode() in raw
     config = yaml.safe_load((workdir / "config/test.yaml").read_text())
-    config["data"].update(source="ntu", ntu_dir=str(tmp_path / "ntu"))
-    config["split"].update(train_performers=[1, 2, 3, 4], n_promp_demos=2)
+    config["data"].update(source="ntu", ntu_dir=str(tmp_path / "ntu"), actions=list(OTHER_ACTIONS))
+    config["split"].update(train_performers=[1, 2, 3], n_promp_demos=2)
+    config["autoencoders"].update(epochs=1, models=["linear"], seeds=[0])
     (workdir / "config/ntu.yaml").write_text(yaml.safe_dump(config))
-    run_ok(workdir, "--configfile=config/ntu.yaml", "results/data/trajectories.parquet")
+    merged = shipped_config("test.yaml")
+    update_config(merged, config)
+    runs = unique_runs(merged["autoencoders"])
+    main = {**config["autoencoders"]["main"], "model": "linear", "seed": 0}
+    row = int(runs.index[(runs[list(main)] == pd.Series(main)).all(axis=1)][0])
+    model = f"results/ae/{list(Paramspace(runs).instance_patterns)[row]}/model.pt"
+    placeholder = f"results/figures/{figure_file(FIGURES['fig4_6'], merged)}.png"
+    run_ok(workdir, "--configfile=config/ntu.yaml", "results/data/split.parquet",
+           "results/tables/data_realism.parquet", "results/figures/figA_1_skeleton_samples.png",
+           model, placeholder)  # fmt: skip
     samples = pd.read_parquet(workdir / "results/data/samples.parquet")
     assert sorted(samples["sample_id"]) == sorted(names)
-    assert (samples["source"] == "ntu").all()
-    assert samples.set_index("sample_id").loc[names[1], "n_bodies"] == 2
+    assert (samples["source"] == "ntu").all() and (samples["n_bodies"] == 2).all()
+    assert set(samples["action_name"]) == {"brushing teeth", "handshaking"}
+    report = pd.read_parquet(workdir / "results/data/filter_report.parquet")
+    assert (report["status"] == "kept").all(), report[["sample_id", "status", "detail"]]
+    assert set(report["main_body_id"]) == {BODY_IDS[0]}
+    dropped = pd.read_parquet(workdir / "results/data/dropped_bodies.parquet")
+    pairs = set(zip(dropped["body_id"], dropped["reason"], strict=True))
+    assert pairs == {(BODY_IDS[1], "too_static")}
+    assert len(dropped) == len(names)
+    split = pd.read_parquet(workdir / "results/data/split.parquet")
+    assert split.groupby("action")["promp_demo"].sum().to_dict() == {"A003": 2, "A058": 2}
+    realism = pd.read_parquet(workdir / "results/tables/data_realism.parquet")
+    assert set(realism["source"]) == {"ntu"} and set(realism["action"]) == set(OTHER_ACTIONS)
+    assert (workdir / model).stat().st_size > 0
+    caption = (workdir / placeholder).with_suffix(".rst").read_text()
+    assert "A038, which is not among data.actions (A003, A058)" in caption
     assert not (workdir / "resources").exists(), "real data must not trigger synthesize"
+    assert Path(placeholder).stem not in wanted_figures(merged), "left out of rule all"

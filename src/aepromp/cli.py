@@ -14,14 +14,11 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from . import tables
 
 log = logging.getLogger("aepromp")
-#: Actions of the 2D latent pictures: salute (fig. 4.6), throw (A.2), hand waving (A.3).
-LATENT2D_ACTIONS = ("A038", "A007", "A023")
 MISSING_LIST = "samples_with_missing_skeletons.txt"
 MANIFEST = "manifest.parquet"
 COMMANDS: dict[str, Callable[[argparse.Namespace], None]] = {}
@@ -112,44 +109,27 @@ def _split(args: argparse.Namespace) -> None:
     from .split import split_samples
 
     report = tables.read_table(args.report)
-    kept = report[report["status"] == "kept"]
+    trims = tables.read_table(args.trims, columns=["sample_id", "status", "detail"])
+    unaligned = trims[trims["status"] != "aligned"]
+    for sample_id, status, detail in unaligned.itertuples(index=False):
+        log.warning("split: %s left out, align_trim found it %s: %s", sample_id, status, detail)
+    usable = set(trims.loc[trims["status"] == "aligned", "sample_id"])
+    kept = report[(report["status"] == "kept") & report["sample_id"].isin(usable)]
     split = split_samples(kept, **args.settings)
     tables.write_table(split, args.out, step="split", settings=args.settings)
     counts = split.groupby("split").size().to_dict()
     log.info("split: %s; %d ProMP demonstrations", counts, int(split["promp_demo"].sum()))
 
 
-@command("plot-filter-summary")
-def _plot_filter_summary(args: argparse.Namespace) -> None:
-    from .plots import save_figure
-    from .plots.data import filter_summary_figure
-
-    save_figure(filter_summary_figure(tables.read_table(args.summary)), args.out, args.dpi)
-
-
-@command("plot-fig-a1")
-def _plot_fig_a1(args: argparse.Namespace) -> None:
-    from .plots import save_figure
-    from .plots.data import skeleton_strips_figure
-
-    split = tables.read_table(args.split)
-    ids, tensor = tables.trajectory_tensor(tables.read_table(args.trajectories))
-    index = {sample_id: i for i, sample_id in enumerate(ids)}
-    strips = {}
-    for action, group in split[split["promp_demo"]].groupby("action", sort=True):
-        sample_id = sorted(group["sample_id"])[0]
-        strips[str(action)] = tensor[index[sample_id]].reshape(tensor.shape[1], -1, 3)
-    save_figure(skeleton_strips_figure(strips, args.poses), args.out, args.dpi)
-
-
 @command("train-ae")
 def _train_ae(args: argparse.Namespace) -> None:
     from .grid import RUN_DTYPES
     from .models import AEConfig, save_model
+    from .split import split_tensors
     from .train import TrainConfig, train_autoencoder
 
     run = pd.DataFrame([args.run]).astype(RUN_DTYPES).iloc[0].to_dict()
-    train, test = _split_tensors(args.trajectories, args.split)
+    train, test = split_tensors(tables.read_table(args.trajectories), tables.read_table(args.split))
     model_cfg = AEConfig(
         model=run["model"], latent=run["latent"], hidden=run["hidden"],
         init_state=run["init_state"],
@@ -170,14 +150,6 @@ def _train_ae(args: argparse.Namespace) -> None:
     log.info("done in %.1f s", result.seconds)
 
 
-def _split_tensors(trajectories: str, split: str) -> tuple[np.ndarray, np.ndarray]:
-    """The (train, test) trajectory tensors of the cross-subject split."""
-    ids, tensor = tables.trajectory_tensor(tables.read_table(trajectories))
-    split_of = tables.read_table(split).set_index("sample_id")["split"]
-    labels = split_of.reindex(ids).to_numpy()
-    return tensor[labels == "train"], tensor[labels == "test"]
-
-
 @command("gather-ae")
 def _gather_ae(args: argparse.Namespace) -> None:
     from .grid import experiment_runs
@@ -191,60 +163,44 @@ def _gather_ae(args: argparse.Namespace) -> None:
 
 @command("encode-latent2d")
 def _encode_latent2d(args: argparse.Namespace) -> None:
-    import torch
-
-    from .actions import ACTION_NAMES
+    from .latent import latent2d_table
     from .models import load_model
 
     ids, tensor = tables.trajectory_tensor(tables.read_table(args.trajectories))
-    split = tables.read_table(args.split).set_index("sample_id").reindex(ids)
     models = [load_model(Path(path).parent) for path in args.models]
-    names = [model.config.model for model in models]
-    if len(set(names)) != len(names):
-        raise ValueError(f"expected one latent-2 model per architecture, got {sorted(names)}")
-    parts = []
-    for action in LATENT2D_ACTIONS:
-        chosen = split.index[(split["split"] == "test") & (split["action"] == action)]
-        chosen = sorted(chosen)[: args.n_trajectories]
-        index = [ids.index(sample_id) for sample_id in chosen]
-        for model in models:
-            with torch.no_grad():
-                z = model.encode(torch.as_tensor(tensor[index])).numpy()
-            n, n_frames, _ = z.shape
-            parts.append(pd.DataFrame({
-                "model": model.config.model, "action": action, "action_name": ACTION_NAMES[action],
-                "sample_id": np.repeat(chosen, n_frames), "frame": np.tile(np.arange(n_frames), n),
-                "z0": z[..., 0].ravel(), "z1": z[..., 1].ravel(),
-            }))  # fmt: skip
-    tables.write_table(pd.concat(parts, ignore_index=True), args.out, step="encode_latent2d")
+    latent = latent2d_table(
+        models, ids, tensor, tables.read_table(args.split), args.actions, args.n_trajectories
+    )
+    tables.write_table(latent, args.out, step="encode_latent2d", actions=args.actions)
 
 
-@command("plot-ae")
-def _plot_ae(args: argparse.Namespace) -> None:
-    from .grid import RUN_PARAMS
-    from .plots import autoencoders as figs
+@command("data-realism")
+def _data_realism(args: argparse.Namespace) -> None:
+    from .realism import realism_table
+
+    table = realism_table(
+        tables.read_table(args.kept), tables.read_table(args.report), args.reference, args.fps
+    )
+    tables.write_table(table, args.out, step="data_realism", reference=args.reference)
+
+
+@command("plot")
+def _plot(args: argparse.Namespace) -> None:
+    from .figures import draw_figure, read_tables
     from .plots import save_figure
 
-    experiment, draw = {
-        "fig4_2": ("latent_hidden", figs.fig4_2_latent_hidden),
-        "fig4_3": ("batch_seq", figs.fig4_3_batch_seq),
-        "fig4_4": ("kl", figs.fig4_4_kl),
-        "fig4_5": ("kl", figs.fig4_5_kl),
-        "fig_init_state": ("init_state", figs.fig_init_state),
-        "fig_ae_seeds": ("main", figs.fig_main_seeds),
-    }[args.figure]
-    runs = tables.read_table(args.runs)
-    wanted = runs.loc[runs["experiment"] == experiment, list(RUN_PARAMS)]
-    rows = tables.read_table(args.grid).merge(wanted, on=list(RUN_PARAMS))
-    save_figure(draw(rows), args.out, args.dpi)
+    figure, caption = draw_figure(args.figure, read_tables(dict(args.tables)), args.settings)
+    save_figure(figure, args.out, args.dpi)
+    Path(args.caption).write_text(caption + "\n", encoding="utf-8")
+    log.info("%s: %s", args.figure, caption)
 
 
-@command("plot-latent2d")
-def _plot_latent2d(args: argparse.Namespace) -> None:
-    from .plots import save_figure
-    from .plots.autoencoders import fig_latent2d
-
-    save_figure(fig_latent2d(tables.read_table(args.latent), args.action), args.out, args.dpi)
+def table_argument(text: str) -> tuple[str, str]:
+    """Parse ``NAME=PATH`` (a table given to ``aepromp plot``)."""
+    name, sep, path = text.partition("=")
+    if not sep or not name or not path:
+        raise argparse.ArgumentTypeError(f"expected NAME=PATH, got {text!r}")
+    return name, path
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -286,20 +242,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("split", help="cross-subject split and ProMP demonstrations")
     p.add_argument("--report", required=True, help="filter report (kept samples are split)")
+    p.add_argument("--trims", required=True, help="trims.parquet (only aligned samples)")
     p.add_argument("--settings", type=settings, default={}, help="JSON: split config")
     p.add_argument("--out", required=True)
-
-    p = sub.add_parser("plot-filter-summary", help="figure: samples per action and status")
-    p.add_argument("--summary", required=True)
-    p.add_argument("--out", required=True)
-    p.add_argument("--dpi", type=int, default=150)
-
-    p = sub.add_parser("plot-fig-a1", help="thesis figure A.1: skeleton strips per action")
-    p.add_argument("--trajectories", required=True)
-    p.add_argument("--split", required=True)
-    p.add_argument("--out", required=True)
-    p.add_argument("--poses", type=int, default=8)
-    p.add_argument("--dpi", type=int, default=150)
 
     p = sub.add_parser("train-ae", help="train and evaluate one autoencoder run")
     p.add_argument("--trajectories", required=True)
@@ -319,22 +264,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("models", nargs="+", help="model.pt of the latent-2 runs")
     p.add_argument("--trajectories", required=True)
     p.add_argument("--split", required=True)
+    p.add_argument("--actions", nargs="*", default=[], help="action ids to encode")
     p.add_argument("--n-trajectories", type=int, default=30, help="test trajectories per action")
     p.add_argument("--out", required=True)
 
-    p = sub.add_parser("plot-ae", help="figures of the autoencoder grid")
-    p.add_argument("--figure", required=True,
-                   choices=["fig4_2", "fig4_3", "fig4_4", "fig4_5", "fig_init_state",
-                            "fig_ae_seeds"])  # fmt: skip
-    p.add_argument("--grid", required=True)
-    p.add_argument("--runs", required=True)
-    p.add_argument("--out", required=True)
-    p.add_argument("--dpi", type=int, default=150)
+    p = sub.add_parser("data-realism", help="Kinect realism statistics per sample")
+    p.add_argument("--kept", required=True, help="kept.parquet (main bodies)")
+    p.add_argument("--report", required=True, help="filter_report.parquet (action, source)")
+    p.add_argument("--reference", type=settings, required=True,
+                   help="JSON: realism.reference (metric -> [low, high])")  # fmt: skip
+    p.add_argument("--fps", type=float, default=30.0)
+    p.add_argument("--out", required=True, help="output: data_realism.parquet")
 
-    p = sub.add_parser("plot-latent2d", help="2D latent trajectories of one action")
-    p.add_argument("--latent", required=True)
-    p.add_argument("--action", required=True, choices=list(LATENT2D_ACTIONS))
-    p.add_argument("--out", required=True)
+    from .figures import FIGURES
+
+    p = sub.add_parser("plot", help="draw one figure of the registry and write its caption")
+    p.add_argument("figure", choices=list(FIGURES), help="figure id (aepromp.figures)")
+    p.add_argument("tables", nargs="+", type=table_argument, metavar="NAME=PATH",
+                   help="the tables the figure reads")  # fmt: skip
+    p.add_argument("--settings", type=settings, default={}, help="JSON: its config values")
+    p.add_argument("--out", required=True, help="output: the figure (.png)")
+    p.add_argument("--caption", required=True, help="output: its caption (.rst)")
     p.add_argument("--dpi", type=int, default=150)
     return parser
 

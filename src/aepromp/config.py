@@ -29,13 +29,15 @@ def validate_config(config: dict[str, Any], schema: Mapping[str, Any]) -> dict[s
     """Fill schema defaults into ``config`` (in place) and validate it.
 
     Raises :class:`ConfigError` listing every violation, one per line, each with its key.
-    Also checks what a schema cannot: the real-data directory must exist, and the
-    synthetic source can only generate the actions it has scripts for.
+    Also checks what a schema cannot: the real-data directory must exist, the synthetic
+    source can only generate the actions it has scripts for, and ``figures.actions``
+    names single-action figures of the registry (:mod:`aepromp.figures`).
     """
     _fill_defaults(config, schema)
     validator = jsonschema.Draft202012Validator(schema)
     problems = sorted(_describe(error) for error in validator.iter_errors(config))
     problems += _check_paths(config) + _check_synthetic_actions(config)
+    problems += _check_figure_actions(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
     return config
@@ -134,4 +136,17 @@ def _check_synthetic_actions(config: Mapping[str, Any]) -> list[str]:
         f"config key 'data.actions': {', '.join(map(str, unscripted))} cannot be synthesized;"
         f" with data.source: synthetic expected actions out of {', '.join(THESIS_ACTIONS)}"
         " (the generator's scripts), or set data.source: ntu for real files of any action"
+    ]
+
+
+def _check_figure_actions(config: Mapping[str, Any]) -> list[str]:
+    from .figures import FIGURES
+
+    allowed = sorted(key for key, spec in FIGURES.items() if spec.single_action)
+    unknown = sorted(set(config.get("figures", {}).get("actions", {})) - set(allowed))
+    if not unknown:
+        return []
+    return [
+        f"config key 'figures.actions': unknown figure(s) {', '.join(unknown)}; expected"
+        f" single-action figures out of {', '.join(allowed)}"
     ]

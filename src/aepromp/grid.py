@@ -24,7 +24,6 @@ RUN_DTYPES = {
     "model": "string", "latent": "int64", "hidden": "int64", "batch_size": "int64",
     "seq_len": "int64", "kl_factor": "float64", "init_state": "string", "seed": "int64",
 }  # fmt: skip
-EXPERIMENTS = ("main", "latent_hidden", "batch_seq", "kl", "latent2d", "init_state")
 
 
 def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
@@ -62,3 +61,16 @@ def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
     """The training runs to execute: :func:`experiment_runs` without repeats, sorted."""
     runs = experiment_runs(cfg)[list(RUN_PARAMS)].drop_duplicates()
     return runs.sort_values(list(RUN_PARAMS), kind="stable").reset_index(drop=True)
+
+
+def experiment_rows(grid: pd.DataFrame, runs: pd.DataFrame, experiment: str) -> pd.DataFrame:
+    """The rows of ``grid`` (e.g. ``ae_grid``) of the runs that ``experiment`` uses.
+
+    ``runs`` is the table of :func:`experiment_runs` (``ae_runs.parquet``); ValueError if
+    the experiment has no runs there.
+    """
+    wanted = runs.loc[runs["experiment"] == experiment, list(RUN_PARAMS)]
+    if wanted.empty:
+        present = sorted(runs["experiment"].dropna().unique())
+        raise ValueError(f"no runs of experiment {experiment!r} in ae_runs (present: {present})")
+    return grid.merge(wanted.drop_duplicates(), on=list(RUN_PARAMS))

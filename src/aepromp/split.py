@@ -12,6 +12,8 @@ from collections.abc import Iterable
 import numpy as np
 import pandas as pd
 
+from .tables import trajectory_tensor
+
 
 def split_samples(
     samples: pd.DataFrame,
@@ -46,3 +48,25 @@ def split_samples(
         )
     out["split"] = out["split"].astype("string")
     return out.reset_index(drop=True)
+
+
+def first_demonstrations(split: pd.DataFrame) -> dict[str, str]:
+    """Per action (sorted), the first of its ProMP demonstrations by sample id.
+
+    Thesis figure A.1 shows this sample of every action.
+    """
+    demos = split[split["promp_demo"]]
+    return {
+        str(action): str(min(group["sample_id"]))
+        for action, group in demos.groupby("action", sort=True)
+    }
+
+
+def split_tensors(trajectories: pd.DataFrame, split: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+    """The (train, test) ``(N, T, 75)`` tensors of a trajectories table, by ``split``.
+
+    Samples are in sample-id order; trajectories without a split row belong to neither.
+    """
+    ids, tensor = trajectory_tensor(trajectories)
+    labels = split.set_index("sample_id")["split"].reindex(ids).to_numpy()
+    return tensor[labels == "train"], tensor[labels == "test"]

@@ -1,5 +1,6 @@
 from snakemake.utils import Paramspace
 
+from aepromp.figures import FIGURES, figure_action
 from aepromp.grid import RUN_PARAMS, experiment_runs, unique_runs
 
 AE = "results/ae"
@@ -17,6 +18,16 @@ def latent2d_runs():
     return [
         f"{AE}/{p}" for p, hit in zip(patterns, chosen["chosen"].fillna(False)) if hit
     ]
+
+
+def latent2d_actions():
+    """The configured actions that a 2D latent figure (figures 4.6, A.2, A.3) shows."""
+    actions = [
+        figure_action(spec, config)
+        for spec in FIGURES.values()
+        if "ae_latent2d" in spec.tables
+    ]
+    return sorted({a for a in actions if a in config["data"]["actions"]})
 
 
 def get_run(wildcards):
@@ -79,6 +90,8 @@ rule encode_latent2d:
         f"{LOGS}/encode_latent2d.log",
     params:
         n=config["autoencoders"]["latent2d"]["n_trajectories"],
+        actions=latent2d_actions(),
     shell:
         "aepromp encode-latent2d {input.models} --trajectories {input.trajectories}"
-        " --split {input.split} --n-trajectories {params.n} --out {output} 2> {log}"
+        " --split {input.split} --actions {params.actions} --n-trajectories {params.n}"
+        " --out {output} 2> {log}"

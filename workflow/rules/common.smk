@@ -1,7 +1,9 @@
 import json
+import os
 from pathlib import Path
 
 from aepromp.config import load_schema, validate_config
+from aepromp.figures import wanted_figures
 
 validate_config(
     config, load_schema(workflow.source_path("../schemas/config.schema.yaml"))
@@ -9,7 +11,7 @@ validate_config(
 
 DATA = "results/data"
 TABLES = "results/tables"
-FIGURES = "results/figures"
+FIGURES_DIR = "results/figures"
 LOGS = "results/logs"
 BENCHMARKS = "results/benchmarks"
 
@@ -46,9 +48,7 @@ def get_final_outputs():
         f"{DATA}/trajectories.parquet",
         f"{DATA}/split.parquet",
         f"{TABLES}/filter_summary.parquet",
-        f"{FIGURES}/filter_summary.png",
-        f"{FIGURES}/figA_1_skeleton_samples.png",
+        f"{TABLES}/data_realism.parquet",
         f"{TABLES}/ae_grid.parquet",
-        *[f"{FIGURES}/{name}.png" for name in AE_FIGURES.values()],
-        *[f"{FIGURES}/{name}.png" for name, _ in LATENT2D_FIGURES.values()],
+        *[f"{FIGURES_DIR}/{name}.png" for name in wanted_figures(config)],
     ]

@@ -85,6 +85,7 @@ rule align_trim:
 rule split:
     input:
         report=rules.filter.output.report,
+        trims=rules.align_trim.output.trims,
     output:
         f"{DATA}/split.parquet",
     log:
@@ -92,5 +93,22 @@ rule split:
     params:
         settings=settings("split"),
     shell:
-        "aepromp split --report {input.report} --settings {params.settings:q}"
+        "aepromp split --report {input.report} --trims {input.trims}"
+        " --settings {params.settings:q}"
         " --out {output} 2> {log}"
+
+
+rule measure_realism:
+    input:
+        kept=rules.filter.output.kept,
+        report=rules.filter.output.report,
+    output:
+        f"{TABLES}/data_realism.parquet",
+    log:
+        f"{LOGS}/measure_realism.log",
+    params:
+        reference=json.dumps(config["realism"]["reference"], sort_keys=True),
+        fps=config["filter"]["fps"],
+    shell:
+        "aepromp data-realism --kept {input.kept} --report {input.report}"
+        " --reference {params.reference:q} --fps {params.fps} --out {output} 2> {log}"

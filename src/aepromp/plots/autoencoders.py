@@ -23,6 +23,8 @@ from matplotlib.colors import LogNorm, Normalize, to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from .. import grid
+
 #: Model ids in display order, with the names the thesis uses for them.
 MODEL_NAMES: dict[str, str] = {
     "linear": "Linear AE",
@@ -32,11 +34,8 @@ MODEL_NAMES: dict[str, str] = {
     "lstm_ae_linear": "LSTM AE Linear",
     "lstm_vae_linear": "LSTM VAE Linear",
 }
-#: Run parameters of ``ae_grid`` (one combination plus ``seed`` identifies a run).
-RUN_PARAMS: tuple[str, ...] = (
-    "model", "latent", "hidden", "batch_size", "seq_len", "kl_factor", "init_state", "seed",
-    "epochs",
-)  # fmt: skip
+#: Run parameters of ``ae_grid``: those that identify a run, and its number of epochs.
+RUN_PARAMS: tuple[str, ...] = (*grid.RUN_PARAMS, "epochs")
 #: Models with a recurrent decoder, whose initial decoder state matters (fig_init_state).
 RECURRENT_DECODERS: tuple[str, ...] = ("rnn", "lstm", "lstm_vae")
 #: KL factor the thesis keeps for later experiments (section 4.3.3).

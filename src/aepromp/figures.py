@@ -1,0 +1,449 @@
+"""The registry of figures: every figure the pipeline draws, declared once.
+
+A :class:`FigureSpec` states what a figure is: its id (the thesis figure number, or a new
+name), its file, the tables it reads, the config values it uses, the function that draws
+it, its caption template and its report section. The Snakemake rules of
+``workflow/rules/figures.smk``, ``rule all``, the choices of ``aepromp plot`` and the
+captions of ``snakemake --report`` are all generated from :data:`FIGURES`.
+
+Captions are :meth:`str.format` templates whose fields the figure's draw function fills
+from the data it drew and the config values it was given, so that no caption states a
+number that the config can change. A figure that shows one action takes it from
+``figures.actions[<id>]``; when that action is not among ``data.actions`` the figure is
+left out of ``rule all``, and drawing it anyway gives a placeholder that says why.
+
+Importing this module is cheap (Snakemake does it when it parses the workflow): plotting
+modules are imported only when a figure is drawn.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import pandas as pd
+
+from .actions import action_label, action_name, action_slug
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+#: Report categories, in the order of the thesis.
+DATA, AUTOENCODERS = "4.1-4.2 Data", "4.3 Autoencoders"
+
+
+@dataclass(frozen=True)
+class FigureInputs:
+    """What a draw function gets: the ``tables`` it declared (by name), the config
+    ``settings`` it declared (by dotted key) and, for a single-action figure, its
+    ``action``."""
+
+    tables: Mapping[str, pd.DataFrame]
+    settings: Mapping[str, Any] = field(default_factory=dict)
+    action: str | None = None
+
+
+@dataclass(frozen=True)
+class Drawn:
+    """A drawn figure and the values that fill its caption template."""
+
+    figure: Figure
+    facts: Mapping[str, Any]
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure of the pipeline.
+
+    ``id``: thesis number (``fig4_2``, ``figA_1``) or a new name; the rule name.
+    ``file``: file name in ``results/figures`` without ``.png``; ``{action}`` stands for
+        the name of a single-action figure's action (:func:`aepromp.actions.action_slug`).
+    ``section``: the report category (a thesis section).
+    ``tables``: names of the tables it reads (``figures.smk`` maps them to rule outputs).
+    ``draw``: turns :class:`FigureInputs` into :class:`Drawn`.
+    ``caption``: the caption template, filled from ``Drawn.facts``.
+    ``settings``: dotted config keys it reads (only these re-run it when changed).
+    ``single_action``: it shows the one action ``figures.actions[id]``.
+    """
+
+    id: str
+    file: str
+    section: str
+    tables: tuple[str, ...]
+    draw: Callable[[FigureInputs], Drawn]
+    caption: str
+    settings: tuple[str, ...] = ()
+    single_action: bool = False
+
+
+# ---------------------------------------------------------------- caption facts
+
+
+def _join(values: Sequence[object]) -> str:
+    return ", ".join(str(v) for v in values)
+
+
+def _count_text(counts: pd.Series, noun: str, plural: str = "") -> str:
+    """``"3 seeds"``, ``"1 seed"`` or ``"2-3 seeds"`` from per-group counts."""
+    low, high = int(counts.min()), int(counts.max())
+    number = f"{low}" if low == high else f"{low}-{high}"
+    return f"{number} {noun}" if number == "1" else f"{number} {plural or noun + 's'}"
+
+
+def run_facts(rows: pd.DataFrame, vary: Sequence[str] = ()) -> dict[str, Any]:
+    """Caption values of autoencoder-grid rows: models, seeds, epochs and each fixed
+    setting (``latent``, ``hidden``, ``batch_size``, ``seq_len``, ``kl_factor``,
+    ``init_state``) as text; a setting in ``vary`` or with several values lists them."""
+    from .plots.autoencoders import model_label
+
+    facts: dict[str, Any] = {
+        "models": _join(model_label(m) for m in _ordered_models(rows["model"].unique())),
+        "n_models": rows["model"].nunique(),
+        "seeds": _count_text(rows.groupby(["model", *vary])["seed"].nunique(), "seed"),
+        "epochs": _join(sorted(rows["epochs"].unique())),
+    }
+    for name in ("latent", "hidden", "batch_size", "seq_len", "kl_factor", "init_state"):
+        facts[name] = _join(_number(v) for v in sorted(rows[name].unique()))
+    return facts
+
+
+def _number(value: object) -> str:
+    """A config value as a caption shows it (``1e-6``, ``0.001``, ``16``, ``zeros``)."""
+    if isinstance(value, float):
+        return f"{value:g}".replace("e-0", "e-")
+    return str(value)
+
+
+def _ordered_models(models: Sequence[str]) -> list[str]:
+    from .plots.autoencoders import MODEL_NAMES
+
+    return [m for m in MODEL_NAMES if m in set(models)] + sorted(set(models) - set(MODEL_NAMES))
+
+
+# ---------------------------------------------------------------- draw functions
+
+
+def _filter_summary(inputs: FigureInputs) -> Drawn:
+    from .plots.data import filter_summary_figure
+
+    summary = inputs.tables["filter_summary"]
+    dropped = summary.loc[summary["status"] != "kept"]
+    reasons = dropped.groupby("status", sort=False)["count"].sum()
+    return Drawn(
+        filter_summary_figure(summary),
+        {
+            "n_samples": int(summary["count"].sum()),
+            "n_kept": int(summary.loc[summary["status"] == "kept", "count"].sum()),
+            "actions": _join(action_label(a) for a in sorted(summary["action"].unique())),
+            "reasons": _join(f"{status} {count}" for status, count in reasons.items()) or "none",
+        },
+    )
+
+
+def _data_realism(inputs: FigureInputs) -> Drawn:
+    from .plots.realism import data_realism_figure
+
+    table = inputs.tables["data_realism"]
+    return Drawn(
+        data_realism_figure(table),
+        {
+            "source": _join(sorted(table["source"].unique())),
+            "n_samples": table["sample_id"].nunique(),
+            "actions": _join(action_label(a) for a in sorted(table["action"].unique())),
+        },
+    )
+
+
+def _fig_a1(inputs: FigureInputs) -> Drawn:
+    from .plots.data import skeleton_strips_figure
+    from .split import first_demonstrations
+    from .tables import trajectory_tensor
+
+    ids, tensor = trajectory_tensor(inputs.tables["trajectories"])
+    index = {sample_id: i for i, sample_id in enumerate(ids)}
+    chosen = first_demonstrations(inputs.tables["split"])
+    strips = {
+        action: tensor[index[sample_id]].reshape(tensor.shape[1], -1, 3)
+        for action, sample_id in chosen.items()
+    }
+    n_poses = inputs.settings["figures.poses_per_strip"]
+    return Drawn(
+        skeleton_strips_figure(strips, n_poses),
+        {
+            "seq_len": tensor.shape[1],
+            "n_poses": n_poses,
+            "actions": _join(action_label(a) for a in strips),
+            "samples": _join(chosen.values()),
+        },
+    )
+
+
+def _ae_figure(
+    experiment: str, function: str, vary: Sequence[str], **kwargs: Any
+) -> Callable[[FigureInputs], Drawn]:
+    """A draw function for a figure of ``experiment``'s runs: ``plots.autoencoders.<function>``
+    on the ae_grid rows of those runs (``kwargs`` passed on)."""
+
+    def draw(inputs: FigureInputs) -> Drawn:
+        from .grid import experiment_rows
+        from .plots import autoencoders
+
+        rows = experiment_rows(inputs.tables["ae_grid"], inputs.tables["ae_runs"], experiment)
+        figure = getattr(autoencoders, function)(rows, **kwargs)
+        return Drawn(figure, run_facts(rows[rows["metric"] == "mse"], vary))
+
+    return draw
+
+
+def _latent2d(inputs: FigureInputs) -> Drawn:
+    from .plots.autoencoders import fig_latent2d, model_label
+
+    latent = inputs.tables["ae_latent2d"]
+    figure = fig_latent2d(latent, str(inputs.action))
+    rows = latent[latent["action"] == inputs.action]
+    per_model = rows.groupby("model")["sample_id"].nunique()
+    return Drawn(
+        figure,
+        {
+            "trajectories": _count_text(per_model, "test trajectory", "test trajectories"),
+            "models": _join(model_label(m) for m in _ordered_models(rows["model"].unique())),
+        },
+    )
+
+
+# ---------------------------------------------------------------- the registry
+
+
+def _latent2d_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
+    """A 2D latent picture (thesis figures 4.6, A.2, A.3) of the action it is configured for."""
+    return FigureSpec(
+        figure_id, figure_id + "_latent2d_{action}", AUTOENCODERS, ("ae_latent2d",), _latent2d,
+        f"Thesis figure {number}: the 2-dimensional latent trajectories of {{trajectories}} of "
+        "*{action_name}* ({action}), one panel per autoencoder trained with a latent dimension "
+        "of 2 ({models}); each line becomes more opaque as time goes on, open circles mark the "
+        "first and black triangles the last frame. No error bars: every trajectory is drawn. "
+        + finding,
+        single_action=True,
+    )  # fmt: skip
+
+
+FIGURES: dict[str, FigureSpec] = {
+    spec.id: spec
+    for spec in (
+        FigureSpec(
+            "filter_summary", "filter_summary", DATA, ("filter_summary",), _filter_summary,
+            "Samples per action ({actions}) and filter outcome: ``kept``, or the reason a "
+            "sample was dropped. Every input file is counted once: {n_kept} of {n_samples} "
+            "samples were kept; dropped: {reasons}.",
+        ),
+        FigureSpec(
+            "data_realism", "data_realism", DATA, ("data_realism",), _data_realism,
+            "Kinect realism of the {source} data: per-sample statistics of the main body of "
+            "{n_samples} kept samples ({actions}): bone-length variation, jitter (distance to "
+            "the centred 5-frame moving average) of all joints and of the hands, joint "
+            "acceleration and head-to-feet height of standing performers "
+            "(definitions in ``aepromp.realism``). The shaded bands are the ranges measured on "
+            "real NTU RGB-D files (``realism.reference`` in the config).",
+        ),
+        FigureSpec(
+            "figA_1", "figA_1_skeleton_samples", DATA, ("trajectories", "split"), _fig_a1,
+            "Thesis figure A.1: one aligned, idle-trimmed {seq_len}-frame sample per action "
+            "({actions}; the first ProMP demonstration of each: {samples}), shown as {n_poses} "
+            "poses at evenly spaced frames from the front; colour darkens with time.",
+            settings=("figures.poses_per_strip",),
+        ),
+        FigureSpec(
+            "fig4_2", "fig4_2_ae_latent_hidden", AUTOENCODERS, ("ae_grid", "ae_runs"),
+            _ae_figure("latent_hidden", "fig4_2_latent_hidden", ("latent", "hidden")),
+            "Thesis figure 4.2: test reconstruction MSE by latent dimension (x: {latent}) and "
+            "hidden dimension (y: {hidden}), one heatmap per autoencoder ({models}), at batch "
+            "size {batch_size}, sequence length {seq_len}, KL factor {kl_factor} (variational "
+            "models), initial state {init_state} and {epochs} epochs; each cell is the mean "
+            "over {seeds} (annotated mean ± sd; the value alone for one seed), on one shared "
+            "logarithmic colour scale. The thesis found the linear AE lowest for every "
+            "setting, the recurrent models comparable to each other and struggling below a "
+            "latent size of six, the LSTM AE Linear better than the LSTM AE and the LSTM VAE "
+            "Linear the least stable; it warns that the differences are largely due to random "
+            "initialization and keeps a hidden dimension of 60 and a latent dimension of 16.",
+        ),
+        FigureSpec(
+            "fig4_3", "fig4_3_ae_batch_seq", AUTOENCODERS, ("ae_grid", "ae_runs"),
+            _ae_figure("batch_seq", "fig4_3_batch_seq", ("batch_size", "seq_len")),
+            "Thesis figure 4.3: test reconstruction MSE by batch size (y: {batch_size}) and "
+            "sequence length (x: {seq_len}) on full-body data, one heatmap per model "
+            "({models}) at hidden dimension {hidden}, latent dimension {latent} and {epochs} "
+            "epochs; each cell is the mean over {seeds} (annotated mean ± sd; the value alone "
+            "for one seed), on a shared logarithmic colour scale. The thesis found the MSE very "
+            "high for batch sizes above 40 and best for very small batches, with the RNN doing "
+            "well on short sequences where the LSTM still needs time to settle its cell state, "
+            "and kept sequence length 50 and batch size 10.",
+        ),
+        FigureSpec(
+            "fig4_4", "fig4_4_kl_lstm_vae", AUTOENCODERS, ("ae_grid", "ae_runs"),
+            _ae_figure("kl", "fig4_4_kl", ("kl_factor",), model="lstm_vae"),
+            "Thesis figure 4.4: test reconstruction MSE of the LSTM VAE against the KL factor "
+            "(the weight of the KL loss; {kl_factor}), on a symmetric-log axis whose shaded "
+            "left part holds KL factor 0, at latent {latent}, hidden {hidden} and {epochs} "
+            "epochs. Dots are single seeds ({seeds} per factor); the line is the mean over "
+            "seeds with seaborn's bootstrapped 95 % confidence interval (fixed bootstrap "
+            "seed). The thesis found the MSE rising with the influence of the KL loss, with "
+            "some randomness from initialization and test sampling, and kept a KL factor of "
+            "1e-6 (dashed line, where it is on the grid) for later experiments.",
+        ),
+        FigureSpec(
+            "fig4_5", "fig4_5_kl_lstm_vae_linear", AUTOENCODERS, ("ae_grid", "ae_runs"),
+            _ae_figure("kl", "fig4_5_kl", ("kl_factor",), model="lstm_vae_linear"),
+            "Thesis figure 4.5: as figure 4.4 for the LSTM VAE with the linear decoder (LSTM "
+            "VAE Linear): test reconstruction MSE against the KL factor ({kl_factor}; "
+            "symmetric-log axis, factor 0 in the shaded left part), single seeds ({seeds} per "
+            "factor) as dots and the mean over seeds with a bootstrapped 95 % confidence "
+            "interval. The thesis found it behaving like the LSTM VAE, its MSE growing as the "
+            "KL factor rises, and chose a KL factor of 1e-6 (dashed line, where it is on the "
+            "grid).",
+        ),
+        _latent2d_spec(
+            "fig4_6", "4.6",
+            "For *salute* the thesis found all AEs mapping the demonstrations very similarly, "
+            "most ending in the same point, the linear AE with the largest spread, and the LSTM "
+            "AE/VAE looking much like their linear-decoder counterparts.",
+        ),
+        _latent2d_spec(
+            "figA_2", "A.2",
+            "For *throw* the thesis found the LSTM VAE and LSTM VAE Linear ending throws in the "
+            "same hook towards the top left as salutes (both motions end by lowering the right "
+            "arm), the LSTM AEs less so and the linear and RNN AE least, with the chaotic middle "
+            "part differing in all models.",
+        ),
+        _latent2d_spec(
+            "figA_3", "A.3",
+            "For *hand waving*, the only one of the three actions with many sitting "
+            "demonstrations, the thesis found most AEs (perhaps not the LSTM AE) mapping sitting "
+            "and standing waves to two separate regions, most clearly the two VAEs with the "
+            "sitting variant lower.",
+        ),
+        FigureSpec(
+            "fig_init_state", "fig_init_state_first_frames", AUTOENCODERS,
+            ("ae_grid", "ae_runs"), _ae_figure("init_state", "fig_init_state", ("init_state",)),
+            "Not a thesis figure: per-frame test reconstruction MSE (log scale) of the models "
+            "with a recurrent decoder ({models}) when the decoder starts from a zero state "
+            "versus a learned initial state, otherwise at the main setting (latent {latent}, "
+            "hidden {hidden}, batch {batch_size}, {epochs} epochs); the lines are the mean over "
+            "{seeds} with seaborn's bootstrapped 95 % confidence band (fixed bootstrap seed), "
+            "and each panel title gives the mean MSE of the first frames for both states. It "
+            "tests the thesis's explanation (sections 4.3.2 and 4.5) that the first few frames "
+            "decoded by the recurrent decoders are poor because of their initial state, a "
+            "disadvantage the linear-decoder models do not have.",
+        ),
+        FigureSpec(
+            "fig_ae_seeds", "fig_ae_main_seeds", AUTOENCODERS, ("ae_grid", "ae_runs"),
+            _ae_figure("main", "fig_main_seeds", ()),
+            "The autoencoders at the main setting of thesis section 4.3.5 ({models}; latent "
+            "{latent}, hidden {hidden}, batch {batch_size}, {seq_len} frames, KL factor "
+            "{kl_factor}, {epochs} epochs), each trained with {seeds}: test reconstruction MSE "
+            "of every seed (grey dots) and the mean with a 95 % bootstrap interval (bootstrap "
+            "seed 0). The thesis stresses that the random initialisation of the recurrent "
+            "models changes their results; this shows how much.",
+        ),
+    )
+}  # fmt: skip
+
+
+# ---------------------------------------------------------------- config and files
+
+
+def _lookup(config: Mapping[str, Any], key: str) -> Any:
+    value: Any = config
+    for part in key.split("."):
+        value = value[part]
+    return value
+
+
+def figure_action(spec: FigureSpec, config: Mapping[str, Any]) -> str | None:
+    """The action a single-action figure shows (``figures.actions``), or None."""
+    if not spec.single_action:
+        return None
+    return config.get("figures", {}).get("actions", {}).get(spec.id)
+
+
+def figure_file(spec: FigureSpec, config: Mapping[str, Any]) -> str | None:
+    """The figure's file name (without ``.png``); None for a single-action figure that has
+    no action in ``figures.actions``."""
+    if not spec.single_action:
+        return spec.file
+    action = figure_action(spec, config)
+    return spec.file.format(action=action_slug(action)) if action else None
+
+
+def figure_settings(spec: FigureSpec, config: Mapping[str, Any]) -> dict[str, Any]:
+    """The config values the figure reads (its ``settings``; for single-action figures also
+    ``action`` and ``data.actions``), as ``aepromp plot --settings`` takes them."""
+    settings = {key: _lookup(config, key) for key in spec.settings}
+    if spec.single_action:
+        settings["action"] = figure_action(spec, config)
+        settings["data.actions"] = list(config["data"]["actions"])
+    return settings
+
+
+def wanted_figures(config: Mapping[str, Any]) -> list[str]:
+    """File names (without ``.png``) of the figures ``rule all`` builds: every figure but
+    the single-action ones whose action is not configured or not among ``data.actions``."""
+    wanted = []
+    for spec in FIGURES.values():
+        action = figure_action(spec, config)
+        if spec.single_action and action not in config["data"]["actions"]:
+            continue
+        wanted.append(str(figure_file(spec, config)))
+    return wanted
+
+
+# ---------------------------------------------------------------- drawing
+
+
+def draw_figure(
+    figure_id: str, tables: Mapping[str, pd.DataFrame], settings: Mapping[str, Any]
+) -> tuple[Figure, str]:
+    """The figure ``figure_id`` drawn from its ``tables`` and ``settings``, and its caption.
+
+    A single-action figure whose action is not among ``settings["data.actions"]`` becomes
+    a placeholder whose caption says so.
+    """
+    spec = FIGURES[figure_id]
+    missing = sorted(set(spec.tables) - set(tables))
+    if missing:
+        raise ValueError(
+            f"figure {figure_id} reads the tables {list(spec.tables)}; missing {missing}"
+        )
+    action = settings.get("action") if spec.single_action else None
+    if spec.single_action and action not in settings.get("data.actions", []):
+        return _placeholder(spec, action, settings.get("data.actions", []))
+    drawn = spec.draw(FigureInputs(tables, settings, action))
+    facts = dict(drawn.facts)
+    if action:
+        facts.update(action=action, action_name=action_name(action))
+    return drawn.figure, spec.caption.format(**facts)
+
+
+def _placeholder(
+    spec: FigureSpec, action: str | None, actions: Sequence[str]
+) -> tuple[Figure, str]:
+    import matplotlib.pyplot as plt
+
+    from . import plots  # noqa: F401  (the Agg backend)
+
+    reason = (
+        f"Not drawn: figure {spec.id} shows action {action}, which is not among data.actions"
+        f" ({_join(actions)}); set figures.actions.{spec.id} to one of them."
+    )
+    fig, ax = plt.subplots(figsize=(6, 1.2))
+    ax.text(0.5, 0.5, reason, ha="center", va="center", wrap=True, fontsize=8)
+    ax.set_axis_off()
+    return fig, reason
+
+
+def read_tables(paths: Mapping[str, str | Path]) -> dict[str, pd.DataFrame]:
+    """The tables named in ``paths`` (name -> Parquet file)."""
+    from .tables import read_table
+
+    return {name: read_table(path) for name, path in paths.items()}
