@@ -10,48 +10,46 @@ timed for ``D = 16`` (a latent space) and ``D = 75`` (25 joints x 3 coordinates)
   ``obs`` of shape ``(k, D)`` (a float64 tensor);
 - ``aepromp batched``: the same call with ``obs`` of shape ``(B, k, D)``, ``B = 256``
   different trajectories; reported per prediction (call time / B);
+- ``aepromp cached single`` / ``aepromp cached batched``: the same predictions from
+  ``promp.mean_predictor(k, noise=1e-6)``, built once before timing (the posterior mean is
+  affine in the observations), called as ``predictor(obs)[k:]``; its build time is printed
+  in the sanity lines;
 - ``movement_primitives``: the DFKI library's ``ProMP`` (``pip install -e '.[bench]'``),
-  one prediction at a time as its API does it: ``condition_position`` once per observed
-  frame (observation covariance ``1e-6 I``, the same noise as aepromp's), then
-  ``mean_trajectory`` of the 50 frames, sliced to the remaining ones.
+  one prediction at a time as its API does it, through :mod:`aepromp.reference`:
+  ``condition_position`` once per observed frame (observation covariance ``1e-6 I``, the
+  same noise as aepromp's), then ``mean_trajectory`` of the 50 frames, sliced to the
+  remaining ones.
 
 The demonstrations are synthetic and smooth: per dimension a sum of three sinusoids (0.5,
 1 and 1.5 cycles per trajectory) whose amplitudes, a shared timing shift and a
 per-dimension offset vary from demonstration to demonstration (fixed seed). The observed
 trajectories are further draws of the same process.
 
-How the two libraries are made to solve the same task:
+How the two libraries are made to solve the same task (details in :mod:`aepromp.reference`):
+both use the phase ``z_t = t / (T - 1)`` and the same normalised Gaussian basis (the
+library's ``overlap`` is set to give the width ``h = 0.001``; the printed sanity line
+checks that both bases agree). Fitting is not timed. ``movement_primitives``' own
+``imitate`` (EM) costs about 2.5 s per iteration at ``D = 16`` and about 280 s at
+``D = 75`` on one thread, for up to 1,000 iterations, so its weight distribution is the
+mean and sample covariance of its own per-demonstration least squares
+(``MovementPrimitivesProMP.fit``). aepromp instead shrinks the sample covariance towards
+a scaled identity, so the two predictions differ somewhat; the sanity lines print their
+RMS difference relative to the data's RMS, and, as an exact cross-check of the
+conditioning, the difference when ``movement_primitives`` is given aepromp's weight
+distribution (``MovementPrimitivesProMP.from_promp``: conditioning on the frames one at a
+time is then the same posterior as aepromp's joint update).
 
-- Phase and basis: both use the phase ``z_t = t / (T - 1)``, centres
-  ``linspace(0, 1, 25)`` and normalised Gaussians ``exp(-(z - c)^2 / (2 h))``.
-  ``movement_primitives`` has no width parameter; it sets ``h = -1 / (8 n^2 ln(overlap))``
-  from an ``overlap`` (default 0.7, the activation of a basis function half a spacing
-  ``1 / n`` from its centre), i.e. ``h = 5.7e-4`` for ``n = 25``. The benchmark uses
-  ``overlap = exp(-1 / (8 n^2 h)) = exp(-0.2) = 0.819``, which gives exactly ``h = 0.001``
-  (a subclass passes it to the library's basis methods, which take ``overlap`` as a
-  keyword; the printed sanity line checks that both bases agree).
-- Fitting is not timed. ``movement_primitives``' own ``imitate`` (EM) costs about 2.5 s
-  per iteration at ``D = 16`` and about 280 s at ``D = 75`` on one thread, for up to 1,000
-  iterations, so its weight distribution is set with ``from_weight_distribution`` from
-  its own per-demonstration regression (the least squares of ``ProMP.weights`` with its
-  ``lmbda = 1e-12``, computed per dimension on its own basis, which is the same because
-  its basis matrix is block diagonal) and the sample covariance of those weights.
-  aepromp instead shrinks the sample covariance towards a scaled identity, so the two
-  predictions differ somewhat; the sanity lines print their RMS difference relative to
-  the data's RMS, and, as an exact cross-check of the conditioning, the difference when
-  ``movement_primitives`` is given aepromp's weight distribution (conditioning on the
-  frames one at a time is then the same posterior as aepromp's joint update).
-
-All timings use ``time.perf_counter``, warm-up calls before timing, and the median over
-repeats (``--repeats``, default 20; ``movement_primitives`` at ``D = 75`` takes seconds
-per prediction and uses ``--slow-repeats``, default 3). They run on ``--threads`` threads
+All timings use ``time.perf_counter``, warm-up calls before timing (``--warmup``, default
+50), and the median over repeats (``--repeats``, default 300; ``movement_primitives`` at
+``D = 75`` takes seconds per prediction and uses ``--slow-repeats``, default 3, after one
+warm-up call). They run on ``--threads`` threads
 (default 1): ``torch.set_num_threads`` for aepromp and ``OMP/OPENBLAS/MKL_NUM_THREADS``
 for numpy's BLAS, which must be set before numpy loads, so the script re-executes itself
-once with them set. The targets are printed as PASS/MISS, never asserted.
+once with them set. The targets are printed as PASS/FAIL, never asserted.
 
 Usage, from the repository root::
 
-    python benchmarks/promp_bench.py                # the full benchmark (about a minute)
+    python benchmarks/promp_bench.py                # the full benchmark (about two minutes)
     python benchmarks/promp_bench.py --quick        # smoke run: few repeats
     python benchmarks/promp_bench.py --quick --dims 16
     python benchmarks/promp_bench.py --threads 2 --repeats 50
@@ -60,26 +58,20 @@ Usage, from the repository root::
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import statistics
 import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import TypeVar
 
 import numpy as np
 import torch
 
-from aepromp.promp import ProMP, basis_functions
-
-try:
-    from movement_primitives import __version__ as MP_VERSION
-    from movement_primitives.promp import ProMP as MpProMP
-except ImportError:  # optional: pip install -e '.[bench]'
-    MP_VERSION = None
-    MpProMP = None
+from aepromp import reference
+from aepromp.promp import ProMP
+from aepromp.reference import MovementPrimitivesProMP
 
 N_DEMOS = 25
 N_FRAMES = 50
@@ -91,15 +83,30 @@ DIMS = (16, 75)
 BATCH = 256
 SLOW_DIM = 75  # movement_primitives takes seconds per prediction here
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
-MP_MISSING = (
-    "movement_primitives is not installed: its rows are skipped. "
-    "Install it with: pip install -e '.[bench]'"
-)
+MP_MISSING = f"movement_primitives is not installed: its rows are skipped; {reference.INSTALL_HINT}"
 
-# The targets (printed as PASS/MISS, never asserted).
-SPEEDUP_TARGET_D16 = 50.0  # movement_primitives / aepromp single, D = 16
-BATCHED_TARGET_MS_D16 = 0.05  # aepromp batched, ms per prediction, D = 16
-SINGLE_TARGET_MS_D75 = {4: 20.0, 30: 200.0}  # aepromp single, ms, D = 75
+
+@dataclass(frozen=True)
+class Target:
+    """A latency target of one method (printed as PASS/FAIL, never asserted)."""
+
+    n_dims: int
+    k: int
+    method: str
+    speedup: float | None = None  # at least this many times faster than movement_primitives
+    ms: float | None = None  # under this many ms per prediction
+
+
+TARGETS = (
+    Target(16, 4, "aepromp single", speedup=50.0),
+    Target(16, 30, "aepromp single", speedup=50.0),
+    Target(16, 4, "aepromp batched", ms=0.05),
+    Target(16, 30, "aepromp batched", ms=0.05),
+    Target(75, 4, "aepromp single", ms=20.0),
+    Target(75, 30, "aepromp single", ms=200.0),
+    Target(16, 4, "aepromp cached single", speedup=100.0),
+    Target(75, 4, "aepromp cached single", ms=0.2),
+)
 
 Result = TypeVar("Result")
 
@@ -119,14 +126,6 @@ def pin_threads(threads: int) -> None:
         sys.stdout.flush()
         os.execve(sys.executable, sys.orig_argv, env)
     torch.set_num_threads(threads)
-
-
-def mp_overlap(n_basis: int, width: float) -> float:
-    """The ``overlap`` for which movement_primitives' basis has the variance ``width``.
-
-    It sets ``h = -1 / (8 n^2 ln(overlap))``, so ``overlap = exp(-1 / (8 n^2 h))``.
-    """
-    return math.exp(-1.0 / (8.0 * n_basis**2 * width))
 
 
 def make_trajectories(rng: np.random.Generator, n: int, n_dims: int) -> np.ndarray:
@@ -164,52 +163,6 @@ def make_case(n_dims: int, batch: int, seed: int) -> Case:
     return Case(n_dims, demos, tests)
 
 
-# ---------------------------------------------------------------------- movement_primitives
-
-
-def make_mp_class(overlap: float) -> type:
-    """movement_primitives' ``ProMP`` with the basis ``overlap`` fixed (see module doc)."""
-    assert MpProMP is not None
-
-    class WidthProMP(MpProMP):  # type: ignore[misc, valid-type]
-        basis_overlap = overlap
-
-        def _rbfs_1d_point(self, t: float, t_max: float = 1.0, overlap: Any = None) -> Any:
-            return super()._rbfs_1d_point(t, t_max, self.basis_overlap)
-
-        def _rbfs_1d_sequence(
-            self, T: np.ndarray, overlap: Any = None, normalize: bool = True
-        ) -> Any:
-            return super()._rbfs_1d_sequence(T, self.basis_overlap, normalize)
-
-        def condition_position(self, *args: Any, **kwargs: Any) -> Any:
-            conditional = super().condition_position(*args, **kwargs)
-            conditional.__class__ = type(self)  # the library returns a plain ProMP
-            return conditional
-
-    return WidthProMP
-
-
-def fit_mp(mp_class: type, demos: np.ndarray) -> Any:
-    """A movement_primitives ProMP with its regression weights' mean and sample covariance."""
-    n_demos, n_frames, n_dims = demos.shape
-    promp = mp_class(n_dims, N_BASIS)
-    phi = promp._rbfs_1d_sequence(np.linspace(0.0, 1.0, n_frames)).T  # (T, n_basis)
-    # ProMP.weights(T, Y, lmbda=1e-12) on the block-diagonal basis, one dimension at a time.
-    solver = np.linalg.pinv(phi.T @ phi + 1e-12 * np.eye(N_BASIS)) @ phi.T
-    weights = np.einsum("it,ntd->ndi", solver, demos).reshape(n_demos, n_dims * N_BASIS)
-    return promp.from_weight_distribution(weights.mean(axis=0), np.cov(weights, rowvar=False))
-
-
-def mp_predict(promp: Any, obs: np.ndarray) -> np.ndarray:
-    """movement_primitives' prediction of the frames after the ``k`` observed ones."""
-    k, n_dims = obs.shape
-    y_cov = NOISE * np.eye(n_dims)
-    for frame in range(k):
-        promp = promp.condition_position(obs[frame], y_cov=y_cov, t=frame / (N_FRAMES - 1))
-    return promp.mean_trajectory(np.linspace(0.0, 1.0, N_FRAMES))[k:]
-
-
 # ---------------------------------------------------------------------- timing
 
 
@@ -240,21 +193,34 @@ class Row:
 
 
 def run_case(case: Case, k: int, args: argparse.Namespace, rows: list[Row]) -> list[str]:
-    """Time the three methods on ``case`` observing ``k`` frames; returns the sanity lines."""
+    """Time the methods on ``case`` observing ``k`` frames; returns the sanity lines."""
     n_dims = case.n_dims
     promp = ProMP(n_basis=N_BASIS, width=WIDTH, basis="gaussian").fit(case.demos)
     obs_one = torch.as_tensor(case.tests[0, :k])
     obs_batch = torch.as_tensor(case.tests[:, :k])
     batch = obs_batch.shape[0]
 
+    def add_row(
+        method: str, seconds: float, per_call: int = 1, repeats: int = args.repeats
+    ) -> None:
+        rows.append(Row(n_dims, k, method, repeats, 1e3 * seconds / per_call))
+
     seconds, ae_pred = time_calls(
         lambda: promp.condition(obs_one, noise=NOISE).mean()[k:], args.repeats, args.warmup
     )
-    rows.append(Row(n_dims, k, "aepromp single", args.repeats, 1e3 * seconds))
+    add_row("aepromp single", seconds)
     seconds, ae_batch = time_calls(
         lambda: promp.condition(obs_batch, noise=NOISE).mean()[:, k:], args.repeats, args.warmup
     )
-    rows.append(Row(n_dims, k, f"aepromp batched (B={batch})", args.repeats, 1e3 * seconds / batch))
+    add_row(f"aepromp batched (B={batch})", seconds, batch)
+
+    build_seconds, predictor = time_calls(lambda: promp.mean_predictor(k, noise=NOISE), 3, 1)
+    seconds, cached_pred = time_calls(lambda: predictor(obs_one)[k:], args.repeats, args.warmup)
+    add_row("aepromp cached single", seconds)
+    seconds, cached_batch = time_calls(
+        lambda: predictor(obs_batch)[:, k:], args.repeats, args.warmup
+    )
+    add_row(f"aepromp cached batched (B={batch})", seconds, batch)
 
     truth = case.tests[0, k:]
     data_rms = rms(case.tests)
@@ -264,25 +230,24 @@ def run_case(case: Case, k: int, args: argparse.Namespace, rows: list[Row]) -> l
         f"D={n_dims:<3} k={k:<2} aepromp: batched[0] vs single max |diff| "
         f"{float((ae_batch[0] - torch.as_tensor(ae_pred)).abs().max()):.1e}; "
         f"error vs the true continuation {rms(ae_pred - truth) / data_rms:.3f} x data RMS "
-        f"({data_rms:.3f}), over all {batch} trajectories {batch_error:.3f}"
+        f"({data_rms:.3f}), over all {batch} trajectories {batch_error:.3f}",
+        f"D={n_dims:<3} k={k:<2} aepromp cached: built in {1e3 * build_seconds:.1f} ms; "
+        f"max |cached - condition| single {np.abs(cached_pred.numpy() - ae_pred).max():.1e}, "
+        f"batched {float((cached_batch - ae_batch).abs().max()):.1e}",
     ]
-    if MpProMP is None:
+    if not reference.available():
         return lines
 
-    mp_class = make_mp_class(mp_overlap(N_BASIS, WIDTH))
-    mp_promp = fit_mp(mp_class, case.demos)
+    mp_promp = MovementPrimitivesProMP.fit(case.demos, N_BASIS, WIDTH, noise=NOISE)
     slow = n_dims >= SLOW_DIM
     repeats = args.slow_repeats if slow else args.repeats
     warmup = 1 if slow else args.warmup
     obs_np = case.tests[0, :k]
-    seconds, mp_pred = time_calls(lambda: mp_predict(mp_promp, obs_np), repeats, warmup)
-    rows.append(Row(n_dims, k, "movement_primitives", repeats, 1e3 * seconds))
+    seconds, mp_pred = time_calls(lambda: mp_promp.predict(obs_np), repeats, warmup)
+    add_row("movement_primitives", seconds, repeats=repeats)
 
     # The same posterior from aepromp's own weight distribution: equal up to rounding.
-    mp_same = mp_class(n_dims, N_BASIS).from_weight_distribution(
-        promp.weight_mean.numpy(), promp.weight_cov.numpy()
-    )
-    mp_same_pred = mp_predict(mp_same, obs_np)
+    mp_same_pred = MovementPrimitivesProMP.from_promp(promp, noise=NOISE).predict(obs_np)
     lines.append(
         f"D={n_dims:<3} k={k:<2} movement_primitives: error vs the true continuation "
         f"{rms(mp_pred - truth) / data_rms:.3f} x data RMS; RMS(aepromp - mp) = "
@@ -296,61 +261,73 @@ def run_case(case: Case, k: int, args: argparse.Namespace, rows: list[Row]) -> l
 
 
 def verdict(ok: bool) -> str:
-    return "PASS" if ok else "MISS"
+    return "PASS" if ok else "FAIL"
+
+
+def check(target: Target, by_key: dict[tuple[int, int, str], Row]) -> str | None:
+    """The target's line, or None if its case was not run."""
+    row = by_key.get((target.n_dims, target.k, target.method))
+    if row is None:
+        return None
+    name = f"D={target.n_dims:<3} k={target.k:<2} {target.method}"
+    if target.ms is not None:
+        ok = row.ms < target.ms
+        return f"{name} < {target.ms:g} ms/prediction: {row.ms:.4f} ms {verdict(ok)}"
+    goal = f"{name} >= {target.speedup:g}x faster than movement_primitives"
+    mp = by_key.get((target.n_dims, target.k, "movement_primitives"))
+    if mp is None:
+        return f"{goal}: SKIP (movement_primitives missing)"
+    speedup = mp.ms / row.ms
+    return f"{goal}: {speedup:.1f}x {verdict(speedup >= target.speedup)}"
+
+
+RATIOS = (  # (numerator, denominator) of the ratio table
+    ("movement_primitives", "aepromp single"),
+    ("movement_primitives", "aepromp cached single"),
+    ("aepromp single", "aepromp cached single"),
+    ("aepromp single", "aepromp batched"),
+    ("aepromp cached single", "aepromp cached batched"),
+)
 
 
 def report(rows: list[Row], args: argparse.Namespace) -> None:
     by_key = {(row.n_dims, row.k, row.method.split(" (")[0]): row for row in rows}
     print()
-    print(f"{'D':>3} {'k':>3}  {'method':<28} {'repeats':>7} {'median ms/prediction':>21}")
+    print(f"{'D':>3} {'k':>3}  {'method':<36} {'repeats':>7} {'median ms/prediction':>21}")
     for row in rows:
-        print(f"{row.n_dims:>3} {row.k:>3}  {row.method:<28} {row.repeats:>7} {row.ms:>21.4f}")
+        print(f"{row.n_dims:>3} {row.k:>3}  {row.method:<36} {row.repeats:>7} {row.ms:>21.4f}")
 
     print()
-    print(f"{'D':>3} {'k':>3}  {'mp / aepromp single':>20} {'single / batched':>17}")
+    print("ratios of the median times (a / b):")
+    for number, (top, bottom) in enumerate(RATIOS, start=1):
+        print(f"  ({number}) {top} / {bottom}")
+    print(f"{'D':>3} {'k':>3}  " + " ".join(f"{f'({n})':>8}" for n in range(1, len(RATIOS) + 1)))
     for n_dims in args.dims:
         for k in OBSERVED:
-            single = by_key[(n_dims, k, "aepromp single")].ms
-            batched = by_key[(n_dims, k, "aepromp batched")].ms
-            mp = by_key.get((n_dims, k, "movement_primitives"))
-            speedup = f"{mp.ms / single:.1f}x" if mp else "n/a"
-            print(f"{n_dims:>3} {k:>3}  {speedup:>20} {f'{single / batched:.1f}x':>17}")
+            cells = []
+            for top, bottom in RATIOS:
+                a, b = by_key.get((n_dims, k, top)), by_key[(n_dims, k, bottom)]
+                cells.append(f"{a.ms / b.ms:.1f}x" if a else "n/a")
+            print(f"{n_dims:>3} {k:>3}  " + " ".join(f"{cell:>8}" for cell in cells))
 
     print()
     print("targets (printed, not asserted):")
-    for n_dims, k, method in sorted(by_key):
-        row = by_key[(n_dims, k, method)]
-        if n_dims == 16 and method == "aepromp single":
-            mp = by_key.get((16, k, "movement_primitives"))
-            target = f"D=16 k={k:<2} one prediction >= {SPEEDUP_TARGET_D16:.0f}x faster than mp"
-            if mp is None:
-                print(f"  {target}: SKIP (movement_primitives missing)")
-            else:
-                speedup = mp.ms / row.ms
-                print(f"  {target}: {speedup:.1f}x {verdict(speedup >= SPEEDUP_TARGET_D16)}")
-        elif n_dims == 16 and method == "aepromp batched":
-            print(
-                f"  D=16 k={k:<2} batched < {BATCHED_TARGET_MS_D16} ms/prediction: "
-                f"{row.ms:.4f} ms {verdict(row.ms < BATCHED_TARGET_MS_D16)}"
-            )
-        elif n_dims == 75 and method == "aepromp single" and k in SINGLE_TARGET_MS_D75:
-            limit = SINGLE_TARGET_MS_D75[k]
-            print(
-                f"  D=75 k={k:<2} one prediction < {limit:.0f} ms: "
-                f"{row.ms:.3f} ms {verdict(row.ms < limit)}"
-            )
+    for target in TARGETS:
+        line = check(target, by_key)
+        if line is not None:
+            print(f"  {line}")
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--repeats", type=int, default=20, help="timed calls per fast case")
+    parser.add_argument("--repeats", type=int, default=300, help="timed calls per fast case")
     parser.add_argument(
         "--slow-repeats",
         type=int,
         default=3,
         help=f"timed calls of movement_primitives at D={SLOW_DIM} (seconds each)",
     )
-    parser.add_argument("--warmup", type=int, default=3, help="untimed calls before timing")
+    parser.add_argument("--warmup", type=int, default=50, help="untimed calls before timing")
     parser.add_argument("--quick", action="store_true", help="smoke run: 3 repeats, 1 slow one")
     parser.add_argument("--threads", type=int, default=1, help="torch and BLAS threads")
     parser.add_argument("--batch", type=int, default=BATCH, help="B of the batched call")
@@ -375,23 +352,23 @@ def main(argv: list[str] | None = None) -> None:
     print(
         f"all timings on {args.threads} thread(s) (torch.set_num_threads, "
         f"{'/'.join(THREAD_VARS)}); torch {torch.__version__}, numpy {np.__version__}, "
-        f"movement_primitives {MP_VERSION or 'missing'}"
+        f"movement_primitives {reference.version() or 'missing'}"
     )
     load = ", ".join(f"{value:.1f}" for value in os.getloadavg())
     print(
         f"machine: {os.cpu_count()} CPU(s), load average {load} (1/5/15 min; other busy "
         "processes skew the timings)"
     )
-    if MpProMP is None:
+    if not reference.available():
         print(MP_MISSING)
     else:
-        overlap = mp_overlap(N_BASIS, WIDTH)
-        grid = np.linspace(0.0, 1.0, N_FRAMES)
-        mp_basis = make_mp_class(overlap)(1, N_BASIS)._rbfs_1d_sequence(grid).T
-        ae_basis = basis_functions(torch.as_tensor(grid), N_BASIS, WIDTH, "gaussian").numpy()
+        flat = ProMP.from_distribution(np.zeros(N_BASIS), np.eye(N_BASIS), N_BASIS, WIDTH)
+        mp_basis = MovementPrimitivesProMP.from_promp(flat).basis_matrix(N_FRAMES)
+        ae_basis = flat.basis_matrix(N_FRAMES).numpy()
         print(
-            f"movement_primitives basis overlap {overlap:.4f} (h = {WIDTH:g}); "
-            f"max |basis difference| to aepromp {np.abs(mp_basis - ae_basis).max():.1e}"
+            f"movement_primitives basis overlap {reference.basis_overlap(N_BASIS, WIDTH):.4f} "
+            f"(h = {WIDTH:g}); max |basis difference| to aepromp "
+            f"{np.abs(mp_basis - ae_basis).max():.1e}"
         )
         print(
             f"movement_primitives at D={SLOW_DIM}: {args.slow_repeats} timed call(s) after 1 "
@@ -410,7 +387,7 @@ def main(argv: list[str] | None = None) -> None:
     print("sanity (the libraries regularise differently, so the own-fit predictions differ):")
     for line in sanity:
         print(f"  {line}")
-    if MpProMP is None:
+    if not reference.available():
         print()
         print(MP_MISSING)
 

@@ -9,6 +9,7 @@ and the multivariate normal density with slogdet.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import itertools
 
@@ -367,6 +368,85 @@ def test_condition_shrinks_variance_at_observed_frames():
     assert np.all(var <= np64(promp.variance()) + 1e-12)
 
 
+# ----------------------------------------------------------------------------- 2b. cached mean
+PREDICTOR_CASES = [
+    # (basis, D, n_basis, T, frames)   an int k is the first k frames
+    ("gaussian", 1, 6, 20, 3),
+    ("gaussian", 3, 6, 20, [7]),
+    ("gaussian", 3, 6, 20, [15, 2, 9]),  # unsorted
+    ("gaussian", 16, 10, 50, 4),
+    ("gaussian", 16, 10, 50, 30),  # more frames than basis functions: compressed
+    ("gaussian", 4, 10, 50, [0, 3, 4, 17, 31, 49, 20, 8, 11, 12, 40, 41]),  # k > n_basis
+    ("vonmises", 3, 6, 20, 4),
+    ("vonmises", 2, 10, 50, 30),
+]
+PREDICTOR_PATHS = ("fitted", "dense", "posterior")
+
+
+def predictor_prior(path: str, basis: str, D: int, n_basis: int, T: int) -> ProMP:
+    """A ProMP whose covariance takes the low-rank (``fitted``) or the dense path."""
+    width = COND_WIDTH[basis]
+    if path == "dense":
+        return random_prior(D, n_basis, width, basis, n_frames=T, seed=30)[0]
+    fitted = ProMP(n_basis=n_basis, width=width, basis=basis).fit(smooth_demos(12, T, D, seed=31))
+    if path == "fitted":
+        return fitted
+    last = smooth_demos(1, T, D, seed=32)[0, [T - 1]]
+    return fitted.condition(last, frames=[T - 1], noise=1e-3)  # its covariance is dense
+
+
+@pytest.mark.parametrize("path", PREDICTOR_PATHS)
+@pytest.mark.parametrize("batch", [None, 5])
+@pytest.mark.parametrize("basis,D,n_basis,T,frames", PREDICTOR_CASES)
+def test_mean_predictor_equals_condition_mean(basis, D, n_basis, T, frames, batch, path):
+    promp = predictor_prior(path, basis, D, n_basis, T)
+    indices = list(range(frames)) if isinstance(frames, int) else frames
+    rng = np.random.default_rng(33)
+    obs = rng.normal(size=(len(indices), D) if batch is None else (batch, len(indices), D))
+    predictor = promp.mean_predictor(frames, noise=1e-5)
+    got = predictor(obs)
+    assert got.dtype == torch.float64
+    assert got.shape == ((T, D) if batch is None else (batch, T, D))
+    want = np64(promp.condition(obs, frames=indices, noise=1e-5).mean())
+    np.testing.assert_allclose(np64(got), want, rtol=0, atol=1e-9 * np.max(np.abs(want)))
+    np.testing.assert_array_equal(np64(predictor(torch.from_numpy(obs))), np64(got))
+
+
+@pytest.mark.parametrize("basis", BASES)
+@pytest.mark.parametrize("frames", [[0, 20, 39], list(range(12)), [39, 1, 5, 30, 2, 3, 4, 8, 9]])
+def test_mean_predictor_equals_dense_posterior(basis, frames):
+    """Against eq. 2.14 in dense numpy, with T = 40 overriding the ProMP's n_frames."""
+    D, n_basis, noise = 3, 7, 1e-2
+    width = COND_WIDTH[basis]
+    promp, mu, Sigma = random_prior(D, n_basis, width, basis, n_frames=50, seed=34)
+    obs = np.random.default_rng(35).normal(size=(4, len(frames), D))
+    got = np64(promp.mean_predictor(frames, noise=noise, T=40)(obs))
+    phi = ref_basis(40, n_basis, width, basis)
+    H = ref_H(phi[frames], D)
+    for b in range(len(obs)):
+        ref_mean, _ = ref_posterior(mu, Sigma, H, obs[b].reshape(-1), noise)
+        ref_traj = (ref_H(phi, D) @ ref_mean).reshape(40, D)
+        np.testing.assert_allclose(got[b], ref_traj, rtol=1e-8, atol=1e-8)
+
+
+def test_mean_predictor_parts():
+    promp = predictor_prior("fitted", "gaussian", 5, 8, 30)
+    predictor = promp.mean_predictor(np.array([2, 9, 5]), T=30)
+    assert predictor.offset.shape == (30, 5) and predictor.own.shape == (30, 3)
+    # a fitted ProMP's coupling has the size of its demonstrations (N = 12), not k D = 15
+    assert predictor.coupling_in.shape == (15, 12) and predictor.coupling_out.shape == (12, 150)
+    np.testing.assert_allclose(
+        np64(predictor(np.zeros((3, 5)))), np64(predictor.offset), rtol=0, atol=1e-12
+    )
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        predictor.offset = predictor.offset * 0
+    # the same frames as a tensor, a list or (for the first k) a count give the same map
+    first = promp.mean_predictor(torch.arange(3))
+    obs = np.random.default_rng(36).normal(size=(3, 5))
+    np.testing.assert_array_equal(np64(first(obs)), np64(promp.mean_predictor(3)(obs)))
+    np.testing.assert_array_equal(np64(first(obs)), np64(promp.mean_predictor([0, 1, 2])(obs)))
+
+
 # ----------------------------------------------------------------------------- 3. stability grid
 GRID_N_BASIS = (3, 5, 7, 10, 15, 25, 35, 50)
 GRID_WIDTH = (1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 5e-2, 0.1, 0.5, 1.0)
@@ -612,6 +692,50 @@ BAD_INPUTS = {
         lambda: ProMP.from_distribution(np.zeros(15), K15, 5, 1e-2, basis="rbf"),
         [r"(?i)basis", r"(?i)gaussian"],
     ),
+    "predictor-unfitted": (lambda: ProMP(n_basis=5).mean_predictor(2), [r"fit\(demos\)"]),
+    "predictor-batched-promp": (
+        lambda: small_prior().condition(np.zeros((2, 1, 3)), frames=[4]).mean_predictor(2),
+        [r"unbatched ProMP", r"\(2,\)"],
+    ),
+    "predictor-frames-zero": (
+        lambda: small_prior().mean_predictor(0),
+        [r"frames must be a number k >= 1", r"got 0"],
+    ),
+    "predictor-frames-empty": (lambda: small_prior().mean_predictor([]), [r"non-empty 1-D"]),
+    "predictor-frames-2d": (lambda: small_prior().mean_predictor([[0, 1]]), [r"1-D sequence"]),
+    "predictor-frames-float-count": (lambda: small_prior().mean_predictor(2.0), [r"got 2.0"]),
+    "predictor-frames-float-indices": (
+        lambda: small_prior().mean_predictor([0.0, 1.5]),
+        [r"integer frame indices"],
+    ),
+    "predictor-frame-too-large": (
+        lambda: small_prior().mean_predictor([0, 10]),
+        [r"frames must lie in \[0, 10\)"],
+    ),
+    "predictor-count-beyond-T": (
+        lambda: small_prior().mean_predictor(9, T=8),
+        [r"9 observed frames do not fit a trajectory of T=8"],
+    ),
+    "predictor-no-T": (
+        lambda: random_prior(3, 5, seed=23)[0].mean_predictor(2),
+        [r"pass the trajectory length T"],
+    ),
+    "predictor-noise-zero": (
+        lambda: small_prior().mean_predictor(2, noise=0.0),
+        [r"(?i)noise", POSITIVE],
+    ),
+    "predictor-obs-wrong-k": (
+        lambda: small_prior().mean_predictor(2)(np.zeros((3, 3))),
+        [r"obs must have shape \(2, 3\) or \(B, 2, 3\), got \(3, 3\)"],
+    ),
+    "predictor-obs-wrong-D": (
+        lambda: small_prior().mean_predictor(2)(np.zeros((4, 2, 2))),
+        [r"got \(4, 2, 2\)"],
+    ),
+    "predictor-obs-flat": (
+        lambda: small_prior().mean_predictor(2)(np.zeros(6)),
+        [r"obs must have shape", r"got \(6,\)"],
+    ),
 }
 
 
@@ -633,6 +757,11 @@ def test_good_inputs_next_to_the_bad_ones_work():
     ProMP(n_basis=5, width=1e-2).fit(GOOD_DEMOS[:2])
     ProMP(n_basis=5, width=1e-2, basis="vonmises").fit(GOOD_DEMOS)
     ProMP.from_distribution(np.zeros(15), K15, 5, 1e-2, basis="vonmises")
+    small_prior().condition(np.zeros((1, 3)), frames=[4]).mean_predictor(2)(np.zeros((2, 3)))
+    small_prior().mean_predictor(np.int64(1), noise=1e-9)(np.zeros((7, 1, 3)))
+    small_prior().mean_predictor([0, 9])
+    small_prior().mean_predictor(8, T=8)
+    random_prior(3, 5, seed=23)[0].mean_predictor(2, T=6)
 
 
 def test_robust_cholesky_adds_jitter_only_when_needed() -> None:

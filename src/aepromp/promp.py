@@ -30,12 +30,16 @@ Numerics (float64 throughout):
   (the weight-space form's saving without an inverse of the prior covariance), and its
   posterior covariance is assembled as a sum of positive semi-definite terms;
 - any other covariance (``from_distribution``, a posterior) takes the general path: a
-  Cholesky factorisation of ``H Sigma H^T + noise I`` with the block structure of ``H``.
+  Cholesky factorisation of ``H Sigma H^T + noise I`` with the block structure of ``H``;
+- for fixed observed frames the posterior mean is affine in the observations:
+  :meth:`ProMP.mean_predictor` computes that map once (:class:`MeanPredictor`), so that a
+  prediction is three small matrix products.
 """
 
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
 import math
 from collections.abc import Sequence
@@ -326,6 +330,52 @@ class ProMP:
         posterior._pending = innovation
         return posterior
 
+    def mean_predictor(
+        self,
+        frames: int | Sequence[int] | torch.Tensor | np.ndarray,
+        noise: float = 1e-6,
+        T: int | None = None,
+    ) -> MeanPredictor:
+        """The posterior mean trajectory as a precomputed function of the observations.
+
+        The posterior mean of thesis eq. 2.14,
+        ``mu' = mu + Sigma H^T (H Sigma H^T + noise I)^-1 (y - H mu)``, is affine in the
+        observations ``y`` for fixed observed frames, noise and trajectory length ``T``
+        (so is the lossless compression of ``k > n_basis`` frames). ``frames`` is a number
+        ``k`` (the first ``k`` frames) or the observed frame indices; the returned
+        :class:`MeanPredictor` maps ``obs`` ``(k, D)`` or ``(B, k, D)`` to what
+        ``self.condition(obs, frames, noise, T).mean(T)`` gives, up to rounding.
+        """
+        if self.batch_shape:
+            raise ValueError(
+                f"mean_predictor needs an unbatched ProMP, got batch shape {self.batch_shape}"
+            )
+        _check_noise(noise)
+        n_frames = self._horizon(T)
+        phi = self._basis(n_frames)
+        basis_rows = phi[_predictor_frames(frames, n_frames)]
+        n_obs, n_dims = basis_rows.shape[0], self.n_dims
+        # compression (r, k): the observations' (linear) map onto the design's rows
+        design, compression, _ = _compress(basis_rows, torch.eye(n_obs, dtype=DTYPE))
+        innovation = self._innovation(design, noise)
+        zero_obs = design.new_zeros(design.shape[0], n_dims)
+        offset = self.weight_mean + innovation.gain_solve(
+            self._residual(design, zero_obs, self.weight_mean)[:, None]
+        ).squeeze(1)
+        own, left, right = innovation.gain_parts()
+        right = right.reshape(-1, n_dims, design.shape[0]) @ compression  # (m, D, k)
+        return MeanPredictor(
+            offset=self._trajectories(phi, offset[:, None])[0],
+            own=phi @ own @ compression,
+            coupling_in=right.permute(2, 1, 0).reshape(n_obs * n_dims, -1),
+            coupling_out=self._trajectories(phi, left).reshape(left.shape[1], -1),
+        )
+
+    def _trajectories(self, phi: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+        """``Psi^T w`` for the columns of ``weights`` ``(K, c)``: ``(c, T, D)``."""
+        per_dim = phi @ weights.reshape(self.n_dims, self.n_basis, -1)  # (D, T, c)
+        return per_dim.permute(2, 1, 0)
+
     def _innovation(
         self, design: torch.Tensor, noise: float
     ) -> _DenseInnovation | _LowRankInnovation:
@@ -441,6 +491,43 @@ class ProMP:
         )
 
 
+@dataclasses.dataclass(frozen=True, eq=False)
+class MeanPredictor:
+    """The posterior mean trajectory as an affine function of the observations (eq. 2.14).
+
+    Built by :meth:`ProMP.mean_predictor` for fixed observed frames, noise and length
+    ``T``. Calling it with ``obs`` ``(k, D)`` or ``(B, k, D)`` (numpy or torch) returns the
+    posterior mean trajectory ``(T, D)`` or ``(B, T, D)`` (torch float64)::
+
+        offset + own @ obs + (obs_flat @ coupling_in @ coupling_out) as (T, D)
+
+    with ``obs_flat`` and the trajectory time-major (index ``t * D + d``). ``own``
+    ``(T, k)`` maps each dimension's observations onto its own trajectory (the same for
+    every dimension); ``coupling_in`` ``(k D, m)`` and ``coupling_out`` ``(m, T D)`` are the
+    rest. For a fitted ProMP (``Sigma_w = F F^T + s I``) ``m`` is the number of
+    demonstrations, so a prediction reads far less memory than the single dense
+    ``(k D, T D)`` matrix (9 MB for D = 75, k = 4, T = 50); for any other covariance
+    ``m = D min(k, n_basis)``.
+    """
+
+    offset: torch.Tensor
+    own: torch.Tensor
+    coupling_in: torch.Tensor
+    coupling_out: torch.Tensor
+
+    def __call__(self, obs: torch.Tensor | np.ndarray) -> torch.Tensor:
+        obs = torch.as_tensor(obs, dtype=DTYPE)
+        n_frames, n_dims = self.offset.shape
+        if obs.ndim not in (2, 3) or obs.shape[-2:] != (self.own.shape[1], n_dims):
+            raise ValueError(
+                f"obs must have shape ({self.own.shape[1]}, {n_dims}) or"
+                f" (B, {self.own.shape[1]}, {n_dims}), got {tuple(obs.shape)}"
+            )
+        batch = obs.shape[:-2]
+        coupled = obs.reshape(*batch, -1) @ self.coupling_in @ self.coupling_out
+        return self.offset + self.own @ obs + coupled.view(*batch, n_frames, n_dims)
+
+
 class _DenseInnovation:
     """``S = H Sigma H^T + noise I`` for any ``Sigma``, factorised by Cholesky.
 
@@ -452,6 +539,7 @@ class _DenseInnovation:
         self.prior_cov = cov
         size, n_basis = cov.shape[0], design.shape[1]
         n_dims, rows = size // n_basis, design.shape[0]
+        self.design = design
         self.gain_t = (cov.reshape(size * n_dims, n_basis) @ design.T).reshape(size, -1)
         blocks = self.gain_t.reshape(n_dims, n_basis, n_dims * rows)
         matrix = torch.einsum("ri,dim->drm", design, blocks).reshape(n_dims * rows, -1)
@@ -462,6 +550,16 @@ class _DenseInnovation:
     def gain_solve(self, rhs: torch.Tensor) -> torch.Tensor:
         """``Sigma H^T S^-1 rhs`` for ``rhs`` ``(D r, c)``: ``(K, c)``."""
         return self.gain_t @ torch.cholesky_solve(rhs, self.factor)
+
+    def gain_parts(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The gain ``Sigma H^T S^-1 = I_D kron own + left @ right`` (see the low-rank one).
+
+        Without structure in ``Sigma``: ``own = 0``, ``left = Sigma H^T``, ``right = S^-1``
+        (Cholesky solves of the identity).
+        """
+        eye = torch.eye(self.factor.shape[0], dtype=DTYPE)
+        own = torch.zeros_like(self.design.T)
+        return own, self.gain_t, torch.cholesky_solve(eye, self.factor)
 
     def quad_form(self, x: torch.Tensor) -> torch.Tensor:
         """``x^T S^-1 x`` per column of ``x``."""
@@ -523,6 +621,21 @@ class _LowRankInnovation:
         y = w - self.v @ torch.cholesky_solve(self.v.T @ w, self.cap_factor)
         h_t = self.design_w.T @ y.reshape(self.n_dims, self.rows, -1)
         return self.factor @ (self.v.T @ y) + self.iso * h_t.reshape(-1, rhs.shape[1])
+
+    def gain_parts(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The gain ``Sigma H^T S^-1 = I_D kron own + left @ right`` (thesis eq. 2.14).
+
+        Expanding :meth:`gain_solve` with ``F V^T (I - V C^-1 V^T) = F C^-1 V^T``:
+        ``own = s (M A)^T M`` ``(n_basis, r)``, ``left = F - s (I_D kron (M A))^T V``
+        ``(K, N)`` (that is ``(I_D kron Q) F``, ``Q`` as in :meth:`posterior_cov`) and
+        ``right = C^-1 V^T (I_D kron M)`` ``(N, D r)``: rank ``N`` besides one block shared
+        by all dimensions.
+        """
+        own = self.iso * self.design_w.T @ self.whitener
+        blocks = self.v.reshape(self.n_dims, self.rows, -1)  # V per dimension, (D, r, N)
+        left = self.factor - self.iso * (self.design_w.T @ blocks).reshape(self.factor.shape)
+        v_t_whitener = (self.whitener.T @ blocks).permute(2, 0, 1).reshape(blocks.shape[2], -1)
+        return own, left, torch.cholesky_solve(v_t_whitener, self.cap_factor)
 
     def quad_form(self, x: torch.Tensor) -> torch.Tensor:
         """``x^T S^-1 x`` per column of ``x``."""
@@ -591,6 +704,21 @@ def _frame_indices(frames: object, k: int, n_frames: int) -> slice | torch.Tenso
             f"frames must lie in [0, {n_frames}) for T={n_frames}, got {index.tolist()}"
         )
     return torch.from_numpy(index.astype(np.int64))
+
+
+def _predictor_frames(frames: object, n_frames: int) -> slice | torch.Tensor:
+    """The frames of :meth:`ProMP.mean_predictor`: a count ``k`` (the first ``k``) or indices."""
+    if isinstance(frames, int | np.integer):
+        count, indices = int(frames), None
+    else:
+        shape = np.shape(frames)
+        count, indices = (shape[0] if len(shape) == 1 else 0), frames
+    if count < 1:
+        raise ValueError(
+            "frames must be a number k >= 1 (the first k frames) or a non-empty 1-D sequence"
+            f" of frame indices, got {frames!r}"
+        )
+    return _frame_indices(indices, count, n_frames)
 
 
 def _check_basis(n_basis: int, width: float, basis: str) -> None:
