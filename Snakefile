@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/data.smk"
 include: "workflow/rules/autoencoders.smk"
+include: "workflow/rules/prediction.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -51,6 +51,40 @@ realism:
     acceleration_m_s2: [0.9, 7.5] # median norm of the second difference x fps^2
     height_m: [1.2, 1.4] # head minus mean of the two feet, standing performers
 
+promp:
+  # The ProMP of the movement prediction (thesis section 4.4: Gaussian bases, 25 per dimension,
+  # width 0.001); aepromp.prediction.PrompSettings, aepromp.promp.ProMP.
+  basis: gaussian
+  n_basis: 25
+  width: 0.001
+  noise: 1.0e-6 # observation noise variance of the conditioning
+  shrinkage: 1.0e-3 # of the weight covariance towards a scaled identity
+  ridge: 1.0e-6 # of the per-demonstration weight regression
+
+prediction:
+  # Thesis section 4.4; models and seeds are those of the autoencoders' main setting and KL grid.
+  observed: [0.08, 0.6] # fractions of align_trim.seq_len observed (4 and 30 of 50 frames)
+  n_samples: 10 # posterior samples per test trajectory (estimate "sample")
+  seed: 0 # of the posterior samples
+  divergence_m: 5.0 # a decoded joint farther from the skeleton's origin makes a prediction "diverged"
+  threads: 1 # torch threads per prediction job
+  sweep: # figure 4.7: the ProMPs of every main model of this seed, and the joint-space ProMP
+    seed: 0
+    basis: [gaussian, vonmises]
+    n_basis: [3, 5, 7, 10, 15, 25, 35, 50]
+    width: [1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2, 5.0e-2, 0.1]
+  timing: # figure 4.8: medians of single (and batched) predictions, one thread
+    seed: 0 # AE seed of the timed models
+    warmup: 50
+    repeats: 300
+    reference_repeats: 3 # movement_primitives' frame-by-frame conditioning takes seconds
+  pictures: # figures 4.14-4.17: one test sample of the action in figures.actions
+    seed: 0 # AE seed of the main-setting models shown (the KL models: autoencoders.grid_seed)
+    observed: 0.08
+    sample_seed: 0
+    kl_factors: [0, 1.0e-4, 1] # figures 4.14, 4.15: of autoencoders.kl.kl_factor
+    repeats: 20 # timed predictions of each picture
+
 figures:
   dpi: 150
   poses_per_strip: 8
@@ -58,6 +92,10 @@ figures:
     fig4_6: A038 # salute
     figA_2: A007 # throw
     figA_3: A023 # hand waving
+    fig4_14: A007 # throw: the prediction pictures
+    fig4_15: A007
+    fig4_16: A007
+    fig4_17: A007
 
 threads:
   synthesize: 2

@@ -33,6 +33,25 @@ split:
   n_promp_demos: 3
   seed: 7
 
+prediction:
+  n_samples: 3
+  sweep:
+    seed: 0
+    basis: [gaussian, vonmises]
+    n_basis: [5, 25]
+    width: [1.0e-3, 5.0e-2]
+  timing:
+    seed: 0
+    warmup: 2
+    repeats: 5
+    reference_repeats: 1
+  pictures:
+    seed: 0
+    observed: 0.08
+    sample_seed: 0
+    kl_factors: [0, 1.0e-3]
+    repeats: 2
+
 figures:
   dpi: 60
   poses_per_strip: 5

@@ -80,7 +80,27 @@ def errors_of(config: dict) -> str:
         (
             lambda c: c["figures"]["actions"].update(fig4_2="A001"),
             "config key 'figures.actions': unknown figure(s) fig4_2; expected single-action"
-            " figures out of fig4_6, figA_2, figA_3",
+            " figures out of fig4_14, fig4_15, fig4_16, fig4_17, fig4_6, figA_2, figA_3",
+        ),
+        (
+            lambda c: c["prediction"]["pictures"].update(kl_factors=[0, 0.5]),
+            "config key 'prediction.pictures.kl_factors': [0.5] are not trained; expected factors"
+            " out of autoencoders.kl.kl_factor (0, 0.001)",
+        ),
+        (
+            lambda c: c["prediction"]["sweep"].update(seed=7),
+            "config key 'prediction.sweep.seed': 7 is not trained; expected one of"
+            " autoencoders.seeds (0, 1)",
+        ),
+        (
+            lambda c: c["promp"].update(basis="fourier"),
+            "config key 'promp.basis': 'fourier' is not allowed; expected one of gaussian,"
+            " vonmises",
+        ),
+        (
+            lambda c: c["prediction"].update(observed=[0.08, 1.0]),
+            "config key 'prediction.observed[1]': 1.0 is out of range; expected a number > 0"
+            " and < 1",
         ),
         (
             lambda c: c["realism"]["reference"].update(jitter_mm=[1]),

@@ -37,6 +37,11 @@ DATA_TABLES = [
     "results/tables/data_realism.parquet",
 ]
 AE_GRID = "results/tables/ae_grid.parquet"
+PREDICTION_TABLES = [
+    "results/tables/prediction.parquet",
+    "results/tables/prediction_timing.parquet",
+    "results/tables/prediction_pictures.parquet",
+]
 
 
 def copy_workflow(dest: Path) -> Path:
@@ -69,7 +74,7 @@ def test_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_builds_every_table_and_every_registered_figure_with_its_caption(test_run: Path) -> None:
-    for name in [*DATA_TABLES, AE_GRID]:
+    for name in [*DATA_TABLES, AE_GRID, *PREDICTION_TABLES]:
         assert (test_run / name).stat().st_size > 0, name
     names = wanted_figures(shipped_config("test.yaml"))
     assert len(names) == len(FIGURES), "the test config shows every registered figure"
@@ -87,6 +92,36 @@ def test_ae_grid_holds_every_run(test_run: Path) -> None:
     mse = grid[grid["metric"] == "mse"]
     assert len(mse) == len(runs) and np.isfinite(mse["value"]).all() and (mse["value"] > 0).all()
     assert (grid["epochs"] == config["autoencoders"]["epochs"]).all()
+
+
+def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
+    test_run: Path,
+) -> None:
+    config = shipped_config("test.yaml")
+    rows = pd.read_parquet(test_run / "results/tables/prediction.parquet")
+    split = pd.read_parquet(test_run / "results/data/split.parquet")
+    tests = set(split.loc[split["split"] == "test", "sample_id"])
+    ae = config["autoencoders"]
+    main = rows[(rows["experiment"] == "main") & (rows["metric"] == "mse")]
+    keys = set(zip(main["space"], main["seed"].fillna(-1), main["sample_id"], main["observed"],
+                   main["estimate"], strict=True))  # fmt: skip
+    spaces = [(m, s) for m in ae["models"] for s in ae["seeds"]] + [("joint", -1)]
+    expected = {(m, s, t, k, e) for m, s in spaces for t in tests for k in (4, 30)
+                for e in ("mean", "sample")}  # fmt: skip
+    assert keys == expected and len(main) == len(expected)
+    kl = rows[(rows["experiment"] == "kl") & (rows["metric"] == "mse")]
+    assert set(zip(kl["space"], kl["kl_factor"], strict=True)) == {
+        (m, float(f)) for m in ae["kl"]["models"] for f in ae["kl"]["kl_factor"]
+    }
+    sweep = rows[(rows["experiment"] == "basis_sweep") & (rows["metric"] == "mse")]
+    grid = config["prediction"]["sweep"]
+    cells = len(grid["basis"]) * len(grid["n_basis"]) * len(grid["width"])
+    assert len(sweep) == (len(ae["models"]) + 1) * cells * len(tests) * 2
+    assert set(rows["status"]) <= {"ok", "nan", "diverged"} | set(
+        rows.loc[rows["status"].str.startswith("failed"), "status"]
+    )
+    timing = pd.read_parquet(test_run / "results/tables/prediction_timing.parquet")
+    assert set(timing["space"]) == {"joint", *ae["models"]} and (timing["seconds"] > 0).all()
 
 
 def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
@@ -125,8 +160,8 @@ def test_trajectories_contract(test_run: Path) -> None:
 
 def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> None:
     again = copy_workflow(tmp_path / "again")
-    run_ok(again, "--configfile=config/test.yaml", *DATA_TABLES, AE_GRID)
-    for name in [*DATA_TABLES, AE_GRID]:
+    run_ok(again, "--configfile=config/test.yaml", *DATA_TABLES, AE_GRID, PREDICTION_TABLES[0])
+    for name in [*DATA_TABLES, AE_GRID, PREDICTION_TABLES[0]]:
         a, b = (read_deterministic(root / name) for root in (test_run, again))
         pd.testing.assert_frame_equal(a, b, obj=name)
 

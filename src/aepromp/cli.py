@@ -184,6 +184,103 @@ def _data_realism(args: argparse.Namespace) -> None:
     tables.write_table(table, args.out, step="data_realism", reference=args.reference)
 
 
+def _space(model: str | None):
+    """The prediction space: the joint space (no model) or the latent space of the run whose
+    ``model.pt`` is ``model``."""
+    from .prediction import JointSpace, LatentSpace
+
+    if model is None:
+        return JointSpace()
+    from .models import load_model
+
+    return LatentSpace(load_model(Path(model).parent))
+
+
+def _run(args: argparse.Namespace) -> dict | None:
+    from .grid import RUN_DTYPES
+
+    if args.run is None:
+        return None
+    return pd.DataFrame([args.run]).astype(RUN_DTYPES).iloc[0].to_dict()
+
+
+@command("predict")
+def _predict(args: argparse.Namespace) -> None:
+    import torch
+
+    from .prediction import prediction_table
+
+    torch.set_num_threads(args.threads)
+    space = _space(args.model)
+    rows = prediction_table(
+        space, tables.read_table(args.trajectories), tables.read_table(args.split),
+        args.promp, args.prediction, sweep=args.sweep, experiment=args.experiment,
+        run=_run(args), epochs=args.epochs,
+    )  # fmt: skip
+    meta = {"step": "predict", "run": args.run, "promp": args.promp, "prediction": args.prediction}
+    tables.write_table(rows, args.out, **meta)
+    per_prediction = rows[rows["metric"] == "mse"]
+    log.info("%s: %d rows; predictions %s", space.name, len(rows),
+             per_prediction["status"].value_counts().to_dict())  # fmt: skip
+
+
+@command("time-prediction")
+def _time_prediction(args: argparse.Namespace) -> None:
+    import torch
+
+    from .timing import timing_table
+
+    torch.set_num_threads(args.threads)
+    spaces = [_space(None), *(_space(model) for model in args.models)]
+    table = timing_table(
+        spaces, tables.read_table(args.trajectories), tables.read_table(args.split),
+        args.promp, args.prediction, args.threads,
+    )  # fmt: skip
+    tables.write_table(table, args.out, step="time_prediction", timing=args.prediction["timing"])
+    for row in table.itertuples(index=False):
+        log.info("%s %s %s k=%d: %.3g ms", row.method, row.space, row.mode, row.observed,
+                 1e3 * row.seconds)  # fmt: skip
+
+
+@command("gather-prediction")
+def _gather_prediction(args: argparse.Namespace) -> None:
+    from .prediction import label_experiments
+
+    rows = pd.concat([tables.read_table(path) for path in args.rows], ignore_index=True)
+    rows = label_experiments(rows, tables.read_table(args.runs), ["main", "kl"])
+    tables.write_table(rows, args.out, step="gather_prediction")
+    log.info("prediction table: %d rows of %d files", len(rows), len(args.rows))
+
+
+@command("predict-pictures")
+def _predict_pictures(args: argparse.Namespace) -> None:
+    import torch
+
+    from .prediction import pictures_table
+
+    torch.set_num_threads(args.threads)
+    pictures = [
+        (figure_id, action, [(label, _space(model)) for label, model in zip(labels, models,
+                                                                             strict=True)])
+        for figure_id, action, labels, models in _picture_variants(args.variant)
+    ]  # fmt: skip
+    table = pictures_table(
+        pictures, tables.read_table(args.trajectories), tables.read_table(args.split),
+        args.promp, args.pictures,
+    )  # fmt: skip
+    tables.write_table(table, args.out, step="predict_pictures", pictures=args.pictures)
+
+
+def _picture_variants(variants: list[list[str]]) -> list[tuple[str, str, list, list]]:
+    """``--variant FIGURE ACTION LABEL MODEL_DIR|joint`` options grouped by figure."""
+    figures: dict[tuple[str, str], tuple[list, list]] = {}
+    for figure_id, action, label, model in variants:
+        labels, models = figures.setdefault((figure_id, action), ([], []))
+        labels.append(label)
+        models.append(None if model == "joint" else model)
+    return [(f, a, labels, models) for (f, a), (labels, models) in figures.items()]
+
+
 @command("plot")
 def _plot(args: argparse.Namespace) -> None:
     from .figures import draw_figure, read_tables
@@ -275,6 +372,47 @@ def build_parser() -> argparse.ArgumentParser:
                    help="JSON: realism.reference (metric -> [low, high])")  # fmt: skip
     p.add_argument("--fps", type=float, default=30.0)
     p.add_argument("--out", required=True, help="output: data_realism.parquet")
+
+    p = sub.add_parser("predict", help="ProMP movement prediction in one space (section 4.4)")
+    p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
+    p.add_argument("--run", type=settings, help="JSON: the run's parameters (with --model)")
+    p.add_argument("--epochs", type=int, help="the run's training epochs (with --model)")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--promp", type=settings, required=True, help="JSON: promp config section")
+    p.add_argument("--prediction", type=settings, required=True,
+                   help="JSON: prediction config section")  # fmt: skip
+    p.add_argument("--sweep", action="store_true", help="the basis sweep (figure 4.7)")
+    p.add_argument("--experiment", help="experiment label (default: from ae_runs when gathered)")
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
+
+    p = sub.add_parser("time-prediction", help="prediction time per space (figure 4.8)")
+    p.add_argument("models", nargs="*", help="model.pt of the timed autoencoder runs")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--promp", type=settings, required=True, help="JSON: promp config section")
+    p.add_argument("--prediction", type=settings, required=True,
+                   help="JSON: prediction config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads (the timing's)")
+    p.add_argument("--out", required=True, help="output: prediction_timing.parquet")
+
+    p = sub.add_parser("gather-prediction", help="the prediction table of all spaces")
+    p.add_argument("rows", nargs="+", help="the .parquet files of aepromp predict")
+    p.add_argument("--runs", required=True, help="ae_runs.parquet (which experiment uses a run)")
+    p.add_argument("--out", required=True, help="output: prediction.parquet")
+
+    p = sub.add_parser("predict-pictures", help="prediction pictures (figures 4.14-4.17)")
+    p.add_argument("--variant", nargs=4, action="append", required=True,
+                   metavar=("FIGURE", "ACTION", "LABEL", "MODEL"),
+                   help="one strip: model.pt of its run, or joint")  # fmt: skip
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--promp", type=settings, required=True, help="JSON: promp config section")
+    p.add_argument("--pictures", type=settings, required=True,
+                   help="JSON: prediction.pictures config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--out", required=True, help="output: prediction_pictures.parquet")
 
     from .figures import FIGURES
 

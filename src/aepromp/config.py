@@ -37,7 +37,7 @@ def validate_config(config: dict[str, Any], schema: Mapping[str, Any]) -> dict[s
     validator = jsonschema.Draft202012Validator(schema)
     problems = sorted(_describe(error) for error in validator.iter_errors(config))
     problems += _check_paths(config) + _check_synthetic_actions(config)
-    problems += _check_figure_actions(config)
+    problems += _check_figure_actions(config) + _check_prediction_runs(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
     return config
@@ -150,3 +150,28 @@ def _check_figure_actions(config: Mapping[str, Any]) -> list[str]:
         f"config key 'figures.actions': unknown figure(s) {', '.join(unknown)}; expected"
         f" single-action figures out of {', '.join(allowed)}"
     ]
+
+
+def _check_prediction_runs(config: Mapping[str, Any]) -> list[str]:
+    """The prediction experiments use runs that the autoencoder grid trains."""
+    prediction, autoencoders = config.get("prediction"), config.get("autoencoders")
+    if not isinstance(prediction, Mapping) or not isinstance(autoencoders, Mapping):
+        return []
+    problems = []
+    seeds = autoencoders.get("seeds", [])
+    for key in ("sweep", "timing", "pictures"):
+        seed = prediction.get(key, {}).get("seed")
+        if seed is not None and seed not in seeds:
+            problems.append(
+                f"config key 'prediction.{key}.seed': {seed!r} is not trained; expected one of"
+                f" autoencoders.seeds ({', '.join(map(str, seeds))})"
+            )
+    factors = [float(f) for f in autoencoders.get("kl", {}).get("kl_factor", [])]
+    wanted = prediction.get("pictures", {}).get("kl_factors", [])
+    untrained = [f for f in wanted if float(f) not in factors]
+    if untrained:
+        problems.append(
+            f"config key 'prediction.pictures.kl_factors': {untrained} are not trained; expected"
+            f" factors out of autoencoders.kl.kl_factor ({', '.join(f'{f:g}' for f in factors)})"
+        )
+    return problems

@@ -31,7 +31,9 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 #: Report categories, in the order of the thesis.
-DATA, AUTOENCODERS = "4.1-4.2 Data", "4.3 Autoencoders"
+DATA, AUTOENCODERS, PREDICTION = "4.1-4.2 Data", "4.3 Autoencoders", "4.4 Movement prediction"
+#: Prediction times the thesis measured (section 4.4.2), drawn as reference marks (s).
+THESIS_PREDICTION_SECONDS = {"thesis: joint-space ProMP": 5.0, "thesis: AE-ProMP": 0.1}
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,7 @@ class FigureSpec:
     ``caption``: the caption template, filled from ``Drawn.facts``.
     ``settings``: dotted config keys it reads (only these re-run it when changed).
     ``single_action``: it shows the one action ``figures.actions[id]``.
+    ``params``: figure-specific parameters (e.g. the variants of a prediction picture).
     """
 
     id: str
@@ -76,6 +79,7 @@ class FigureSpec:
     caption: str
     settings: tuple[str, ...] = ()
     single_action: bool = False
+    params: Mapping[str, Any] = field(default_factory=dict)
 
 
 # ---------------------------------------------------------------- caption facts
@@ -213,6 +217,147 @@ def _latent2d(inputs: FigureInputs) -> Drawn:
     )
 
 
+def _experiment(inputs: FigureInputs, experiment: str, metric: str = "mse") -> pd.DataFrame:
+    """The prediction rows of ``experiment`` and ``metric`` (posterior-mean estimate)."""
+    rows = inputs.tables["prediction"]
+    rows = rows[(rows["experiment"] == experiment) & (rows["metric"] == metric)]
+    rows = rows[rows["estimate"] == "mean"]
+    if rows.empty:
+        raise ValueError(f"no {metric} rows of experiment {experiment!r} in the prediction table")
+    return rows
+
+
+def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """Caption values of prediction rows: spaces, observed frames, trajectories, seeds,
+    and how many predictions were not ok."""
+    from .plots.autoencoders import model_label
+
+    present = set(rows["space"])
+    spaces = [s for s in ["joint", *_ordered_models(present - {"joint"})] if s in present]
+    seeds = rows.loc[rows["space"] != "joint"].groupby("space")["seed"].nunique()
+    per_trajectory = rows.drop_duplicates(["space", "seed", "sample_id", "observed", "n_basis",
+                                           "width", "promp_basis"])  # fmt: skip
+    return {
+        "spaces": _join("joint space" if s == "joint" else model_label(s) for s in spaces),
+        "observed": _join(sorted(rows["observed"].unique())),
+        "fractions": _join(f"{f:.0%}" for f in sorted(rows["observed_fraction"].unique())),
+        "n_trajectories": rows["sample_id"].nunique(),
+        "actions": _join(action_label(a) for a in sorted(rows["action"].unique())),
+        "seeds": _count_text(seeds, "seed") if len(seeds) else "no seed",
+        "n_unstable": int((per_trajectory["status"] != "ok").sum()),
+        "n_predictions": len(per_trajectory),
+        "n_basis": _join(sorted(rows["n_basis"].unique())),
+        "width": _join(_number(w) for w in sorted(rows["width"].unique())),
+        "basis": _join(sorted(rows["promp_basis"].unique())),
+    }
+
+
+def _basis_sweep(inputs: FigureInputs) -> Drawn:
+    from .plots.prediction import fig4_7_basis_sweep
+
+    rows = _experiment(inputs, "basis_sweep")
+    return Drawn(fig4_7_basis_sweep(rows), prediction_facts(rows))
+
+
+def _prediction_per_ae(inputs: FigureInputs) -> Drawn:
+    from .plots.prediction import fig4_9_prediction
+
+    rows = _experiment(inputs, "main")
+    return Drawn(fig4_9_prediction(rows), prediction_facts(rows))
+
+
+def _kl_prediction(model: str) -> Callable[[FigureInputs], Drawn]:
+    """The draw function of figure 4.12 (``lstm_vae``) or 4.13 (``lstm_vae_linear``)."""
+
+    def draw(inputs: FigureInputs) -> Drawn:
+        from .plots.prediction import fig_kl_prediction
+
+        rows = _experiment(inputs, "kl")
+        rows = rows[rows["space"] == model]
+        facts = prediction_facts(rows)
+        facts["kl_factors"] = _join(_number(float(f)) for f in sorted(rows["kl_factor"].unique()))
+        return Drawn(fig_kl_prediction(rows, model), facts)
+
+    return draw
+
+
+def _horizon(inputs: FigureInputs) -> Drawn:
+    from .plots.prediction import fig_prediction_horizon
+
+    rows = _experiment(inputs, "main", "mse_frame")
+    return Drawn(fig_prediction_horizon(rows), prediction_facts(rows))
+
+
+def _timing(inputs: FigureInputs) -> Drawn:
+    from .plots.autoencoders import model_label
+    from .plots.prediction import fig4_8_timing
+
+    timing = inputs.tables["prediction_timing"]
+    single = timing[(timing["mode"] == "single") & (timing["method"] == "promp")]
+    fewest = single[single["observed"] == single["observed"].min()].set_index("space")["seconds"]
+    reference = timing[timing["method"] == "movement_primitives"]
+    return Drawn(
+        fig4_8_timing(timing, THESIS_PREDICTION_SECONDS),
+        {
+            "observed": _join(sorted(timing["observed"].unique())),
+            "repeats": _join(sorted(single["repeats"].unique())),
+            "threads": _join(sorted(timing["threads"].unique())),
+            "k": int(single["observed"].min()),
+            "medians": _join(
+                f"{'joint space' if space == 'joint' else model_label(space)} "
+                f"{1e3 * seconds:.3g} ms"
+                for space, seconds in fewest.items()
+            ),
+            "reference": (
+                "movement_primitives' frame-by-frame conditioning (the thesis' way) is drawn as "
+                "a reference"
+                if len(reference)
+                else "movement_primitives is not installed: no reference row"
+            ),
+        },
+    )
+
+
+def _prediction_pictures(inputs: FigureInputs, figure_id: str) -> Drawn:
+    from .plots.prediction import prediction_strips_figure
+
+    pictures = inputs.tables["prediction_pictures"]
+    rows = pictures[pictures["figure"] == figure_id]
+    if rows.empty:
+        raise ValueError(f"no rows of figure {figure_id} in the prediction pictures table")
+    strips = rows.drop_duplicates("label").sort_values("order")
+    predicted = strips[strips["mse"].notna()]
+    return Drawn(
+        prediction_strips_figure(rows),
+        {
+            "sample_id": strips["sample_id"].iloc[0],
+            "k": int(strips["observed"].iloc[0]),
+            "n_frames": rows["frame"].nunique(),
+            "strips": "; ".join(
+                f"{label}: MSE {mse:.3g} m², {1e3 * seconds:.3g} ms"
+                for label, mse, seconds in predicted[["label", "mse", "seconds"]].itertuples(
+                    index=False
+                )
+            ),
+        },
+    )
+
+
+def _picture_spec(figure_id: str, number: str, variants: Sequence[str], text: str) -> FigureSpec:
+    """A prediction picture (thesis figures 4.14-4.17): ground truth and the predictions of
+    ``variants`` (``"joint"``, a main model, or ``"<model>@kl"``: that model at every KL
+    factor of ``prediction.pictures.kl_factors``)."""
+    return FigureSpec(
+        figure_id, figure_id + "_prediction_{action}", PREDICTION, ("prediction_pictures",),
+        lambda inputs: _prediction_pictures(inputs, figure_id),
+        f"Thesis figure {number}: " + text + " *{action_name}* ({action}), test sample "
+        "{sample_id}: the ground truth and the ProMP's posterior-mean prediction after "
+        "observing {k} of {n_frames} frames (observed frames in grey, the prediction starts at "
+        "the marker); {strips} (one prediction, one thread).",
+        single_action=True, params={"variants": tuple(variants)},
+    )  # fmt: skip
+
+
 # ---------------------------------------------------------------- the registry
 
 
@@ -346,6 +491,79 @@ FIGURES: dict[str, FigureSpec] = {
             "seed 0). The thesis stresses that the random initialisation of the recurrent "
             "models changes their results; this shows how much.",
         ),
+        FigureSpec(
+            "fig4_7", "fig4_7_promp_basis", PREDICTION, ("prediction",), _basis_sweep,
+            "Thesis figure 4.7: prediction MSE (m², joint space, posterior mean) by the number "
+            "of basis functions ({n_basis}) and their width ({width}), for the {basis} bases, of "
+            "the ProMPs in the spaces of {spaces} (one seed), averaged over the actions "
+            "({actions}), the observed fractions ({fractions}) and the test trajectories. Marked "
+            "cells had predictions that were NaN, diverged (a joint farther than the "
+            "configured distance from the skeleton's origin) or failed: {n_unstable} of "
+            "{n_predictions} predictions; boxed cells are the thesis settings 25/0.001 "
+            "(prediction) and 7/0.05 (generation). The thesis found high degrees with high "
+            "widths unstable, the Von Mises basis unusable at low widths, and the recurrent "
+            "AEs more tolerant of the settings.",
+        ),
+        FigureSpec(
+            "fig4_8", "fig4_8_prediction_time", PREDICTION, ("prediction_timing",), _timing,
+            "Thesis figure 4.8: wall time to predict one 50-frame trajectory (encode the "
+            "observed frames, condition the ProMP, decode) per space, one at a time (median of "
+            "{repeats} calls after a warm-up, {threads} thread) and batched over all test "
+            "trajectories (per trajectory), log scale, for {observed} observed frames. From {k} "
+            "frames, one at a time: {medians}. {reference}; the horizontal lines are the "
+            "thesis' measurements (about 5 s in joint space, 0.1 s with an AE).",
+        ),
+        FigureSpec(
+            "fig4_9", "fig4_9_prediction_per_ae", PREDICTION, ("prediction",),
+            _prediction_per_ae,
+            "Thesis figure 4.9: prediction MSE (m², joint space, posterior mean, predicted "
+            "frames only) per action and space ({spaces}; {seeds} each, dots) after observing "
+            "{fractions} of the frames ({observed}), mean over the {n_trajectories} test "
+            "trajectories, then over seeds with a 95 % bootstrap interval. {n_unstable} of "
+            "{n_predictions} predictions were not scored (NaN or diverged). The thesis found "
+            "the error falling from 8 % to 60 % observed, hand waving and taking a selfie "
+            "hardest, drink water easiest, and the LSTM VAE spaces best.",
+        ),
+        FigureSpec(
+            "fig4_12", "fig4_12_kl_prediction_lstm_vae", PREDICTION, ("prediction",),
+            _kl_prediction("lstm_vae"),
+            "Thesis figure 4.12: prediction MSE (m², posterior mean) per action of the ProMPs "
+            "in the spaces of LSTM VAEs trained with KL factors {kl_factors}, after observing "
+            "{fractions} of the frames; mean over the test trajectories. The thesis found the "
+            "opposite trend to reconstruction: the more KL loss, the lower the prediction error.",
+        ),
+        FigureSpec(
+            "fig4_13", "fig4_13_kl_prediction_lstm_vae_linear", PREDICTION, ("prediction",),
+            _kl_prediction("lstm_vae_linear"),
+            "Thesis figure 4.13: as figure 4.12 for the LSTM VAE Linear (KL factors "
+            "{kl_factors}; {fractions} observed). The thesis drew the same conclusion, with "
+            "higher errors than the LSTM decoder below a KL factor of 1e-5.",
+        ),
+        _picture_spec(
+            "fig4_14", "4.14", ["lstm_vae@kl"],
+            "predictions in the latent spaces of LSTM VAEs trained with different KL factors, of",
+        ),
+        _picture_spec(
+            "fig4_15", "4.15", ["lstm_vae_linear@kl"],
+            "as figure 4.14 with the linear decoder (LSTM VAE Linear), for",
+        ),
+        _picture_spec(
+            "fig4_16", "4.16", ["joint", "linear", "rnn"],
+            "predictions of the joint-space ProMP and the ProMPs of the linear and the RNN AE, of",
+        ),
+        _picture_spec(
+            "fig4_17", "4.17", ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"],
+            "predictions of the ProMPs of the four LSTM-based AEs, of",
+        ),
+        FigureSpec(
+            "fig_prediction_horizon", "fig_prediction_horizon", PREDICTION, ("prediction",),
+            _horizon,
+            "Not a thesis figure: prediction MSE (m², posterior mean) of each predicted frame "
+            "against its distance from the last observed frame, per space ({spaces}; {seeds}), "
+            "after observing {fractions} of the frames; mean over actions, test trajectories "
+            "and seeds with a 95 % bootstrap band. The motion-prediction literature reports "
+            "this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
+        ),
     )
 }  # fmt: skip
 
@@ -440,6 +658,31 @@ def _placeholder(
     ax.text(0.5, 0.5, reason, ha="center", va="center", wrap=True, fontsize=8)
     ax.set_axis_off()
     return fig, reason
+
+
+def picture_variants(spec: FigureSpec, config: Mapping[str, Any]) -> list[tuple[str, dict | None]]:
+    """``(label, run)`` of every prediction strip of a picture (its ``params["variants"]``):
+    ``run`` is None for the joint space, else the autoencoder run (:data:`aepromp.grid.
+    RUN_PARAMS`): the main setting at ``prediction.pictures.seed``, or for ``"<model>@kl"``
+    that model at each of ``prediction.pictures.kl_factors`` (KL runs: the grid seed)."""
+    from .plots.autoencoders import model_label
+
+    ae, pictures = config["autoencoders"], config["prediction"]["pictures"]
+    variants: list[tuple[str, dict | None]] = []
+    for variant in spec.params["variants"]:
+        model, _, kl = variant.partition("@")
+        if model == "joint":
+            variants.append(("joint-space ProMP", None))
+        elif kl:
+            variants += [
+                (f"{model_label(model)}, KL {_number(float(f))}",
+                 {**ae["main"], "model": model, "kl_factor": float(f), "seed": ae["grid_seed"]})
+                for f in pictures["kl_factors"]
+            ]  # fmt: skip
+        else:
+            variants.append((model_label(model), {**ae["main"], "model": model,
+                                                  "seed": pictures["seed"]}))  # fmt: skip
+    return variants
 
 
 def read_tables(paths: Mapping[str, str | Path]) -> dict[str, pd.DataFrame]:

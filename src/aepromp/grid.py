@@ -11,7 +11,7 @@ Snakemake grid is the set of unique runs (:func:`unique_runs`), and
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import pandas as pd
@@ -59,7 +59,20 @@ def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
 
 def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
     """The training runs to execute: :func:`experiment_runs` without repeats, sorted."""
-    runs = experiment_runs(cfg)[list(RUN_PARAMS)].drop_duplicates()
+    return runs_of(cfg)
+
+
+def runs_of(
+    cfg: Mapping[str, Any], experiments: Sequence[str] | None = None, **where: Any
+) -> pd.DataFrame:
+    """The unique runs, sorted by :data:`RUN_PARAMS`, that ``experiments`` use (None: all)
+    and whose parameters equal ``where`` (e.g. ``seed=0``)."""
+    runs = experiment_runs(cfg)
+    if experiments is not None:
+        runs = runs[runs["experiment"].isin(experiments)]
+    for name, value in where.items():
+        runs = runs[runs[name] == value]
+    runs = runs[list(RUN_PARAMS)].drop_duplicates()
     return runs.sort_values(list(RUN_PARAMS), kind="stable").reset_index(drop=True)
 
 

@@ -27,6 +27,12 @@ def encode(model: Autoencoder, trajectories: np.ndarray) -> np.ndarray:
         return model.encode(torch.as_tensor(trajectories, dtype=torch.float32)).numpy()
 
 
+def decode(model: Autoencoder, latent: np.ndarray) -> np.ndarray:
+    """Joint-space trajectories ``(N, T, 75)`` float32 of latent trajectories ``(N, T, latent)``."""
+    with torch.no_grad():
+        return model.decode(torch.as_tensor(latent, dtype=torch.float32)).numpy()
+
+
 def held_out_samples(split: pd.DataFrame, action: str, limit: int | None = None) -> list[str]:
     """The sorted test-split sample ids of ``action`` (the first ``limit`` of them)."""
     rows = split[(split["split"] == "test") & (split["action"] == action)]

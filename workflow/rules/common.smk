@@ -2,6 +2,8 @@ import json
 import os
 from pathlib import Path
 
+import pandas as pd
+
 from aepromp.config import load_schema, validate_config
 from aepromp.figures import wanted_figures
 
@@ -50,5 +52,6 @@ def get_final_outputs():
         f"{TABLES}/filter_summary.parquet",
         f"{TABLES}/data_realism.parquet",
         f"{TABLES}/ae_grid.parquet",
+        f"{TABLES}/prediction.parquet",
         *[f"{FIGURES_DIR}/{name}.png" for name in wanted_figures(config)],
     ]

@@ -12,6 +12,9 @@ FIGURE_TABLES = {
     "ae_grid": rules.gather_ae.output.grid,
     "ae_runs": rules.gather_ae.output.runs,
     "ae_latent2d": rules.encode_latent2d.output[0],
+    "prediction": rules.gather_prediction.output[0],
+    "prediction_timing": rules.time_prediction.output[0],
+    "prediction_pictures": rules.predict_pictures.output[0],
 }
 
 

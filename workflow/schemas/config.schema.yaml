@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the aepromp pipeline (config/config.yaml, config/test.yaml, config/paper.yaml)
 type: object
 additionalProperties: false
-required: [data, synthetic, filter, align_trim, split, realism, autoencoders]
+required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, prediction]
 $defs:
   action_id:
     description: an NTU RGB-D 120 action id, A001..A120 (names in aepromp.actions)
@@ -19,6 +19,9 @@ $defs:
     items: {$ref: "#/$defs/model_name"}
     minItems: 1
     uniqueItems: true
+  basis:
+    type: string
+    enum: [gaussian, vonmises]
   range:
     type: array
     items: {type: number, minimum: 0}
@@ -227,6 +230,82 @@ properties:
             items: {type: string, enum: [rnn, lstm, lstm_vae]}
             minItems: 1
             uniqueItems: true
+  promp:
+    description: The ProMP of the movement prediction (aepromp.prediction.PrompSettings; thesis section 4.4)
+    type: object
+    additionalProperties: false
+    required: [basis, n_basis, width, noise, shrinkage, ridge]
+    properties:
+      basis: {$ref: "#/$defs/basis"}
+      n_basis: {type: integer, minimum: 1, maximum: 200}
+      width: {type: number, exclusiveMinimum: 0}
+      noise:
+        description: Observation noise variance of the conditioning
+        type: number
+        exclusiveMinimum: 0
+      shrinkage: {type: number, minimum: 0, maximum: 1}
+      ridge: {type: number, minimum: 0}
+  prediction:
+    description: Movement prediction experiments (thesis section 4.4, aepromp.prediction)
+    type: object
+    additionalProperties: false
+    required: [observed, n_samples, seed, divergence_m, threads, sweep, timing, pictures]
+    properties:
+      observed:
+        description: Observed fractions of align_trim.seq_len
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        minItems: 1
+        uniqueItems: true
+      n_samples: {description: Posterior samples per test trajectory (0 - none), type: integer, minimum: 0}
+      seed: {$ref: "#/$defs/seed"}
+      divergence_m: {type: number, exclusiveMinimum: 0}
+      threads: {type: integer, minimum: 1}
+      sweep:
+        type: object
+        additionalProperties: false
+        required: [seed, basis, n_basis, width]
+        properties:
+          seed: {description: AE seed (one of autoencoders.seeds), $ref: "#/$defs/seed"}
+          basis:
+            type: array
+            items: {$ref: "#/$defs/basis"}
+            minItems: 1
+            uniqueItems: true
+          n_basis:
+            type: array
+            items: {type: integer, minimum: 1, maximum: 200}
+            minItems: 1
+            uniqueItems: true
+          width:
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
+            uniqueItems: true
+      timing:
+        type: object
+        additionalProperties: false
+        required: [seed, warmup, repeats, reference_repeats]
+        properties:
+          seed: {description: AE seed (one of autoencoders.seeds), $ref: "#/$defs/seed"}
+          warmup: {type: integer, minimum: 0}
+          repeats: {type: integer, minimum: 1}
+          reference_repeats: {description: timed calls of movement_primitives (0 - none), type: integer, minimum: 0}
+      pictures:
+        type: object
+        additionalProperties: false
+        required: [seed, observed, sample_seed, kl_factors, repeats]
+        properties:
+          seed: {description: AE seed of the main-setting models (one of autoencoders.seeds), $ref: "#/$defs/seed"}
+          observed: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          sample_seed: {$ref: "#/$defs/seed"}
+          kl_factors:
+            description: KL factors of figures 4.14 and 4.15 (of autoencoders.kl.kl_factor)
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 1
+            uniqueItems: true
+          repeats: {type: integer, minimum: 1}
   realism:
     description: Kinect realism statistics of the data (aepromp.realism, results/tables/data_realism.parquet)
     type: object

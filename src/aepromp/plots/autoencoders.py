@@ -17,6 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import seaborn as sns
+from matplotlib.axes import Axes
 from matplotlib.cm import ScalarMappable
 from matplotlib.collections import LineCollection
 from matplotlib.colors import LogNorm, Normalize, to_rgba
@@ -229,6 +230,23 @@ def _kl_tick_label(value: float) -> str:
     return f"{value:g}"
 
 
+def kl_axis(ax: Axes, factors: np.ndarray) -> None:
+    """A symmetric-log x axis over the KL ``factors`` whose shaded linear part holds 0
+    (figures 4.4, 4.5, 4.12, 4.13); nothing to do without a positive factor."""
+    positive = factors[factors > 0]
+    if not len(positive):
+        return
+    linthresh = positive.min() / 10
+    ax.set_xscale("symlog", linthresh=linthresh, linscale=0.6)
+    left = -linthresh * 0.5 if factors.min() == 0 else positive.min() / 3
+    ax.set_xlim(left, positive.max() * 3)
+    ticks = factors if len(factors) <= 12 else np.r_[factors[factors == 0], positive[::2]]
+    ax.set_xticks(ticks, [_kl_tick_label(t) for t in ticks])
+    ax.xaxis.set_minor_locator(plt.NullLocator())
+    if factors.min() == 0:
+        ax.axvspan(left, linthresh, color="0.92", zorder=0, lw=0)
+
+
 def _fig_kl(grid: pd.DataFrame, model: str, figure: str) -> Figure:
     what = f"{figure} (model {model!r})"
     rows = _select(grid, "mse", what, models=[model])
@@ -237,7 +255,6 @@ def _fig_kl(grid: pd.DataFrame, model: str, figure: str) -> Figure:
     factors = np.sort(rows["kl_factor"].unique())
     if (factors < 0).any():
         raise ValueError(f"{what}: negative kl_factor values {factors[factors < 0].tolist()}")
-    positive = factors[factors > 0]
     fig, ax = plt.subplots(figsize=(6.0, 3.6), layout="constrained")
     ax.scatter(rows["kl_factor"], rows["value"], s=12, color="0.6", alpha=0.7, zorder=2,
                label="single seed")  # fmt: skip
@@ -246,16 +263,7 @@ def _fig_kl(grid: pd.DataFrame, model: str, figure: str) -> Figure:
         seed=BOOT_SEED, err_style="bars", marker="o", color="C0", ax=ax, zorder=3,
         label="mean over seeds, 95 % CI", err_kws={"capsize": 3},
     )  # fmt: skip
-    if len(positive):
-        linthresh = positive.min() / 10
-        ax.set_xscale("symlog", linthresh=linthresh, linscale=0.6)
-        left = -linthresh * 0.5 if factors.min() == 0 else positive.min() / 3
-        ax.set_xlim(left, positive.max() * 3)
-        ticks = factors if len(factors) <= 12 else np.r_[factors[factors == 0], positive[::2]]
-        ax.set_xticks(ticks, [_kl_tick_label(t) for t in ticks])
-        ax.xaxis.set_minor_locator(plt.NullLocator())
-        if factors.min() == 0:
-            ax.axvspan(left, linthresh, color="0.92", zorder=0, lw=0)
+    kl_axis(ax, factors)
     if THESIS_KL_FACTOR in factors:
         ax.axvline(THESIS_KL_FACTOR, color="C3", ls="--", lw=1, zorder=1,
                    label="thesis choice $10^{-6}$")  # fmt: skip

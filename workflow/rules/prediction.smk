@@ -1,0 +1,180 @@
+# Movement prediction (thesis section 4.4): the ProMP protocol in every space, the basis
+# sweep, timing and the prediction pictures; aepromp.prediction holds the protocol.
+
+import shlex
+
+from aepromp.figures import picture_variants
+from aepromp.grid import runs_of
+
+PREDICTION = "results/prediction"
+_PREDICTION_CFG = config["prediction"]
+#: Autoencoder runs whose spaces the protocol runs in: the main models and the KL grid.
+PREDICTION_RUNS = Paramspace(runs_of(config["autoencoders"], ["main", "kl"]))
+#: The main models of the basis sweep's and the timing's seeds.
+SWEEP_RUNS = Paramspace(
+    runs_of(config["autoencoders"], ["main"], seed=_PREDICTION_CFG["sweep"]["seed"])
+)
+TIMING_RUNS = Paramspace(
+    runs_of(config["autoencoders"], ["main"], seed=_PREDICTION_CFG["timing"]["seed"])
+)
+
+
+def predict_settings():
+    """The promp and prediction config sections as `aepromp predict` options."""
+    return f"--promp {shlex.quote(settings('promp'))} --prediction {shlex.quote(settings('prediction'))}"
+
+
+def get_run_model(run):
+    """model.pt of the autoencoder run `run` (a dict of the run parameters)."""
+    runs = AE_RUNS.dataframe.reset_index(drop=True)
+    hit = (runs[list(run)] == pd.Series(run)).all(axis=1)
+    if not hit.any():
+        raise ValueError(f"the autoencoder run {run} is not trained by the grid")
+    return f"{AE}/{list(AE_RUNS.instance_patterns)[int(hit.idxmax())]}/model.pt"
+
+
+def picture_figures():
+    """(figure spec, action) of every prediction picture whose action is configured."""
+    return [
+        (spec, figure_action(spec, config))
+        for spec in FIGURES.values()
+        if "prediction_pictures" in spec.tables
+        and figure_action(spec, config) in config["data"]["actions"]
+    ]
+
+
+def picture_strips():
+    """(figure id, action, label, model.pt or 'joint') of every strip of the pictures."""
+    return [
+        (spec.id, action, label, "joint" if run is None else get_run_model(run))
+        for spec, action in picture_figures()
+        for label, run in picture_variants(spec, config)
+    ]
+
+
+rule predict_ae:
+    input:
+        model=f"{AE}/{PREDICTION_RUNS.wildcard_pattern}/model.pt",
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        f"{PREDICTION}/{PREDICTION_RUNS.wildcard_pattern}/promp.parquet",
+    log:
+        f"{LOGS}/predict_ae/{PREDICTION_RUNS.wildcard_pattern}.log",
+    benchmark:
+        f"{BENCHMARKS}/predict_ae/{PREDICTION_RUNS.wildcard_pattern}.tsv"
+    threads: _PREDICTION_CFG["threads"]
+    params:
+        run=get_run,
+        settings=predict_settings(),
+        epochs=config["autoencoders"]["epochs"],
+    shell:
+        "aepromp predict --model {input.model} --run {params.run:q} --epochs {params.epochs}"
+        " --trajectories {input.trajectories} --split {input.split} {params.settings}"
+        " --threads {threads} --out {output} 2> {log}"
+
+
+use rule predict_ae as sweep_ae with:
+    output:
+        f"{PREDICTION}/{PREDICTION_RUNS.wildcard_pattern}/sweep.parquet",
+    log:
+        f"{LOGS}/sweep_ae/{PREDICTION_RUNS.wildcard_pattern}.log",
+    benchmark:
+        f"{BENCHMARKS}/sweep_ae/{PREDICTION_RUNS.wildcard_pattern}.tsv"
+    params:
+        run=get_run,
+        settings=predict_settings() + " --sweep",
+        epochs=config["autoencoders"]["epochs"],
+
+
+rule predict_joint:
+    input:
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        f"{PREDICTION}/joint/promp.parquet",
+    log:
+        f"{LOGS}/predict_joint.log",
+    benchmark:
+        f"{BENCHMARKS}/predict_joint.tsv"
+    threads: _PREDICTION_CFG["threads"]
+    params:
+        settings=predict_settings() + " --experiment main",
+    shell:
+        "aepromp predict --trajectories {input.trajectories} --split {input.split}"
+        " {params.settings} --threads {threads} --out {output} 2> {log}"
+
+
+use rule predict_joint as sweep_joint with:
+    output:
+        f"{PREDICTION}/joint/sweep.parquet",
+    log:
+        f"{LOGS}/sweep_joint.log",
+    benchmark:
+        f"{BENCHMARKS}/sweep_joint.tsv"
+    params:
+        settings=predict_settings() + " --sweep",
+
+
+rule gather_prediction:
+    input:
+        rows=[
+            *expand(
+                f"{PREDICTION}/{{run}}/promp.parquet",
+                run=PREDICTION_RUNS.instance_patterns,
+            ),
+            *expand(
+                f"{PREDICTION}/{{run}}/sweep.parquet", run=SWEEP_RUNS.instance_patterns
+            ),
+            rules.predict_joint.output[0],
+            rules.sweep_joint.output[0],
+        ],
+        runs=rules.gather_ae.output.runs,
+    output:
+        f"{TABLES}/prediction.parquet",
+    log:
+        f"{LOGS}/gather_prediction.log",
+    shell:
+        "aepromp gather-prediction {input.rows} --runs {input.runs} --out {output} 2> {log}"
+
+
+rule predict_pictures:
+    input:
+        models=[model for *_, model in picture_strips() if model != "joint"],
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        f"{TABLES}/prediction_pictures.parquet",
+    log:
+        f"{LOGS}/predict_pictures.log",
+    threads: _PREDICTION_CFG["threads"]
+    params:
+        variants=" ".join(
+            "--variant " + " ".join(shlex.quote(str(part)) for part in strip)
+            for strip in picture_strips()
+        ),
+        promp=settings("promp"),
+        pictures=json.dumps(_PREDICTION_CFG["pictures"], sort_keys=True),
+    shell:
+        "aepromp predict-pictures {params.variants} --trajectories {input.trajectories}"
+        " --split {input.split} --promp {params.promp:q} --pictures {params.pictures:q}"
+        " --threads {threads} --out {output} 2> {log}"
+
+
+rule time_prediction:
+    input:
+        models=expand(f"{AE}/{{run}}/model.pt", run=TIMING_RUNS.instance_patterns),
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        f"{TABLES}/prediction_timing.parquet",
+    log:
+        f"{LOGS}/time_prediction.log",
+    benchmark:
+        f"{BENCHMARKS}/time_prediction.tsv"
+    threads: 1  # the timing's own: medians of one-thread predictions
+    params:
+        settings=predict_settings(),
+    shell:
+        "aepromp time-prediction {input.models} --trajectories {input.trajectories}"
+        " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
