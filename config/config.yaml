@@ -39,6 +39,17 @@ split:
   n_promp_demos: 25 # per action (thesis section 4.4)
   seed: 2020
 
+baselines:
+  # Learned prediction baselines (thesis section 4.4.4) in the latent spaces of these main-setting
+  # autoencoders, every seed; trained on the training split, all actions pooled, AE frozen.
+  models: [lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+  lstm3lr: {hidden: 128, layers: 3} # Fragkiadaki et al. 2015 use 3 x 1000: far beyond the budget
+  gru: {hidden: 128, layers: 1} # Martinez et al. 2017 use one layer of 1024
+  epochs: 40
+  lr: 0.001
+  batch_size: 16
+  threads: 1 # torch threads per training job
+
 realism:
   # Kinect v2 reference ranges for results/tables/data_realism.parquet: the per-sample statistics
   # (defined in aepromp.realism) of five real NTU RGB-D .skeleton files (70-124 frames, the main

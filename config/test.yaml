@@ -33,6 +33,12 @@ split:
   n_promp_demos: 3
   seed: 7
 
+baselines:
+  models: [lstm, lstm_ae_linear]
+  lstm3lr: {hidden: 8, layers: 3}
+  gru: {hidden: 8, layers: 1}
+  epochs: 2
+
 prediction:
   n_samples: 3
   sweep:

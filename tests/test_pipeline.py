@@ -103,6 +103,15 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     tests = set(split.loc[split["split"] == "test", "sample_id"])
     ae = config["autoencoders"]
     main = rows[(rows["experiment"] == "main") & (rows["metric"] == "mse")]
+    methods = main.groupby("method")["space"].unique().map(set).to_dict()
+    velocity = {*ae["models"], "joint"}
+    assert methods == {"promp": velocity, "zero_velocity": velocity, "constant_velocity": velocity,
+                       "lstm3lr": set(config["baselines"]["models"]),
+                       "gru": set(config["baselines"]["models"])}  # fmt: skip
+    calibration = rows[rows["estimate"] == "predictive"]
+    assert (calibration.loc[calibration["method"] != "promp", "status"] == "deterministic").all()
+    assert set(calibration.loc[calibration["method"] == "promp", "space"]) == velocity
+    main = main[main["method"] == "promp"]
     keys = set(zip(main["space"], main["seed"].fillna(-1), main["sample_id"], main["observed"],
                    main["estimate"], strict=True))  # fmt: skip
     spaces = [(m, s) for m in ae["models"] for s in ae["seeds"]] + [("joint", -1)]
@@ -117,11 +126,14 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     grid = config["prediction"]["sweep"]
     cells = len(grid["basis"]) * len(grid["n_basis"]) * len(grid["width"])
     assert len(sweep) == (len(ae["models"]) + 1) * cells * len(tests) * 2
-    assert set(rows["status"]) <= {"ok", "nan", "diverged"} | set(
+    assert set(rows["status"]) <= {"ok", "nan", "diverged", "deterministic"} | set(
         rows.loc[rows["status"].str.startswith("failed"), "status"]
     )
     timing = pd.read_parquet(test_run / "results/tables/prediction_timing.parquet")
     assert set(timing["space"]) == {"joint", *ae["models"]} and (timing["seconds"] > 0).all()
+    assert {"lstm3lr", "gru", "zero_velocity"} <= set(timing["method"])
+    trained = sorted((test_run / "results/baselines").glob("*/**/model.pt"))
+    assert len(trained) == 2 * len(config["baselines"]["models"]) * len(ae["seeds"])
 
 
 def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
@@ -233,6 +245,7 @@ def test_real_data_of_other_actions_runs_through_the_pipeline(tmp_path: Path) ->
     config["data"].update(source="ntu", ntu_dir=str(tmp_path / "ntu"), actions=list(OTHER_ACTIONS))
     config["split"].update(train_performers=[1, 2, 3], n_promp_demos=2)
     config["autoencoders"].update(epochs=1, models=["linear"], seeds=[0])
+    config["baselines"]["models"] = []
     (workdir / "config/ntu.yaml").write_text(yaml.safe_dump(config))
     merged = shipped_config("test.yaml")
     update_config(merged, config)

@@ -328,15 +328,23 @@ def test_prediction_horizon_lines_per_space(tmp_path):
     _saves(fig, tmp_path, "horizon")
 
 
-def test_prediction_horizon_styles_methods():
-    rows = _prediction_rows(metric="mse_frame", spaces=("lstm",), seeds=(0,), samples=1,
+def test_prediction_horizon_compares_the_methods_in_a_second_row():
+    rows = _prediction_rows(metric="mse_frame", spaces=("joint", "lstm"), seeds=(0,), samples=1,
                             methods=("promp", "gru", "zero_velocity"), observed=(30,))  # fmt: skip
-    (ax,) = _panels(pr.fig_prediction_horizon(rows))
-    lines = [ln for ln in ax.lines if len(ln.get_xdata()) == N_FRAMES - 30]
-    assert len(lines) == 3
-    assert [ln.get_ls() for ln in lines] == ["-", "--", "--"]  # ProMP solid, the others dashed
-    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    rows = rows[(rows["method"] == "promp") | (rows["space"] == "lstm")]  # baselines: lstm only
+    promp_row, methods_row = _panels(pr.fig_prediction_horizon(rows))
+    frames = N_FRAMES - 30
+    per_space = [ln for ln in promp_row.lines if len(ln.get_xdata()) == frames]
+    per_method = [ln for ln in methods_row.lines if len(ln.get_xdata()) == frames]
+    assert len(per_space) == 2 and len(per_method) == 3
+    assert "every method in LSTM AE" in methods_row.get_title()
+    legend = [t.get_text() for t in methods_row.get_legend().get_texts()]
     assert {"ProMP", "GRU", "zero velocity"} <= set(legend)
+    lstm_promp = rows[(rows["space"] == "lstm") & (rows["method"] == "promp")]
+    expected = _ok_mean(lstm_promp.assign(h=lstm_promp["frame"] - 30 + 1), ["h"])
+    promp_line = per_method[[t.get_text() for t in methods_row.get_legend().get_texts()]
+                            .index("ProMP")]  # fmt: skip
+    np.testing.assert_allclose(promp_line.get_ydata(), expected.to_numpy())
 
 
 # ---------------------------------------------------------------- figure 4.8
@@ -458,3 +466,47 @@ def test_single_seed_action_and_fraction_draw(func, experiment, metric, tmp_path
     fig = func(rows)
     assert len(_panels(fig)) == 1
     _saves(fig, tmp_path, experiment)
+
+
+# ---------------------------------------------------------------- 4.10, 4.11, A.4-A.7, calibration
+
+
+def _diamond_values(ax) -> np.ndarray:
+    """The y values of the pointplot diamonds of an axis (the means over seeds)."""
+    ys = [ln.get_ydata() for ln in ax.lines if ln.get_marker() == "D"]
+    return np.concatenate(ys) if ys else np.array([])
+
+
+def test_method_comparison_over_the_actions_and_per_action(tmp_path):
+    methods = ("promp", "lstm3lr", "gru", "zero_velocity", "constant_velocity")
+    rows = _prediction_rows(spaces=("lstm", "lstm_vae", "linear"), methods=methods)
+    fig = pr.fig_method_comparison(rows, ["lstm", "lstm_vae"])
+    axes = _panels(fig)
+    assert len(axes) == len(OBSERVED)
+    chosen = rows[rows["space"].isin(["lstm", "lstm_vae"])]
+    for ax, k in zip(axes, OBSERVED, strict=True):
+        part = chosen[chosen["observed"] == k]
+        expected = _ok_mean(part, ["space", "method", "seed"]).groupby(["space", "method"]).mean()
+        np.testing.assert_allclose(np.sort(_diamond_values(ax)), np.sort(expected.to_numpy()))
+        assert [t.get_text() for t in ax.get_xticklabels()] == ["LSTM AE", "LSTM VAE"]
+    per_action = pr.fig_method_comparison(rows, ["lstm", "lstm_vae"], per_action=True)
+    assert len(_panels(per_action)) == 2 * len(OBSERVED)
+    _saves(per_action, tmp_path, "figA_4")
+    with pytest.raises(ValueError, match="no main mse rows of the spaces"):
+        pr.fig_method_comparison(rows, ["rnn"])
+
+
+def test_calibration_panels_with_nominal_lines(tmp_path):
+    rows = pd.concat([
+        _prediction_rows(spaces=("joint", "lstm_vae"), metric=metric).assign(estimate="predictive")
+        for metric in ("coverage_50", "coverage_95", "nll")
+    ], ignore_index=True)  # fmt: skip
+    axes = _panels(pr.fig_calibration(rows))
+    assert [ax.get_title() for ax in axes] == [pr.CALIBRATION_LABELS[m] for m in
+                                               ("coverage_50", "coverage_95", "nll")]  # fmt: skip
+    nominal = [{ln.get_ydata()[0] for ln in ax.lines if ln.get_ls() == "--"} for ax in axes]
+    assert nominal == [{0.5}, {0.95}, set()]
+    nll = rows[rows["metric"] == "nll"].assign(seed=lambda r: r["seed"].fillna(-1))
+    expected = _ok_mean(nll, ["space", "observed", "seed"]).groupby(["space", "observed"]).mean()
+    np.testing.assert_allclose(np.sort(_diamond_values(axes[2])), np.sort(expected.to_numpy()))
+    _saves(axes[0].figure, tmp_path, "calibration")

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 
 from aepromp import prediction as pred
 from aepromp.timing import median_seconds, time_prediction
@@ -142,13 +143,18 @@ def test_the_table_has_a_row_per_test_trajectory_fraction_estimate_and_metric() 
     assert set(zip(per_trajectory["sample_id"], per_trajectory["observed"],
                    per_trajectory["estimate"], strict=True)) == expected  # fmt: skip
     assert len(per_trajectory) == len(expected)
-    assert set(rows["metric"]) == {"mse", "mse_frame"}  # no latent metric in joint space
+    assert set(rows["metric"]) == {"mse", "mse_frame", *pred.CALIBRATION_METRICS}  # no latent
+    calibration = rows[rows["estimate"] == "predictive"]
+    assert set(calibration["metric"]) == set(pred.CALIBRATION_METRICS)
+    assert len(calibration) == 3 * len(tests) * 2
     frames = rows[rows["metric"] == "mse_frame"]
     assert (frames["estimate"] == "mean").all()
     counts = frames.groupby(["sample_id", "observed"]).size()
     assert (counts.xs(4, level="observed") == T - 4).all()
     assert sorted(frames.loc[frames["observed"] == 30, "frame"].unique()) == list(range(30, T))
     assert (rows["status"] == "ok").all() and rows["value"].notna().all()
+    coverage = calibration.loc[calibration["metric"].str.startswith("coverage"), "value"]
+    assert coverage.between(0, 1).all()
     assert set(rows["observed_fraction"]) == {4 / T, 30 / T}
     means = frames.groupby(["sample_id", "observed"])["value"].mean()
     mse = per_trajectory[per_trajectory["estimate"] == "mean"].set_index(["sample_id", "observed"])
@@ -233,3 +239,97 @@ def test_the_picture_sample_is_chosen_by_the_seed_among_the_test_samples() -> No
     assert pred.choose_sample(split, "A007", 4) == pred.choose_sample(split, "A007", 4)
     with pytest.raises(ValueError, match="A001 has no test sample"):
         pred.choose_sample(split, "A001", 0)
+
+
+# ---------------------------------------------------------------- baselines and calibration
+
+
+def test_the_rollout_feeds_back_its_own_outputs() -> None:
+    from aepromp.models.baselines import rollout
+
+    def plus_one(frames, state):  # predicts "the input + 1"
+        calls = (state or 0) + 1
+        return frames + 1.0, calls
+
+    observed = torch.zeros((2, 3, 1))
+    observed[:, :, 0] = torch.tensor([-2.0, -1.0, 0.0])
+    frames = rollout(plus_one, observed, 4)
+    np.testing.assert_array_equal(frames[:, :, 0].numpy(), [[1, 2, 3, 4]] * 2)
+
+
+def test_the_residual_gru_is_zero_velocity_at_zero_weights() -> None:
+    from aepromp.models.baselines import BaselineConfig, build_baseline
+
+    model = build_baseline(BaselineConfig("gru", latent=3, hidden=5, layers=1))
+    torch.nn.init.zeros_(model.head.weight)
+    torch.nn.init.zeros_(model.head.bias)
+    observed = np.random.default_rng(4).normal(size=(2, 4, 3))
+    predicted = pred.learned_predictor(model, 10)(observed)
+    still = pred.zero_velocity(10)(observed)
+    np.testing.assert_allclose(predicted, still, atol=1e-6)
+    assert predicted.shape == (2, 6, 3)
+
+
+def test_velocity_baselines_on_a_straight_line() -> None:
+    velocity = np.array([0.1, -0.2, 0.05])
+    line = np.arange(12)[None, :, None] * velocity + np.array([1.0, 2.0, 3.0])
+    k = 5
+    straight = pred.constant_velocity(12)(line[:, :k])
+    np.testing.assert_allclose(straight, line[:, k:], atol=1e-12)  # exact up to rounding
+    still = pred.zero_velocity(12)(line[:, :k])
+    lag = np.arange(1, 12 - k + 1)[None, :, None] * velocity  # i steps behind: i * velocity
+    np.testing.assert_allclose(line[:, k:] - still, lag)
+    np.testing.assert_array_equal(pred.constant_velocity(12)(line[:, :1]),
+                                  pred.zero_velocity(12)(line[:, :1]))  # fmt: skip
+
+
+def test_coverage_of_draws_from_a_known_gaussian_is_nominal() -> None:
+    rng = np.random.default_rng(5)
+    mean, sd = rng.normal(size=(1, 30, 9)), rng.uniform(0.5, 2.0, size=(1, 30, 9))
+    truth = mean + sd * rng.standard_normal((400, 30, 9))
+    metrics = pred.calibration(mean, sd**2, truth, np.full(400, "ok"))
+    assert metrics["coverage_50"].mean() == pytest.approx(0.50, abs=0.01)
+    assert metrics["coverage_95"].mean() == pytest.approx(0.95, abs=0.005)
+    expected_nll = np.mean(0.5 * np.log(2 * np.pi * sd**2)) + 0.5
+    assert metrics["nll"].mean() == pytest.approx(expected_nll, abs=0.02)
+    narrow = pred.calibration(mean, (sd / 4) ** 2, truth, np.full(400, "ok"))
+    assert narrow["coverage_95"].mean() < 0.5 < metrics["coverage_95"].mean()
+    bad = pred.calibration(mean, sd**2, truth[:2], np.array(["ok", "diverged"]))
+    assert np.isnan(bad["nll"][1]) and np.isfinite(bad["nll"][0])
+
+
+def test_a_deterministic_baseline_says_it_has_no_predictive_distribution() -> None:
+    ids, split = split_table({"A007": (3, 4)})
+    trajectories = np.random.default_rng(6).normal(size=(len(ids), T, D)) * 0.01
+    cases = pred.encode_cases(pred.JointSpace(), ids, trajectories, split, [0.08, 0.6])
+    rows = pred.evaluate_predictor(pred.JointSpace(), cases, pred.zero_velocity, divergence_m=5.0)
+    calibration = rows[rows["estimate"] == "predictive"]
+    assert (calibration["status"] == "deterministic").all() and calibration["value"].isna().all()
+    assert set(calibration["metric"]) == set(pred.CALIBRATION_METRICS)
+    scored = rows[rows["metric"] == "mse"]
+    assert (scored["status"] == "ok").all() and scored["promp_basis"].isna().all()
+    assert len(scored) == 4 * 2
+
+
+def test_baseline_training_is_deterministic_for_a_seed_and_learns() -> None:
+    from aepromp.models.baselines import BaselineConfig
+    from aepromp.train import TrainConfig, train_baseline
+
+    t = np.linspace(0, 2 * np.pi, 20)
+    phases = np.random.default_rng(7).uniform(0, 2 * np.pi, size=(24, 1))
+    latent = np.stack([np.sin(t + phases), np.cos(t + phases)], axis=-1).astype(np.float32)
+    config = BaselineConfig("lstm3lr", latent=2, hidden=16, layers=3)
+    settings = TrainConfig(epochs=30, lr=0.01, batch_size=8, seq_len=20, seed=3)
+    first, again = (train_baseline(config, settings, latent, progress=False) for _ in range(2))
+    for a, b in zip(first.model.state_dict().values(), again.model.state_dict().values(),
+                    strict=True):  # fmt: skip
+        assert torch.equal(a, b)
+    pd.testing.assert_frame_equal(first.history.drop(columns="seconds"),
+                                  again.history.drop(columns="seconds"))  # fmt: skip
+    history = first.history["train_mse"]
+    assert history.iloc[-1] < 0.2 * history.iloc[0]
+    other = train_baseline(
+        config, TrainConfig(epochs=1, seed=4, seq_len=20), latent, progress=False
+    )
+    assert not torch.equal(next(iter(other.model.state_dict().values())),
+                           next(iter(first.model.state_dict().values())))  # fmt: skip

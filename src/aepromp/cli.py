@@ -228,18 +228,60 @@ def _predict(args: argparse.Namespace) -> None:
 def _time_prediction(args: argparse.Namespace) -> None:
     import torch
 
+    from .models.baselines import load_baseline
     from .timing import timing_table
 
     torch.set_num_threads(args.threads)
-    spaces = [_space(None), *(_space(model) for model in args.models)]
+    spaces = {model: _space(model) for model in args.models}
+    learned: dict[str, dict] = {}
+    for model, method, baseline in args.baselines:
+        learned.setdefault(spaces[model].name, {})[method] = load_baseline(Path(baseline).parent)
     table = timing_table(
-        spaces, tables.read_table(args.trajectories), tables.read_table(args.split),
-        args.promp, args.prediction, args.threads,
+        [_space(None), *spaces.values()], tables.read_table(args.trajectories),
+        tables.read_table(args.split), args.promp, args.prediction, args.threads, learned,
     )  # fmt: skip
     tables.write_table(table, args.out, step="time_prediction", timing=args.prediction["timing"])
     for row in table.itertuples(index=False):
         log.info("%s %s %s k=%d: %.3g ms", row.method, row.space, row.mode, row.observed,
                  1e3 * row.seconds)  # fmt: skip
+
+
+@command("train-baseline")
+def _train_baseline(args: argparse.Namespace) -> None:
+    from .models import load_model
+    from .models.baselines import save_baseline
+    from .split import split_tensors
+    from .train import train_latent_baseline
+
+    run = _run(args)
+    train, _ = split_tensors(tables.read_table(args.trajectories), tables.read_table(args.split))
+    autoencoder = load_model(Path(args.model).parent)
+    result = train_latent_baseline(args.method, autoencoder, train, args.settings, run["seed"],
+                                   args.threads)  # fmt: skip
+    out = Path(args.out_dir)
+    save_baseline(result.model, out)
+    meta = {"step": "train_baseline", "method": args.method, "run": args.run}
+    tables.write_table(result.history.assign(method=args.method, **run), out / "history.parquet",
+                       **meta)  # fmt: skip
+    log.info("%s in the space of %s: train MSE %.3g in %.1f s", args.method, run["model"],
+             result.history["train_mse"].iloc[-1], result.seconds)  # fmt: skip
+
+
+@command("predict-baselines")
+def _predict_baselines(args: argparse.Namespace) -> None:
+    import torch
+
+    from .models.baselines import load_baseline
+    from .prediction import baseline_table
+
+    torch.set_num_threads(args.threads)
+    learned = {method: load_baseline(Path(path).parent) for method, path in args.baselines}
+    rows = baseline_table(
+        _space(args.model), tables.read_table(args.trajectories), tables.read_table(args.split),
+        args.prediction, learned, run=_run(args), epochs=args.epochs,
+    )  # fmt: skip
+    tables.write_table(rows, args.out, step="predict_baselines", run=args.run)
+    log.info("baselines %s: %d rows", sorted(set(rows["method"])), len(rows))
 
 
 @command("gather-prediction")
@@ -389,6 +431,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("time-prediction", help="prediction time per space (figure 4.8)")
     p.add_argument("models", nargs="*", help="model.pt of the timed autoencoder runs")
+    p.add_argument("--baseline", dest="baselines", nargs=3, action="append", default=[],
+                   metavar=("MODEL", "METHOD", "BASELINE"),
+                   help="a trained baseline (its model.pt) in the space of MODEL")  # fmt: skip
     p.add_argument("--trajectories", required=True)
     p.add_argument("--split", required=True)
     p.add_argument("--promp", type=settings, required=True, help="JSON: promp config section")
@@ -396,6 +441,30 @@ def build_parser() -> argparse.ArgumentParser:
                    help="JSON: prediction config section")  # fmt: skip
     p.add_argument("--threads", type=int, default=1, help="torch threads (the timing's)")
     p.add_argument("--out", required=True, help="output: prediction_timing.parquet")
+
+    p = sub.add_parser("train-baseline", help="train LSTM-3LR or GRU in an AE's latent space")
+    p.add_argument("--method", required=True, choices=["lstm3lr", "gru"])
+    p.add_argument("--model", required=True, help="model.pt of the autoencoder run")
+    p.add_argument("--run", type=settings, required=True, help="JSON: the run's parameters")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--settings", type=settings, required=True,
+                   help="JSON: baselines config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--out-dir", required=True, help="model.pt, model.json, history.parquet")
+
+    p = sub.add_parser("predict-baselines", help="the prediction baselines in one space")
+    p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
+    p.add_argument("--run", type=settings, help="JSON: the run's parameters (with --model)")
+    p.add_argument("--epochs", type=int, help="the run's training epochs (with --model)")
+    p.add_argument("--baseline", dest="baselines", nargs=2, action="append", default=[],
+                   metavar=("METHOD", "MODEL"), help="a trained baseline's model.pt")  # fmt: skip
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--prediction", type=settings, required=True,
+                   help="JSON: prediction config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
 
     p = sub.add_parser("gather-prediction", help="the prediction table of all spaces")
     p.add_argument("rows", nargs="+", help="the .parquet files of aepromp predict")

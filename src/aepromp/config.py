@@ -166,6 +166,14 @@ def _check_prediction_runs(config: Mapping[str, Any]) -> list[str]:
                 f"config key 'prediction.{key}.seed': {seed!r} is not trained; expected one of"
                 f" autoencoders.seeds ({', '.join(map(str, seeds))})"
             )
+    untrained_models = sorted(
+        set(config.get("baselines", {}).get("models", [])) - set(autoencoders.get("models", []))
+    )
+    if untrained_models:
+        problems.append(
+            f"config key 'baselines.models': {', '.join(untrained_models)} not trained; expected"
+            f" models out of autoencoders.models ({', '.join(autoencoders.get('models', []))})"
+        )
     factors = [float(f) for f in autoencoders.get("kl", {}).get("kl_factor", [])]
     wanted = prediction.get("pictures", {}).get("kl_factors", [])
     untrained = [f for f in wanted if float(f) not in factors]

@@ -69,6 +69,7 @@ class FigureSpec:
     ``settings``: dotted config keys it reads (only these re-run it when changed).
     ``single_action``: it shows the one action ``figures.actions[id]``.
     ``params``: figure-specific parameters (e.g. the variants of a prediction picture).
+    ``min_actions``: it is only drawn with at least this many ``data.actions``.
     """
 
     id: str
@@ -80,6 +81,7 @@ class FigureSpec:
     settings: tuple[str, ...] = ()
     single_action: bool = False
     params: Mapping[str, Any] = field(default_factory=dict)
+    min_actions: int = 1
 
 
 # ---------------------------------------------------------------- caption facts
@@ -217,11 +219,16 @@ def _latent2d(inputs: FigureInputs) -> Drawn:
     )
 
 
-def _experiment(inputs: FigureInputs, experiment: str, metric: str = "mse") -> pd.DataFrame:
-    """The prediction rows of ``experiment`` and ``metric`` (posterior-mean estimate)."""
+def _experiment(
+    inputs: FigureInputs, experiment: str, metric: str = "mse", method: str | None = "promp"
+) -> pd.DataFrame:
+    """The prediction rows of ``experiment``, ``metric`` and ``method`` (None: every
+    method), of the posterior-mean (or deterministic) estimate."""
     rows = inputs.tables["prediction"]
     rows = rows[(rows["experiment"] == experiment) & (rows["metric"] == metric)]
     rows = rows[rows["estimate"] == "mean"]
+    if method is not None:
+        rows = rows[rows["method"] == method]
     if rows.empty:
         raise ValueError(f"no {metric} rows of experiment {experiment!r} in the prediction table")
     return rows
@@ -235,8 +242,8 @@ def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
     present = set(rows["space"])
     spaces = [s for s in ["joint", *_ordered_models(present - {"joint"})] if s in present]
     seeds = rows.loc[rows["space"] != "joint"].groupby("space")["seed"].nunique()
-    per_trajectory = rows.drop_duplicates(["space", "seed", "sample_id", "observed", "n_basis",
-                                           "width", "promp_basis"])  # fmt: skip
+    per_trajectory = rows.drop_duplicates(["space", "method", "seed", "sample_id", "observed",
+                                           "n_basis", "width", "promp_basis"])  # fmt: skip
     return {
         "spaces": _join("joint space" if s == "joint" else model_label(s) for s in spaces),
         "observed": _join(sorted(rows["observed"].unique())),
@@ -246,9 +253,9 @@ def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
         "seeds": _count_text(seeds, "seed") if len(seeds) else "no seed",
         "n_unstable": int((per_trajectory["status"] != "ok").sum()),
         "n_predictions": len(per_trajectory),
-        "n_basis": _join(sorted(rows["n_basis"].unique())),
-        "width": _join(_number(w) for w in sorted(rows["width"].unique())),
-        "basis": _join(sorted(rows["promp_basis"].unique())),
+        "n_basis": _join(sorted(rows["n_basis"].dropna().unique())),
+        "width": _join(_number(float(w)) for w in sorted(rows["width"].dropna().unique())),
+        "basis": _join(sorted(rows["promp_basis"].dropna().unique())),
     }
 
 
@@ -284,7 +291,7 @@ def _kl_prediction(model: str) -> Callable[[FigureInputs], Drawn]:
 def _horizon(inputs: FigureInputs) -> Drawn:
     from .plots.prediction import fig_prediction_horizon
 
-    rows = _experiment(inputs, "main", "mse_frame")
+    rows = _experiment(inputs, "main", "mse_frame", method=None)
     return Drawn(fig_prediction_horizon(rows), prediction_facts(rows))
 
 
@@ -341,6 +348,66 @@ def _prediction_pictures(inputs: FigureInputs, figure_id: str) -> Drawn:
             ),
         },
     )
+
+
+def _comparison(spaces: Sequence[str], per_action: bool, half: int | None) -> Callable:
+    """The draw function of figures 4.10, 4.11 and A.4-A.7: the methods in ``spaces``, for
+    the first (``half`` 0) or the second (1) half of the actions (None: all, pooled)."""
+
+    def draw(inputs: FigureInputs) -> Drawn:
+        from .plots.prediction import fig_method_comparison, method_label
+
+        rows = _experiment(inputs, "main", method=None)
+        rows = rows[rows["space"].isin(spaces)]
+        if half is not None:
+            actions = sorted(rows["action"].unique())
+            middle = -(-len(actions) // 2)
+            rows = rows[rows["action"].isin(actions[:middle] if half == 0 else actions[middle:])]
+        facts = prediction_facts(rows)
+        methods = [m for m in ["promp", "lstm3lr", "gru", "zero_velocity", "constant_velocity"]
+                   if m in set(rows["method"])]  # fmt: skip
+        facts["methods"] = _join(method_label(m).replace("\n", " ") for m in methods)
+        return Drawn(fig_method_comparison(rows, spaces, per_action=per_action), facts)
+
+    return draw
+
+
+def _comparison_spec(
+    figure_id: str, file: str, spaces: Sequence[str], text: str, half: int | None = None
+) -> FigureSpec:
+    """Thesis figure 4.10/4.11 (``half`` None) or A.4-A.7: the ProMP against the baselines."""
+    per_action = half is not None
+    scope = "per action ({actions})" if per_action else "over the actions ({actions})"
+    return FigureSpec(
+        figure_id, file, PREDICTION, ("prediction",), _comparison(spaces, per_action, half),
+        text + " prediction MSE (m², predicted frames, joint space) of {methods} in the latent "
+        "spaces of {spaces} ({seeds} each; the learned baselines trained per seed), after "
+        "observing {fractions} of the frames, " + scope + ": dots are seeds, diamonds their "
+        "mean with a 95 % bootstrap interval (min-max below 3 seeds). LSTM-3LR: three stacked "
+        "LSTM layers (Fragkiadaki et al. 2015); GRU: one residual GRU layer (Martinez et al. "
+        "2017); zero velocity repeats the last observed frame, constant velocity extrapolates "
+        "its last change. {n_unstable} of {n_predictions} predictions were not scored.",
+        min_actions=2 if half == 1 else 1,
+    )  # fmt: skip
+
+
+def _calibration(inputs: FigureInputs) -> Drawn:
+    from .plots.prediction import fig_calibration
+
+    rows = inputs.tables["prediction"]
+    rows = rows[(rows["experiment"] == "main") & (rows["estimate"] == "predictive")]
+    promp = rows[rows["method"] == "promp"]
+    if promp.empty:
+        raise ValueError("no predictive (calibration) rows of the ProMP in the prediction table")
+    facts = prediction_facts(promp)
+    ok = promp[promp["status"] == "ok"]
+    joint = ok[ok["space"] == "joint"].groupby("metric")["value"].mean()
+    latent = ok[ok["space"] != "joint"].groupby("metric")["value"].mean()
+    facts["joint"] = ", ".join(f"{m} {joint[m]:.3g}" for m in joint.index) or "none"
+    facts["latent"] = ", ".join(f"{m} {latent[m]:.3g}" for m in latent.index) or "none"
+    facts["deterministic"] = _join(sorted(set(rows.loc[rows["status"] == "deterministic",
+                                                       "method"])))  # fmt: skip
+    return Drawn(fig_calibration(promp), facts)
 
 
 def _picture_spec(figure_id: str, number: str, variants: Sequence[str], text: str) -> FigureSpec:
@@ -555,6 +622,45 @@ FIGURES: dict[str, FigureSpec] = {
             "fig4_17", "4.17", ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"],
             "predictions of the ProMPs of the four LSTM-based AEs, of",
         ),
+        _comparison_spec(
+            "fig4_10", "fig4_10_baselines_lstm_decoders", ["lstm", "lstm_vae"],
+            "Thesis figure 4.10: the ProMP against the baselines with LSTM decoders:",
+        ),
+        _comparison_spec(
+            "fig4_11", "fig4_11_baselines_linear_decoders", ["lstm_ae_linear", "lstm_vae_linear"],
+            "Thesis figure 4.11: the ProMP against the baselines with linear decoders:",
+        ),
+        _comparison_spec(
+            "figA_4", "figA_4_baselines_lstm_decoders_actions", ["lstm", "lstm_vae"],
+            "Thesis figure A.4 (first half of the actions): as figure 4.10,", half=0,
+        ),
+        _comparison_spec(
+            "figA_5", "figA_5_baselines_lstm_decoders_actions", ["lstm", "lstm_vae"],
+            "Thesis figure A.5 (the other actions): as figure 4.10,", half=1,
+        ),
+        _comparison_spec(
+            "figA_6", "figA_6_baselines_linear_decoders_actions",
+            ["lstm_ae_linear", "lstm_vae_linear"],
+            "Thesis figure A.6 (first half of the actions): as figure 4.11,", half=0,
+        ),
+        _comparison_spec(
+            "figA_7", "figA_7_baselines_linear_decoders_actions",
+            ["lstm_ae_linear", "lstm_vae_linear"],
+            "Thesis figure A.7 (the other actions): as figure 4.11,", half=1,
+        ),
+        FigureSpec(
+            "fig_calibration", "fig_prediction_calibration", PREDICTION, ("prediction",),
+            _calibration,
+            "Not a thesis figure: calibration of the ProMP's predictive distribution in the "
+            "spaces of {spaces}, after observing {fractions} of the frames. In joint space the "
+            "posterior gives every predicted coordinate a Gaussian; in a latent space the "
+            "Gaussian is fitted to the decoded posterior samples (mean and variance per "
+            "coordinate). Shown: the fraction of true coordinates inside the central 50 % and "
+            "95 % intervals (a calibrated predictor gives 0.50 and 0.95, dashed) and the mean "
+            "negative log-likelihood of the truth per coordinate. Means: joint space {joint}; "
+            "latent spaces {latent}. The deterministic baselines ({deterministic}) have no "
+            "predictive distribution: their rows say so (status deterministic).",
+        ),
         FigureSpec(
             "fig_prediction_horizon", "fig_prediction_horizon", PREDICTION, ("prediction",),
             _horizon,
@@ -606,11 +712,14 @@ def figure_settings(spec: FigureSpec, config: Mapping[str, Any]) -> dict[str, An
 
 def wanted_figures(config: Mapping[str, Any]) -> list[str]:
     """File names (without ``.png``) of the figures ``rule all`` builds: every figure but
-    the single-action ones whose action is not configured or not among ``data.actions``."""
+    the single-action ones whose action is not configured or not among ``data.actions``,
+    and those that need more actions than configured."""
     wanted = []
     for spec in FIGURES.values():
         action = figure_action(spec, config)
         if spec.single_action and action not in config["data"]["actions"]:
+            continue
+        if len(config["data"]["actions"]) < spec.min_actions:
             continue
         wanted.append(str(figure_file(spec, config)))
     return wanted

@@ -21,6 +21,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import asdict, dataclass
+from functools import partial
+from statistics import NormalDist
 from typing import Any, Protocol
 
 import numpy as np
@@ -138,6 +140,46 @@ def promp_samples(
     return posterior.sample(n_samples, n_frames, generator=generator).numpy()[:, :, k:]
 
 
+def zero_velocity(n_frames: int) -> Predictor:
+    """Repeat the last observed frame (the baseline of Martinez et al. 2017)."""
+
+    def predict_still(observed: np.ndarray) -> np.ndarray:
+        k = observed.shape[1]
+        return np.repeat(observed[:, -1:], n_frames - k, axis=1)
+
+    return predict_still
+
+
+def constant_velocity(n_frames: int) -> Predictor:
+    """Extrapolate the last observed difference (zero velocity from a single frame)."""
+
+    def predict_straight(observed: np.ndarray) -> np.ndarray:
+        k = observed.shape[1]
+        velocity = observed[:, -1:] - observed[:, -2:-1] if k > 1 else 0.0 * observed[:, -1:]
+        steps = np.arange(1, n_frames - k + 1)[None, :, None]
+        return observed[:, -1:] + steps * velocity
+
+    return predict_straight
+
+
+def learned_predictor(model: Any, n_frames: int) -> Predictor:
+    """A learned baseline (:class:`aepromp.models.baselines.NextFramePredictor`) rolled out
+    from the observed frames by feeding back its own predictions."""
+
+    def predict_rollout(observed: np.ndarray) -> np.ndarray:
+        frames = torch.as_tensor(observed, dtype=torch.float32)
+        return model.predict(frames, n_frames - observed.shape[1]).numpy().astype(np.float64)
+
+    return predict_rollout
+
+
+#: The velocity baselines: method name -> predictor of a trajectory length.
+VELOCITY_BASELINES: dict[str, Callable[[int], Predictor]] = {
+    "zero_velocity": zero_velocity,
+    "constant_velocity": constant_velocity,
+}
+
+
 # ---------------------------------------------------------------- protocol
 
 
@@ -222,16 +264,18 @@ def sample_scores(
     trajectories: np.ndarray,
     latent_truth: np.ndarray,
     divergence_m: float,
-) -> Scores:
+) -> tuple[Scores, np.ndarray]:
     """The mean errors of posterior samples ``(B, S, T - k, D)`` continuing ``observed``
     ``(B, k, D)``: each sample is decoded and scored like a prediction, then the errors
-    are averaged over the samples; a trajectory is only "ok" if all its samples are."""
+    are averaged over the samples; a trajectory is only "ok" if all its samples are.
+    Also returns the decoded samples ``(B, S, T, 75)``."""
     n, n_samples = samples.shape[:2]
     k = observed.shape[1]
     repeated = np.repeat(observed, n_samples, axis=0)
     flat = samples.reshape(n * n_samples, *samples.shape[2:])
+    decoded = complete(space, repeated, flat)
     scores = score(
-        complete(space, repeated, flat),
+        decoded,
         np.repeat(trajectories, n_samples, axis=0),
         np.repeat(latent_truth, n_samples, axis=0),
         k,
@@ -239,12 +283,42 @@ def sample_scores(
     )
     status = _first_problem(scores.status.reshape(n, n_samples))
     # a sample that is not ok has NaN errors, so its trajectory's means are NaN too
-    return Scores(
+    means = Scores(
         scores.mse.reshape(n, n_samples).mean(axis=1),
         scores.mse_latent.reshape(n, n_samples).mean(axis=1),
         scores.mse_frame.reshape(n, n_samples, -1).mean(axis=1),
         status,
     )
+    return means, decoded.joints.reshape(n, n_samples, *decoded.joints.shape[1:])
+
+
+#: Calibration metrics of a predictive distribution (a deterministic predictor has none).
+CALIBRATION_METRICS = ("coverage_50", "coverage_95", "nll")
+#: Half-widths of the central 50 % and 95 % intervals of a standard normal.
+_HALF_WIDTH = {
+    "coverage_50": NormalDist().inv_cdf(0.75),
+    "coverage_95": NormalDist().inv_cdf(0.975),
+}
+#: Smallest predictive variance (m^2): a point mass would make the likelihood infinite.
+MIN_VARIANCE = 1e-12
+
+
+def calibration(
+    mean: np.ndarray, variance: np.ndarray, truth: np.ndarray, status: np.ndarray
+) -> dict[str, np.ndarray]:
+    """Calibration of Gaussian predictions ``N(mean, variance)`` of ``truth`` ``(B, F, C)``
+    (``variance`` broadcasts, floored at :data:`MIN_VARIANCE`), per trajectory: the fraction
+    of true coordinates inside the central 50 % and 95 % intervals (a calibrated predictor
+    gives 0.50 and 0.95) and the mean negative log-likelihood of the truth per coordinate.
+    NaN where ``status`` is not "ok"."""
+    variance = np.maximum(np.broadcast_to(variance, np.shape(truth)), MIN_VARIANCE)
+    with np.errstate(invalid="ignore", over="ignore"):
+        z = np.abs(np.asarray(truth) - mean) / np.sqrt(variance)
+        nll = 0.5 * (np.log(2.0 * np.pi * variance) + z**2)
+    metrics = {name: (z <= half).mean(axis=(1, 2)) for name, half in _HALF_WIDTH.items()}
+    metrics["nll"] = nll.mean(axis=(1, 2))
+    bad = np.asarray(status) != "ok"
+    return {name: np.where(bad, np.nan, values) for name, values in metrics.items()}
 
 
 def _first_problem(status: np.ndarray) -> np.ndarray:
@@ -270,7 +344,7 @@ def score_rows(
     batch: Batch,
     k: int,
     estimate: str,
-    settings: PrompSettings,
+    settings: PrompSettings | None,
     scores: Scores,
     *,
     latent_metric: bool = True,
@@ -278,40 +352,56 @@ def score_rows(
 ) -> pd.DataFrame:
     """Tidy rows (:data:`ROW_COLUMNS`) of one batch: per trajectory ``mse`` (and
     ``mse_latent`` when ``latent_metric``) and, when ``per_frame``, one ``mse_frame`` row
-    per predicted frame with its frame index."""
-    n_frames = batch.trajectories.shape[1]
+    per predicted frame with its frame index. ``settings`` None: not a ProMP (null
+    ``promp_basis``, ``n_basis``, ``width``)."""
     metrics = {"mse": scores.mse, **({"mse_latent": scores.mse_latent} if latent_metric else {})}
-    parts = [
-        _rows(batch, k, estimate, settings, metric, np.asarray(values)[:, None], None, scores)
-        for metric, values in metrics.items()
-    ]
+    parts = [metric_rows(batch, k, estimate, settings, metrics, scores.status)]
     if per_frame:
-        frames = np.arange(k, n_frames)
+        frames = np.arange(k, batch.trajectories.shape[1])
         parts.append(_rows(batch, k, estimate, settings, "mse_frame", scores.mse_frame, frames,
-                           scores))  # fmt: skip
+                           scores.status))  # fmt: skip
     return pd.concat(parts, ignore_index=True)
+
+
+def metric_rows(
+    batch: Batch,
+    k: int,
+    estimate: str,
+    settings: PrompSettings | None,
+    metrics: Mapping[str, np.ndarray],
+    status: np.ndarray,
+) -> pd.DataFrame:
+    """One row per trajectory and metric of ``metrics`` (name -> ``(B,)`` values)."""
+    return pd.concat(
+        [_rows(batch, k, estimate, settings, metric, np.asarray(values, dtype=np.float64)[:, None],
+               None, status) for metric, values in metrics.items()],
+        ignore_index=True,
+    )  # fmt: skip
 
 
 def _rows(
     batch: Batch,
     k: int,
     estimate: str,
-    settings: PrompSettings,
+    settings: PrompSettings | None,
     metric: str,
     values: np.ndarray,
     frames: np.ndarray | None,
-    scores: Scores,
+    status: np.ndarray,
 ) -> pd.DataFrame:
     """Rows of one metric: ``values`` ``(B, F)`` for ``F`` frames (or one value, F = 1)."""
     n, width = values.shape
     n_frames = batch.trajectories.shape[1]
     frame = pd.array(np.tile(frames, n) if frames is not None else [None] * n, dtype="Int64")
+    basis = (None, None, None) if settings is None else (
+        settings.basis, settings.n_basis, settings.width
+    )  # fmt: skip
     return pd.DataFrame({
         "action": batch.action, "action_name": action_name(batch.action),
         "sample_id": np.repeat(batch.sample_ids, width), "observed": k,
-        "observed_fraction": k / n_frames, "estimate": estimate, "promp_basis": settings.basis,
-        "n_basis": settings.n_basis, "width": settings.width, "metric": metric, "frame": frame,
-        "value": values.ravel(), "status": np.repeat(scores.status, width),
+        "observed_fraction": k / n_frames, "estimate": estimate, "promp_basis": basis[0],
+        "n_basis": basis[1], "width": basis[2], "metric": metric, "frame": frame,
+        "value": values.ravel(), "status": np.repeat(status, width),
     })  # fmt: skip
 
 
@@ -330,8 +420,8 @@ def failed_rows(
 def typed(rows: pd.DataFrame) -> pd.DataFrame:
     """``rows`` with the column types of the prediction tables."""
     text = ["action", "action_name", "sample_id", "estimate", "promp_basis", "metric", "status"]
-    numbers = {"observed": "int64", "observed_fraction": "float64", "n_basis": "int64",
-               "width": "float64", "frame": "Int64", "value": "float64"}  # fmt: skip
+    numbers = {"observed": "int64", "observed_fraction": "float64", "n_basis": "Int64",
+               "width": "Float64", "frame": "Int64", "value": "float64"}  # fmt: skip
     types = {**dict.fromkeys(text, "string"), **numbers}
     return rows.astype(types)
 
@@ -466,25 +556,70 @@ def evaluate_promp(
 
     The samples of an action and ``k`` come from a generator seeded by ``(seed, action,
     k)`` (:func:`stream_seed`), so they do not depend on the other actions or fractions.
+
+    Calibration rows (``estimate`` "predictive", :data:`CALIBRATION_METRICS`) judge the
+    predictive distribution: in joint space the posterior's Gaussian of every predicted
+    coordinate, in a latent space the Gaussian of the ``n_samples`` decoded samples (mean and
+    variance per coordinate; none without samples).
     """
     latent = not isinstance(space, JointSpace)
     parts = []
     for case in cases:
         batch, n_frames = case.batch, case.batch.trajectories.shape[1]
+        truth = batch.trajectories
         promp = settings.fit(case.demos)
         for k, observed in case.observed.items():
             predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
-            scores = score(complete(space, observed, predicted), batch.trajectories, case.truth,
-                           k, divergence_m)  # fmt: skip
+            prediction = complete(space, observed, predicted)
+            scores = score(prediction, truth, case.truth, k, divergence_m)
             parts.append(score_rows(batch, k, "mean", settings, scores, latent_metric=latent))
-            if n_samples:
-                generator = torch.Generator().manual_seed(stream_seed(seed, batch.action, k))
-                draws = promp_samples(promp, observed, n_frames, settings.noise, n_samples,
-                                      generator)  # fmt: skip
-                sampled = sample_scores(space, observed, draws, batch.trajectories, case.truth,
-                                        divergence_m)  # fmt: skip
-                parts.append(score_rows(batch, k, "sample", settings, sampled,
-                                        latent_metric=latent, per_frame=False))  # fmt: skip
+            if not latent:  # the joint-space posterior gives each coordinate a variance
+                posterior = promp.condition(observed, noise=settings.noise, T=n_frames)
+                variance = posterior.variance(n_frames).numpy()[None, k:]
+                metrics = calibration(prediction.joints[:, k:], variance, truth[:, k:],
+                                      scores.status)  # fmt: skip
+                parts.append(metric_rows(batch, k, "predictive", settings, metrics,
+                                         scores.status))  # fmt: skip
+            if not n_samples:
+                continue
+            generator = torch.Generator().manual_seed(stream_seed(seed, batch.action, k))
+            draws = promp_samples(promp, observed, n_frames, settings.noise, n_samples, generator)
+            sampled, decoded = sample_scores(space, observed, draws, truth, case.truth,
+                                             divergence_m)  # fmt: skip
+            parts.append(score_rows(batch, k, "sample", settings, sampled, latent_metric=latent,
+                                    per_frame=False))  # fmt: skip
+            if latent:  # an AE-ProMP's predictive distribution: its decoded samples
+                decoded = decoded[:, :, k:]
+                metrics = calibration(decoded.mean(axis=1), decoded.var(axis=1, ddof=1),
+                                      truth[:, k:], sampled.status)  # fmt: skip
+                parts.append(metric_rows(batch, k, "predictive", settings, metrics,
+                                         sampled.status))  # fmt: skip
+    return typed(pd.concat(parts, ignore_index=True))
+
+
+def evaluate_predictor(
+    space: Space,
+    cases: Sequence[Case],
+    predictor: Callable[[int], Predictor],
+    *,
+    divergence_m: float,
+) -> pd.DataFrame:
+    """The protocol for a deterministic ``predictor`` (built per trajectory length): the
+    ``mean`` estimate with per-frame rows, and calibration rows that say it has no
+    predictive distribution (NaN values, status "deterministic")."""
+    latent = not isinstance(space, JointSpace)
+    parts = []
+    for case in cases:
+        batch, n_frames = case.batch, case.batch.trajectories.shape[1]
+        predict_frames = predictor(n_frames)
+        for k, observed in case.observed.items():
+            prediction = complete(space, observed, predict_frames(observed))
+            scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
+            parts.append(score_rows(batch, k, "mean", None, scores, latent_metric=latent))
+            none = np.full(len(batch.sample_ids), np.nan)
+            status = np.full(len(batch.sample_ids), "deterministic")
+            parts.append(metric_rows(batch, k, "predictive", None,
+                                     dict.fromkeys(CALIBRATION_METRICS, none), status))  # fmt: skip
     return typed(pd.concat(parts, ignore_index=True))
 
 
@@ -661,4 +796,35 @@ def pictures_table(
         parts.append(picture_rows(figure_id, variants, demos[action], sample_id,
                                   tensor[ids.index(sample_id)], PrompSettings(**promp), k,
                                   action=action, repeats=config["repeats"]))  # fmt: skip
+    return pd.concat(parts, ignore_index=True)
+
+
+def baseline_table(
+    space: Space,
+    trajectories: pd.DataFrame,
+    split: pd.DataFrame,
+    prediction: Mapping[str, Any],
+    learned: Mapping[str, Any],
+    *,
+    run: Mapping[str, Any] | None = None,
+    epochs: int | None = None,
+) -> pd.DataFrame:
+    """The baselines' rows of one space (``aepromp predict-baselines``, experiment "main"):
+    the velocity baselines and the ``learned`` ones (method -> trained model), keyed by
+    :func:`with_keys`."""
+    from .tables import trajectory_tensor
+
+    ids, tensor = trajectory_tensor(trajectories)
+    cases = encode_cases(space, ids, tensor, split, prediction["observed"])
+    predictors = {**VELOCITY_BASELINES}
+    predictors.update(
+        {method: partial(learned_predictor, model) for method, model in learned.items()}
+    )
+    parts = [
+        with_keys(
+            evaluate_predictor(space, cases, predictor, divergence_m=prediction["divergence_m"]),
+            experiment="main", space=space.name, method=method, run=run, epochs=epochs,
+        )
+        for method, predictor in predictors.items()
+    ]  # fmt: skip
     return pd.concat(parts, ignore_index=True)

@@ -17,10 +17,12 @@ import numpy as np
 import pandas as pd
 
 from .prediction import (
+    VELOCITY_BASELINES,
     Predictor,
     PrompSettings,
     Space,
     action_batches,
+    learned_predictor,
     observed_frames,
     predict,
     promp_predictor,
@@ -91,11 +93,14 @@ def timing_table(
     promp: Mapping[str, Any],
     prediction: Mapping[str, Any],
     threads: int,
+    learned: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> pd.DataFrame:
     """Thesis figure 4.8: per space and number of observed frames, the seconds to predict
     one 50-frame trajectory (:func:`time_prediction`), for the test trajectories of the
-    first action, with the ProMP fitted on its demonstrations; plus the movement_primitives
-    reference (single predictions, ``timing.reference_repeats`` of them, no warm-up).
+    first action, with the ProMP fitted on its demonstrations; the velocity baselines and
+    the ``learned`` baselines (space name -> method -> trained model) the same way; and the
+    movement_primitives reference (single predictions, ``timing.reference_repeats`` of them,
+    no warm-up).
 
     Columns: ``method``, ``space``, ``action``, ``mode``, ``observed``, ``seconds``,
     ``repeats``, ``n_trajectories``, ``threads``.
@@ -124,6 +129,19 @@ def timing_table(
                 repeats=config["repeats"],
             )
             rows += [{"method": "promp", "space": space.name, **row} for row in timed]
+            baselines = {method: build(n_frames) for method, build in VELOCITY_BASELINES.items()}
+            for method, model in (learned or {}).get(space.name, {}).items():
+                baselines[method] = learned_predictor(model, n_frames)
+            for method, baseline in baselines.items():
+                timed = time_prediction(
+                    space,
+                    baseline,
+                    batch.trajectories,
+                    k,
+                    warmup=config["warmup"],
+                    repeats=config["repeats"],
+                )
+                rows += [{"method": method, "space": space.name, **row} for row in timed]
             if reference is not None:
                 timed = time_prediction(
                     space,

@@ -13,6 +13,7 @@ VAEs ``encode`` averages posterior samples, chapter 3), and reports errors in jo
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 import numbers
@@ -28,6 +29,7 @@ from tqdm.auto import tqdm
 
 from aepromp.models import AEConfig, Autoencoder, build_autoencoder
 from aepromp.models.autoencoders import positive_int
+from aepromp.models.baselines import BaselineConfig, NextFramePredictor, build_baseline
 from aepromp.skeleton import JOINT_NAMES
 
 logger = logging.getLogger("aepromp.train")
@@ -76,9 +78,10 @@ class TrainConfig:
 
 @dataclass
 class TrainResult:
-    """A trained model, its per-epoch history, final metrics and training wall time (s)."""
+    """A trained model (an autoencoder or a baseline), its per-epoch history, final metrics
+    and training wall time (s)."""
 
-    model: Autoencoder
+    model: Autoencoder | NextFramePredictor
     history: pd.DataFrame
     metrics: pd.DataFrame
     seconds: float
@@ -223,12 +226,19 @@ def train_autoencoder(
     _check_data("test", test, model_cfg.n_input)
     if train_cfg.seq_len > train.shape[1]:
         raise ValueError(f"seq_len={train_cfg.seq_len} exceeds the {train.shape[1]} data frames")
-    threads = torch.get_num_threads()
-    torch.set_num_threads(train_cfg.threads)
-    try:
+    with _threads(train_cfg.threads):
         return _fit(model_cfg, train_cfg, train, test, progress)
+
+
+@contextlib.contextmanager
+def _threads(threads: int) -> Iterator[None]:
+    """Run with torch's thread count set to ``threads``, restored afterwards."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    try:
+        yield
     finally:
-        torch.set_num_threads(threads)
+        torch.set_num_threads(before)
 
 
 def _fit(
@@ -267,3 +277,81 @@ def _fit(
     )
     table = pd.DataFrame(history, columns=list(HISTORY_COLUMNS))
     return TrainResult(model=model.eval(), history=table, metrics=metrics, seconds=seconds)
+
+
+def train_baseline(
+    config: BaselineConfig,
+    train_cfg: TrainConfig,
+    latent: np.ndarray,
+    *,
+    progress: bool | None = None,
+) -> TrainResult:
+    """Train a fresh next-frame predictor on latent trajectories ``(N, T, latent)`` with
+    teacher forcing: from the true frames ``0..t`` it predicts frame ``t + 1`` (MSE in the
+    latent space, Adam, shuffled mini-batches of whole sequences; ``seq_len`` and
+    ``kl_factor`` of ``train_cfg`` are not used). Deterministic for ``train_cfg.seed``.
+
+    The result's ``metrics`` hold the final ``train_mse`` and ``seconds``.
+    """
+    _check_data("latent", latent, config.latent)
+    if latent.shape[1] < 2:
+        raise ValueError("latent trajectories need at least 2 frames to learn the next one")
+    with _threads(train_cfg.threads):
+        torch.manual_seed(train_cfg.seed)
+        generator = torch.Generator().manual_seed(train_cfg.seed)
+        model = build_baseline(config)
+        optimizer = torch.optim.Adam(model.parameters(), lr=train_cfg.lr)
+        data = torch.as_tensor(latent, dtype=torch.float32)
+        show = sys.stderr.isatty() if progress is None else progress
+        history, start = [], time.perf_counter()
+        for epoch in tqdm(range(1, train_cfg.epochs + 1), desc=config.method, disable=not show):
+            tic = time.perf_counter()
+            mse = _teacher_forced_epoch(model, optimizer, data, train_cfg.batch_size, generator)
+            history.append({"epoch": epoch, "train_mse": mse, "seconds": time.perf_counter() - tic})
+            logger.info("epoch %d/%d train_mse %.6g", epoch, train_cfg.epochs, mse)
+        seconds = time.perf_counter() - start
+    metrics = _tidy([_rows("train_mse", history[-1]["train_mse"]), _rows("seconds", seconds)])
+    return TrainResult(model=model.eval(), history=pd.DataFrame(history), metrics=metrics,
+                       seconds=seconds)  # fmt: skip
+
+
+def _teacher_forced_epoch(
+    model: NextFramePredictor,
+    optimizer: torch.optim.Optimizer,
+    data: torch.Tensor,
+    batch_size: int,
+    generator: torch.Generator,
+) -> float:
+    """One pass over ``data``; returns the sample-weighted mean next-frame MSE."""
+    model.train()
+    total = 0.0
+    for batch in _batches(data, batch_size, data.shape[1], generator):
+        predicted, _ = model(batch[:, :-1])
+        loss = torch.mean((predicted - batch[:, 1:]) ** 2)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        total += len(batch) * loss.item()
+    return total / len(data)
+
+
+def train_latent_baseline(
+    method: str,
+    autoencoder: Autoencoder,
+    train: np.ndarray,
+    settings: dict,
+    seed: int,
+    threads: int = 1,
+) -> TrainResult:
+    """A learned baseline (``settings``: the ``baselines`` config section) trained in the
+    latent space of the frozen ``autoencoder`` on its encodings of the ``(N, T, 75)``
+    training trajectories (all actions pooled), seeded with the autoencoder run's seed."""
+    from aepromp.latent import encode
+
+    latent = encode(autoencoder, train)
+    config = BaselineConfig(method=method, latent=latent.shape[-1], **settings[method])
+    train_cfg = TrainConfig(
+        epochs=settings["epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
+        seq_len=latent.shape[1], seed=seed, threads=threads,
+    )  # fmt: skip
+    return train_baseline(config, train_cfg, latent)

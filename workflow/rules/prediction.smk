@@ -17,6 +17,31 @@ SWEEP_RUNS = Paramspace(
 TIMING_RUNS = Paramspace(
     runs_of(config["autoencoders"], ["main"], seed=_PREDICTION_CFG["timing"]["seed"])
 )
+#: The main runs: the baselines are predicted in each of their spaces.
+MAIN_RUNS = Paramspace(runs_of(config["autoencoders"], ["main"]))
+BASELINES = "results/baselines"
+LEARNED_BASELINES = ("lstm3lr", "gru")
+
+
+wildcard_constraints:
+    method="|".join(LEARNED_BASELINES),
+
+
+def get_learned_baselines(wildcards):
+    """The trained baselines of a main run's space (none unless baselines.models has it)."""
+    if wildcards.model not in config["baselines"]["models"]:
+        return {}
+    run = Path(f"{AE}/{MAIN_RUNS.wildcard_pattern}".format(**wildcards)).relative_to(AE)
+    return {
+        method: f"{BASELINES}/{method}/{run}/model.pt" for method in LEARNED_BASELINES
+    }
+
+
+def baseline_arguments(wildcards, input):
+    """`--baseline METHOD MODEL` of every trained baseline among the inputs."""
+    return " ".join(
+        f"--baseline {m} {input[m]}" for m in LEARNED_BASELINES if m in input.keys()
+    )
 
 
 def predict_settings():
@@ -128,6 +153,11 @@ rule gather_prediction:
             ),
             rules.predict_joint.output[0],
             rules.sweep_joint.output[0],
+            *expand(
+                f"{PREDICTION}/{{run}}/baselines.parquet",
+                run=MAIN_RUNS.instance_patterns,
+            ),
+            f"{PREDICTION}/joint/baselines.parquet",
         ],
         runs=rules.gather_ae.output.runs,
     output:
@@ -161,9 +191,22 @@ rule predict_pictures:
         " --threads {threads} --out {output} 2> {log}"
 
 
+def timed_baselines():
+    """(AE model.pt, method, baseline model.pt) of the learned baselines of the timed runs."""
+    return [
+        (f"{AE}/{run}/model.pt", method, f"{BASELINES}/{method}/{run}/model.pt")
+        for run, model in zip(
+            TIMING_RUNS.instance_patterns, TIMING_RUNS.dataframe["model"]
+        )
+        if model in config["baselines"]["models"]
+        for method in LEARNED_BASELINES
+    ]
+
+
 rule time_prediction:
     input:
         models=expand(f"{AE}/{{run}}/model.pt", run=TIMING_RUNS.instance_patterns),
+        baselines=[baseline for *_, baseline in timed_baselines()],
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
@@ -175,6 +218,71 @@ rule time_prediction:
     threads: 1  # the timing's own: medians of one-thread predictions
     params:
         settings=predict_settings(),
+        baselines=" ".join(f"--baseline {' '.join(b)}" for b in timed_baselines()),
     shell:
-        "aepromp time-prediction {input.models} --trajectories {input.trajectories}"
+        "aepromp time-prediction {input.models} {params.baselines}"
+        " --trajectories {input.trajectories}"
         " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
+
+
+rule train_baseline:
+    input:
+        model=f"{AE}/{MAIN_RUNS.wildcard_pattern}/model.pt",
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        model=f"{BASELINES}/{{method}}/{MAIN_RUNS.wildcard_pattern}/model.pt",
+        config=f"{BASELINES}/{{method}}/{MAIN_RUNS.wildcard_pattern}/model.json",
+        history=f"{BASELINES}/{{method}}/{MAIN_RUNS.wildcard_pattern}/history.parquet",
+    log:
+        f"{LOGS}/train_baseline/{{method}}/{MAIN_RUNS.wildcard_pattern}.log",
+    benchmark:
+        f"{BENCHMARKS}/train_baseline/{{method}}/{MAIN_RUNS.wildcard_pattern}.tsv"
+    threads: config["baselines"]["threads"]
+    params:
+        run=get_run,
+        settings=settings("baselines"),
+        out_dir=lambda wildcards, output: str(Path(output.model).parent),
+    shell:
+        "aepromp train-baseline --method {wildcards.method} --model {input.model}"
+        " --run {params.run:q} --trajectories {input.trajectories} --split {input.split}"
+        " --settings {params.settings:q} --threads {threads} --out-dir {params.out_dir}"
+        " 2> {log}"
+
+
+rule predict_baselines:
+    input:
+        unpack(get_learned_baselines),
+        model=f"{AE}/{MAIN_RUNS.wildcard_pattern}/model.pt",
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        f"{PREDICTION}/{MAIN_RUNS.wildcard_pattern}/baselines.parquet",
+    log:
+        f"{LOGS}/predict_baselines/{MAIN_RUNS.wildcard_pattern}.log",
+    threads: _PREDICTION_CFG["threads"]
+    params:
+        run=get_run,
+        baselines=baseline_arguments,
+        prediction=settings("prediction"),
+        epochs=config["autoencoders"]["epochs"],
+    shell:
+        "aepromp predict-baselines --model {input.model} --run {params.run:q}"
+        " --epochs {params.epochs} {params.baselines} --trajectories {input.trajectories}"
+        " --split {input.split} --prediction {params.prediction:q} --threads {threads}"
+        " --out {output} 2> {log}"
+
+
+rule predict_joint_baselines:
+    input:
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        f"{PREDICTION}/joint/baselines.parquet",
+    log:
+        f"{LOGS}/predict_joint_baselines.log",
+    params:
+        prediction=settings("prediction"),
+    shell:
+        "aepromp predict-baselines --trajectories {input.trajectories} --split {input.split}"
+        " --prediction {params.prediction:q} --out {output} 2> {log}"

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the aepromp pipeline (config/config.yaml, config/test.yaml, config/paper.yaml)
 type: object
 additionalProperties: false
-required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, prediction]
+required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, prediction, baselines]
 $defs:
   action_id:
     description: an NTU RGB-D 120 action id, A001..A120 (names in aepromp.actions)
@@ -19,6 +19,13 @@ $defs:
     items: {$ref: "#/$defs/model_name"}
     minItems: 1
     uniqueItems: true
+  recurrent:
+    type: object
+    additionalProperties: false
+    required: [hidden, layers]
+    properties:
+      hidden: {type: integer, minimum: 1}
+      layers: {type: integer, minimum: 1}
   basis:
     type: string
     enum: [gaussian, vonmises]
@@ -245,6 +252,23 @@ properties:
         exclusiveMinimum: 0
       shrinkage: {type: number, minimum: 0, maximum: 1}
       ridge: {type: number, minimum: 0}
+  baselines:
+    description: Learned prediction baselines (aepromp.models.baselines; thesis section 4.4.4)
+    type: object
+    additionalProperties: false
+    required: [models, lstm3lr, gru, epochs, lr, batch_size, threads]
+    properties:
+      models:
+        description: Autoencoders (of autoencoders.models) in whose latent spaces the baselines run
+        type: array
+        items: {$ref: "#/$defs/model_name"}
+        uniqueItems: true
+      lstm3lr: {$ref: "#/$defs/recurrent"}
+      gru: {$ref: "#/$defs/recurrent"}
+      epochs: {type: integer, minimum: 1}
+      lr: {type: number, exclusiveMinimum: 0}
+      batch_size: {type: integer, minimum: 1}
+      threads: {type: integer, minimum: 1}
   prediction:
     description: Movement prediction experiments (thesis section 4.4, aepromp.prediction)
     type: object

@@ -28,8 +28,6 @@ LSTM, ``c_0 = W_c z_1 + b_c``). The linear decoders have no state: for them any
 
 from __future__ import annotations
 
-import dataclasses
-import json
 import numbers
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +35,8 @@ from pathlib import Path
 import numpy as np
 import torch
 from torch import Tensor, nn
+
+from .store import load_module, save_module
 
 MODEL_NAMES: tuple[str, ...] = (
     "linear",
@@ -310,18 +310,9 @@ def build_autoencoder(cfg: AEConfig) -> Autoencoder:
 
 def save_model(model: Autoencoder, directory: str | Path) -> None:
     """Write ``directory/model.pt`` (state dict) and ``directory/model.json`` (config)."""
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    torch.save(model.state_dict(), directory / "model.pt")
-    config = json.dumps(dataclasses.asdict(model.config), indent=2, sort_keys=True)
-    (directory / "model.json").write_text(config + "\n")
+    save_module(model, directory)
 
 
 def load_model(directory: str | Path) -> Autoencoder:
     """The autoencoder saved by ``save_model`` in ``directory``, in eval mode."""
-    directory = Path(directory)
-    config = AEConfig(**json.loads((directory / "model.json").read_text()))
-    model = build_autoencoder(config)
-    state = torch.load(directory / "model.pt", map_location="cpu", weights_only=True)
-    model.load_state_dict(state)
-    return model.eval()
+    return load_module(directory, AEConfig, build_autoencoder)

@@ -472,6 +472,27 @@ def _seed_legend(
     fig.legend(handles=handles, loc="outside lower center", ncols=4, fontsize=7, frameon=False)
 
 
+def _seed_points(
+    ax: Axes,
+    data: pd.DataFrame,
+    x: str,
+    order: Sequence[str],
+    hue: str,
+    hue_order: Sequence[str],
+    palette: Mapping[str, tuple],
+) -> None:
+    """The seed means of ``data`` as dots and their mean over seeds as a diamond with the
+    interval of :func:`_seed_interval`, per ``x`` and ``hue``."""
+    common = {"data": data, "x": x, "y": "value", "hue": hue, "order": order,
+              "hue_order": hue_order, "palette": palette, "ax": ax, "legend": False}  # fmt: skip
+    many = len(hue_order) > 1
+    sns.stripplot(**common, dodge=many, jitter=False, size=3, alpha=0.6)
+    # pointplot's dodge that puts the diamonds onto stripplot's dodged dots
+    sns.pointplot(**common, estimator="mean", errorbar=_seed_interval,
+                  dodge=0.8 * (1 - 1 / len(hue_order)) if many else False, linestyle="none",
+                  markers="D", markersize=4, err_kws={"linewidth": 1})  # fmt: skip
+
+
 def fig4_9_prediction(rows: pd.DataFrame, estimate: str = "mean") -> Figure:
     """Thesis figure 4.9: ProMP prediction MSE per action and space.
 
@@ -492,33 +513,10 @@ def fig4_9_prediction(rows: pd.DataFrame, estimate: str = "mean") -> Figure:
     palette = _space_palette(spaces)
     actions = sorted(rows["Action"].unique())
     fractions = sorted(rows["observed_fraction"].unique())
-    # pointplot's dodge that puts the diamonds onto stripplot's dodged dots
-    dodge = 0.8 * (1 - 1 / len(labels)) if len(labels) > 1 else False
     axes = _fraction_axes(fractions, 1.2 + len(actions) * (0.4 + 0.15 * len(labels)), 3.6)
     for ax, fraction in zip(axes, fractions, strict=True):
         part = means[means["observed_fraction"] == fraction]
-        common = {
-            "data": part,
-            "x": "Action",
-            "y": "value",
-            "hue": "Space",
-            "order": actions,
-            "hue_order": labels,
-            "palette": palette,
-            "ax": ax,
-            "legend": False,
-        }
-        sns.stripplot(**common, dodge=len(labels) > 1, jitter=False, size=3, alpha=0.6)
-        sns.pointplot(
-            **common,
-            estimator="mean",
-            errorbar=_seed_interval,
-            dodge=dodge,
-            linestyle="none",
-            markers="D",
-            markersize=4,
-            err_kws={"linewidth": 1},
-        )
+        _seed_points(ax, part, "Action", actions, "Space", labels, palette)
         ax.set_title(_panel_title(rows, fraction), fontsize=8)
         ax.set_xlabel("")
         ax.set_ylabel("prediction MSE (m²)")
@@ -527,6 +525,126 @@ def fig4_9_prediction(rows: pd.DataFrame, estimate: str = "mean") -> Figure:
     _seed_legend(axes[0].figure, labels, palette, _interval_text(means.groupby(keys).size()))
     axes[0].figure.suptitle("ProMP prediction MSE per action and space", fontsize=10)
     return axes[0].figure
+
+
+# ---------------------------------------------------------------- 4.10, 4.11, A.4-A.7: baselines
+
+
+def _method_palette(methods: Sequence[str]) -> dict[str, tuple]:
+    """A colour per method label, fixed by the method's place in :data:`METHOD_NAMES`."""
+    colours = sns.color_palette("Set2", 8)
+    known = list(METHOD_NAMES)
+    return {
+        method_label(m).replace("\n", " "): colours[known.index(m) if m in known else i % 8]
+        for i, m in enumerate(methods)
+    }
+
+
+def fig_method_comparison(
+    rows: pd.DataFrame, spaces: Sequence[str], per_action: bool = False, estimate: str = "mean"
+) -> Figure:
+    """Thesis figures 4.10, 4.11 (``per_action`` False) and A.4-A.7 (True): prediction MSE
+    of every method (the ProMP and the baselines) in the latent spaces ``spaces``.
+
+    The ``main`` rows of metric ``mse`` (and ``estimate``) of ``spaces``: per method, space,
+    observed fraction (and action) and seed the mean over the ok test trajectories (all
+    actions pooled unless ``per_action``) as a dot, the mean over seeds as a diamond with
+    the interval of :func:`_seed_interval`. One panel per observed fraction, spaces on x;
+    per action: a panel per space and fraction, actions on x.
+    """
+    what = "fig_method_comparison"
+    rows = _select(rows, what, experiment="main", metric="mse", estimate=estimate)
+    rows = rows[rows["space"].isin(spaces)]
+    if rows.empty:
+        raise ValueError(f"{what}: no main mse rows of the spaces {list(spaces)}")
+    rows = _with_labels(rows)
+    keys = ["Space", "Method", "observed_fraction", *(["Action"] if per_action else [])]
+    means = _seed_means(_ok_rows(rows, what), keys)
+    methods = _ordered(rows["method"], list(METHOD_NAMES))
+    palette = _method_palette(methods)
+    labels = list(palette)
+    present = _ordered(rows["space"], list(SPACE_NAMES))
+    fractions = sorted(rows["observed_fraction"].unique())
+    actions = sorted(rows["Action"].unique())
+    panels = [(space, f) for space in (present if per_action else [None]) for f in fractions]
+    n_x = len(actions) if per_action else len(present)
+    ncols = len(fractions)
+    fig, axes = plt.subplots(len(panels) // ncols, ncols, squeeze=False, sharey=True,
+                             figsize=(ncols * (1.2 + n_x * (0.3 + 0.14 * len(labels))),
+                                      0.6 + 3.0 * len(panels) // ncols),
+                             layout="constrained")  # fmt: skip
+    for ax, (space, fraction) in zip(axes.flat, panels, strict=True):
+        part = means[means["observed_fraction"] == fraction]
+        if per_action:
+            part = part[part["Space"] == space_label(space)]
+            _seed_points(ax, part, "Action", actions, "Method", labels, palette)
+            title = _panel_title(rows[rows["space"] == space], fraction)
+            ax.set_title(f"{space_label(space)}: {title}", fontsize=8)
+        else:
+            order = [space_label(s) for s in present]
+            _seed_points(ax, part, "Space", order, "Method", labels, palette)
+            ax.set_title(_panel_title(rows, fraction), fontsize=8)
+        ax.set_xlabel("")
+        ax.set_ylabel("prediction MSE (m²)")
+        ax.tick_params(axis="x", labelsize=7)
+    _log_if_wide(list(axes.flat), means["value"])
+    _seed_legend(fig, labels, palette, _interval_text(means.groupby(keys).size()))
+    scope = "per action" if per_action else "over the actions"
+    fig.suptitle(f"Prediction MSE of the ProMP and the baselines, {scope}", fontsize=10)
+    return fig
+
+
+# ---------------------------------------------------------------- calibration
+
+#: Nominal value of each calibration metric (None: no nominal value).
+CALIBRATION_TARGETS: dict[str, float | None] = {
+    "coverage_50": 0.5,
+    "coverage_95": 0.95,
+    "nll": None,
+}
+CALIBRATION_LABELS = {
+    "coverage_50": "coverage of the central 50 % interval",
+    "coverage_95": "coverage of the central 95 % interval",
+    "nll": "negative log-likelihood per coordinate",
+}
+
+
+def fig_calibration(rows: pd.DataFrame) -> Figure:
+    """Calibration of the ProMP's predictive distribution per space (joint space: the
+    posterior's Gaussian; latent spaces: the Gaussian of the decoded posterior samples).
+
+    The ``main`` rows of method ``promp`` and estimate ``predictive``: per calibration
+    metric a panel, spaces on x, observed fraction as hue; dots are seed means over the ok
+    test trajectories, diamonds the mean over seeds with its interval; the nominal coverage
+    is a dashed line.
+    """
+    what = "fig_calibration"
+    rows = _select(rows, what, experiment="main", estimate="predictive", method="promp")
+    rows = _with_labels(rows).assign(
+        Observed=lambda r: (100 * r["observed_fraction"]).round().astype(int).astype(str) + " %"
+    )
+    ok = _ok_rows(rows, what)
+    metrics = [m for m in CALIBRATION_TARGETS if m in set(ok["metric"])]
+    spaces = [space_label(s) for s in _ordered(rows["space"], list(SPACE_NAMES))]
+    fractions = sorted(rows["Observed"].unique(), key=lambda t: int(t.split()[0]))
+    palette = dict(zip(fractions, sns.color_palette("colorblind", len(fractions)), strict=True))
+    fig, axes = plt.subplots(1, len(metrics), figsize=(1.5 + 1.3 * len(spaces) * len(metrics),
+                             3.6), squeeze=False, layout="constrained")  # fmt: skip
+    for ax, metric in zip(axes[0], metrics, strict=True):
+        part = _seed_means(ok[ok["metric"] == metric], ["Space", "Observed"])
+        _seed_points(ax, part, "Space", spaces, "Observed", fractions, palette)
+        target = CALIBRATION_TARGETS[metric]
+        if target is not None:
+            ax.axhline(target, color="0.3", ls="--", lw=1, zorder=0)
+            ax.set_ylim(0, 1.02)
+        ax.set_title(CALIBRATION_LABELS[metric], fontsize=8)
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+        ax.tick_params(axis="x", labelsize=7, rotation=20)
+    _seed_legend(fig, fractions, palette, "min-max or 95 % bootstrap CI over seeds")
+    fig.suptitle("Calibration of the ProMP's predictive distribution (dashed: nominal)",
+                 fontsize=10)  # fmt: skip
+    return fig
 
 
 # ---------------------------------------------------------------- figures 4.12, 4.13: KL
@@ -588,11 +706,12 @@ def fig_kl_prediction(rows: pd.DataFrame, model: str, estimate: str = "mean") ->
 def fig_prediction_horizon(rows: pd.DataFrame, estimate: str = "mean", fps: float = 30.0) -> Figure:
     """Prediction MSE per predicted frame against the frames after the last observed one.
 
-    The ``main`` rows of metric ``mse_frame`` (and ``estimate``), every method: one panel per
-    observed fraction, x the horizon t - k + 1 (and milliseconds at ``fps`` on the top axis),
-    one line per space (and a line style per method when there are several) through the mean
-    of the ok values over test trajectories, actions and seeds with seaborn's 95 % bootstrap
-    band (seed :data:`BOOT_SEED`); log y.
+    The ``main`` rows of metric ``mse_frame`` (and ``estimate``): one column of panels per
+    observed fraction, x the horizon t - k + 1 (and milliseconds at ``fps`` on the top
+    axis), lines through the mean of the ok values over test trajectories, actions and seeds
+    with seaborn's 95 % bootstrap band (seed :data:`BOOT_SEED`), log y. The first row has
+    one line per space of the ProMP; when there are other methods, a second row compares
+    every method (one line each) in the spaces where all of them ran (pooled).
     """
     what = "fig_prediction_horizon"
     rows = _select(rows, what, experiment="main", metric="mse_frame", estimate=estimate)
@@ -602,35 +721,43 @@ def fig_prediction_horizon(rows: pd.DataFrame, estimate: str = "mean", fps: floa
     rows = _with_labels(rows)
     ok = _ok_rows(rows, what)
     ok = ok.assign(horizon=(ok["frame"] - ok["observed"] + 1).astype(int))
-    spaces = _ordered(rows["space"], list(SPACE_NAMES))
-    methods = [
-        method_label(m).replace("\n", " ") for m in _ordered(rows["method"], list(METHOD_NAMES))
-    ]
-    style = {"style": "Method", "style_order": methods} if len(methods) > 1 else {}
+    methods = _ordered(rows["method"], list(METHOD_NAMES))
+    promp = ok[ok["method"] == "promp"] if "promp" in methods else ok[ok["method"] == methods[0]]
+    spaces = _ordered(promp["space"], list(SPACE_NAMES))
+    shared = set.intersection(*(set(rows.loc[rows["method"] == m, "space"]) for m in methods))
+    compare = ok[ok["space"].isin(shared)] if len(methods) > 1 else None
     fractions = sorted(rows["observed_fraction"].unique())
-    axes = _fraction_axes(fractions, 4.6, 3.6)
+    n_rows = 1 if compare is None or compare.empty else 2
+    fig, grid = plt.subplots(n_rows, len(fractions), figsize=(4.8 * len(fractions), 3.4 * n_rows),
+                             squeeze=False, sharey=True, layout="constrained")  # fmt: skip
     _lineplot_per_fraction(
-        axes, ok, fractions, legend=True, x="horizon", hue="Space",
-        hue_order=[space_label(s) for s in spaces], palette=_space_palette(spaces), **style,
+        grid[0], promp, fractions, legend=True, x="horizon", hue="Space",
+        hue_order=[space_label(s) for s in spaces], palette=_space_palette(spaces),
         errorbar=("ci", 95), seed=BOOT_SEED,
     )  # fmt: skip
-    for ax, fraction in zip(axes, fractions, strict=True):
-        top = ax.secondary_xaxis(
-            "top", functions=(lambda h: h * 1000 / fps, lambda ms: ms * fps / 1000)
-        )
-        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
-        top.set_xlabel(f"ms after the last observed frame ({fps:g} fps)", fontsize=7)
-        ax.set_title(_panel_title(rows, fraction), fontsize=8)
-        ax.set_xlabel("frames after the last observed frame (t - k + 1)")
-        ax.set_ylabel("prediction MSE per frame (m²)")
-    _log_if_wide(axes, ok["value"], ratio=1)
-    sns.move_legend(axes[-1], "upper left", bbox_to_anchor=(1.02, 1), fontsize=7)
-    axes[0].figure.suptitle(
-        f"{', '.join(methods)}: MSE per predicted frame (mean over test "
-        "trajectories, actions and seeds; 95 % bootstrap band)",
-        fontsize=9,
-    )
-    return axes[0].figure
+    if n_rows == 2:
+        palette = _method_palette(methods)
+        _lineplot_per_fraction(
+            grid[1], compare, fractions, legend=True, x="horizon", hue="Method",
+            hue_order=list(palette), palette=palette, errorbar=("ci", 95), seed=BOOT_SEED,
+        )  # fmt: skip
+    shared_names = ", ".join(space_label(s) for s in _ordered(shared, list(SPACE_NAMES)))
+    for row, axes in enumerate(grid):
+        for ax, fraction in zip(axes, fractions, strict=True):
+            top = ax.secondary_xaxis(
+                "top", functions=(lambda h: h * 1000 / fps, lambda ms: ms * fps / 1000)
+            )
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+            top.set_xlabel(f"ms after the last observed frame ({fps:g} fps)", fontsize=7)
+            scope = "ProMP per space" if row == 0 else f"every method in {shared_names}"
+            ax.set_title(f"{scope}: {_panel_title(rows, fraction)}", fontsize=8)
+            ax.set_xlabel("frames after the last observed frame (t - k + 1)")
+            ax.set_ylabel("prediction MSE per frame (m²)")
+        sns.move_legend(axes[-1], "upper left", bbox_to_anchor=(1.02, 1), fontsize=7)
+    _log_if_wide(list(grid.flat), ok["value"], ratio=1)
+    fig.suptitle("MSE per predicted frame (mean over test trajectories, actions and seeds; "
+                 "95 % bootstrap band)", fontsize=9)  # fmt: skip
+    return fig
 
 
 # ---------------------------------------------------------------- figure 4.8: timing
