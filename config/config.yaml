@@ -45,8 +45,8 @@ baselines:
   models: [lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   lstm3lr: {hidden: 128, layers: 3} # Fragkiadaki et al. 2015 use 3 x 1000: far beyond the budget
   gru: {hidden: 128, layers: 1} # Martinez et al. 2017 use one layer of 1024
-  epochs: 40
-  lr: 0.001
+  epochs: 20 # with lr 0.002: 12 s a LSTM-3LR, 6 s a GRU (40 at 0.001: 2x the time, -40 % MSE)
+  lr: 0.002
   batch_size: 16
   threads: 1 # torch threads per training job
 
@@ -77,7 +77,7 @@ prediction:
   observed: [0.08, 0.6] # fractions of align_trim.seq_len observed (4 and 30 of 50 frames)
   n_samples: 10 # posterior samples per test trajectory (estimate "sample")
   seed: 0 # of the posterior samples
-  divergence_m: 5.0 # a decoded joint farther from the skeleton's origin makes a prediction "diverged"
+  divergence_m: 5.0 # a decoded joint farther from the origin (m) makes a prediction "diverged"
   threads: 1 # torch threads per prediction job
   sweep: # figure 4.7: the ProMPs of every main model of this seed, and the joint-space ProMP
     seed: 0

@@ -58,16 +58,17 @@ def time_prediction(
     encode the observed frames, predict, decode (:func:`aepromp.prediction.predict`).
 
     "single": the first trajectory alone; "batched" (if ``batched``): all ``B`` in one
-    call, the median divided by ``B``. Rows: ``mode``, ``observed``, ``seconds``,
-    ``repeats``, ``n_trajectories``.
+    call, the median divided by ``B``, with a tenth of the warm-up and repeats (at least 1
+    and 3): each call already averages over the batch. Rows: ``mode``, ``observed``,
+    ``seconds``, ``repeats``, ``n_trajectories``.
     """
-    modes = {"single": trajectories[:1]}
+    modes = {"single": (trajectories[:1], warmup, repeats)}
     if batched:
-        modes["batched"] = trajectories
+        modes["batched"] = (trajectories, max(1, warmup // 10), max(3, repeats // 10))
     rows = []
-    for mode, batch in modes.items():
+    for mode, (batch, warm, repeats) in modes.items():
         seconds = median_seconds(
-            lambda batch=batch: predict(space, predictor, batch, k), warmup=warmup, repeats=repeats
+            lambda batch=batch: predict(space, predictor, batch, k), warmup=warm, repeats=repeats
         )
         rows.append({"mode": mode, "observed": k, "seconds": seconds / len(batch),
                      "repeats": repeats, "n_trajectories": len(batch)})  # fmt: skip
@@ -119,23 +120,14 @@ def timing_table(
         if config["reference_repeats"]:
             reference = reference_predictor(fitted, n_frames, settings.noise)
         for k in observed_frames(prediction["observed"], n_frames):
-            predictor = promp_predictor(fitted, k, n_frames, settings.noise)
-            timed = time_prediction(
-                space,
-                predictor,
-                batch.trajectories,
-                k,
-                warmup=config["warmup"],
-                repeats=config["repeats"],
-            )
-            rows += [{"method": "promp", "space": space.name, **row} for row in timed]
-            baselines = {method: build(n_frames) for method, build in VELOCITY_BASELINES.items()}
+            predictors = {"promp": promp_predictor(fitted, k, n_frames, settings.noise)}
+            predictors.update({m: build(n_frames) for m, build in VELOCITY_BASELINES.items()})
             for method, model in (learned or {}).get(space.name, {}).items():
-                baselines[method] = learned_predictor(model, n_frames)
-            for method, baseline in baselines.items():
+                predictors[method] = learned_predictor(model, n_frames)
+            for method, predictor in predictors.items():
                 timed = time_prediction(
                     space,
-                    baseline,
+                    predictor,
                     batch.trajectories,
                     k,
                     warmup=config["warmup"],

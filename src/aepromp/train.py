@@ -19,7 +19,7 @@ import math
 import numbers
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -241,6 +241,17 @@ def _threads(threads: int) -> Iterator[None]:
         torch.set_num_threads(before)
 
 
+def _seeded_start(
+    build: Callable[[], torch.nn.Module], cfg: TrainConfig
+) -> tuple[torch.nn.Module, torch.optim.Optimizer, torch.Generator]:
+    """A model built after seeding torch with ``cfg.seed`` (its initial weights), its Adam
+    optimiser and the generator of the shuffling and crops: everything random of a run."""
+    torch.manual_seed(cfg.seed)
+    generator = torch.Generator().manual_seed(cfg.seed)
+    model = build()
+    return model, torch.optim.Adam(model.parameters(), lr=cfg.lr), generator
+
+
 def _fit(
     model_cfg: AEConfig,
     train_cfg: TrainConfig,
@@ -248,10 +259,7 @@ def _fit(
     test: np.ndarray,
     progress: bool | None,
 ) -> TrainResult:
-    torch.manual_seed(train_cfg.seed)
-    generator = torch.Generator().manual_seed(train_cfg.seed)
-    model = build_autoencoder(model_cfg)
-    optimizer = torch.optim.Adam(model.parameters(), lr=train_cfg.lr)
+    model, optimizer, generator = _seeded_start(lambda: build_autoencoder(model_cfg), train_cfg)
     data = torch.as_tensor(train, dtype=torch.float32)
     show = sys.stderr.isatty() if progress is None else progress
     history = []
@@ -297,10 +305,7 @@ def train_baseline(
     if latent.shape[1] < 2:
         raise ValueError("latent trajectories need at least 2 frames to learn the next one")
     with _threads(train_cfg.threads):
-        torch.manual_seed(train_cfg.seed)
-        generator = torch.Generator().manual_seed(train_cfg.seed)
-        model = build_baseline(config)
-        optimizer = torch.optim.Adam(model.parameters(), lr=train_cfg.lr)
+        model, optimizer, generator = _seeded_start(lambda: build_baseline(config), train_cfg)
         data = torch.as_tensor(latent, dtype=torch.float32)
         show = sys.stderr.isatty() if progress is None else progress
         history, start = [], time.perf_counter()

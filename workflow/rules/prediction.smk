@@ -260,6 +260,8 @@ rule predict_baselines:
         f"{PREDICTION}/{MAIN_RUNS.wildcard_pattern}/baselines.parquet",
     log:
         f"{LOGS}/predict_baselines/{MAIN_RUNS.wildcard_pattern}.log",
+    benchmark:
+        f"{BENCHMARKS}/predict_baselines/{MAIN_RUNS.wildcard_pattern}.tsv"
     threads: _PREDICTION_CFG["threads"]
     params:
         run=get_run,
