@@ -96,6 +96,32 @@ prediction:
     kl_factors: [0, 1.0e-4, 1] # figures 4.14, 4.15: of autoencoders.kl.kl_factor
     repeats: 20 # timed predictions of each picture
 
+generation:
+  # Thesis section 4.5: unconditioned ProMP samples, decoded, for every main-setting AE (each seed)
+  # and the joint space; LSTM-3LR (baselines.models) from a random first latent frame. Measured as
+  # in ACTOR (Petrovich et al. 2021) with the features of an action classifier.
+  promp: {basis: gaussian, n_basis: 7, width: 0.05} # latent-space ProMPs (thesis)
+  joint_promp: {basis: gaussian, n_basis: 25, width: 0.001} # the joint-space ProMP (thesis)
+  n_samples: 100 # generated motions per action and generation seed (about the test motions)
+  seeds: [0, 1, 2] # generation seeds: the spread of every metric
+  n_examples: 1 # motions per action and generator kept for figures 4.19-4.21 and the GIFs
+  diversity_pairs: 200 # random pairs of the whole set (ACTOR's S_d)
+  multimodality_pairs: 20 # same-action pairs per action (ACTOR's S_l)
+  fps: 30 # of the jerk (third difference x fps^3)
+  seated_ratio: 0.7 # seated: the pelvis less than this share of a leg length above the lower foot
+  threads: 1 # torch threads per job
+  classifier: # the evaluation classifier (GRU, Guo et al. 2020): trained on the training split
+    hidden: 128
+    layers: 2
+    features: 30
+    epochs: 30
+    lr: 0.001
+    batch_size: 16
+    seed: 0
+  timing: {seed: 0, warmup: 20, repeats: 100} # figure 4.18: AE seed of the timed generators
+  examples_seed: 0 # AE seed of the generators shown in figures 4.19-4.21 and the GIFs
+  gif_dpi: 60
+
 figures:
   dpi: 150
   poses_per_strip: 8
@@ -107,6 +133,9 @@ figures:
     fig4_15: A007
     fig4_16: A007
     fig4_17: A007
+    fig4_19: A007 # throw, taking a selfie, salute: the generated motions
+    fig4_20: A032
+    fig4_21: A038
 
 threads:
   synthesize: 2

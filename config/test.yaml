@@ -58,6 +58,12 @@ prediction:
     kl_factors: [0, 1.0e-3]
     repeats: 2
 
+generation:
+  n_samples: 8
+  seeds: [0, 1]
+  classifier: {hidden: 32, layers: 2, features: 30, epochs: 40, lr: 0.003, batch_size: 8, seed: 0}
+  timing: {seed: 0, warmup: 2, repeats: 5}
+
 figures:
   dpi: 60
   poses_per_strip: 5

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from aepromp.config import ConfigError, load_schema, validate_config
+from aepromp.config import ConfigError, load_config, load_schema, validate_config
 from shipped import shipped_config
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -80,7 +80,8 @@ def errors_of(config: dict) -> str:
         (
             lambda c: c["figures"]["actions"].update(fig4_2="A001"),
             "config key 'figures.actions': unknown figure(s) fig4_2; expected single-action"
-            " figures out of fig4_14, fig4_15, fig4_16, fig4_17, fig4_6, figA_2, figA_3",
+            " figures out of fig4_14, fig4_15, fig4_16, fig4_17, fig4_19, fig4_20, fig4_21, fig4_6,"
+            " figA_2, figA_3",
         ),
         (
             lambda c: c["prediction"]["pictures"].update(kl_factors=[0, 0.5]),
@@ -91,6 +92,16 @@ def errors_of(config: dict) -> str:
             lambda c: c["prediction"]["sweep"].update(seed=7),
             "config key 'prediction.sweep.seed': 7 is not trained; expected one of"
             " autoencoders.seeds (0, 1)",
+        ),
+        (
+            lambda c: c["generation"].update(examples_seed=5),
+            "config key 'generation.examples_seed': 5 is not trained; expected one of"
+            " autoencoders.seeds (0, 1)",
+        ),
+        (
+            lambda c: c["generation"]["classifier"].update(epochs=0),
+            "config key 'generation.classifier.epochs': 0 is out of range; expected an integer"
+            " >= 1",
         ),
         (
             lambda c: c["promp"].update(basis="fourier"),
@@ -143,3 +154,11 @@ def test_real_data_accepts_any_ntu_rgbd_120_action(tmp_path: Path) -> None:
     config["data"].update(source="ntu", ntu_dir=str(tmp_path), actions=["A003", "A058", "A120"])
     config["filter"]["action_rules"] = {"A058": {"hand": "right"}}
     validate_config(config, SCHEMA)
+
+
+def test_load_config_merges_the_overrides_as_snakemake_does() -> None:
+    schema = ROOT / "workflow/schemas/config.schema.yaml"
+    config = load_config(ROOT / "config/config.yaml", [ROOT / "config/test.yaml"], schema)
+    assert config == validate_config(load("test.yaml"), SCHEMA)
+    with pytest.raises(ConfigError, match="no config file nowhere.yaml"):
+        load_config(ROOT / "config/config.yaml", ["nowhere.yaml"], schema)

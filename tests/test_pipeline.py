@@ -42,6 +42,11 @@ PREDICTION_TABLES = [
     "results/tables/prediction_timing.parquet",
     "results/tables/prediction_pictures.parquet",
 ]
+GENERATION_TABLES = [
+    "results/tables/generation.parquet",
+    "results/tables/generation_timing.parquet",
+    "results/tables/generation_examples.parquet",
+]
 
 
 def copy_workflow(dest: Path) -> Path:
@@ -74,7 +79,7 @@ def test_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_builds_every_table_and_every_registered_figure_with_its_caption(test_run: Path) -> None:
-    for name in [*DATA_TABLES, AE_GRID, *PREDICTION_TABLES]:
+    for name in [*DATA_TABLES, AE_GRID, *PREDICTION_TABLES, *GENERATION_TABLES]:
         assert (test_run / name).stat().st_size > 0, name
     names = wanted_figures(shipped_config("test.yaml"))
     assert len(names) == len(FIGURES), "the test config shows every registered figure"
@@ -136,6 +141,67 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     assert len(trained) == 2 * len(config["baselines"]["models"]) * len(ae["seeds"])
 
 
+def test_generation_table_holds_every_generator_action_seed_and_metric(test_run: Path) -> None:
+    from PIL import Image
+
+    from aepromp.actions import action_slug
+    from aepromp.generation import ALL, METRICS, generator_file, generator_keys
+
+    config = shipped_config("test.yaml")
+    ae, generation = config["autoencoders"], config["generation"]
+    rows = pd.read_parquet(test_run / GENERATION_TABLES[0])
+    actions = config["data"]["actions"]
+    generators = {("real", "real", 0), ("joint", "joint", 0)}
+    generators |= {(m, m, s) for m in ae["models"] for s in ae["seeds"]}
+    generators |= {("lstm3lr", m, s) for m in config["baselines"]["models"] for s in ae["seeds"]}
+    keys = set(zip(rows["model"], rows["space"], rows["seed"], rows["generation_seed"],
+                   rows["action"], rows["metric"], strict=True))  # fmt: skip
+    expected = {(*g, seed, action, metric) for g in generators for seed in generation["seeds"]
+                for action in [*actions, ALL] for metric in METRICS
+                if not (metric == "diversity" and action != ALL)}  # fmt: skip
+    assert keys == expected and len(rows) == len(expected)
+    assert np.isfinite(rows["value"]).all()
+    real = rows[(rows["model"] == "real") & (rows["action"] == ALL)]
+    accuracy = real.loc[real["metric"] == "accuracy", "value"]
+    assert (accuracy >= 2.5 / len(actions)).all(), "the classifier must be well above chance"
+    fid = rows[(rows["action"] == ALL) & (rows["metric"] == "fid")].groupby("model")["value"]
+    assert fid.mean()["real"] < fid.mean().drop("real").min(), "real motion is the FID floor"
+    timing = pd.read_parquet(test_run / GENERATION_TABLES[1])
+    timed = set(zip(timing["model"], timing["space"], strict=True))
+    assert {("joint", "joint"), ("lstm3lr", "lstm")} <= timed
+    assert (timing["seconds"] > 0).all()
+    for action in actions:
+        for key in generator_keys(ae["models"], config["baselines"]["models"]):
+            gif = (
+                test_run / f"results/figures/gifs/{action_slug(action)}/{generator_file(*key)}.gif"
+            )
+            assert Image.open(gif).n_frames == config["align_trim"]["seq_len"], gif
+
+
+def test_generate_writes_a_gif_and_frames_and_names_the_missing_target(
+    test_run: Path, tmp_path: Path
+) -> None:
+    from PIL import Image
+
+    from aepromp.tables import bodies_by_sample
+
+    run = next((test_run / "results/ae").glob("model~lstm/*/*/*/*/*/*/seed~0"))
+    aepromp = [str(Path(sys.executable).parent / "aepromp"), "generate"]
+    base = [*aepromp, "--run", str(run), "--action", "A007", "--n", "4", "--seed", "0",
+            "--configfile", "config/test.yaml"]  # fmt: skip
+    for out in ("throw.gif", "throw.parquet"):
+        done = subprocess.run([*base, "--out", str(tmp_path / out)], cwd=test_run,
+                              capture_output=True, text=True)  # fmt: skip
+        assert done.returncode == 0, done.stderr
+    assert Image.open(tmp_path / "throw.gif").n_frames == 50
+    bodies = bodies_by_sample(pd.read_parquet(tmp_path / "throw.parquet"))
+    assert len(bodies) == 4 and all(len(b[0].frames) == 50 for b in bodies.values())
+    missing = subprocess.run([*base, "--out", "x.gif", "--data", str(tmp_path / "none")],
+                             cwd=test_run, capture_output=True, text=True)  # fmt: skip
+    assert missing.returncode == 2
+    assert "trajectories.parquet" in missing.stderr and "build it first with" in missing.stderr
+
+
 def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
     result = run_ok(test_run, "--configfile=config/test.yaml", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
@@ -172,8 +238,9 @@ def test_trajectories_contract(test_run: Path) -> None:
 
 def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> None:
     again = copy_workflow(tmp_path / "again")
-    run_ok(again, "--configfile=config/test.yaml", *DATA_TABLES, AE_GRID, PREDICTION_TABLES[0])
-    for name in [*DATA_TABLES, AE_GRID, PREDICTION_TABLES[0]]:
+    same = [*DATA_TABLES, AE_GRID, PREDICTION_TABLES[0], GENERATION_TABLES[0]]
+    run_ok(again, "--configfile=config/test.yaml", *same)
+    for name in same:
         a, b = (read_deterministic(root / name) for root in (test_run, again))
         pd.testing.assert_frame_equal(a, b, obj=name)
 

@@ -14,46 +14,19 @@ from matplotlib.figure import Figure
 from aepromp import realism, synthetic
 from aepromp.ntu import SampleName
 from aepromp.plots.realism import data_realism_figure
-from aepromp.skeleton import BONES, INFERRED, JOINT, JOINT_NAMES, N_JOINTS, NOT_TRACKED, TRACKED
+from aepromp.skeleton import BONES, INFERRED, JOINT, N_JOINTS, NOT_TRACKED, TRACKED
 from aepromp.tables import bodies_by_sample, frames_table
+from skeletons import SEATED, STANDING, pose
 
 CONFIG = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
 REFERENCE = CONFIG["realism"]["reference"]
 SYNTHETIC = CONFIG["synthetic"]
 FPS = 30.0
 
-#: Bone offsets (m) of a simple standing skeleton (x left, y up, z forward).
-OFFSETS = {
-    "spine_mid": (0.0, 0.25, 0.0),
-    "spine_shoulder": (0.0, 0.2, 0.0),
-    "neck": (0.0, 0.07, 0.0),
-    "head": (0.0, 0.1, 0.0),
-    "shoulder_left": (0.15, 0.0, 0.0),
-    "elbow_left": (0.0, -0.25, 0.0),
-    "wrist_left": (0.0, -0.22, 0.0),
-    "hand_left": (0.0, -0.07, 0.0),
-    "hand_tip_left": (0.0, -0.06, 0.0),
-    "thumb_left": (0.0, -0.04, 0.03),
-    "hip_left": (0.08, -0.05, 0.0),
-    "knee_left": (0.0, -0.4, 0.0),
-    "ankle_left": (0.0, -0.38, 0.0),
-    "foot_left": (0.0, -0.04, 0.1),
-}
-OFFSETS |= {
-    k.replace("_left", "_right"): (-x, y, z) for k, (x, y, z) in OFFSETS.items() if "left" in k
-}
-
 
 def skeleton(sitting: bool = False) -> np.ndarray:
     """(25, 3) joints of a standing (or sitting: thighs forward) performer, 3 m from the camera."""
-    offsets = dict(OFFSETS)
-    if sitting:
-        offsets |= {"knee_left": (0.0, 0.0, 0.4), "knee_right": (0.0, 0.0, 0.4)}
-    joints = np.zeros((N_JOINTS, 3))
-    joints[0] = (0.0, 0.0, 3.0)
-    for parent, child in BONES:
-        joints[child] = joints[parent] + offsets[JOINT_NAMES[child]]
-    return joints
+    return pose(SEATED if sitting else STANDING, root=(0.0, 0.0, 3.0))
 
 
 def tracked(n: int) -> np.ndarray:

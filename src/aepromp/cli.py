@@ -323,6 +323,126 @@ def _picture_variants(variants: list[list[str]]) -> list[tuple[str, str, list, l
     return [(f, a, labels, models) for (f, a), (labels, models) in figures.items()]
 
 
+@command("train-classifier")
+def _train_classifier(args: argparse.Namespace) -> None:
+    from .generation import motions_by_action
+    from .models.classifier import save_classifier
+    from .train import train_action_classifier
+
+    train = motions_by_action(tables.read_table(args.trajectories), tables.read_table(args.split),
+                              "train")  # fmt: skip
+    result = train_action_classifier(train, args.settings, args.threads)
+    out = Path(args.out_dir)
+    save_classifier(result.model, out)
+    tables.write_table(result.history, out / "history.parquet", step="train_classifier",
+                       settings=args.settings)  # fmt: skip
+    accuracy = result.metrics.set_index("metric")["value"]["train_accuracy"]
+    log.info("action classifier of %s: train accuracy %.3f in %.1f s", ", ".join(train),
+             accuracy, result.seconds)  # fmt: skip
+
+
+@command("evaluate-generation")
+def _evaluate_generation(args: argparse.Namespace) -> None:
+    import torch
+
+    from .generation import generation_tables, generators, real_tables
+    from .models.baselines import load_baseline
+    from .models.classifier import load_classifier
+
+    torch.set_num_threads(args.threads)
+    classifier = load_classifier(Path(args.classifier).parent)
+    trajectories, split = tables.read_table(args.trajectories), tables.read_table(args.split)
+    if args.real:
+        quality, examples = real_tables(classifier, trajectories, split, args.generation)
+    else:
+        space = _space(args.model)
+        lstm3lr = load_baseline(Path(args.lstm3lr).parent) if args.lstm3lr else None
+        named = generators(space, trajectories, split, args.promp, args.generation, lstm3lr)
+        run = _run(args)
+        quality, examples = generation_tables(named, space.name, run["seed"] if run else 0,
+                                              classifier, trajectories, split,
+                                              args.generation)  # fmt: skip
+    meta = {"step": "evaluate_generation", "run": args.run, "generation": args.generation}
+    tables.write_table(quality, args.quality, **meta)
+    tables.write_table(examples, args.examples, **meta)
+    overall = quality[quality["action"] == "all"].groupby(["model", "metric"])["value"].mean()
+    log.info("generation quality (mean over seeds, all actions):\n%s", overall.to_string())
+
+
+@command("gather-generation")
+def _gather_generation(args: argparse.Namespace) -> None:
+    for paths, out in ((args.quality, args.out), (args.examples, args.out_examples)):
+        rows = pd.concat([tables.read_table(path) for path in paths], ignore_index=True)
+        tables.write_table(rows, out, step="gather_generation")
+        log.info("%s: %d rows of %d files", out, len(rows), len(paths))
+
+
+@command("time-generation")
+def _time_generation(args: argparse.Namespace) -> None:
+    import torch
+
+    from .generation import timing_table
+    from .models.baselines import load_baseline
+
+    torch.set_num_threads(args.threads)
+    sources = [(_space(None), None)] + [
+        (_space(model), None if lstm3lr == "-" else load_baseline(Path(lstm3lr).parent))
+        for model, lstm3lr in args.generators
+    ]  # fmt: skip
+    table = timing_table(sources, tables.read_table(args.trajectories),
+                         tables.read_table(args.split), args.promp, args.generation,
+                         args.threads)  # fmt: skip
+    tables.write_table(table, args.out, step="time_generation", timing=args.generation["timing"])
+    for row in table.itertuples(index=False):
+        log.info("%s %s %s: %.3g ms", row.model, row.space, row.mode, 1e3 * row.seconds)
+
+
+@command("generation-gifs")
+def _generation_gifs(args: argparse.Namespace) -> None:
+    from .plots.generation import write_generation_gifs
+
+    paths = write_generation_gifs(tables.read_table(args.examples), args.action, args.seed,
+                                  args.out_dir, dpi=args.dpi)  # fmt: skip
+    log.info("%d GIFs of %s in %s", len(paths), args.action, args.out_dir)
+
+
+@command("generate")
+def _generate(args: argparse.Namespace) -> None:
+    import torch
+
+    from .config import load_config
+    from .generation import motion_frames, sample_action
+
+    torch.set_num_threads(args.threads)
+    config = load_config("config/config.yaml", args.configfile,
+                         "workflow/schemas/config.schema.yaml")  # fmt: skip
+    data = Path(args.data)
+    needed = [data / "trajectories.parquet", data / "split.parquet"]
+    if args.run != "joint":
+        needed.insert(0, Path(args.run) / "model.pt")
+    missing = [str(path) for path in needed if not path.is_file()]
+    if missing:
+        raise ValueError(f"{', '.join(missing)} not found: build it first with "
+                         f"`snakemake --cores 2 {' '.join(missing)}`")  # fmt: skip
+    space = _space(None if args.run == "joint" else str(needed[0]))
+    motion = sample_action(
+        space, tables.read_table(needed[-2]), tables.read_table(needed[-1]), config["promp"],
+        config["generation"], args.action, args.n, args.seed,
+    )  # fmt: skip
+    out = Path(args.out)
+    if out.suffix == ".parquet":
+        frames = motion_frames(motion, f"{args.action}_generated_seed{args.seed}")
+        tables.write_table(frames, out, step="generate", run=args.run, action=args.action,
+                           seed=args.seed)  # fmt: skip
+    else:
+        from .plots.generation import write_motion_gif
+
+        write_motion_gif(motion.reshape(len(motion), motion.shape[1], -1, 3), out,
+                         fps=config["generation"]["fps"],
+                         title=f"{args.action} from {space.name}, seed {args.seed}")  # fmt: skip
+    log.info("%d motions of %s from %s written to %s", args.n, args.action, space.name, out)
+
+
 @command("plot")
 def _plot(args: argparse.Namespace) -> None:
     from .figures import draw_figure, read_tables
@@ -482,6 +602,68 @@ def build_parser() -> argparse.ArgumentParser:
                    help="JSON: prediction.pictures config section")  # fmt: skip
     p.add_argument("--threads", type=int, default=1, help="torch threads")
     p.add_argument("--out", required=True, help="output: prediction_pictures.parquet")
+
+    p = sub.add_parser("train-classifier", help="train the evaluation action classifier")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--settings", type=settings, required=True,
+                   help="JSON: generation.classifier config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--out-dir", required=True, help="model.pt, model.json, history.parquet")
+
+    p = sub.add_parser("evaluate-generation", help="generate motion in one space, measure it")
+    p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
+    p.add_argument("--run", type=settings, help="JSON: the run's parameters (with --model)")
+    p.add_argument("--lstm3lr", help="model.pt of the run's trained LSTM-3LR (optional)")
+    p.add_argument("--real", action="store_true", help="measure real test motion instead")
+    p.add_argument("--classifier", required=True, help="model.pt of the action classifier")
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--promp", type=settings, required=True, help="JSON: promp config section")
+    p.add_argument("--generation", type=settings, required=True,
+                   help="JSON: generation config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
+    p.add_argument("--quality", required=True, help="output: quality rows (.parquet)")
+    p.add_argument("--examples", required=True, help="output: example motions (.parquet)")
+
+    p = sub.add_parser("gather-generation", help="the generation tables of all generators")
+    p.add_argument("--quality", nargs="+", required=True, help="quality rows of every job")
+    p.add_argument("--examples", nargs="+", required=True, help="examples of every job")
+    p.add_argument("--out", required=True, help="output: generation.parquet")
+    p.add_argument("--out-examples", required=True, help="output: generation_examples.parquet")
+
+    p = sub.add_parser("time-generation", help="generation time per generator (figure 4.18)")
+    p.add_argument("--generator", dest="generators", nargs=2, action="append", default=[],
+                   metavar=("MODEL", "LSTM3LR"),
+                   help="model.pt of a timed AE run and of its LSTM-3LR (- for none)")  # fmt: skip
+    p.add_argument("--trajectories", required=True)
+    p.add_argument("--split", required=True)
+    p.add_argument("--promp", type=settings, required=True, help="JSON: promp config section")
+    p.add_argument("--generation", type=settings, required=True,
+                   help="JSON: generation config section")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads (the timing's)")
+    p.add_argument("--out", required=True, help="output: generation_timing.parquet")
+
+    p = sub.add_parser("generation-gifs", help="animated GIFs of the generated examples")
+    p.add_argument("--examples", required=True, help="generation_examples.parquet")
+    p.add_argument("--action", required=True, help="action id, e.g. A007")
+    p.add_argument("--seed", type=int, required=True, help="AE seed of the generators shown")
+    p.add_argument("--dpi", type=int, default=60)
+    p.add_argument("--out-dir", required=True, help="one <generator>.gif per generator")
+
+    p = sub.add_parser("generate", help="sample new motion of an action from a trained run")
+    p.add_argument("--run", required=True,
+                   help="the autoencoder run directory (results/ae/...), or joint")  # fmt: skip
+    p.add_argument("--action", required=True, help="action id, e.g. A007")
+    p.add_argument("--n", type=int, default=1, help="number of motions")
+    p.add_argument("--seed", type=int, default=0, help="sampling seed")
+    p.add_argument("--out", required=True,
+                   help="output: .gif (side by side) or .parquet (frames table)")  # fmt: skip
+    p.add_argument("--configfile", nargs="*", default=[],
+                   help="config files merged over config/config.yaml (as snakemake)")  # fmt: skip
+    p.add_argument("--data", default="results/data",
+                   help="directory of trajectories.parquet and split.parquet")  # fmt: skip
+    p.add_argument("--threads", type=int, default=1, help="torch threads")
 
     from .figures import FIGURES
 

@@ -7,7 +7,7 @@ Errors name the config key (dotted path) and what is allowed, e.g.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +17,24 @@ import yaml
 
 class ConfigError(ValueError):
     """The configuration is invalid; the message names the key and what is expected."""
+
+
+def load_config(
+    base: str | Path, overrides: Sequence[str | Path], schema: str | Path
+) -> dict[str, Any]:
+    """The config as the Snakefile sees it: ``base`` (its ``configfile``) with every file
+    of ``overrides`` merged over it in order (as ``snakemake --configfile`` merges them),
+    validated against the schema file ``schema`` (:func:`validate_config`)."""
+    from snakemake.utils import update_config
+
+    paths = [Path(base), *map(Path, overrides)]
+    for path in [*paths, Path(schema)]:
+        if not path.is_file():
+            raise ConfigError(f"no config file {path} (run from the repository root)")
+    config: dict[str, Any] = {}
+    for path in paths:
+        update_config(config, yaml.safe_load(path.read_text(encoding="utf-8")) or {})
+    return validate_config(config, load_schema(schema))
 
 
 def load_schema(path: str | Path) -> dict[str, Any]:
@@ -153,17 +171,21 @@ def _check_figure_actions(config: Mapping[str, Any]) -> list[str]:
 
 
 def _check_prediction_runs(config: Mapping[str, Any]) -> list[str]:
-    """The prediction experiments use runs that the autoencoder grid trains."""
+    """The prediction and generation experiments use runs that the autoencoder grid trains."""
     prediction, autoencoders = config.get("prediction"), config.get("autoencoders")
     if not isinstance(prediction, Mapping) or not isinstance(autoencoders, Mapping):
         return []
     problems = []
     seeds = autoencoders.get("seeds", [])
-    for key in ("sweep", "timing", "pictures"):
-        seed = prediction.get(key, {}).get("seed")
+    generation = config.get("generation", {})
+    used = {f"prediction.{key}.seed": prediction.get(key, {}).get("seed")
+            for key in ("sweep", "timing", "pictures")}  # fmt: skip
+    used["generation.timing.seed"] = generation.get("timing", {}).get("seed")
+    used["generation.examples_seed"] = generation.get("examples_seed")
+    for key, seed in used.items():
         if seed is not None and seed not in seeds:
             problems.append(
-                f"config key 'prediction.{key}.seed': {seed!r} is not trained; expected one of"
+                f"config key '{key}': {seed!r} is not trained; expected one of"
                 f" autoencoders.seeds ({', '.join(map(str, seeds))})"
             )
     untrained_models = sorted(

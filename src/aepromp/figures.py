@@ -32,6 +32,7 @@ if TYPE_CHECKING:
 
 #: Report categories, in the order of the thesis.
 DATA, AUTOENCODERS, PREDICTION = "4.1-4.2 Data", "4.3 Autoencoders", "4.4 Movement prediction"
+GENERATION = "4.5 Motion generation"
 #: Prediction times the thesis measured (section 4.4.2), drawn as reference marks (s).
 THESIS_PREDICTION_SECONDS = {"thesis: joint-space ProMP": 5.0, "thesis: AE-ProMP": 0.1}
 
@@ -410,6 +411,113 @@ def _calibration(inputs: FigureInputs) -> Drawn:
     return Drawn(fig_calibration(promp), facts)
 
 
+def _generation_rows(inputs: FigureInputs, seed: int | None = None) -> pd.DataFrame:
+    """The quality rows of the generation table (of AE seed ``seed`` and the generators
+    without one, if given)."""
+    rows = inputs.tables["generation"]
+    if seed is not None:
+        rows = rows[(rows["seed"] == seed) | rows["model"].isin(["joint", "real"])]
+    if rows.empty:
+        raise ValueError("no rows in the generation table")
+    return rows
+
+
+def _metric_text(rows: pd.DataFrame, metric: str) -> str:
+    """``"<generator> <mean>"`` of ``metric`` over all actions, seeds and generation seeds,
+    in the figures' order of the generators."""
+    from .plots.generation import generator_label, generator_order
+
+    means = rows[(rows["metric"] == metric) & (rows["action"] == "all")].groupby(
+        ["model", "space"])["value"].mean()  # fmt: skip
+    return "; ".join(f"{generator_label(m, s)} {means[(m, s)]:.3g}"
+                     for m, s in generator_order(means.index))  # fmt: skip
+
+
+def _generation_quality(inputs: FigureInputs) -> Drawn:
+    from .plots.generation import fig_generation_quality, generator_label
+
+    rows = _generation_rows(inputs)
+    every = rows[rows["action"] == "all"]
+    fid = every[(every["metric"] == "fid") & (every["model"] != "real")]
+    best = fid.groupby(["model", "space"])["value"].mean().idxmin()
+    real = every[every["model"] == "real"].groupby("metric")["value"].mean()
+    pairs = every[every["metric"] == "diversity"]["n"]
+    return Drawn(
+        fig_generation_quality(rows),
+        {
+            "seeds": _count_text(
+                rows[~rows["model"].isin(["joint", "real"])]
+                .groupby(["model", "space"])["seed"]
+                .nunique(),
+                "AE seed",
+            ),  # fmt: skip
+            "generation_seeds": rows["generation_seed"].nunique(),
+            "actions": _join(action_label(a) for a in sorted(set(rows["action"]) - {"all"})),
+            "accuracy": f"{real['accuracy']:.3f}",
+            "real_fid": f"{real['fid']:.3g}",
+            "pairs": _join(sorted(pairs.unique())),
+            "best": generator_label(*best),
+            "fid": _metric_text(rows, "fid"),
+        },
+    )
+
+
+def _generation_time(inputs: FigureInputs) -> Drawn:
+    from .plots.generation import fig4_18_generation_time, generator_label
+
+    timing = inputs.tables["generation_timing"]
+    single = timing[timing["mode"] == "single"]
+    return Drawn(
+        fig4_18_generation_time(timing),
+        {
+            "repeats": _join(sorted(single["repeats"].unique())),
+            "threads": _join(sorted(timing["threads"].unique())),
+            "batch": _join(
+                sorted(timing.loc[timing["mode"] == "batched", "n_trajectories"].unique())
+            ),  # fmt: skip
+            "medians": "; ".join(
+                f"{generator_label(m, s)} {1e3 * t:.3g} ms"
+                for m, s, t in single[["model", "space", "seconds"]].itertuples(index=False)
+            ),
+        },
+    )
+
+
+def _generation_pictures(inputs: FigureInputs) -> Drawn:
+    from .plots.generation import generation_strips_figure
+
+    seed = inputs.settings["generation.examples_seed"]
+    examples = inputs.tables["generation_examples"]
+    examples = examples[(examples["seed"] == seed) | examples["model"].isin(["joint", "real"])]
+    examples = examples[examples["action"] == inputs.action]
+    if examples.empty:
+        raise ValueError(f"no generated examples of {inputs.action} at AE seed {seed}")
+    rows = _generation_rows(inputs, seed)
+    rows = rows[rows["action"] == inputs.action]
+    n_poses = inputs.settings["figures.poses_per_strip"]
+    return Drawn(
+        generation_strips_figure(examples, inputs.action, n_poses),
+        {"seed": seed, "n_frames": examples["frame"].nunique(),
+         "accuracy": _metric_text(rows.assign(action="all"), "accuracy"),
+         "bones": _metric_text(rows.assign(action="all"), "bone_length_deviation")},
+    )  # fmt: skip
+
+
+def _generation_picture_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
+    """Thesis figures 4.19-4.21: the generated motions of one action."""
+    return FigureSpec(
+        figure_id, figure_id + "_generation_{action}", GENERATION,
+        ("generation_examples", "generation"), _generation_pictures,
+        f"Thesis figure {number}: generated *{{action_name}}* ({{action}}) motion of every "
+        "generator (AE seed {seed}, first generation seed), {n_frames} frames from the front, "
+        "beside a real test motion: the ProMPs sampled without conditioning in the latent "
+        "spaces and in joint space, decoded, and LSTM-3LR rolled out from a random first "
+        "latent frame. Recognised by the classifier (share of this action's generated "
+        "motions): {accuracy}. Bone-length deviation: {bones}. " + finding,
+        settings=("generation.examples_seed", "figures.poses_per_strip"), single_action=True,
+    )  # fmt: skip
+
+
 def _picture_spec(figure_id: str, number: str, variants: Sequence[str], text: str) -> FigureSpec:
     """A prediction picture (thesis figures 4.14-4.17): ground truth and the predictions of
     ``variants`` (``"joint"``, a main model, or ``"<model>@kl"``: that model at every KL
@@ -647,6 +755,46 @@ FIGURES: dict[str, FigureSpec] = {
             "figA_7", "figA_7_baselines_linear_decoders_actions",
             ["lstm_ae_linear", "lstm_vae_linear"],
             "Thesis figure A.7 (the other actions): as figure 4.11,", half=1,
+        ),
+        FigureSpec(
+            "fig4_18", "fig4_18_generation_time", GENERATION, ("generation_timing",),
+            _generation_time,
+            "Thesis figure 4.18: wall time to generate one 50-frame motion per generator "
+            "(sample the fitted ProMP, or roll out LSTM-3LR from a random first frame, then "
+            "decode), one at a time (median of {repeats} calls after a warm-up, {threads} "
+            "thread) and {batch} at once (per motion), log scale. One at a time: {medians}. "
+            "The thesis found generation much faster than prediction (no conditioning, 7 "
+            "instead of 25 bases) and the AE-ProMPs faster than LSTM-3LR.",
+        ),
+        _generation_picture_spec(
+            "fig4_19", "4.19",
+            "The thesis found the linear and LSTM-AE-linear decoders good right away but "
+            "conservative, and throw the hardest action for them.",
+        ),
+        _generation_picture_spec(
+            "fig4_20", "4.20",
+            "The thesis found the VAEs more static than the other models.",
+        ),
+        _generation_picture_spec(
+            "fig4_21", "4.21",
+            "The thesis saw salutes without recognisable movement (LSTM AE Linear) and "
+            "LSTM-3LR with an LSTM decoder barely of human shape.",
+        ),
+        FigureSpec(
+            "fig_generation_quality", "fig_generation_quality", GENERATION, ("generation",),
+            _generation_quality,
+            "Not a thesis figure: generated motion measured as in the action-conditioned "
+            "generation literature (ACTOR, Petrovich et al. 2021), over all actions "
+            "({actions}); dots are AE seeds ({seeds}) x generation seeds "
+            "({generation_seeds}). FID and recognition accuracy use a GRU action classifier "
+            "trained on the training split (Guo et al. 2020), whose accuracy on the real test "
+            "motion is {accuracy}; diversity is the mean feature distance of {pairs} random "
+            "pairs, multimodality that of same-action pairs; bone-length deviation is "
+            "relative to the training data's median bone lengths, jerk the mean third "
+            "difference x fps³, and the seated share that of frames whose pelvis is below "
+            "``generation.seated_ratio`` of a leg length above the feet. The dashed lines "
+            "are real test motion measured against real training motion (FID {real_fid}). "
+            "FID: {fid}. Lowest FID: {best}.",
         ),
         FigureSpec(
             "fig_calibration", "fig_prediction_calibration", PREDICTION, ("prediction",),

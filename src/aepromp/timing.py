@@ -44,6 +44,26 @@ def median_seconds(fn: Callable[[], object], *, warmup: int, repeats: int) -> fl
     return float(np.median(times))
 
 
+def time_calls(
+    call: Callable[[int], object], n_batch: int, *, warmup: int, repeats: int, batched: bool = True
+) -> list[dict[str, object]]:
+    """Seconds per item of ``call(n)``, which handles ``n`` items (trajectories, motions).
+
+    "single": ``call(1)``, median of ``repeats`` after ``warmup``; "batched" (if
+    ``batched``): ``call(n_batch)``, the median divided by ``n_batch``, with a tenth of the
+    warm-up and repeats (at least 1 and 3): each call already averages over the batch.
+    Rows: ``mode``, ``seconds``, ``repeats``, ``n_trajectories``.
+    """
+    modes = {"single": (1, warmup, repeats)}
+    if batched:
+        modes["batched"] = (n_batch, max(1, warmup // 10), max(3, repeats // 10))
+    rows = []
+    for mode, (n, warm, count) in modes.items():
+        seconds = median_seconds(lambda n=n: call(n), warmup=warm, repeats=count)
+        rows.append({"mode": mode, "seconds": seconds / n, "repeats": count, "n_trajectories": n})
+    return rows
+
+
 def time_prediction(
     space: Space,
     predictor: Predictor,
@@ -55,24 +75,15 @@ def time_prediction(
     batched: bool = True,
 ) -> list[dict[str, object]]:
     """Seconds per trajectory to predict ``trajectories`` ``(B, T, 75)`` from ``k`` frames:
-    encode the observed frames, predict, decode (:func:`aepromp.prediction.predict`).
-
-    "single": the first trajectory alone; "batched" (if ``batched``): all ``B`` in one
-    call, the median divided by ``B``, with a tenth of the warm-up and repeats (at least 1
-    and 3): each call already averages over the batch. Rows: ``mode``, ``observed``,
-    ``seconds``, ``repeats``, ``n_trajectories``.
+    encode the observed frames, predict, decode (:func:`aepromp.prediction.predict`), one
+    at a time (the first trajectory) and all ``B`` at once (:func:`time_calls`). Rows:
+    ``mode``, ``observed``, ``seconds``, ``repeats``, ``n_trajectories``.
     """
-    modes = {"single": (trajectories[:1], warmup, repeats)}
-    if batched:
-        modes["batched"] = (trajectories, max(1, warmup // 10), max(3, repeats // 10))
-    rows = []
-    for mode, (batch, warm, repeats) in modes.items():
-        seconds = median_seconds(
-            lambda batch=batch: predict(space, predictor, batch, k), warmup=warm, repeats=repeats
-        )
-        rows.append({"mode": mode, "observed": k, "seconds": seconds / len(batch),
-                     "repeats": repeats, "n_trajectories": len(batch)})  # fmt: skip
-    return rows
+    rows = time_calls(
+        lambda n: predict(space, predictor, trajectories[:n], k),
+        len(trajectories), warmup=warmup, repeats=repeats, batched=batched,
+    )  # fmt: skip
+    return [{"mode": row.pop("mode"), "observed": k, **row} for row in rows]
 
 
 def reference_predictor(promp: ProMP, n_frames: int, noise: float) -> Predictor | None:

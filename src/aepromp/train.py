@@ -19,8 +19,9 @@ import math
 import numbers
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -30,6 +31,12 @@ from tqdm.auto import tqdm
 from aepromp.models import AEConfig, Autoencoder, build_autoencoder
 from aepromp.models.autoencoders import positive_int
 from aepromp.models.baselines import BaselineConfig, NextFramePredictor, build_baseline
+from aepromp.models.classifier import (
+    ActionClassifier,
+    ClassifierConfig,
+    build_classifier,
+    predicted_labels,
+)
 from aepromp.skeleton import JOINT_NAMES
 
 logger = logging.getLogger("aepromp.train")
@@ -78,10 +85,10 @@ class TrainConfig:
 
 @dataclass
 class TrainResult:
-    """A trained model (an autoencoder or a baseline), its per-epoch history, final metrics
-    and training wall time (s)."""
+    """A trained model (an autoencoder, a baseline or a classifier), its per-epoch history,
+    final metrics and training wall time (s)."""
 
-    model: Autoencoder | NextFramePredictor
+    model: Autoencoder | NextFramePredictor | ActionClassifier
     history: pd.DataFrame
     metrics: pd.DataFrame
     seconds: float
@@ -95,14 +102,20 @@ def _check_data(name: str, data: np.ndarray, n_input: int) -> None:
         raise ValueError(f"{name} must hold at least one frame of one trajectory")
 
 
+def _index_batches(n: int, batch_size: int, generator: torch.Generator) -> Iterator[torch.Tensor]:
+    """The indices ``0..n-1`` shuffled, in mini-batches of ``batch_size`` (the last shorter)."""
+    order = torch.randperm(n, generator=generator)
+    for start in range(0, n, batch_size):
+        yield order[start : start + batch_size]
+
+
 def _batches(
     data: torch.Tensor, batch_size: int, seq_len: int, generator: torch.Generator
 ) -> Iterator[torch.Tensor]:
     """Shuffled mini-batches; every sample a random crop of ``seq_len`` frames if shorter."""
-    n, n_frames = data.shape[:2]
-    order = torch.randperm(n, generator=generator)
-    for start in range(0, n, batch_size):
-        batch = data[order[start : start + batch_size]]
+    n_frames = data.shape[1]
+    for index in _index_batches(len(data), batch_size, generator):
+        batch = data[index]
         if seq_len < n_frames:
             offsets = torch.randint(0, n_frames - seq_len + 1, (len(batch), 1), generator=generator)
             frames = offsets + torch.arange(seq_len)
@@ -360,3 +373,104 @@ def train_latent_baseline(
         seq_len=latent.shape[1], seed=seed, threads=threads,
     )  # fmt: skip
     return train_baseline(config, train_cfg, latent)
+
+
+def train_classifier(
+    config: ClassifierConfig,
+    train_cfg: TrainConfig,
+    trajectories: np.ndarray,
+    labels: np.ndarray,
+    *,
+    progress: bool | None = None,
+) -> TrainResult:
+    """Train a fresh action classifier on ``trajectories`` ``(N, T, n_input)`` with class
+    indices ``labels`` ``(N,)`` into ``config.actions``: cross-entropy of the logits, Adam,
+    shuffled mini-batches of whole sequences (``seq_len`` and ``kl_factor`` of ``train_cfg``
+    are not used). Deterministic for ``train_cfg.seed``; runs on ``train_cfg.threads``.
+
+    The history holds per epoch the sample-weighted mean batch loss and accuracy during the
+    epoch; the ``metrics`` hold the trained model's ``train_accuracy`` on all of
+    ``trajectories`` and the ``seconds`` of training.
+    """
+    _check_data("trajectories", trajectories, config.n_input)
+    if not np.isfinite(trajectories).all():
+        raise ValueError("trajectories must be finite (no NaN or inf)")
+    targets = torch.as_tensor(_class_indices(labels, len(trajectories), config.n_classes))
+    show = sys.stderr.isatty() if progress is None else progress
+    with _threads(train_cfg.threads):
+        model, optimizer, generator = _seeded_start(lambda: build_classifier(config), train_cfg)
+        data = torch.as_tensor(trajectories, dtype=torch.float32)
+        history, start = [], time.perf_counter()
+        epochs = tqdm(range(1, train_cfg.epochs + 1), desc="classifier", disable=not show)
+        for epoch in epochs:
+            tic = time.perf_counter()
+            row = _classifier_epoch(model, optimizer, data, targets, train_cfg, generator)
+            row = {"epoch": epoch, **row, "seconds": time.perf_counter() - tic}
+            history.append(row)
+            loss, accuracy = row["train_loss"], row["train_accuracy"]
+            epochs.set_postfix(loss=f"{loss:.3g}", accuracy=f"{accuracy:.3f}")
+            logger.info("epoch %d/%d train_loss %.6g train_accuracy %.4f (%.2fs)", epoch,
+                        train_cfg.epochs, loss, accuracy, row["seconds"])  # fmt: skip
+        seconds = time.perf_counter() - start
+        accuracy = float(np.mean(predicted_labels(model, trajectories) == targets.numpy()))
+    metrics = _tidy([_rows("train_accuracy", accuracy), _rows("seconds", seconds)])
+    return TrainResult(model=model.eval(), history=pd.DataFrame(history), metrics=metrics,
+                       seconds=seconds)  # fmt: skip
+
+
+def _class_indices(labels: np.ndarray, n: int, n_classes: int) -> np.ndarray:
+    """``labels`` as int64 if they are ``n`` integer class indices in ``[0, n_classes)``."""
+    labels = np.asarray(labels)
+    if labels.shape != (n,):
+        raise ValueError(f"labels must be an ({n},) array, one per trajectory, got {labels.shape}")
+    if not np.issubdtype(labels.dtype, np.integer):
+        raise ValueError(f"labels must be integer class indices, got dtype {labels.dtype}")
+    if labels.min() < 0 or labels.max() >= n_classes:
+        raise ValueError(
+            f"labels must lie in [0, {n_classes}), got values in [{labels.min()}, {labels.max()}]"
+        )
+    return labels.astype(np.int64)
+
+
+def _classifier_epoch(
+    model: ActionClassifier,
+    optimizer: torch.optim.Optimizer,
+    data: torch.Tensor,
+    targets: torch.Tensor,
+    cfg: TrainConfig,
+    generator: torch.Generator,
+) -> dict[str, float]:
+    """One pass over ``data``; returns the sample-weighted means of the cross-entropy
+    (``train_loss``) and the accuracy (``train_accuracy``) of the batches."""
+    model.train()
+    loss_sum, correct = 0.0, 0
+    for index in _index_batches(len(data), cfg.batch_size, generator):
+        logits = model(data[index])
+        loss = torch.nn.functional.cross_entropy(logits, targets[index])
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        loss_sum += len(index) * loss.item()
+        correct += int((logits.argmax(dim=1) == targets[index]).sum())
+    return {"train_loss": loss_sum / len(data), "train_accuracy": correct / len(data)}
+
+
+def train_action_classifier(
+    train: Mapping[str, np.ndarray], settings: Mapping[str, Any], threads: int = 1
+) -> TrainResult:
+    """The evaluation classifier of generated motion (``settings``: the
+    ``generation.classifier`` config section) trained on the ``(N, T, 75)`` training
+    trajectories of every action of ``train`` (action -> trajectories; the class order is
+    the order of ``train``)."""
+    actions = list(train)
+    x = np.concatenate([train[action] for action in actions])
+    labels = np.concatenate([np.full(len(train[a]), i) for i, a in enumerate(actions)])
+    config = ClassifierConfig(
+        actions=tuple(actions), n_input=x.shape[-1], hidden=settings["hidden"],
+        layers=settings["layers"], features=settings["features"],
+    )  # fmt: skip
+    train_cfg = TrainConfig(
+        epochs=settings["epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
+        seq_len=x.shape[1], seed=settings["seed"], threads=threads,
+    )  # fmt: skip
+    return train_classifier(config, train_cfg, x, labels)

@@ -53,5 +53,7 @@ def get_final_outputs():
         f"{TABLES}/data_realism.parquet",
         f"{TABLES}/ae_grid.parquet",
         f"{TABLES}/prediction.parquet",
+        f"{TABLES}/generation.parquet",
+        *generation_gifs(),
         *[f"{FIGURES_DIR}/{name}.png" for name in wanted_figures(config)],
     ]

@@ -15,6 +15,9 @@ FIGURE_TABLES = {
     "prediction": rules.gather_prediction.output[0],
     "prediction_timing": rules.time_prediction.output[0],
     "prediction_pictures": rules.predict_pictures.output[0],
+    "generation": rules.gather_generation.output.quality,
+    "generation_timing": rules.time_generation.output[0],
+    "generation_examples": rules.gather_generation.output.examples,
 }
 
 

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the aepromp pipeline (config/config.yaml, config/test.yaml, config/paper.yaml)
 type: object
 additionalProperties: false
-required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, prediction, baselines]
+required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, prediction, baselines, generation]
 $defs:
   action_id:
     description: an NTU RGB-D 120 action id, A001..A120 (names in aepromp.actions)
@@ -29,6 +29,14 @@ $defs:
   basis:
     type: string
     enum: [gaussian, vonmises]
+  promp_basis:
+    type: object
+    additionalProperties: false
+    required: [basis, n_basis, width]
+    properties:
+      basis: {$ref: "#/$defs/basis"}
+      n_basis: {type: integer, minimum: 1, maximum: 200}
+      width: {type: number, exclusiveMinimum: 0}
   range:
     type: array
     items: {type: number, minimum: 0}
@@ -330,6 +338,50 @@ properties:
             minItems: 1
             uniqueItems: true
           repeats: {type: integer, minimum: 1}
+  generation:
+    description: Motion generation and its quality (thesis section 4.5, aepromp.generation)
+    type: object
+    additionalProperties: false
+    required: [promp, joint_promp, n_samples, seeds, n_examples, diversity_pairs,
+               multimodality_pairs, fps, seated_ratio, threads, classifier, timing,
+               examples_seed, gif_dpi]
+    properties:
+      promp: {description: the basis of the latent-space ProMPs, $ref: "#/$defs/promp_basis"}
+      joint_promp: {description: the basis of the joint-space ProMP, $ref: "#/$defs/promp_basis"}
+      n_samples: {description: generated motions per action and generation seed, type: integer, minimum: 2}
+      seeds:
+        type: array
+        items: {$ref: "#/$defs/seed"}
+        minItems: 1
+        uniqueItems: true
+      n_examples: {type: integer, minimum: 1}
+      diversity_pairs: {type: integer, minimum: 1}
+      multimodality_pairs: {type: integer, minimum: 1}
+      fps: {type: number, exclusiveMinimum: 0}
+      seated_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+      threads: {type: integer, minimum: 1}
+      classifier:
+        type: object
+        additionalProperties: false
+        required: [hidden, layers, features, epochs, lr, batch_size, seed]
+        properties:
+          hidden: {type: integer, minimum: 1}
+          layers: {type: integer, minimum: 1}
+          features: {type: integer, minimum: 1}
+          epochs: {type: integer, minimum: 1}
+          lr: {type: number, exclusiveMinimum: 0}
+          batch_size: {type: integer, minimum: 1}
+          seed: {$ref: "#/$defs/seed"}
+      timing:
+        type: object
+        additionalProperties: false
+        required: [seed, warmup, repeats]
+        properties:
+          seed: {description: AE seed (one of autoencoders.seeds), $ref: "#/$defs/seed"}
+          warmup: {type: integer, minimum: 0}
+          repeats: {type: integer, minimum: 1}
+      examples_seed: {description: AE seed (one of autoencoders.seeds), $ref: "#/$defs/seed"}
+      gif_dpi: {type: integer, minimum: 10}
   realism:
     description: Kinect realism statistics of the data (aepromp.realism, results/tables/data_realism.parquet)
     type: object

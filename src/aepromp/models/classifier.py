@@ -1,0 +1,129 @@
+"""The action classifier that judges generated motion.
+
+A GRU over the joint coordinates of each frame (25 joints x 3 = 75), as the evaluation
+classifier of Guo et al., "Action2Motion: Conditioned Generation of 3D Human Motions"
+(ACM Multimedia 2020) and Petrovich et al., "Action-Conditioned 3D Human Motion Synthesis
+with Transformer VAE" (ACTOR, ICCV 2021): two GRU layers of 128 units, a 30-dimensional
+tanh feature layer on the top layer's final hidden state, then a linear layer to the class
+logits. Trained on real motion, its recognition accuracy on generated motion and the
+statistics of its features (FID, diversity, multimodality) measure how realistic and
+action-specific the generated motion is.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import Tensor, nn
+
+from .autoencoders import positive_int
+from .store import load_module, save_module
+
+#: Trajectories per forward pass of :func:`classifier_features` / :func:`predicted_labels`.
+CHUNK = 256
+
+
+@dataclass(frozen=True)
+class ClassifierConfig:
+    """An action classifier: the class names ``actions`` in class-index order (at least
+    two, unique; a list, as read from JSON, is stored as a tuple), the ``n_input``
+    coordinates per frame, the GRU's ``hidden`` size and ``layers``, and the size of the
+    tanh ``features`` layer."""
+
+    actions: tuple[str, ...]
+    n_input: int = 75
+    hidden: int = 128
+    layers: int = 2
+    features: int = 30
+
+    def __post_init__(self) -> None:
+        actions = self.actions
+        if isinstance(actions, str) or not isinstance(actions, Sequence):
+            raise ValueError(f"actions must be a sequence of class names, got {actions!r}")
+        actions = tuple(actions)
+        if not all(isinstance(action, str) and action for action in actions):
+            raise ValueError(f"actions must be non-empty strings, got {actions!r}")
+        if len(actions) < 2:
+            raise ValueError(f"actions must name at least 2 classes, got {actions!r}")
+        if len(set(actions)) != len(actions):
+            raise ValueError(f"actions must be unique, got {actions!r}")
+        object.__setattr__(self, "actions", actions)
+        for name in ("n_input", "hidden", "layers", "features"):
+            object.__setattr__(self, name, positive_int(name, getattr(self, name)))
+
+    @property
+    def n_classes(self) -> int:
+        """The number of classes, ``len(actions)``."""
+        return len(self.actions)
+
+
+class ActionClassifier(nn.Module):
+    """GRU -> tanh feature layer -> class logits, over trajectories ``(B, T, n_input)``."""
+
+    def __init__(self, config: ClassifierConfig) -> None:
+        super().__init__()
+        self.config = config
+        self.rnn = nn.GRU(config.n_input, config.hidden, num_layers=config.layers, batch_first=True)
+        self.embed = nn.Linear(config.hidden, config.features)
+        self.head = nn.Linear(config.features, config.n_classes)
+
+    def features(self, x: Tensor) -> Tensor:
+        """The features ``(B, features)`` in (-1, 1) of trajectories ``x`` ``(B, T, n_input)``:
+        tanh of a linear map of the top GRU layer's final hidden state."""
+        _, state = self.rnn(x)
+        return torch.tanh(self.embed(state[-1]))
+
+    def forward(self, x: Tensor) -> Tensor:
+        """The class logits ``(B, n_classes)`` of trajectories ``x`` ``(B, T, n_input)``."""
+        return self.head(self.features(x))
+
+
+def build_classifier(config: ClassifierConfig) -> ActionClassifier:
+    """A freshly initialised classifier (weights from torch's global RNG)."""
+    return ActionClassifier(config)
+
+
+def save_classifier(model: ActionClassifier, directory: str | Path) -> None:
+    """Write ``directory/model.pt`` (state dict) and ``directory/model.json`` (config)."""
+    save_module(model, directory)
+
+
+def load_classifier(directory: str | Path) -> ActionClassifier:
+    """The classifier saved by :func:`save_classifier` in ``directory``, in eval mode."""
+    return load_module(directory, ClassifierConfig, build_classifier)
+
+
+def classifier_features(
+    model: ActionClassifier, joints: np.ndarray, chunk: int = CHUNK
+) -> np.ndarray:
+    """The features ``(N, features)`` (float64) of trajectories ``joints`` ``(N, T, n_input)``."""
+    return _apply(model.features, model, joints, chunk).numpy().astype(np.float64)
+
+
+def predicted_labels(model: ActionClassifier, joints: np.ndarray, chunk: int = CHUNK) -> np.ndarray:
+    """The predicted class indices ``(N,)`` (int64) of trajectories ``joints``
+    ``(N, T, n_input)``: the arg max of the logits."""
+    return _apply(model, model, joints, chunk).argmax(dim=1).numpy().astype(np.int64)
+
+
+@torch.no_grad()
+def _apply(
+    fn: Callable[[Tensor], Tensor], model: ActionClassifier, joints: np.ndarray, chunk: int
+) -> Tensor:
+    """``fn`` of ``joints`` in chunks of ``chunk`` trajectories, ``model`` in eval mode."""
+    n_input = model.config.n_input
+    joints = np.asarray(joints)
+    if joints.ndim != 3 or joints.shape[-1] != n_input or 0 in joints.shape:
+        raise ValueError(f"joints must be a non-empty (N, T, {n_input}) array, got {joints.shape}")
+    chunk = positive_int("chunk", chunk)
+    data = torch.as_tensor(joints, dtype=torch.float32)
+    training = model.training
+    model.eval()
+    try:
+        return torch.cat([fn(data[i : i + chunk]) for i in range(0, len(data), chunk)])
+    finally:
+        model.train(training)
