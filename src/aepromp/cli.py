@@ -357,6 +357,9 @@ def _evaluate_generation(args: argparse.Namespace) -> None:
     else:
         space = _space(args.model)
         lstm3lr = load_baseline(Path(args.lstm3lr).parent) if args.lstm3lr else None
+        if lstm3lr is None:
+            log.info("%s: no LSTM-3LR generation (no trained baseline given; baselines.models"
+                     " lists the spaces that have one)", space.name)  # fmt: skip
         named = generators(space, trajectories, split, args.promp, args.generation, lstm3lr)
         run = _run(args)
         quality, examples = generation_tables(named, space.name, run["seed"] if run else 0,
@@ -441,6 +444,25 @@ def _generate(args: argparse.Namespace) -> None:
                          fps=config["generation"]["fps"],
                          title=f"{args.action} from {space.name}, seed {args.seed}")  # fmt: skip
     log.info("%d motions of %s from %s written to %s", args.n, args.action, space.name, out)
+
+
+@command("compare-runs")
+def _compare_runs(args: argparse.Namespace) -> None:
+    from .tables import table_differences
+
+    first = Path(args.runs[0])
+    names = sorted(str(p.relative_to(first)) for folder in ("results/data", "results/tables")
+                   for p in (first / folder).glob("*.parquet"))  # fmt: skip
+    if not names:
+        raise ValueError(f"no tables in {first}/results/data or {first}/results/tables")
+    problems = table_differences(*args.runs, names)
+    for problem in problems:
+        log.error("%s", problem)
+    verdict = "differ" if problems else "are equal"
+    print(f"the {len(names)} tables of {args.runs[0]} and {args.runs[1]} {verdict}"
+          + (f" ({len(problems)} differ)" if problems else ""))  # fmt: skip
+    if problems:
+        raise SystemExit(1)
 
 
 @command("plot")
@@ -664,6 +686,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--data", default="results/data",
                    help="directory of trajectories.parquet and split.parquet")  # fmt: skip
     p.add_argument("--threads", type=int, default=1, help="torch threads")
+
+    p = sub.add_parser("compare-runs", help="do two runs of one config give the same tables?")
+    p.add_argument("runs", nargs=2, metavar="DIR", help="the two run directories")
 
     from .figures import FIGURES
 

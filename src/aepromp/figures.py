@@ -467,8 +467,10 @@ def _generation_time(inputs: FigureInputs) -> Drawn:
 
     timing = inputs.tables["generation_timing"]
     single = timing[timing["mode"] == "single"]
+    joint = single.loc[single["model"] == "joint", "seconds"]
+    reference = {"joint-space ProMP, one at a time": float(joint.iloc[0])} if len(joint) else None
     return Drawn(
-        fig4_18_generation_time(timing),
+        fig4_18_generation_time(timing, reference),
         {
             "repeats": _join(sorted(single["repeats"].unique())),
             "threads": _join(sorted(timing["threads"].unique())),
@@ -762,7 +764,8 @@ FIGURES: dict[str, FigureSpec] = {
             "Thesis figure 4.18: wall time to generate one 50-frame motion per generator "
             "(sample the fitted ProMP, or roll out LSTM-3LR from a random first frame, then "
             "decode), one at a time (median of {repeats} calls after a warm-up, {threads} "
-            "thread) and {batch} at once (per motion), log scale. One at a time: {medians}. "
+            "thread) and {batch} at once (per motion), log scale; the dashed line is the "
+            "joint-space ProMP, the reference. One at a time: {medians}. "
             "The thesis found generation much faster than prediction (no conditioning, 7 "
             "instead of 25 bases) and the AE-ProMPs faster than LSTM-3LR.",
         ),

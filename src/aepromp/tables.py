@@ -130,3 +130,34 @@ def trajectory_tensor(trajectories: pd.DataFrame) -> tuple[list[str], np.ndarray
     ids = trajectories["sample_id"].drop_duplicates().tolist()
     values = trajectories[COORD_COLUMNS].to_numpy(np.float32)
     return ids, values.reshape(len(ids), -1, len(COORD_COLUMNS))
+
+
+#: Columns that may differ between two runs of the same config: file paths and wall times.
+RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds")
+
+
+def deterministic_part(table: pd.DataFrame) -> pd.DataFrame:
+    """``table`` without what may differ between runs of the same config and seed: the
+    :data:`RUN_SPECIFIC_COLUMNS` and the rows whose ``metric`` is ``seconds``."""
+    table = table.drop(columns=list(RUN_SPECIFIC_COLUMNS), errors="ignore")
+    if "metric" in table:
+        table = table[table["metric"] != "seconds"]
+    return table.reset_index(drop=True)
+
+
+def table_differences(a: str | Path, b: str | Path, names: Sequence[str]) -> list[str]:
+    """Why the tables ``names`` (paths relative to the run directories ``a`` and ``b``)
+    differ between the two runs, after :func:`deterministic_part`; empty if they are equal."""
+    problems = []
+    for name in names:
+        paths = [Path(root) / name for root in (a, b)]
+        missing = [str(path) for path in paths if not path.is_file()]
+        if missing:
+            problems.append(f"{name}: missing in {', '.join(missing)}")
+            continue
+        left, right = (deterministic_part(read_table(path)) for path in paths)
+        try:
+            pd.testing.assert_frame_equal(left, right, obj=name)
+        except AssertionError as err:
+            problems.append(str(err).strip().splitlines()[0])
+    return problems
