@@ -5,12 +5,19 @@
 configfile: "config/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/data.smk"
 include: "workflow/rules/autoencoders.smk"
 include: "workflow/rules/prediction.smk"
 include: "workflow/rules/generation.smk"
 include: "workflow/rules/figures.smk"
+
+
+localrules:
+    all,
 
 
 rule all:

@@ -21,7 +21,7 @@ from snakemake.utils import Paramspace, update_config
 from aepromp import ntu, synthetic
 from aepromp.figures import FIGURES, figure_file, wanted_figures
 from aepromp.grid import RUN_PARAMS, unique_runs
-from aepromp.tables import COORD_COLUMNS, read_provenance
+from aepromp.tables import COORD_COLUMNS, read_provenance, table_differences
 from shipped import shipped_config
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -202,6 +202,23 @@ def test_generate_writes_a_gif_and_frames_and_names_the_missing_target(
     assert "trajectories.parquet" in missing.stderr and "build it first with" in missing.stderr
 
 
+def test_the_report_holds_every_figure_with_its_caption_by_thesis_section(test_run: Path) -> None:
+    import zipfile
+
+    run_ok(test_run, "--configfile=config/test.yaml", "--report", "results/report.zip")
+    with zipfile.ZipFile(test_run / "results/report.zip") as report:
+        names = report.namelist()
+        pages = "".join(report.read(n).decode("utf-8", "replace") for n in names
+                        if n.endswith((".html", ".js")))  # fmt: skip
+    config = shipped_config("test.yaml")
+    for name in wanted_figures(config):
+        assert any(n.endswith(f"results/figures/{name}.png") for n in names), name
+    assert sum(n.endswith(".gif") for n in names) >= len(config["data"]["actions"])
+    for section in {spec.section for spec in FIGURES.values()}:
+        assert section in pages, section
+    assert "aepromp: action representations" in pages
+
+
 def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
     result = run_ok(test_run, "--configfile=config/test.yaml", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
@@ -240,17 +257,7 @@ def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> Non
     again = copy_workflow(tmp_path / "again")
     same = [*DATA_TABLES, AE_GRID, PREDICTION_TABLES[0], GENERATION_TABLES[0]]
     run_ok(again, "--configfile=config/test.yaml", *same)
-    for name in same:
-        a, b = (read_deterministic(root / name) for root in (test_run, again))
-        pd.testing.assert_frame_equal(a, b, obj=name)
-
-
-def read_deterministic(path: Path) -> pd.DataFrame:
-    """A table without what may differ between runs: file paths and wall-clock timings."""
-    table = pd.read_parquet(path).drop(columns=["path"], errors="ignore")
-    if "metric" in table:
-        table = table[table["metric"] != "seconds"].reset_index(drop=True)
-    return table
+    assert table_differences(test_run, again, same) == []
 
 
 def test_bad_config_stops_before_any_job(tmp_path: Path) -> None:

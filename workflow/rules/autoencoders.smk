@@ -1,43 +1,9 @@
 from snakemake.utils import Paramspace
 
-from aepromp.figures import FIGURES, figure_action
-from aepromp.grid import RUN_PARAMS, experiment_runs, unique_runs
+from aepromp.grid import unique_runs
 
 AE = "results/ae"
 AE_RUNS = Paramspace(unique_runs(config["autoencoders"]))
-
-
-def latent2d_runs():
-    """Run directories of the latent-2 models of figures 4.6, A.2, A.3."""
-    runs = experiment_runs(config["autoencoders"])
-    wanted = runs.loc[runs["experiment"] == "latent2d", list(RUN_PARAMS)]
-    chosen = AE_RUNS.dataframe.reset_index(drop=True).merge(
-        wanted.assign(chosen=True), how="left"
-    )
-    patterns = AE_RUNS.instance_patterns
-    return [
-        f"{AE}/{p}" for p, hit in zip(patterns, chosen["chosen"].fillna(False)) if hit
-    ]
-
-
-def latent2d_actions():
-    """The configured actions that a 2D latent figure (figures 4.6, A.2, A.3) shows."""
-    actions = [
-        figure_action(spec, config)
-        for spec in FIGURES.values()
-        if "ae_latent2d" in spec.tables
-    ]
-    return sorted({a for a in actions if a in config["data"]["actions"]})
-
-
-def get_run(wildcards):
-    """The run's hyper-parameters (as strings) for `aepromp train-ae --run`."""
-    return json.dumps({name: wildcards[name] for name in RUN_PARAMS})
-
-
-def train_settings():
-    cfg = config["autoencoders"]
-    return json.dumps({k: cfg[k] for k in ("epochs", "lr")})
 
 
 rule train_ae:
@@ -54,6 +20,8 @@ rule train_ae:
     benchmark:
         f"{BENCHMARKS}/train_ae/{AE_RUNS.wildcard_pattern}.tsv"
     threads: config["autoencoders"]["threads"]
+    resources:
+        **RESOURCES["train"],
     params:
         run=get_run,
         settings=train_settings(),
@@ -72,6 +40,8 @@ rule gather_ae:
         runs=f"{TABLES}/ae_runs.parquet",
     log:
         f"{LOGS}/gather_ae.log",
+    resources:
+        **RESOURCES["small"],
     params:
         settings=json.dumps(config["autoencoders"], sort_keys=True),
     shell:
@@ -88,6 +58,8 @@ rule encode_latent2d:
         f"{TABLES}/ae_latent2d.parquet",
     log:
         f"{LOGS}/encode_latent2d.log",
+    resources:
+        **RESOURCES["small"],
     params:
         n=config["autoencoders"]["latent2d"]["n_trajectories"],
         actions=latent2d_actions(),

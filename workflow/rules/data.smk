@@ -1,3 +1,7 @@
+wildcard_constraints:
+    action="A\\d{3}",
+
+
 rule synthesize:
     output:
         skeletons=directory("resources/synthetic/skeletons"),
@@ -6,6 +10,8 @@ rule synthesize:
     log:
         f"{LOGS}/synthesize.log",
     threads: config["threads"]["synthesize"]
+    resources:
+        **RESOURCES["data"],
     params:
         settings=settings("synthetic"),
         actions=config["data"]["actions"],
@@ -26,6 +32,8 @@ rule ingest:
     benchmark:
         f"{BENCHMARKS}/ingest.tsv"
     threads: config["threads"]["ingest"]
+    resources:
+        **RESOURCES["data"],
     params:
         actions=config["data"]["actions"],
         source=config["data"]["source"],
@@ -49,6 +57,8 @@ rule filter:
         f"{LOGS}/filter.log",
     benchmark:
         f"{BENCHMARKS}/filter.tsv"
+    resources:
+        **RESOURCES["data"],
     params:
         # alignability is judged from the same reference frames that align_trim uses
         settings=json.dumps(
@@ -75,6 +85,8 @@ rule align_trim:
         f"{LOGS}/align_trim.log",
     benchmark:
         f"{BENCHMARKS}/align_trim.tsv"
+    resources:
+        **RESOURCES["data"],
     params:
         settings=settings("align_trim"),
     shell:
@@ -90,6 +102,8 @@ rule split:
         f"{DATA}/split.parquet",
     log:
         f"{LOGS}/split.log",
+    resources:
+        **RESOURCES["small"],
     params:
         settings=settings("split"),
     shell:
@@ -106,6 +120,8 @@ rule measure_realism:
         f"{TABLES}/data_realism.parquet",
     log:
         f"{LOGS}/measure_realism.log",
+    resources:
+        **RESOURCES["small"],
     params:
         reference=json.dumps(config["realism"]["reference"], sort_keys=True),
         fps=config["filter"]["fps"],

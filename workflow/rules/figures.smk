@@ -21,11 +21,6 @@ FIGURE_TABLES = {
 }
 
 
-def get_table_arguments(wildcards, input):
-    """The figure's tables as `aepromp plot` takes them: NAME=PATH ..."""
-    return " ".join(f"{name}={path}" for name, path in input.items())
-
-
 for spec in FIGURES.values():
     name = figure_file(spec, config)
     if name is None:  # a single-action figure without figures.actions entry
@@ -45,6 +40,8 @@ for spec in FIGURES.values():
             caption=f"{FIGURES_DIR}/{name}.rst",
         log:
             f"{LOGS}/figures/{spec.id}.log",
+        resources:
+            **RESOURCES["small"],
         params:
             figure=spec.id,
             tables=get_table_arguments,

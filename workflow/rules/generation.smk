@@ -19,33 +19,6 @@ GIF_GENERATORS = generator_keys(
 )
 
 
-def generation_settings():
-    """The promp and generation config sections as `aepromp` options."""
-    return f"--promp {shlex.quote(settings('promp'))} --generation {shlex.quote(settings('generation'))}"
-
-
-def get_lstm3lr(wildcards):
-    """The trained LSTM-3LR of a main run's space, if baselines.models has it."""
-    return {
-        method: path
-        for method, path in get_learned_baselines(wildcards).items()
-        if method == "lstm3lr"
-    }
-
-
-def lstm3lr_argument(wildcards, input):
-    return f"--lstm3lr {input.lstm3lr}" if "lstm3lr" in input.keys() else ""
-
-
-def generation_gifs():
-    """Every GIF of rule all: one per configured action and generator."""
-    return [
-        f"{GIFS}/{action_slug(action)}/{generator_file(*key)}.gif"
-        for action in config["data"]["actions"]
-        for key in GIF_GENERATORS
-    ]
-
-
 rule train_classifier:
     input:
         trajectories=rules.align_trim.output.trajectories,
@@ -59,6 +32,8 @@ rule train_classifier:
     benchmark:
         f"{BENCHMARKS}/train_classifier.tsv"
     threads: _GENERATION_CFG["threads"]
+    resources:
+        **RESOURCES["train"],
     params:
         settings=json.dumps(_GENERATION_CFG["classifier"], sort_keys=True),
         out_dir=lambda wildcards, output: str(Path(output.model).parent),
@@ -83,6 +58,8 @@ rule generate_ae:
     benchmark:
         f"{BENCHMARKS}/generate_ae/{MAIN_RUNS.wildcard_pattern}.tsv"
     threads: _GENERATION_CFG["threads"]
+    resources:
+        **RESOURCES["small"],
     params:
         run=get_run,
         lstm3lr=lstm3lr_argument,
@@ -107,6 +84,8 @@ rule generate_joint:
     benchmark:
         f"{BENCHMARKS}/generate_joint.tsv"
     threads: _GENERATION_CFG["threads"]
+    resources:
+        **RESOURCES["small"],
     params:
         source="",
         settings=generation_settings(),
@@ -129,17 +108,6 @@ use rule generate_joint as generation_real with:
         settings=generation_settings(),
 
 
-def generation_parts(name):
-    """The `name` (quality or examples) tables of every generation job."""
-    return [
-        *expand(
-            f"{GENERATION}/{{run}}/{name}.parquet", run=MAIN_RUNS.instance_patterns
-        ),
-        f"{GENERATION}/joint/{name}.parquet",
-        f"{GENERATION}/real/{name}.parquet",
-    ]
-
-
 rule gather_generation:
     input:
         quality=generation_parts("quality"),
@@ -149,27 +117,11 @@ rule gather_generation:
         examples=f"{TABLES}/generation_examples.parquet",
     log:
         f"{LOGS}/gather_generation.log",
+    resources:
+        **RESOURCES["small"],
     shell:
         "aepromp gather-generation --quality {input.quality} --examples {input.examples}"
         " --out {output.quality} --out-examples {output.examples} 2> {log}"
-
-
-def timed_generators():
-    """(AE model.pt, its LSTM-3LR model.pt or '-') of the timed runs."""
-    return [
-        (
-            f"{AE}/{run}/model.pt",
-            (
-                f"{BASELINES}/lstm3lr/{run}/model.pt"
-                if model in config["baselines"]["models"]
-                else "-"
-            ),
-        )
-        for run, model in zip(
-            GENERATION_TIMING_RUNS.instance_patterns,
-            GENERATION_TIMING_RUNS.dataframe["model"],
-        )
-    ]
 
 
 rule time_generation:
@@ -185,6 +137,8 @@ rule time_generation:
     benchmark:
         f"{BENCHMARKS}/time_generation.tsv"
     threads: 1  # the timing's own: medians of one-thread generations
+    resources:
+        **RESOURCES["small"],
     params:
         generators=" ".join(f"--generator {m} {b}" for m, b in timed_generators()),
         settings=generation_settings(),
@@ -208,6 +162,8 @@ rule generation_gifs:
         ],
     log:
         f"{LOGS}/generation_gifs/{{slug}}.log",
+    resources:
+        **RESOURCES["small"],
     params:
         action=lambda wildcards: {
             action_slug(a): a for a in config["data"]["actions"]

@@ -3,7 +3,6 @@
 
 import shlex
 
-from aepromp.figures import picture_variants
 from aepromp.grid import runs_of
 
 PREDICTION = "results/prediction"
@@ -27,56 +26,6 @@ wildcard_constraints:
     method="|".join(LEARNED_BASELINES),
 
 
-def get_learned_baselines(wildcards):
-    """The trained baselines of a main run's space (none unless baselines.models has it)."""
-    if wildcards.model not in config["baselines"]["models"]:
-        return {}
-    run = Path(f"{AE}/{MAIN_RUNS.wildcard_pattern}".format(**wildcards)).relative_to(AE)
-    return {
-        method: f"{BASELINES}/{method}/{run}/model.pt" for method in LEARNED_BASELINES
-    }
-
-
-def baseline_arguments(wildcards, input):
-    """`--baseline METHOD MODEL` of every trained baseline among the inputs."""
-    return " ".join(
-        f"--baseline {m} {input[m]}" for m in LEARNED_BASELINES if m in input.keys()
-    )
-
-
-def predict_settings():
-    """The promp and prediction config sections as `aepromp predict` options."""
-    return f"--promp {shlex.quote(settings('promp'))} --prediction {shlex.quote(settings('prediction'))}"
-
-
-def get_run_model(run):
-    """model.pt of the autoencoder run `run` (a dict of the run parameters)."""
-    runs = AE_RUNS.dataframe.reset_index(drop=True)
-    hit = (runs[list(run)] == pd.Series(run)).all(axis=1)
-    if not hit.any():
-        raise ValueError(f"the autoencoder run {run} is not trained by the grid")
-    return f"{AE}/{list(AE_RUNS.instance_patterns)[int(hit.idxmax())]}/model.pt"
-
-
-def picture_figures():
-    """(figure spec, action) of every prediction picture whose action is configured."""
-    return [
-        (spec, figure_action(spec, config))
-        for spec in FIGURES.values()
-        if "prediction_pictures" in spec.tables
-        and figure_action(spec, config) in config["data"]["actions"]
-    ]
-
-
-def picture_strips():
-    """(figure id, action, label, model.pt or 'joint') of every strip of the pictures."""
-    return [
-        (spec.id, action, label, "joint" if run is None else get_run_model(run))
-        for spec, action in picture_figures()
-        for label, run in picture_variants(spec, config)
-    ]
-
-
 rule predict_ae:
     input:
         model=f"{AE}/{PREDICTION_RUNS.wildcard_pattern}/model.pt",
@@ -89,6 +38,8 @@ rule predict_ae:
     benchmark:
         f"{BENCHMARKS}/predict_ae/{PREDICTION_RUNS.wildcard_pattern}.tsv"
     threads: _PREDICTION_CFG["threads"]
+    resources:
+        **RESOURCES["small"],
     params:
         run=get_run,
         settings=predict_settings(),
@@ -106,6 +57,8 @@ use rule predict_ae as sweep_ae with:
         f"{LOGS}/sweep_ae/{PREDICTION_RUNS.wildcard_pattern}.log",
     benchmark:
         f"{BENCHMARKS}/sweep_ae/{PREDICTION_RUNS.wildcard_pattern}.tsv"
+    resources:
+        **RESOURCES["large"],
     params:
         run=get_run,
         settings=predict_settings() + " --sweep",
@@ -123,6 +76,8 @@ rule predict_joint:
     benchmark:
         f"{BENCHMARKS}/predict_joint.tsv"
     threads: _PREDICTION_CFG["threads"]
+    resources:
+        **RESOURCES["large"],
     params:
         settings=predict_settings() + " --experiment main",
     shell:
@@ -164,6 +119,8 @@ rule gather_prediction:
         f"{TABLES}/prediction.parquet",
     log:
         f"{LOGS}/gather_prediction.log",
+    resources:
+        **RESOURCES["small"],
     shell:
         "aepromp gather-prediction {input.rows} --runs {input.runs} --out {output} 2> {log}"
 
@@ -178,6 +135,8 @@ rule predict_pictures:
     log:
         f"{LOGS}/predict_pictures.log",
     threads: _PREDICTION_CFG["threads"]
+    resources:
+        **RESOURCES["small"],
     params:
         variants=" ".join(
             "--variant " + " ".join(shlex.quote(str(part)) for part in strip)
@@ -189,18 +148,6 @@ rule predict_pictures:
         "aepromp predict-pictures {params.variants} --trajectories {input.trajectories}"
         " --split {input.split} --promp {params.promp:q} --pictures {params.pictures:q}"
         " --threads {threads} --out {output} 2> {log}"
-
-
-def timed_baselines():
-    """(AE model.pt, method, baseline model.pt) of the learned baselines of the timed runs."""
-    return [
-        (f"{AE}/{run}/model.pt", method, f"{BASELINES}/{method}/{run}/model.pt")
-        for run, model in zip(
-            TIMING_RUNS.instance_patterns, TIMING_RUNS.dataframe["model"]
-        )
-        if model in config["baselines"]["models"]
-        for method in LEARNED_BASELINES
-    ]
 
 
 rule time_prediction:
@@ -216,6 +163,8 @@ rule time_prediction:
     benchmark:
         f"{BENCHMARKS}/time_prediction.tsv"
     threads: 1  # the timing's own: medians of one-thread predictions
+    resources:
+        **RESOURCES["small"],
     params:
         settings=predict_settings(),
         baselines=" ".join(f"--baseline {' '.join(b)}" for b in timed_baselines()),
@@ -239,6 +188,8 @@ rule train_baseline:
     benchmark:
         f"{BENCHMARKS}/train_baseline/{{method}}/{MAIN_RUNS.wildcard_pattern}.tsv"
     threads: config["baselines"]["threads"]
+    resources:
+        **RESOURCES["train"],
     params:
         run=get_run,
         settings=settings("baselines"),
@@ -263,6 +214,8 @@ rule predict_baselines:
     benchmark:
         f"{BENCHMARKS}/predict_baselines/{MAIN_RUNS.wildcard_pattern}.tsv"
     threads: _PREDICTION_CFG["threads"]
+    resources:
+        **RESOURCES["small"],
     params:
         run=get_run,
         baselines=baseline_arguments,
@@ -283,6 +236,8 @@ rule predict_joint_baselines:
         f"{PREDICTION}/joint/baselines.parquet",
     log:
         f"{LOGS}/predict_joint_baselines.log",
+    resources:
+        **RESOURCES["small"],
     params:
         prediction=settings("prediction"),
     shell:
