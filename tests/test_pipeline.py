@@ -7,6 +7,7 @@ on the checkout's state; one run serves several tests (module-scoped fixture).
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -165,7 +166,8 @@ def test_generation_table_holds_every_generator_action_seed_and_metric(test_run:
     accuracy = real.loc[real["metric"] == "accuracy", "value"]
     assert (accuracy >= 2.5 / len(actions)).all(), "the classifier must be well above chance"
     fid = rows[(rows["action"] == ALL) & (rows["metric"] == "fid")].groupby("model")["value"]
-    assert fid.mean()["real"] < fid.mean().drop("real").min(), "real motion is the FID floor"
+    learned = fid.mean().drop(["real", "joint"])  # the joint ProMP may replay its 3 demos
+    assert fid.mean()["real"] < learned.min(), "real motion is below every learned generator"
     timing = pd.read_parquet(test_run / GENERATION_TABLES[1])
     timed = set(zip(timing["model"], timing["space"], strict=True))
     assert {("joint", "joint"), ("lstm3lr", "lstm")} <= timed
@@ -212,7 +214,10 @@ def test_the_report_holds_every_figure_with_its_caption_by_thesis_section(test_r
                         if n.endswith((".html", ".js")))  # fmt: skip
     config = shipped_config("test.yaml")
     for name in wanted_figures(config):
-        assert any(n.endswith(f"results/figures/{name}.png") for n in names), name
+        assert any(n.endswith(f"/{name}.png") for n in names), name
+        caption = (test_run / f"results/figures/{name}.rst").read_text()
+        start = re.split(r"[*`(]", caption)[0][:40]
+        assert f'"results/figures/{name}.png"' in pages and start in pages, name
     assert sum(n.endswith(".gif") for n in names) >= len(config["data"]["actions"])
     for section in {spec.section for spec in FIGURES.values()}:
         assert section in pages, section
@@ -254,8 +259,20 @@ def test_trajectories_contract(test_run: Path) -> None:
 
 
 def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> None:
+    """Every stage of one main run (its autoencoder, ProMP and baseline predictions and
+    generation, with the classifier) rebuilt in a fresh tree gives the same tables; the
+    gathered tables only concatenate such per-run tables."""
     again = copy_workflow(tmp_path / "again")
-    same = [*DATA_TABLES, AE_GRID, PREDICTION_TABLES[0], GENERATION_TABLES[0]]
+    run = next((test_run / "results/ae").glob("model~lstm/*/*/*/*/*/*/seed~0"))
+    run = run.relative_to(test_run / "results/ae")
+    same = [
+        *DATA_TABLES,
+        f"results/ae/{run}/metrics.parquet",
+        f"results/prediction/{run}/promp.parquet",
+        f"results/prediction/{run}/baselines.parquet",
+        f"results/generation/{run}/quality.parquet",
+        "results/classifier/history.parquet",
+    ]
     run_ok(again, "--configfile=config/test.yaml", *same)
     assert table_differences(test_run, again, same) == []
 
