@@ -22,7 +22,7 @@ def _in_repo(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(ROOT)  # config paths are relative to the working directory
 
 
-@pytest.mark.parametrize("name", ["config.yaml", "test.yaml", "paper.yaml"])
+@pytest.mark.parametrize("name", ["config.yaml", "test.yaml", "paper.yaml", "scale.yaml"])
 def test_shipped_configs_are_valid(name: str) -> None:
     validate_config(load(name), SCHEMA)
 
