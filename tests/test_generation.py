@@ -124,3 +124,13 @@ def test_sampling_an_action_without_demonstrations_names_the_actions_there_are()
     assert sampled.shape == (2, T, 75)
     with pytest.raises(ValueError, match="A007 has no ProMP demonstrations; the split has A001"):
         gen.sample_action(JointSpace(), frames, split, promp, generation, "A007", 2, 0)
+
+
+def test_every_generator_and_action_has_a_stream_of_its_own() -> None:
+    from aepromp.prediction import stream_seed
+
+    # names with the same letters (A023, A032) or one split differently never share a stream
+    seeds = {stream_seed(0, m, a) for m in ("lstm", "lstm_vae", "ls") for a in ("A023", "A032")}
+    seeds |= {stream_seed(0, "tmA023"), stream_seed(0, "lstm", "tm")}
+    assert len(seeds) == 8
+    assert stream_seed(3, 23, 4) == np.random.SeedSequence([3, 23, 4]).generate_state(1)[0]

@@ -31,7 +31,7 @@ import pandas as pd
 import torch
 
 from .metrics import METRICS
-from .prediction import PrompSettings, Space
+from .prediction import PrompSettings, Space, stream_seed
 from .tables import COORD_COLUMNS
 
 #: ``generate(n, seed) -> (n, T, 75)`` joint-space motion of one action.
@@ -66,12 +66,6 @@ def generation_settings(
     ``generation.promp`` (latent spaces) or ``generation.joint_promp`` (joint space)."""
     basis = generation["joint_promp" if space == "joint" else "promp"]
     return PrompSettings(**{**promp, **basis})
-
-
-def stream(seed: int, *keys: str) -> int:
-    """A seed of its own for every (generation seed, keys), stable across runs."""
-    return int(np.random.SeedSequence([seed, *(sum(map(ord, key)) for key in keys)])
-               .generate_state(1)[0])  # fmt: skip
 
 
 def promp_generator(space: Space, demos: np.ndarray, settings: PrompSettings) -> Generator:
@@ -196,7 +190,7 @@ def quality_rows(
     from . import metrics
     from .models.classifier import classifier_features, predicted_labels
 
-    rng = np.random.default_rng(stream(seed, "quality"))
+    rng = np.random.default_rng(stream_seed(seed, "quality"))
     classes = list(real.actions)
     parts = {action: (classifier_features(classifier, x),
                       predicted_labels(classifier, x) == classes.index(action), _joints(x))
@@ -304,14 +298,14 @@ def generation_tables(
     quality, examples = [], []
     for model, by_action in named.items():
         for seed in generation["seeds"]:
-            motion = {action: generate(generation["n_samples"], stream(seed, model, action))
+            motion = {action: generate(generation["n_samples"], stream_seed(seed, model, action))
                       for action, generate in by_action.items()}  # fmt: skip
             rows = quality_rows(motion, real.features, classifier, real, generation, seed)
             quality.append(rows.assign(model=model, space=space, seed=ae_seed,
                                        generation_seed=seed))  # fmt: skip
         first = generation["seeds"][0]
         for action, generate in by_action.items():
-            motion = generate(generation["n_examples"], stream(first, model, action))
+            motion = generate(generation["n_examples"], stream_seed(first, model, action))
             examples.append(example_rows(motion, model=model, space=space, seed=ae_seed,
                                          action=action))  # fmt: skip
     return _typed(pd.concat(quality, ignore_index=True)), pd.concat(examples, ignore_index=True)

@@ -582,7 +582,7 @@ def evaluate_promp(
                                          scores.status))  # fmt: skip
             if not n_samples:
                 continue
-            generator = torch.Generator().manual_seed(stream_seed(seed, batch.action, k))
+            generator = torch.Generator().manual_seed(stream_seed(seed, int(batch.action[1:]), k))
             draws = promp_samples(promp, observed, n_frames, settings.noise, n_samples, generator)
             sampled, decoded = sample_scores(space, observed, draws, truth, case.truth,
                                              divergence_m)  # fmt: skip
@@ -669,9 +669,14 @@ def sweep_promp(
     return typed(pd.concat(parts, ignore_index=True))
 
 
-def stream_seed(seed: int, action: str, k: int) -> int:
-    """One integer seed for (seed, action, k), independent of the other pairs."""
-    return int(np.random.SeedSequence([seed, int(action[1:]), k]).generate_state(1)[0])
+def stream_seed(seed: int, *keys: int | str) -> int:
+    """One integer seed for ``seed`` and ``keys`` (numbers, or names such as a model),
+    independent of every other combination: a name enters as its length and UTF-8 bytes,
+    so that different names never share a stream."""
+    entropy = [seed]
+    for key in keys:
+        entropy += [key] if isinstance(key, int) else [len(key), *key.encode()]
+    return int(np.random.SeedSequence(entropy).generate_state(1)[0])
 
 
 # ---------------------------------------------------------------- pictures
