@@ -99,6 +99,11 @@ def errors_of(config: dict) -> str:
             " autoencoders.seeds (0, 1)",
         ),
         (
+            lambda c: c["generation"].update(n_examples=9),
+            "config key 'generation.n_examples': 9 examples are more than the 8 motions of"
+            " generation.n_samples they are taken from",
+        ),
+        (
             lambda c: c["generation"]["classifier"].update(epochs=0),
             "config key 'generation.classifier.epochs': 0 is out of range; expected an integer"
             " >= 1",

@@ -182,6 +182,12 @@ def _check_prediction_runs(config: Mapping[str, Any]) -> list[str]:
             for key in ("sweep", "timing", "pictures")}  # fmt: skip
     used["generation.timing.seed"] = generation.get("timing", {}).get("seed")
     used["generation.examples_seed"] = generation.get("examples_seed")
+    n_examples, n_samples = generation.get("n_examples", 0), generation.get("n_samples", 0)
+    if n_examples > n_samples:
+        problems.append(
+            f"config key 'generation.n_examples': {n_examples} examples are more than the"
+            f" {n_samples} motions of generation.n_samples they are taken from"
+        )
     for key, seed in used.items():
         if seed is not None and seed not in seeds:
             problems.append(

@@ -292,9 +292,11 @@ def generation_tables(
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The quality rows of every generator of ``named`` (:func:`generators`) over the
     ``generation.seeds`` (``generation.n_samples`` motions per action and seed), and its
-    examples (the first ``generation.n_examples`` motions of the first seed)."""
+    examples: the first ``generation.n_examples`` of the motions measured at the first
+    seed."""
     real = real_reference(classifier, motions_by_action(trajectories, split, "train"),
                           motions_by_action(trajectories, split, "test"))  # fmt: skip
+    first = generation["seeds"][0]
     quality, examples = [], []
     for model, by_action in named.items():
         for seed in generation["seeds"]:
@@ -303,11 +305,10 @@ def generation_tables(
             rows = quality_rows(motion, real.features, classifier, real, generation, seed)
             quality.append(rows.assign(model=model, space=space, seed=ae_seed,
                                        generation_seed=seed))  # fmt: skip
-        first = generation["seeds"][0]
-        for action, generate in by_action.items():
-            motion = generate(generation["n_examples"], stream_seed(first, model, action))
-            examples.append(example_rows(motion, model=model, space=space, seed=ae_seed,
-                                         action=action))  # fmt: skip
+            if seed == first:
+                examples += [example_rows(x[: generation["n_examples"]], model=model, space=space,
+                                          seed=ae_seed, action=action)
+                             for action, x in motion.items()]  # fmt: skip
     return _typed(pd.concat(quality, ignore_index=True)), pd.concat(examples, ignore_index=True)
 
 
