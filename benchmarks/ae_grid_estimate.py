@@ -22,6 +22,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from aepromp import layout
 from aepromp.config import load_schema, validate_config
 from aepromp.grid import RUN_PARAMS, unique_runs
 
@@ -47,9 +48,9 @@ def job_overhead(benchmarks: Path, measured: pd.DataFrame) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--grid", default="results/tables/ae_grid.parquet")
-    parser.add_argument("--split", default="results/data/split.parquet")
-    parser.add_argument("--benchmarks", default="results/benchmarks/train_ae")
+    parser.add_argument("--grid", default=layout.result_table("ae_grid"))
+    parser.add_argument("--split", default=layout.data_table("split"))
+    parser.add_argument("--benchmarks", default=layout.benchmark_dir("train_ae"))
     parser.add_argument("--config", default="config/paper.yaml")
     parser.add_argument("--jobs", type=int, default=2, help="jobs running side by side")
     args = parser.parse_args()
@@ -60,7 +61,7 @@ def main() -> None:
     measured = measured.assign(steps=steps(measured, n_train, measured["epochs"]))
     per_step = (measured["value"] / measured["steps"]).groupby(measured["model"]).median()
 
-    schema = load_schema(Path("workflow/schemas/config.schema.yaml"))
+    schema = load_schema(layout.CONFIG_SCHEMA)
     config = validate_config(yaml.safe_load(Path(args.config).read_text()), schema)
     runs = unique_runs(config["autoencoders"])
     predicted = steps(runs, n_train, config["autoencoders"]["epochs"]) * runs["model"].map(per_step)

@@ -1,4 +1,6 @@
-"""The autoencoder experiments expand to the configured runs, and Snakemake schedules them."""
+"""The experiment design (:mod:`aepromp.grid`): the autoencoder experiments expand to the
+configured runs (and Snakemake schedules them), the runs of the prediction pictures, the
+generators."""
 
 from __future__ import annotations
 
@@ -9,8 +11,17 @@ import pandas as pd
 import pytest
 
 from aepromp.config import load_schema, validate_config
-from aepromp.grid import RUN_PARAMS, experiment_runs, unique_runs
+from aepromp.figures.registry import FIGURES
+from aepromp.grid import (
+    RUN_PARAMS,
+    experiment_runs,
+    generator_keys,
+    picture_runs,
+    typed_run,
+    unique_runs,
+)
 from shipped import shipped_config
+from workflow_runs import copy_workflow, run_ok
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -61,10 +72,65 @@ def test_shared_runs_are_trained_once() -> None:
 
 
 def test_snakemake_schedules_one_job_per_run(tmp_path: Path) -> None:
-    from test_pipeline import copy_workflow, run_ok
-
     workdir = copy_workflow(tmp_path)
     result = run_ok(workdir, "--configfile=config/test.yaml", "-n", "--quiet", "rules")
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
     assert int(counts["train_ae"]) == len(unique_runs(autoencoders("test.yaml")))
     assert int(counts["gather_ae"]) == 1
+
+
+def test_typed_run_gives_the_wildcard_strings_their_types() -> None:
+    wildcards = {"model": "lstm_vae", "latent": "16", "hidden": "60", "batch_size": "10",
+                 "seq_len": "50", "kl_factor": "1e-06", "init_state": "zeros",
+                 "seed": "3"}  # fmt: skip
+    run = typed_run(wildcards)
+    assert run == {"model": "lstm_vae", "latent": 16, "hidden": 60, "batch_size": 10,
+                   "seq_len": 50, "kl_factor": 1e-6, "init_state": "zeros", "seed": 3}  # fmt: skip
+    assert list(run) == list(RUN_PARAMS)
+    assert {name: type(value) for name, value in run.items()} == {
+        "model": str, "latent": int, "hidden": int, "batch_size": int, "seq_len": int,
+        "kl_factor": float, "init_state": str, "seed": int,
+    }  # fmt: skip
+    with pytest.raises(ValueError):
+        typed_run({**wildcards, "latent": "sixteen"})
+
+
+def test_picture_runs_of_the_joint_space_a_model_and_its_kl_factors() -> None:
+    main = {"latent": 16, "hidden": 60, "batch_size": 10, "seq_len": 50, "kl_factor": 1e-6,
+            "init_state": "zeros"}  # fmt: skip
+    config = {"autoencoders": {"main": main, "grid_seed": 7},
+              "prediction": {"pictures": {"seed": 2, "kl_factors": [0, 1e-4, 1]}}}  # fmt: skip
+    strips = picture_runs(["joint", "lstm", "lstm_vae@kl"], config)
+    assert [label for label, _ in strips] == [
+        "joint-space ProMP", "LSTM AE", "LSTM VAE, KL 0", "LSTM VAE, KL 0.0001", "LSTM VAE, KL 1",
+    ]  # fmt: skip
+    runs = [run for _, run in strips]
+    assert runs[0] is None
+    assert runs[1] == {**main, "model": "lstm", "seed": 2}  # the main setting, the pictures' seed
+    # the KL runs: the grid seed's
+    assert runs[2:] == [{**main, "model": "lstm_vae", "kl_factor": f, "seed": 7}
+                        for f in (0.0, 1e-4, 1.0)]  # fmt: skip
+    assert all(isinstance(run["kl_factor"], float) for run in runs[2:])
+    assert picture_runs([], config) == []
+
+
+@pytest.mark.parametrize("name", ["config.yaml", "test.yaml"])
+def test_every_picture_strip_is_a_trained_run(name: str) -> None:
+    config = shipped_config(name)
+    schema = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
+    config = validate_config(config, schema)
+    trained = {tuple(row) for row in unique_runs(config["autoencoders"]).itertuples(index=False)}
+    pictures = [spec for spec in FIGURES.values() if spec.draw == "prediction.pictures"]
+    assert len(pictures) == 4
+    for spec in pictures:
+        for label, run in picture_runs(spec.params["variants"], config):
+            if run is not None:
+                assert tuple(run[p] for p in RUN_PARAMS) in trained, (spec.id, label)
+
+
+def test_generator_keys_are_real_motion_the_joint_space_the_ae_promps_then_lstm3lr() -> None:
+    assert generator_keys(["lstm_vae", "linear"], ["linear"]) == [
+        ("real", "real"), ("joint", "joint"), ("lstm_vae", "lstm_vae"), ("linear", "linear"),
+        ("lstm3lr", "linear"),
+    ]  # fmt: skip
+    assert generator_keys([], []) == [("real", "real"), ("joint", "joint")]

@@ -1,23 +1,15 @@
-"""Ingest of a directory, the curation lists, and the split."""
+"""Ingest of a directory and the curation lists (:mod:`aepromp.ingest`)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from aepromp import ntu
 from aepromp.ingest import ingest_directory, read_exclusions, read_missing_list
-from aepromp.split import split_samples
-from aepromp.tables import bodies_by_sample, frames_table, read_provenance, write_table
-
-
-def body(body_id: int, frames: np.ndarray, seed: int = 0) -> ntu.Body:
-    rng = np.random.default_rng(seed)
-    n = len(frames)
-    return ntu.Body(body_id, frames, rng.normal(size=(n, 25, 3)), rng.integers(0, 3, (n, 25)))
+from ntu_helpers import body
 
 
 def write(directory: Path, name: str, bodies: list[ntu.Body], n_frames: int = 10) -> Path:
@@ -55,18 +47,6 @@ def test_every_file_is_one_row_and_bad_files_are_listed(tmp_path: Path) -> None:
     }
 
 
-def test_frames_table_round_trip_keeps_geometry(tmp_path: Path) -> None:
-    bodies = [body(72057594037944735, np.arange(2, 9), 1), body(72057594037944734, np.arange(5))]
-    table = frames_table("S001C001P001R001A001", bodies)
-    write_table(table, tmp_path / "f.parquet", step="test")
-    back = bodies_by_sample(pd.read_parquet(tmp_path / "f.parquet"))["S001C001P001R001A001"]
-    assert [b.body_id for b in back] == [72057594037944734, 72057594037944735]
-    np.testing.assert_array_equal(back[1].frames, np.arange(2, 9))
-    np.testing.assert_allclose(back[1].joints, bodies[0].joints, atol=1e-6)
-    np.testing.assert_array_equal(back[1].tracking, bodies[0].tracking)
-    assert read_provenance(tmp_path / "f.parquet")["step"] == "test"
-
-
 def test_missing_list_in_release_format(tmp_path: Path) -> None:
     path = tmp_path / "missing.txt"
     path.write_bytes(
@@ -92,35 +72,3 @@ def test_exclusions_file(tmp_path: Path) -> None:
     path.write_text("sample_id\treason\nA007\tbad\n")
     with pytest.raises(ValueError, match=r"ex.tsv, line 2: expected a sample name"):
         read_exclusions(path)
-
-
-def samples_grid(performers: range, actions: list[str]) -> pd.DataFrame:
-    rows = [
-        {"sample_id": f"S001C00{c}P{p:03d}R001{a}", "action": a, "performer": p}
-        for p in performers for a in actions for c in (1, 2, 3)
-    ]  # fmt: skip
-    return pd.DataFrame(rows)
-
-
-def test_split_is_cross_subject_and_deterministic() -> None:
-    samples = samples_grid(range(1, 11), ["A001", "A007"])
-    split = split_samples(samples, [1, 2, 4, 5], n_promp_demos=5, seed=3)
-    assert len(split) == len(samples)
-    train = split[split["split"] == "train"]
-    assert set(train["performer"]) == {1, 2, 4, 5}
-    assert set(split.loc[split["split"] == "test", "performer"]) == {3, 6, 7, 8, 9, 10}
-    demos = split[split["promp_demo"]]
-    assert demos.groupby("action").size().to_dict() == {"A001": 5, "A007": 5}
-    assert (demos["split"] == "train").all()
-    again = split_samples(samples.sample(frac=1, random_state=1), [1, 2, 4, 5], 5, 3)
-    pd.testing.assert_frame_equal(split, again)
-    other = split_samples(samples, [1, 2, 4, 5], 5, 4)
-    assert set(other.loc[other["promp_demo"], "sample_id"]) != set(demos["sample_id"])
-
-
-def test_split_says_when_demos_are_too_few() -> None:
-    samples = samples_grid(range(1, 4), ["A001"])
-    with pytest.raises(ValueError, match=r"'split.n_promp_demos': 25 .* has only 6 samples"):
-        split_samples(samples, [1, 2], 25, 0)
-    with pytest.raises(ValueError, match=r"'split.train_performers': no training samples"):
-        split_samples(samples_grid(range(5, 7), ["A001"]), [1, 2], 2, 0)

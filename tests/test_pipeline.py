@@ -6,11 +6,8 @@ on the checkout's state; one run serves several tests (module-scoped fixture).
 
 from __future__ import annotations
 
-import os
+import json
 import re
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -19,80 +16,46 @@ import pytest
 import yaml
 from snakemake.utils import Paramspace, update_config
 
-from aepromp import ntu, synthetic
-from aepromp.figures import FIGURES, figure_file, wanted_figures
+from aepromp import layout, ntu, synthetic
+from aepromp.figures.registry import FIGURES, figure_file, wanted_figures
 from aepromp.grid import RUN_PARAMS, unique_runs
+from aepromp.plots import LEGIBILITY_KEY, REFERENCE_DPI, legibility_problems
 from aepromp.tables import COORD_COLUMNS, read_provenance, table_differences
 from shipped import shipped_config
+from workflow_runs import copy_workflow, run_ok, snakemake
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA_TABLES = [
-    "results/data/samples.parquet",
-    "results/data/frames.parquet",
-    "results/data/filter_report.parquet",
-    "results/data/kept.parquet",
-    "results/data/trajectories.parquet",
-    "results/data/trims.parquet",
-    "results/data/split.parquet",
-    "results/tables/filter_summary.parquet",
-    "results/tables/data_realism.parquet",
-]
-AE_GRID = "results/tables/ae_grid.parquet"
-PREDICTION_TABLES = [
-    "results/tables/prediction.parquet",
-    "results/tables/prediction_timing.parquet",
-    "results/tables/prediction_pictures.parquet",
-]
-GENERATION_TABLES = [
-    "results/tables/generation.parquet",
-    "results/tables/generation_timing.parquet",
-    "results/tables/generation_examples.parquet",
-]
-
-
-def copy_workflow(dest: Path) -> Path:
-    dest.mkdir(parents=True, exist_ok=True)
-    shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
-    for folder in ("workflow", "config"):
-        shutil.copytree(ROOT / folder, dest / folder)
-    return dest
-
-
-def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
-    return subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "2", *args],
-        cwd=workdir, env=env, capture_output=True, text=True, timeout=900,
-    )  # fmt: skip
-
-
-def run_ok(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    result = snakemake(workdir, *args)
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-6000:]
-    return result
+#: The tables of the data stages, and every table of the run.
+DATA_TABLES = [*map(layout.data_table, layout.DATA_TABLES),
+               *map(layout.result_table, ["filter_summary", "data_realism"])]  # fmt: skip
+TABLES = [*map(layout.data_table, layout.DATA_TABLES),
+          *map(layout.result_table, layout.RESULT_TABLES)]  # fmt: skip
+AE_GRID = layout.result_table("ae_grid")
 
 
 @pytest.fixture(scope="module")
-def test_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def pipeline_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     workdir = copy_workflow(tmp_path_factory.mktemp("pipeline"))
     run_ok(workdir, "--configfile=config/test.yaml")
     return workdir
 
 
-def test_builds_every_table_and_every_registered_figure_with_its_caption(test_run: Path) -> None:
-    for name in [*DATA_TABLES, AE_GRID, *PREDICTION_TABLES, *GENERATION_TABLES]:
-        assert (test_run / name).stat().st_size > 0, name
+def test_builds_every_table_and_every_registered_figure_with_its_caption(
+    pipeline_run: Path,
+) -> None:
+    for name in TABLES:
+        assert (pipeline_run / name).stat().st_size > 0, name
     names = wanted_figures(shipped_config("test.yaml"))
     assert len(names) == len(FIGURES), "the test config shows every registered figure"
     for name in names:
-        assert (test_run / f"results/figures/{name}.png").stat().st_size > 0, name
-        caption = (test_run / f"results/figures/{name}.rst").read_text()
+        assert (pipeline_run / layout.figure(name)).stat().st_size > 0, name
+        caption = (pipeline_run / layout.caption(name)).read_text()
         assert len(caption) > 100 and "{" not in caption and "}" not in caption, name
 
 
-def test_ae_grid_holds_every_run(test_run: Path) -> None:
-    config = yaml.safe_load((test_run / "config/test.yaml").read_text())
-    grid = pd.read_parquet(test_run / AE_GRID)
+def test_ae_grid_holds_every_run(pipeline_run: Path) -> None:
+    config = yaml.safe_load((pipeline_run / "config/test.yaml").read_text())
+    grid = pd.read_parquet(pipeline_run / AE_GRID)
     runs = grid[list(RUN_PARAMS)].drop_duplicates()
     assert len(runs) == len(unique_runs(config["autoencoders"]))
     mse = grid[grid["metric"] == "mse"]
@@ -101,11 +64,11 @@ def test_ae_grid_holds_every_run(test_run: Path) -> None:
 
 
 def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
-    test_run: Path,
+    pipeline_run: Path,
 ) -> None:
     config = shipped_config("test.yaml")
-    rows = pd.read_parquet(test_run / "results/tables/prediction.parquet")
-    split = pd.read_parquet(test_run / "results/data/split.parquet")
+    rows = pd.read_parquet(pipeline_run / layout.result_table("prediction"))
+    split = pd.read_parquet(pipeline_run / layout.data_table("split"))
     tests = set(split.loc[split["split"] == "test", "sample_id"])
     ae = config["autoencoders"]
     main = rows[(rows["experiment"] == "main") & (rows["metric"] == "mse")]
@@ -135,22 +98,24 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     assert set(rows["status"]) <= {"ok", "nan", "diverged", "deterministic"} | set(
         rows.loc[rows["status"].str.startswith("failed"), "status"]
     )
-    timing = pd.read_parquet(test_run / "results/tables/prediction_timing.parquet")
+    timing = pd.read_parquet(pipeline_run / layout.result_table("prediction_timing"))
     assert set(timing["space"]) == {"joint", *ae["models"]} and (timing["seconds"] > 0).all()
     assert {"lstm3lr", "gru", "zero_velocity"} <= set(timing["method"])
-    trained = sorted((test_run / "results/baselines").glob("*/**/model.pt"))
+    trained = sorted((pipeline_run / "results/baselines").glob("*/**/model.pt"))
     assert len(trained) == 2 * len(config["baselines"]["models"]) * len(ae["seeds"])
 
 
-def test_generation_table_holds_every_generator_action_seed_and_metric(test_run: Path) -> None:
+def test_generation_table_holds_every_generator_action_seed_and_metric(pipeline_run: Path) -> None:
     from PIL import Image
 
     from aepromp.actions import action_slug
-    from aepromp.generation import ALL, METRICS, generator_file, generator_keys
+    from aepromp.generation.metrics import METRICS
+    from aepromp.generation.quality import ALL
+    from aepromp.grid import generator_keys
 
     config = shipped_config("test.yaml")
     ae, generation = config["autoencoders"], config["generation"]
-    rows = pd.read_parquet(test_run / GENERATION_TABLES[0])
+    rows = pd.read_parquet(pipeline_run / layout.result_table("generation"))
     actions = config["data"]["actions"]
     generators = {("real", "real", 0), ("joint", "joint", 0)}
     generators |= {(m, m, s) for m in ae["models"] for s in ae["seeds"]}
@@ -168,54 +133,49 @@ def test_generation_table_holds_every_generator_action_seed_and_metric(test_run:
     fid = rows[(rows["action"] == ALL) & (rows["metric"] == "fid")].groupby("model")["value"]
     learned = fid.mean().drop(["real", "joint"])  # the joint ProMP may replay its 3 demos
     assert fid.mean()["real"] < learned.min(), "real motion is below every learned generator"
-    timing = pd.read_parquet(test_run / GENERATION_TABLES[1])
+    timing = pd.read_parquet(pipeline_run / layout.result_table("generation_timing"))
     timed = set(zip(timing["model"], timing["space"], strict=True))
     assert {("joint", "joint"), ("lstm3lr", "lstm")} <= timed
     assert (timing["seconds"] > 0).all()
     for action in actions:
         for key in generator_keys(ae["models"], config["baselines"]["models"]):
-            gif = (
-                test_run / f"results/figures/gifs/{action_slug(action)}/{generator_file(*key)}.gif"
-            )
+            gif = pipeline_run / layout.gif(action_slug(action), *key)
             assert Image.open(gif).n_frames == config["align_trim"]["seq_len"], gif
 
 
-def test_generate_writes_a_gif_and_frames_and_names_the_missing_target(
-    test_run: Path, tmp_path: Path
-) -> None:
+def test_every_figure_is_legible_at_its_native_size(pipeline_run: Path) -> None:
+    """At most 2,400 px wide at the default config's 150 dpi, no wider than 4:1, no text
+    below 7 pt: the sizes the figures were saved at (PNG metadata of aepromp.plots.save_figure,
+    at the test config's dpi)."""
     from PIL import Image
 
-    from aepromp.tables import bodies_by_sample
-
-    run = next((test_run / "results/ae").glob("model~lstm/*/*/*/*/*/*/seed~0"))
-    aepromp = [str(Path(sys.executable).parent / "aepromp"), "generate"]
-    base = [*aepromp, "--run", str(run), "--action", "A007", "--n", "4", "--seed", "0",
-            "--configfile", "config/test.yaml"]  # fmt: skip
-    for out in ("throw.gif", "throw.parquet"):
-        done = subprocess.run([*base, "--out", str(tmp_path / out)], cwd=test_run,
-                              capture_output=True, text=True)  # fmt: skip
-        assert done.returncode == 0, done.stderr
-    assert Image.open(tmp_path / "throw.gif").n_frames == 50
-    bodies = bodies_by_sample(pd.read_parquet(tmp_path / "throw.parquet"))
-    assert len(bodies) == 4 and all(len(b[0].frames) == 50 for b in bodies.values())
-    missing = subprocess.run([*base, "--out", "x.gif", "--data", str(tmp_path / "none")],
-                             cwd=test_run, capture_output=True, text=True)  # fmt: skip
-    assert missing.returncode == 2
-    assert "trajectories.parquet" in missing.stderr and "build it first with" in missing.stderr
+    dpi = shipped_config("test.yaml")["figures"]["dpi"]
+    problems = {}
+    for name in wanted_figures(shipped_config("test.yaml")):
+        image = Image.open(pipeline_run / layout.figure(name))
+        measured = json.loads(image.info[LEGIBILITY_KEY])
+        width, height = image.size
+        assert measured["width_in"] == pytest.approx(width / dpi, abs=0.1), name
+        assert measured["height_in"] == pytest.approx(height / dpi, abs=0.1), name
+        if legibility_problems(measured):
+            problems[name] = legibility_problems(measured)
+    assert not problems, f"illegible at {REFERENCE_DPI} dpi: {problems}"
 
 
-def test_the_report_holds_every_figure_with_its_caption_by_thesis_section(test_run: Path) -> None:
+def test_the_report_holds_every_figure_with_its_caption_by_thesis_section(
+    pipeline_run: Path,
+) -> None:
     import zipfile
 
-    run_ok(test_run, "--configfile=config/test.yaml", "--report", "results/report.zip")
-    with zipfile.ZipFile(test_run / "results/report.zip") as report:
+    run_ok(pipeline_run, "--configfile=config/test.yaml", "--report", "results/report.zip")
+    with zipfile.ZipFile(pipeline_run / "results/report.zip") as report:
         names = report.namelist()
         pages = "".join(report.read(n).decode("utf-8", "replace") for n in names
                         if n.endswith((".html", ".js")))  # fmt: skip
     config = shipped_config("test.yaml")
     for name in wanted_figures(config):
         assert any(n.endswith(f"/{name}.png") for n in names), name
-        caption = (test_run / f"results/figures/{name}.rst").read_text()
+        caption = (pipeline_run / layout.caption(name)).read_text()
         start = re.split(r"[*`(]", caption)[0][:40]
         assert f'"results/figures/{name}.png"' in pages and start in pages, name
     assert sum(n.endswith(".gif") for n in names) >= len(config["data"]["actions"])
@@ -224,57 +184,59 @@ def test_the_report_holds_every_figure_with_its_caption_by_thesis_section(test_r
     assert "aepromp: action representations" in pages
 
 
-def test_up_to_date_tree_has_nothing_to_do(test_run: Path) -> None:
-    result = run_ok(test_run, "--configfile=config/test.yaml", "-n")
+def test_up_to_date_tree_has_nothing_to_do(pipeline_run: Path) -> None:
+    result = run_ok(pipeline_run, "--configfile=config/test.yaml", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
-def test_every_input_file_is_one_samples_row(test_run: Path) -> None:
-    files = sorted(p.stem for p in (test_run / "resources/synthetic/skeletons").glob("*.skeleton"))
-    samples = pd.read_parquet(test_run / "results/data/samples.parquet")
-    report = pd.read_parquet(test_run / "results/data/filter_report.parquet")
+def test_every_input_file_is_one_samples_row(pipeline_run: Path) -> None:
+    files = sorted(
+        p.stem for p in (pipeline_run / "resources/synthetic/skeletons").glob("*.skeleton")
+    )
+    samples = pd.read_parquet(pipeline_run / layout.data_table("samples"))
+    report = pd.read_parquet(pipeline_run / layout.data_table("filter_report"))
     assert sorted(samples["sample_id"]) == files
     assert sorted(report["sample_id"]) == files
     assert (report["status"] == "kept").sum() > 0
     assert set(report["status"]) - {"kept"}, "the faults of the synthetic set must be dropped"
 
 
-def test_trajectories_contract(test_run: Path) -> None:
-    config = yaml.safe_load((test_run / "config/test.yaml").read_text())
+def test_trajectories_contract(pipeline_run: Path) -> None:
+    config = yaml.safe_load((pipeline_run / "config/test.yaml").read_text())
     seq_len = config["align_trim"]["seq_len"]
-    traj = pd.read_parquet(test_run / "results/data/trajectories.parquet")
-    report = pd.read_parquet(test_run / "results/data/filter_report.parquet")
+    traj = pd.read_parquet(pipeline_run / layout.data_table("trajectories"))
+    report = pd.read_parquet(pipeline_run / layout.data_table("filter_report"))
     kept = set(report.loc[report["status"] == "kept", "sample_id"])
     assert set(traj["sample_id"]) == kept
     assert traj.groupby("sample_id").size().eq(seq_len).all()
     assert list(traj.columns[-75:]) == COORD_COLUMNS
     assert traj[COORD_COLUMNS].dtypes.eq(np.float32).all()
     assert np.isfinite(traj[COORD_COLUMNS].to_numpy()).all()
-    split = pd.read_parquet(test_run / "results/data/split.parquet")
+    split = pd.read_parquet(pipeline_run / layout.data_table("split"))
     assert set(split["sample_id"]) == kept
     demos = split[split["promp_demo"]]
     assert (demos["split"] == "train").all()
     assert demos.groupby("action").size().eq(config["split"]["n_promp_demos"]).all()
-    assert read_provenance(test_run / "results/data/split.parquet")["step"] == "split"
+    assert read_provenance(pipeline_run / layout.data_table("split"))["step"] == "split"
 
 
-def test_same_seed_gives_identical_tables(test_run: Path, tmp_path: Path) -> None:
+def test_same_seed_gives_identical_tables(pipeline_run: Path, tmp_path: Path) -> None:
     """Every stage of one main run (its autoencoder, ProMP and baseline predictions and
     generation, with the classifier) rebuilt in a fresh tree gives the same tables; the
     gathered tables only concatenate such per-run tables."""
     again = copy_workflow(tmp_path / "again")
-    run = next((test_run / "results/ae").glob("model~lstm/*/*/*/*/*/*/seed~0"))
-    run = run.relative_to(test_run / "results/ae")
+    run = next((pipeline_run / "results/ae").glob("model~lstm/*/*/*/*/*/*/seed~0"))
+    run = run.relative_to(pipeline_run / "results/ae")
     same = [
         *DATA_TABLES,
-        f"results/ae/{run}/metrics.parquet",
-        f"results/prediction/{run}/promp.parquet",
-        f"results/prediction/{run}/baselines.parquet",
-        f"results/generation/{run}/quality.parquet",
-        "results/classifier/history.parquet",
+        layout.ae_file(str(run), "metrics.parquet"),
+        layout.prediction_part(str(run), "promp"),
+        layout.prediction_part(str(run), "baselines"),
+        layout.generation_part(str(run), "quality"),
+        layout.classifier_file("history.parquet"),
     ]
     run_ok(again, "--configfile=config/test.yaml", *same)
-    assert table_differences(test_run, again, same) == []
+    assert table_differences(pipeline_run, again, same) == []
 
 
 def test_bad_config_stops_before_any_job(tmp_path: Path) -> None:
@@ -343,25 +305,25 @@ def test_real_data_of_other_actions_runs_through_the_pipeline(tmp_path: Path) ->
     runs = unique_runs(merged["autoencoders"])
     main = {**config["autoencoders"]["main"], "model": "linear", "seed": 0}
     row = int(runs.index[(runs[list(main)] == pd.Series(main)).all(axis=1)][0])
-    model = f"results/ae/{list(Paramspace(runs).instance_patterns)[row]}/model.pt"
-    placeholder = f"results/figures/{figure_file(FIGURES['fig4_6'], merged)}.png"
-    run_ok(workdir, "--configfile=config/ntu.yaml", "results/data/split.parquet",
-           "results/tables/data_realism.parquet", "results/figures/figA_1_skeleton_samples.png",
+    model = layout.ae_file(list(Paramspace(runs).instance_patterns)[row], "model.pt")
+    placeholder = layout.figure(figure_file(FIGURES["fig4_6"], merged))
+    run_ok(workdir, "--configfile=config/ntu.yaml", layout.data_table("split"),
+           layout.result_table("data_realism"), layout.figure("figA_1_skeleton_samples"),
            model, placeholder)  # fmt: skip
-    samples = pd.read_parquet(workdir / "results/data/samples.parquet")
+    samples = pd.read_parquet(workdir / layout.data_table("samples"))
     assert sorted(samples["sample_id"]) == sorted(names)
     assert (samples["source"] == "ntu").all() and (samples["n_bodies"] == 2).all()
     assert set(samples["action_name"]) == {"brushing teeth", "handshaking"}
-    report = pd.read_parquet(workdir / "results/data/filter_report.parquet")
+    report = pd.read_parquet(workdir / layout.data_table("filter_report"))
     assert (report["status"] == "kept").all(), report[["sample_id", "status", "detail"]]
     assert set(report["main_body_id"]) == {BODY_IDS[0]}
-    dropped = pd.read_parquet(workdir / "results/data/dropped_bodies.parquet")
+    dropped = pd.read_parquet(workdir / layout.data_table("dropped_bodies"))
     pairs = set(zip(dropped["body_id"], dropped["reason"], strict=True))
     assert pairs == {(BODY_IDS[1], "too_static")}
     assert len(dropped) == len(names)
-    split = pd.read_parquet(workdir / "results/data/split.parquet")
+    split = pd.read_parquet(workdir / layout.data_table("split"))
     assert split.groupby("action")["promp_demo"].sum().to_dict() == {"A003": 2, "A058": 2}
-    realism = pd.read_parquet(workdir / "results/tables/data_realism.parquet")
+    realism = pd.read_parquet(workdir / layout.result_table("data_realism"))
     assert set(realism["source"]) == {"ntu"} and set(realism["action"]) == set(OTHER_ACTIONS)
     assert (workdir / model).stat().st_size > 0
     caption = (workdir / placeholder).with_suffix(".rst").read_text()

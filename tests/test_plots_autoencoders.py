@@ -1,4 +1,5 @@
-"""Tests of the autoencoder figures (thesis figures 4.2-4.6, A.2, A.3 and fig_init_state)."""
+"""Tests of the autoencoder figures (thesis figures 4.2-4.6, A.2, A.3 and fig_init_state), drawn
+from the rows the figures layer selects (:func:`aepromp.figures.select.ae_rows`)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,10 @@ from matplotlib.collections import LineCollection, QuadMesh
 from matplotlib.figure import Figure
 
 from aepromp import plots
+from aepromp.grid import RUN_PARAMS
+from aepromp.names import MODEL_NAMES, model_label, ordered
 from aepromp.plots import autoencoders as ae
+from aepromp.plots.style import MIN_FONT_PT
 
 MAIN = {"latent": 16, "hidden": 60, "batch_size": 10, "seq_len": 50, "kl_factor": 0.0,
         "init_state": "zeros", "epochs": 5}  # fmt: skip
@@ -41,7 +45,15 @@ def _rows(runs: list[dict], rng: np.random.Generator, n_frames: int = 6) -> pd.D
     dtypes = {"latent": int, "hidden": int, "batch_size": int, "seq_len": int,
               "kl_factor": float, "seed": int, "epochs": int, "frame": "Int64",
               "joint": "string", "value": float}  # fmt: skip
-    return table[[*ae.RUN_PARAMS, "metric", "frame", "joint", "value"]].astype(dtypes)
+    return table[[*RUN_PARAMS, "epochs", "metric", "frame", "joint", "value"]].astype(dtypes)
+
+
+def metric(grid: pd.DataFrame, name: str, models=None) -> pd.DataFrame:
+    """The rows of metric ``name`` per run (no joint; per frame only for ``mse_frame``), as
+    the figures layer selects them."""
+    rows = grid[(grid["metric"] == name) & grid["joint"].isna()]
+    rows = rows[rows["frame"].notna()] if name == "mse_frame" else rows[rows["frame"].isna()]
+    return rows if models is None else rows[rows["model"].isin(models)]
 
 
 def _runs(models, seeds=SEEDS, **grid) -> list[dict]:
@@ -60,7 +72,7 @@ def rng() -> np.random.Generator:
 
 @pytest.fixture
 def grid_latent_hidden(rng) -> pd.DataFrame:
-    return _rows(_runs(list(ae.MODEL_NAMES), latent=[2, 8, 16], hidden=[30, 60]), rng)
+    return _rows(_runs(list(MODEL_NAMES), latent=[2, 8, 16], hidden=[30, 60]), rng)
 
 
 @pytest.fixture
@@ -116,29 +128,28 @@ def _seed_mean(grid: pd.DataFrame, model: str, x: str, y: str) -> np.ndarray:
 )
 def test_heatmap_figures_show_seed_means(func, fixture, x, y, n_panels, request, tmp_path):
     grid = request.getfixturevalue(fixture)
-    fig = func(grid)
+    fig = func(metric(grid, "mse"))
     assert isinstance(fig, Figure)
     axes = _heatmaps(fig)
     assert len(axes) == n_panels
-    models = ae._order_models(grid["model"].unique())
-    assert [ax.get_title() for ax in axes] == [ae.model_label(m) for m in models]
+    models = ordered(grid["model"].unique(), list(MODEL_NAMES))
+    assert [ax.get_title() for ax in axes] == [model_label(m) for m in models]
     for ax, model in zip(axes, models, strict=True):
         expected = _seed_mean(grid, model, x, y)
         mesh = next(c for c in ax.collections if isinstance(c, QuadMesh))
         drawn = np.asarray(mesh.get_array()).reshape(expected.shape)
         np.testing.assert_allclose(drawn, expected)
-        # annotated with mean ± sd over the two seeds
+        # annotated with mean ± sd over the two seeds, legibly
         assert all("±" in t.get_text() for t in ax.texts)
+        assert min(t.get_fontsize() for t in ax.texts) >= MIN_FONT_PT
     path = tmp_path / f"{func.__name__}.png"
     plots.save_figure(fig, path)
     assert path.exists() and path.stat().st_size > 0
 
 
-@pytest.mark.parametrize(
-    ("func", "model"), [(ae.fig4_4_kl, "lstm_vae"), (ae.fig4_5_kl, "lstm_vae_linear")]
-)
-def test_kl_figures_show_mean_per_factor_including_zero(func, model, grid_kl, tmp_path):
-    fig = func(grid_kl)
+@pytest.mark.parametrize("model", ["lstm_vae", "lstm_vae_linear"])
+def test_kl_figures_show_mean_per_factor_including_zero(model, grid_kl, tmp_path):
+    fig = ae.fig_kl(metric(grid_kl, "mse", [model]), model)
     assert isinstance(fig, Figure)
     (ax,) = [a for a in fig.axes if a.lines]
     rows = grid_kl[(grid_kl["metric"] == "mse") & (grid_kl["model"] == model)]
@@ -151,14 +162,17 @@ def test_kl_figures_show_mean_per_factor_including_zero(func, model, grid_kl, tm
     left, right = ax.get_xlim()
     assert left < 0.0 < min(f for f in expected.index if f > 0)
     assert "$0$" in [t.get_text() for t in ax.get_xticklabels()]
-    assert ae.model_label(model) in ax.get_title()
-    path = tmp_path / f"{func.__name__}.png"
+    assert model_label(model) in ax.get_title()
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "thesis choice $10^{-6}$" in labels and "single seed" in labels
+    path = tmp_path / f"kl_{model}.png"
     plots.save_figure(fig, path)
     assert path.exists() and path.stat().st_size > 0
 
 
 def test_latent2d_draws_every_trajectory_with_rising_alpha(latent, tmp_path):
-    fig = ae.fig_latent2d(latent, "A038")
+    salute = latent[latent["action"] == "A038"].sort_values(["model", "sample_id", "frame"])
+    fig = ae.fig_latent2d(salute)
     axes = [a for a in fig.axes if any(isinstance(c, LineCollection) for c in a.collections)]
     assert len(axes) == 3
     assert [a.get_title() for a in axes] == ["Linear AE", "LSTM AE", "LSTM VAE"]
@@ -172,15 +186,15 @@ def test_latent2d_draws_every_trajectory_with_rising_alpha(latent, tmp_path):
     assert alphas[0] == pytest.approx(0.1) and alphas[-1] == pytest.approx(1.0)
     assert np.all(np.diff(alphas) > 0)
     assert "salute (A038)" in fig.get_suptitle()
-    # the action name selects too
-    assert len(ae.fig_latent2d(latent, "throw").axes) >= 3
     path = tmp_path / "fig4_6.png"
     plots.save_figure(fig, path)
     assert path.exists() and path.stat().st_size > 0
 
 
 def test_init_state_per_frame_lines(grid_init, tmp_path):
-    fig = ae.fig_init_state(grid_init)
+    models = ae.RECURRENT_DECODERS
+    fig = ae.fig_init_state(metric(grid_init, "mse_frame", models),
+                            metric(grid_init, "mse_first", models))  # fmt: skip
     axes = [a for a in fig.axes if a.lines]
     assert [a.get_title().split("\n")[0] for a in axes] == ["RNN AE", "LSTM AE", "LSTM VAE"]
     frames = grid_init[(grid_init["metric"] == "mse_frame") & (grid_init["model"] == "rnn")]
@@ -189,6 +203,11 @@ def test_init_state_per_frame_lines(grid_init, tmp_path):
         np.testing.assert_allclose(line.get_ydata(), expected.to_numpy())
     assert all(a.get_yscale() == "log" for a in axes)
     assert "zeros" in axes[0].get_title() and "learned" in axes[0].get_title()
+    assert "(mse_first)" in axes[0].get_title()
+    # without mse_first rows of both states the gap is that of the first frames
+    fig = ae.fig_init_state(metric(grid_init, "mse_frame", models),
+                            metric(grid_init, "mse_first", models).iloc[:0])  # fmt: skip
+    assert f"frames 0-{ae.FIRST_FRAMES - 1}" in fig.axes[0].get_title()
     labels = [t.get_text() for t in axes[0].get_legend().get_texts()]
     assert labels == ["zeros", "learned"]
     path = tmp_path / "fig_init_state.png"
@@ -196,48 +215,30 @@ def test_init_state_per_frame_lines(grid_init, tmp_path):
     assert path.exists() and path.stat().st_size > 0
 
 
-def test_missing_rows_raise(grid_latent_hidden, grid_kl, grid_init, latent):
-    no_mse = grid_latent_hidden[grid_latent_hidden["metric"] != "mse"]
-    with pytest.raises(ValueError, match="metric 'mse'"):
-        ae.fig4_2_latent_hidden(no_mse)
-    with pytest.raises(ValueError, match="metric 'mse'"):
-        ae.fig4_3_batch_seq(no_mse)
-    with pytest.raises(ValueError, match="lstm_vae_linear"):
-        ae.fig4_5_kl(grid_kl[grid_kl["model"] != "lstm_vae_linear"])
-    with pytest.raises(ValueError, match="mse_frame"):
-        ae.fig_init_state(grid_init[grid_init["model"] == "linear"])
-    with pytest.raises(ValueError, match="A023"):
-        ae.fig_latent2d(latent, "A023")
-    with pytest.raises(ValueError, match="lacks column"):
-        ae.fig4_2_latent_hidden(grid_latent_hidden.drop(columns="joint"))
-    with pytest.raises(ValueError, match="lacks column"):
-        ae.fig_latent2d(latent.drop(columns="z1"), "A038")
-
-
 def test_mixed_settings_raise(grid_latent_hidden, grid_kl):
     # a KL figure given runs of two latent sizes would silently average them
     other = grid_kl.assign(latent=8)
     with pytest.raises(ValueError, match="latent"):
-        ae.fig4_4_kl(pd.concat([grid_kl, other]))
+        ae.fig_kl(metric(pd.concat([grid_kl, other]), "mse", ["lstm_vae"]), "lstm_vae")
     with pytest.raises(ValueError, match="batch_size"):
-        ae.fig4_2_latent_hidden(pd.concat([grid_latent_hidden,
-                                           grid_latent_hidden.assign(batch_size=40)]))  # fmt: skip
+        mixed = pd.concat([grid_latent_hidden, grid_latent_hidden.assign(batch_size=40)])
+        ae.fig4_2_latent_hidden(metric(mixed, "mse"))
 
 
 def test_main_seeds_shows_every_seed_and_the_mean(grid_latent_hidden, tmp_path):
     main = grid_latent_hidden[
         (grid_latent_hidden["latent"] == 16) & (grid_latent_hidden["hidden"] == 60)
     ]
-    fig = ae.fig_main_seeds(main)
+    fig = ae.fig_main_seeds(metric(main, "mse"))
     (ax,) = fig.axes
     mse = main[main["metric"] == "mse"]
     dots = np.concatenate([c.get_offsets()[:, 1] for c in ax.collections])
     np.testing.assert_allclose(np.sort(dots), np.sort(mse["value"].to_numpy()))
-    order = [ae.model_label(m) for m in ae.MODEL_NAMES]
-    means = mse.groupby("model")["value"].mean().rename(ae.model_label).reindex(order)
+    order = [model_label(m) for m in MODEL_NAMES]
+    means = mse.groupby("model")["value"].mean().rename(model_label).reindex(order)
     drawn = [line.get_ydata() for line in ax.lines if len(line.get_ydata()) == len(order)]
     assert any(np.allclose(y, means.to_numpy()) for y in drawn)
     plots.save_figure(fig, tmp_path / "seeds.png")
     assert (tmp_path / "seeds.png").stat().st_size > 0
     with pytest.raises(ValueError, match=r"mix several values of \['hidden', 'latent'\]"):
-        ae.fig_main_seeds(grid_latent_hidden)
+        ae.fig_main_seeds(metric(grid_latent_hidden, "mse"))

@@ -1,202 +1,43 @@
-"""Tests of the movement-prediction figures (thesis figures 4.7-4.9, 4.12-4.17)."""
+"""Tests of the movement-prediction figures (thesis figures 4.9-4.13, the rows of 4.14-4.17,
+the horizon and the calibration): :mod:`aepromp.plots.prediction`."""
 
 from __future__ import annotations
-
-import itertools
 
 import numpy as np
 import pandas as pd
 import pytest
-from matplotlib.collections import LineCollection, PathCollection, QuadMesh
-from matplotlib.colors import LogNorm, to_rgba
-from matplotlib.figure import Figure
-from matplotlib.patches import Rectangle
+from matplotlib.collections import PathCollection
+from matplotlib.colors import to_rgba
 
-from aepromp import plots
+from aepromp.names import space_label
 from aepromp.plots import prediction as pr
-from aepromp.skeleton import BONES
+from aepromp.plots.style import GROUND_TRUTH_COLOR, seed_interval
 from aepromp.tables import COORD_COLUMNS
+from figure_checks import legible, panels, saves
+from prediction_tables import (
+    ACTIONS,
+    METHODS,
+    N_FRAMES,
+    OBSERVED,
+    SPACES,
+    ok_mean,
+    picture_table,
+    prediction_table,
+    selected,
+    spoil,
+)
 
-ACTIONS = {"A001": "drink water", "A007": "throw"}
-N_FRAMES = 50
-OBSERVED = (4, 30)
-AE = {"latent": 16, "hidden": 60, "batch_size": 10, "seq_len": 50, "init_state": "zeros",
-      "epochs": 5}  # fmt: skip
-# the column types of the pipeline's prediction table
-TEXT = ("experiment", "space", "method", "model", "init_state", "action", "action_name",
-        "sample_id", "estimate", "promp_basis", "metric", "status")  # fmt: skip
-DTYPES = {**dict.fromkeys(TEXT, "string"), "latent": "Int64", "hidden": "Int64",
-          "batch_size": "Int64", "seq_len": "Int64", "kl_factor": "Float64", "seed": "Int64",
-          "epochs": "Int64", "frame": "Int64", "value": float}  # fmt: skip
-
-
-def _prediction_rows(
-    experiment: str = "main",
-    spaces=("joint", "linear", "lstm_vae"),
-    seeds=(0, 1),
-    actions=tuple(ACTIONS),
-    observed=OBSERVED,
-    samples=3,
-    bases=(("gaussian", 25, 1e-3),),
-    kl_factors=(1e-6,),
-    methods=("promp",),
-    metric="mse",
-    seed=0,
-) -> pd.DataFrame:
-    """A ``prediction`` table: every combination of the arguments, all status ok.
-
-    The joint space has no AE run (NA parameters, one NA seed); ``metric="mse_frame"`` gives
-    one row per predicted frame k <= t < T.
-    """
-    rng = np.random.default_rng(seed)
-    records = []
-    for space, method, (basis, n_basis, width), kl in itertools.product(
-        spaces, methods, bases, kl_factors
-    ):
-        run = {"model": None, **dict.fromkeys(AE), "kl_factor": None}
-        if space != "joint":
-            run = {"model": space, **AE, "kl_factor": kl}
-        for s, action, k, sample in itertools.product(
-            [None] if space == "joint" else seeds, actions, observed, range(samples)
-        ):
-            base = {"experiment": experiment, "space": space, "method": method, **run, "seed": s,
-                    "action": action, "action_name": ACTIONS[action],
-                    "sample_id": f"S001C001P001R{sample + 1:03d}{action}", "observed": k,
-                    "observed_fraction": round(k / N_FRAMES, 2), "estimate": "mean",
-                    "promp_basis": basis, "n_basis": n_basis, "width": width,
-                    "status": "ok"}  # fmt: skip
-            frames = range(k, N_FRAMES) if metric == "mse_frame" else [None]
-            for frame in frames:
-                value = float(rng.lognormal(np.log(0.01), 0.5))
-                records.append({**base, "metric": metric, "frame": frame, "value": value})
-    return pd.DataFrame(records)[list(pr.PREDICTION_COLUMNS)].astype(DTYPES)
-
-
-def _timing_rows() -> pd.DataFrame:
-    records = [
-        {"method": method, "space": space, "mode": mode, "observed": k,
-         "seconds": seconds * (1 if mode == "single" else 0.1) * (1 + k / 100),
-         "repeats": 5, "n_trajectories": 1 if mode == "single" else 40, "threads": 1}
-        for (method, space, seconds), mode, k in itertools.product(
-            [("promp", "linear", 0.02), ("promp", "joint", 0.5), ("promp", "lstm", 0.03),
-             ("movement_primitives", "joint", 4.0)], pr.MODES, OBSERVED)
-    ]  # fmt: skip
-    return pd.DataFrame(records)
-
-
-def _picture_rows(figure: str = "fig4_16", observed: int = 4) -> pd.DataFrame:
-    """Ground truth and two predictions of one sample: a skeleton moving right over time."""
-    rng = np.random.default_rng(3)
-    pose = rng.normal(scale=0.3, size=(25, 3))
-    records = []
-    for order, label, mse, seconds in [(0, "ground truth", np.nan, np.nan),
-                                       (1, "joint-space ProMP", 0.0123, 5.2),
-                                       (2, "Linear AE", 0.0456, 0.104)]:  # fmt: skip
-        for frame in range(N_FRAMES):
-            coords = (pose + [0.01 * frame, 0, 0]).reshape(-1)
-            records.append({"figure": figure, "label": label, "order": order,
-                            "sample_id": "S001C001P001R001A007", "action": "A007",
-                            "observed": observed, "mse": mse, "seconds": seconds,
-                            "frame": frame,
-                            **dict(zip(COORD_COLUMNS, coords, strict=True))})  # fmt: skip
-    return pd.DataFrame(records)
-
-
-def _saves(fig: Figure, tmp_path, name: str) -> None:
-    path = tmp_path / f"{name}.png"
-    plots.save_figure(fig, path)
-    assert path.exists() and path.stat().st_size > 0
-
-
-def _panels(fig: Figure) -> list:
-    """The data axes (not colorbars, secondary axes or empty grid cells)."""
-    return [ax for ax in fig.axes if ax.get_label() != "<colorbar>" and ax.axison]
-
-
-def _ok_mean(rows: pd.DataFrame, keys: list[str]) -> pd.Series:
-    """Mean of the ok values per keys: an independent aggregation of the figures' cells."""
-    return rows[rows["status"] == "ok"].groupby(keys)["value"].mean()
-
-
-# ---------------------------------------------------------------- figure 4.7
-
-
-@pytest.fixture
-def sweep() -> pd.DataFrame:
-    bases = [(b, n, w) for b in ("gaussian", "vonmises") for n in (7, 25, 50)
-             for w in (1e-4, 1e-3, 5e-2)]  # fmt: skip
-    rows = _prediction_rows("basis_sweep", spaces=("joint", "lstm"), seeds=(0,), bases=bases,
-                            samples=2)  # fmt: skip
-    cell = (rows["space"] == "joint") & (rows["promp_basis"] == "gaussian")
-    # two unstable predictions in (50, 5e-2); none ok in (50, 1e-3)
-    some = rows.index[cell & (rows["n_basis"] == 50) & (rows["width"] == 5e-2)][:2]
-    rows.loc[some, ["status", "value"]] = ["diverged", np.nan]
-    none = cell & (rows["n_basis"] == 50) & (rows["width"] == 1e-3)
-    rows.loc[none, "status"] = "nan"
-    rows.loc[none, "value"] = np.nan
-    return rows
-
-
-def _mesh_values(ax, shape=(3, 3)) -> np.ndarray:
-    """The heat map's cell values (NaN where masked), n_basis x width."""
-    mesh = next(c for c in ax.collections if isinstance(c, QuadMesh))
-    return np.ma.filled(np.asarray(mesh.get_array(), dtype=float), np.nan).reshape(shape)
-
-
-def test_basis_sweep_cells_are_ok_means_with_marked_unstable_cells(sweep, tmp_path):
-    fig = pr.fig4_7_basis_sweep(sweep)
-    axes = _panels(fig)
-    assert [ax.get_title() for ax in axes] == [
-        "Joint space, Gaussian", "Joint space, Von Mises", "LSTM AE, Gaussian",
-        "LSTM AE, Von Mises",
-    ]  # fmt: skip
-    expected = _ok_mean(sweep, ["space", "promp_basis", "n_basis", "width"])
-    for ax, (space, basis) in zip(
-        axes, itertools.product(["joint", "lstm"], pr.BASIS_NAMES), strict=True
-    ):
-        cells = expected[space][basis].unstack("width").sort_index(ascending=False)
-        cells = cells.reindex([50, 25, 7])  # the cell without ok rows is NaN
-        np.testing.assert_allclose(_mesh_values(ax), cells.to_numpy())
-        assert [t.get_text() for t in ax.get_xticklabels()] == ["1e-4", "1e-3", "5e-2"]
-        assert [t.get_text() for t in ax.get_yticklabels()] == ["50", "25", "7"]
-    norms = {id(c.norm) for ax in axes for c in ax.collections if isinstance(c, QuadMesh)}
-    assert len(norms) == 1 and isinstance(axes[0].collections[0].norm, LogNorm)
-    joint = axes[0]
-    hatched = [p for p in joint.patches if p.get_hatch() == pr.UNSTABLE_HATCH]
-    no_ok = [p for p in joint.patches if p.get_hatch() == pr.NO_OK_HATCH]
-    # row 0 is n_basis 50; columns are the widths 1e-4, 1e-3, 5e-2
-    assert [p.get_xy() for p in hatched] == [(2, 0)]
-    assert [p.get_xy() for p in no_ok] == [(1, 0)]
-    texts = [t.get_text() for t in joint.texts]
-    assert any(t.endswith("\n×2") for t in texts)
-    assert "×8" in texts  # 2 actions x 2 observed fractions x 2 samples, all not ok
-    assert not any(p.get_hatch() for ax in axes[1:] for p in ax.patches)
-    outlines = [p for p in joint.patches if p.get_label().startswith("thesis")]
-    assert sorted(p.get_xy() for p in outlines) == [(1, 1), (2, 2)]  # (25, 1e-3), (7, 0.05)
-    assert "10 of 288 predictions not ok" in fig.get_suptitle()
-    _saves(fig, tmp_path, "fig4_7")
-
-
-def test_basis_sweep_ignores_values_of_rows_that_are_not_ok(sweep):
-    # a non-ok row with a (bogus) value must not enter the mean
-    bogus = sweep.assign(value=sweep["value"].where(sweep["status"] == "ok", 1e6))
-    values = [_mesh_values(ax) for ax in _panels(pr.fig4_7_basis_sweep(bogus))]
-    reference = [_mesh_values(ax) for ax in _panels(pr.fig4_7_basis_sweep(sweep))]
-    np.testing.assert_allclose(values, reference)
-
-
-def test_basis_sweep_single_cell_and_space():
-    rows = _prediction_rows("basis_sweep", spaces=("joint",), actions=("A001",), observed=(4,))
-    axes = _panels(pr.fig4_7_basis_sweep(rows))
-    assert len(axes) == 1
-    assert _mesh_values(axes[0], (1, 1)) == pytest.approx(rows["value"].mean())
-
-
-# ---------------------------------------------------------------- figure 4.9
+pytestmark = pytest.mark.usefixtures("close_figures")
 
 
 def _diamonds(ax) -> list:
     return [line for line in ax.lines if line.get_marker() == "D"]
+
+
+def _diamond_values(ax) -> np.ndarray:
+    """The y values of the pointplot diamonds of an axis (the means over seeds)."""
+    ys = [ln.get_ydata() for ln in _diamonds(ax)]
+    return np.concatenate(ys) if ys else np.array([])
 
 
 def _vertical_segments(ax) -> set[tuple[float, float]]:
@@ -207,60 +48,101 @@ def _vertical_segments(ax) -> set[tuple[float, float]]:
     }
 
 
+# ---------------------------------------------------------------- figure 4.9
+
+
 def test_prediction_per_action_two_stage_mean(tmp_path):
-    rows = _prediction_rows(seeds=(0, 1))
+    table = prediction_table(seeds=(0, 1))
     # all joint-space predictions of A001 from 4 frames are not ok: no diamond there
-    rows.loc[rows.index[:3], ["status", "value"]] = ["nan", np.nan]
-    fig = pr.fig4_9_prediction(rows)
-    axes = _panels(fig)
+    table = spoil(table, table.index[:3], "nan")
+    fig = pr.fig4_9_prediction(selected(table))
+    axes = panels(fig)
     assert [ax.get_title().split("\n")[0] for ax in axes] == [
         "8 % observed (4 frames)", "60 % observed (30 frames)"
     ]  # fmt: skip
     assert "3 of" in axes[0].get_title() and "not ok" in axes[0].get_title()
-    ok = rows[rows["status"] == "ok"]
+    ok = table[table["status"] == "ok"]
     per_seed = ok.groupby(["observed", "space", "action", "seed"], dropna=False)["value"].mean()
     for ax, k in zip(axes, OBSERVED, strict=True):
         diamonds = _diamonds(ax)
         assert len(diamonds) == 3  # one per space, joint first
         for line, space in zip(diamonds, ["joint", "linear", "lstm_vae"], strict=True):
             seeds = per_seed[k][space]
-            expected = seeds.groupby("action").mean().reindex(sorted(ACTIONS))
+            expected = seeds.groupby("action").mean().reindex(["A001", "A007"])
             np.testing.assert_allclose(line.get_ydata(), expected.to_numpy())
         # fewer than 3 seeds: the interval is the seeds' min-max
         linear = per_seed[k]["linear"]["A001"]
         assert (round(linear.min(), 12), round(linear.max(), 12)) in _vertical_segments(ax)
         dots = sum(len(c.get_offsets()) for c in ax.collections if isinstance(c, PathCollection))
         assert dots == len(per_seed[k])  # one per space, action and seed with an ok prediction
-    assert [t.get_text() for t in axes[0].get_xticklabels()] == ["A001\ndrink water",
-                                                                  "A007\nthrow"]  # fmt: skip
-    _saves(fig, tmp_path, "fig4_9")
+        assert [t.get_text() for t in ax.get_xticklabels()] == ["A001\ndrink water",
+                                                                "A007\nthrow"]  # fmt: skip
+    # the fractions are stacked: one column
+    assert axes[0].get_position().x0 == pytest.approx(axes[1].get_position().x0)
+    assert axes[0].get_position().y0 > axes[1].get_position().y0
+    saves(fig, tmp_path, "fig4_9")
 
 
 def test_prediction_per_action_bootstrap_from_three_seeds_is_deterministic():
-    rows = _prediction_rows(seeds=(0, 1, 2, 3), spaces=("lstm",), actions=("A007",),
-                            observed=(30,))  # fmt: skip
-    segments = [_vertical_segments(_panels(pr.fig4_9_prediction(rows))[0]) for _ in range(2)]
+    table = prediction_table(seeds=(0, 1, 2, 3), spaces=("lstm",), actions=("A007",),
+                             observed=(30,))  # fmt: skip
+    rows = selected(table)
+    segments = [_vertical_segments(panels(pr.fig4_9_prediction(rows))[0]) for _ in range(2)]
     assert segments[0] == segments[1]
     ((low, high),) = segments[0]
-    seeds = rows.groupby("seed")["value"].mean()
+    seeds = table.groupby("seed")["value"].mean()
     assert seeds.min() <= low < seeds.mean() < high <= seeds.max()
-    assert pr._seed_interval([1.0, 3.0]) == (1.0, 3.0)
-    assert pr._seed_interval([2.0]) == (2.0, 2.0)
+    assert seed_interval([1.0, 3.0]) == (1.0, 3.0)
+    assert seed_interval([2.0]) == (2.0, 2.0)
 
 
 def test_prediction_per_action_log_scale_only_if_wide():
-    rows = _prediction_rows(spaces=("joint", "linear"))
-    assert _panels(pr.fig4_9_prediction(rows))[0].get_yscale() == "linear"
-    wide = rows.assign(value=rows["value"].where(rows["space"] == "joint", rows["value"] * 1e3))
-    assert all(ax.get_yscale() == "log" for ax in _panels(pr.fig4_9_prediction(wide)))
+    table = prediction_table(spaces=("joint", "linear"))
+    assert panels(pr.fig4_9_prediction(selected(table)))[0].get_yscale() == "linear"
+    wide = table.assign(value=table["value"].where(table["space"] == "joint",
+                                                   table["value"] * 1e3))  # fmt: skip
+    assert all(ax.get_yscale() == "log" for ax in panels(pr.fig4_9_prediction(selected(wide))))
 
 
-def test_prediction_per_action_ignores_other_methods():
-    rows = _prediction_rows(methods=("promp", "gru"))
-    promp = rows[rows["method"] == "promp"]
-    drawn = [ln.get_ydata() for ax in _panels(pr.fig4_9_prediction(rows)) for ln in _diamonds(ax)]
-    alone = [ln.get_ydata() for ax in _panels(pr.fig4_9_prediction(promp)) for ln in _diamonds(ax)]
-    np.testing.assert_allclose(drawn, alone)
+def test_prediction_per_action_is_legible_for_every_space_and_action():
+    table = prediction_table(spaces=SPACES, actions=tuple(ACTIONS), samples=1)
+    legible(pr.fig4_9_prediction(selected(table)))
+
+
+# ---------------------------------------------------------------- 4.10, 4.11, A.4-A.7
+
+
+def test_method_comparison_over_the_actions_and_per_action(tmp_path):
+    table = prediction_table(spaces=("lstm", "lstm_vae"), methods=METHODS)
+    rows = selected(table)
+    fig = pr.fig_method_comparison(rows, ["lstm", "lstm_vae"])
+    axes = panels(fig)
+    assert len(axes) == len(OBSERVED)
+    for ax, k in zip(axes, OBSERVED, strict=True):
+        part = table[table["observed"] == k]
+        expected = ok_mean(part, ["space", "method", "seed"]).groupby(["space", "method"]).mean()
+        np.testing.assert_allclose(np.sort(_diamond_values(ax)), np.sort(expected.to_numpy()))
+        assert [t.get_text() for t in ax.get_xticklabels()] == ["LSTM AE", "LSTM VAE"]
+    per_action = pr.fig_method_comparison(rows, ["lstm", "lstm_vae"], per_action=True)
+    axes = panels(per_action)
+    assert [ax.get_title().split(":")[0] for ax in axes] == ["LSTM AE"] * 2 + ["LSTM VAE"] * 2
+    lstm = table[(table["space"] == "lstm") & (table["observed"] == 30)]
+    expected = ok_mean(lstm, ["action", "method", "seed"]).groupby(["action", "method"]).mean()
+    np.testing.assert_allclose(np.sort(_diamond_values(axes[1])), np.sort(expected.to_numpy()))
+    saves(per_action, tmp_path, "figA_4")
+
+
+def test_method_comparison_refuses_rows_of_other_spaces():
+    rows = selected(prediction_table(spaces=("lstm", "linear"), methods=METHODS[:2]))
+    with pytest.raises(ValueError, match=r"rows of the spaces \['linear'\], not among"):
+        pr.fig_method_comparison(rows, ["lstm"])
+
+
+@pytest.mark.parametrize("per_action", [False, True])
+def test_method_comparison_is_legible_for_many_spaces_and_actions(per_action):
+    spaces = SPACES[1:] if not per_action else ("lstm", "lstm_vae")
+    table = prediction_table(spaces=spaces, methods=METHODS, actions=tuple(ACTIONS), samples=1)
+    legible(pr.fig_method_comparison(selected(table), spaces, per_action=per_action))
 
 
 # ---------------------------------------------------------------- figures 4.12, 4.13
@@ -269,47 +151,60 @@ def test_prediction_per_action_ignores_other_methods():
 @pytest.mark.parametrize("model", ["lstm_vae", "lstm_vae_linear"])
 def test_kl_prediction_one_line_per_action(model, tmp_path):
     factors = (0.0, 1e-6, 1e-4, 1e-2, 1.0)
-    rows = _prediction_rows("kl", spaces=("lstm_vae", "lstm_vae_linear"), kl_factors=factors)
-    fig = pr.fig_kl_prediction(rows, model)
-    axes = _panels(fig)
+    table = prediction_table("kl", spaces=(model,), kl_factors=factors)
+    fig = pr.fig_kl_prediction(selected(table), model)
+    axes = panels(fig)
     assert len(axes) == 2
-    ok = rows[rows["space"] == model]
-    per_seed = ok.groupby(["observed", "action", "kl_factor", "seed"])["value"].mean()
+    per_seed = table.groupby(["observed", "action", "kl_factor", "seed"])["value"].mean()
     for ax, k in zip(axes, OBSERVED, strict=True):
         lines = [ln for ln in ax.lines if ln.get_marker() == "o"]
-        assert len(lines) == len(ACTIONS)
-        for line, action in zip(lines, sorted(ACTIONS), strict=True):
+        assert len(lines) == 2  # one per action
+        for line, action in zip(lines, ["A001", "A007"], strict=True):
             expected = per_seed[k][action].groupby("kl_factor").mean()
             np.testing.assert_allclose(line.get_xdata(), expected.index)
             np.testing.assert_allclose(line.get_ydata(), expected.to_numpy())
         assert ax.get_xscale() == "symlog"
         assert ax.get_xlim()[0] < 0.0
         assert "$0$" in [t.get_text() for t in ax.get_xticklabels()]
-        assert any(np.allclose(ln.get_xdata(), 1e-6) for ln in ax.lines if ln.get_ls() == "--")
-    assert pr.space_label(model) in fig.get_suptitle()
-    _saves(fig, tmp_path, f"kl_{model}")
+        dashed = [ln for ln in ax.lines if ln.get_ls() == "--"]
+        assert len(dashed) == 1 and np.allclose(dashed[0].get_xdata(), 1e-6)
+    assert space_label(model) in fig.get_suptitle()
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert legend == ["A001 drink water", "A007 throw", "thesis choice $10^{-6}$"]
+    saves(fig, tmp_path, f"kl_{model}")
 
 
 def test_kl_prediction_single_seed_factor_and_fraction():
-    rows = _prediction_rows("kl", spaces=("lstm_vae",), seeds=(0,), kl_factors=(1e-6,),
-                            actions=("A001",), observed=(4,))  # fmt: skip
-    (ax,) = _panels(pr.fig_kl_prediction(rows, "lstm_vae"))
+    table = prediction_table("kl", spaces=("lstm_vae",), seeds=(0,), kl_factors=(1e-6,),
+                             actions=("A001",), observed=(4,))  # fmt: skip
+    (ax,) = panels(pr.fig_kl_prediction(selected(table), "lstm_vae"))
     (line,) = [ln for ln in ax.lines if ln.get_marker() == "o"]
-    assert line.get_ydata() == pytest.approx([rows["value"].mean()])
+    assert line.get_ydata() == pytest.approx([table["value"].mean()])
+
+
+def test_kl_prediction_refuses_rows_of_another_space():
+    rows = selected(prediction_table("kl", spaces=("lstm_vae",)))
+    with pytest.raises(ValueError, match="not 'lstm_vae_linear'"):
+        pr.fig_kl_prediction(rows, "lstm_vae_linear")
+
+
+def test_kl_prediction_is_legible_for_every_action():
+    table = prediction_table("kl", spaces=("lstm_vae",), actions=tuple(ACTIONS), samples=1,
+                             kl_factors=(0.0, 1e-6, 1e-4, 1e-2, 1.0))  # fmt: skip
+    legible(pr.fig_kl_prediction(selected(table), "lstm_vae"))
 
 
 # ---------------------------------------------------------------- MSE per predicted frame
 
 
 def test_prediction_horizon_lines_per_space(tmp_path):
-    rows = _prediction_rows(metric="mse_frame", samples=2)
-    diverged = (rows["space"] == "linear") & (rows["sample_id"].str.contains("R001"))
-    rows.loc[diverged, "status"] = "diverged"
-    rows.loc[diverged, "value"] = np.nan
-    fig = pr.fig_prediction_horizon(rows)
-    axes = _panels(fig)
+    table = prediction_table(metric="mse_frame", samples=2)
+    table = spoil(table, (table["space"] == "linear") & table["sample_id"].str.contains("R001"),
+                  "diverged")  # fmt: skip
+    fig = pr.fig_prediction_horizon(selected(table))
+    axes = panels(fig)
     assert len(axes) == 2
-    ok = rows[rows["status"] == "ok"].assign(horizon=lambda r: r["frame"] - r["observed"] + 1)
+    ok = table[table["status"] == "ok"].assign(horizon=lambda r: r["frame"] - r["observed"] + 1)
     for ax, k in zip(axes, OBSERVED, strict=True):
         lines = [ln for ln in ax.lines if len(ln.get_xdata()) == N_FRAMES - k]
         assert len(lines) == 3
@@ -325,14 +220,14 @@ def test_prediction_horizon_lines_per_space(tmp_path):
         assert "4 of 20 predictions not ok" in ax.get_title()
     legend = [t.get_text() for t in axes[-1].get_legend().get_texts()]
     assert legend == ["Joint space", "Linear AE", "LSTM VAE"]
-    _saves(fig, tmp_path, "horizon")
+    saves(fig, tmp_path, "horizon")
 
 
 def test_prediction_horizon_compares_the_methods_in_a_second_row():
-    rows = _prediction_rows(metric="mse_frame", spaces=("joint", "lstm"), seeds=(0,), samples=1,
-                            methods=("promp", "gru", "zero_velocity"), observed=(30,))  # fmt: skip
-    rows = rows[(rows["method"] == "promp") | (rows["space"] == "lstm")]  # baselines: lstm only
-    promp_row, methods_row = _panels(pr.fig_prediction_horizon(rows))
+    table = prediction_table(metric="mse_frame", spaces=("joint", "lstm"), seeds=(0,), samples=1,
+                             methods=("promp", "gru", "zero_velocity"), observed=(30,))  # fmt: skip
+    table = table[(table["method"] == "promp") | (table["space"] == "lstm")]  # baselines: lstm
+    promp_row, methods_row = panels(pr.fig_prediction_horizon(selected(table)))
     frames = N_FRAMES - 30
     per_space = [ln for ln in promp_row.lines if len(ln.get_xdata()) == frames]
     per_method = [ln for ln in methods_row.lines if len(ln.get_xdata()) == frames]
@@ -340,173 +235,135 @@ def test_prediction_horizon_compares_the_methods_in_a_second_row():
     assert "every method in LSTM AE" in methods_row.get_title()
     legend = [t.get_text() for t in methods_row.get_legend().get_texts()]
     assert {"ProMP", "GRU", "zero velocity"} <= set(legend)
-    lstm_promp = rows[(rows["space"] == "lstm") & (rows["method"] == "promp")]
-    expected = _ok_mean(lstm_promp.assign(h=lstm_promp["frame"] - 30 + 1), ["h"])
-    promp_line = per_method[[t.get_text() for t in methods_row.get_legend().get_texts()]
-                            .index("ProMP")]  # fmt: skip
+    lstm_promp = table[(table["space"] == "lstm") & (table["method"] == "promp")]
+    expected = ok_mean(lstm_promp.assign(h=lstm_promp["frame"] - 30 + 1), ["h"])
+    promp_line = per_method[legend.index("ProMP")]
     np.testing.assert_allclose(promp_line.get_ydata(), expected.to_numpy())
 
 
-# ---------------------------------------------------------------- figure 4.8
+def test_prediction_horizon_is_legible_for_every_space_and_method():
+    table = prediction_table(metric="mse_frame", spaces=SPACES, methods=METHODS, seeds=(0,),
+                             samples=1)  # fmt: skip
+    legible(pr.fig_prediction_horizon(selected(table)))
 
 
-def test_timing_bars_references_and_log_scale(tmp_path):
-    timing = _timing_rows()
-    references = {"thesis: joint space": 5.0, "thesis: AE-ProMP": 0.1}
-    fig = pr.fig4_8_timing(timing, references)
-    axes = _panels(fig)
-    assert [ax.get_title() for ax in axes] == ["4 observed frames", "30 observed frames"]
-    for ax, k in zip(axes, OBSERVED, strict=True):
-        assert ax.get_yscale() == "log"
-        labels = [t.get_text() for t in ax.get_xticklabels()]
-        assert labels == ["Joint space", "Linear AE", "LSTM AE"]
-        heights = sorted(p.get_height() for p in ax.patches if isinstance(p, Rectangle))
-        expected = sorted(timing.loc[timing["observed"] == k, "seconds"])
-        np.testing.assert_allclose(heights, expected)
-        levels = {ln.get_ydata()[0] for ln in ax.lines if ln.get_ls() != "-"}
-        assert levels == {5.0, 0.1}
-        assert any(t.get_text().endswith(" ms") for t in ax.texts)
-    _saves(fig, tmp_path, "fig4_8")
+# ---------------------------------------------------------------- calibration
 
 
-def test_timing_without_references_and_one_mode():
-    timing = _timing_rows()
-    single = timing[(timing["mode"] == "single") & (timing["observed"] == 4)]
-    (ax,) = _panels(pr.fig4_8_timing(single))
-    bars = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_height() > 0]
-    assert len(bars) == 4  # three ProMP bars and the reference
-    with pytest.raises(ValueError, match="several timing rows"):
-        pr.fig4_8_timing(pd.concat([single, single]))
-    with pytest.raises(ValueError, match="lacks column"):
-        pr.fig4_8_timing(single.drop(columns="threads"))
+def _calibration_table(spaces=("joint", "lstm_vae"), **kwargs) -> pd.DataFrame:
+    return pd.concat([
+        prediction_table(spaces=spaces, metric=metric, estimate="predictive", **kwargs)
+        for metric in ("coverage_50", "coverage_95", "nll")
+    ], ignore_index=True)  # fmt: skip
+
+
+def test_calibration_panels_with_nominal_lines(tmp_path):
+    table = _calibration_table()
+    axes = panels(pr.fig_calibration(selected(table)))
+    assert [ax.get_title() for ax in axes] == [pr.CALIBRATION_LABELS[m] for m in
+                                               ("coverage_50", "coverage_95", "nll")]  # fmt: skip
+    # spaces on y, the nominal coverage a dashed vertical line
+    assert [t.get_text() for t in axes[0].get_yticklabels()] == ["Joint space", "LSTM VAE"]
+    nominal = [{ln.get_xdata()[0] for ln in ax.lines if ln.get_ls() == "--"} for ax in axes]
+    assert nominal == [{0.5}, {0.95}, set()]
+    nll = table[table["metric"] == "nll"].assign(seed=lambda r: r["seed"].fillna(-1))
+    expected = ok_mean(nll, ["space", "observed", "seed"]).groupby(["space", "observed"]).mean()
+    means = np.concatenate([ln.get_xdata() for ln in _diamonds(axes[2])])
+    np.testing.assert_allclose(np.sort(means), np.sort(expected.to_numpy()))
+    saves(axes[0].figure, tmp_path, "calibration")
+
+
+def test_calibration_is_legible_for_every_space():
+    legible(pr.fig_calibration(selected(_calibration_table(SPACES, samples=1))))
 
 
 # ---------------------------------------------------------------- figures 4.14-4.17
 
 
-def test_prediction_strips(tmp_path):
-    rows = _picture_rows(observed=4)
-    fig = pr.prediction_strips_figure(rows, n_poses=8)
-    axes = fig.axes
-    assert len(axes) == 3
-    assert axes[0].get_title(loc="left") == "ground truth"
-    assert axes[1].get_title(loc="left") == "joint-space ProMP: MSE 0.0123 m², 5.2 s"
-    assert axes[2].get_title(loc="left") == "Linear AE: MSE 0.0456 m², 104 ms"
-    frames = pr._pose_frames(N_FRAMES, 4, 8)
-    assert frames == [0, 3, 4, 7, 14, 21, 28, 35, 42, 49]
-    grey = to_rgba(pr.OBSERVED_COLOR)
-    for ax in axes:
-        poses = [c for c in ax.collections if isinstance(c, LineCollection)]
-        assert len(poses) == len(frames)
-        observed = [tuple(c.get_colors()[0]) == grey for c in poses]
-        assert observed == [t < 4 for t in frames]
-        (start,) = [ln for ln in ax.lines if ln.get_ls() == "--"]
-        assert start.get_xdata()[0] == pytest.approx(1.5 * 0.6)  # between t=3 and t=4
-    # the first pose of the ground truth is its frame-0 skeleton, front view (x, y)
-    first = rows[(rows["order"] == 0) & (rows["frame"] == 0)][COORD_COLUMNS].to_numpy()
-    pose = first.reshape(25, 3)[:, :2]
-    segments = next(c for c in axes[0].collections if isinstance(c, LineCollection))
-    np.testing.assert_allclose(segments.get_segments(), [pose[[a, b]] for a, b in BONES])
-    assert "A007 throw" in fig.get_suptitle() and "4 of 50" in fig.get_suptitle()
-    _saves(fig, tmp_path, "fig4_16")
+def test_picture_strips():
+    rows = picture_table(observed=4)
+    strips = pr.picture_strips(rows.sample(frac=1, random_state=0))  # any row order
+    assert [s.title for s in strips] == [
+        "ground truth", "joint-space ProMP: MSE 0.0123 m², 5.2 s",
+        "Linear AE: MSE 0.0456 m², 104 ms",
+    ]  # fmt: skip
+    assert [s.observed for s in strips] == [4, 4, 4]
+    assert to_rgba(strips[0].color) == to_rgba(GROUND_TRUTH_COLOR)
+    colours = {to_rgba(s.color) for s in strips[1:]}
+    assert len(colours) == 2 and to_rgba(GROUND_TRUTH_COLOR) not in colours
+    truth = rows[rows["order"] == 0].sort_values("frame")[COORD_COLUMNS].to_numpy()
+    np.testing.assert_allclose(strips[0].joints, truth.reshape(N_FRAMES, 25, 3))
+    assert pr.PICTURE_POSES == 8
 
 
-def test_prediction_strips_reject_bad_rows():
-    rows = _picture_rows()
+def test_picture_strips_reject_bad_rows():
+    rows = picture_table()
     with pytest.raises(ValueError, match="one figure"):
-        pr.prediction_strips_figure(pd.concat([rows, _picture_rows("fig4_17")]))
+        pr.picture_strips(pd.concat([rows, picture_table("fig4_17")]))
     with pytest.raises(ValueError, match="frames 0..T-1"):
-        pr.prediction_strips_figure(rows[rows["frame"] != 10])
+        pr.picture_strips(rows[rows["frame"] != 10])
+    with pytest.raises(ValueError, match="several observed counts"):
+        pr.picture_strips(rows.assign(observed=np.where(rows["frame"] == 0, 5, 4)))
     with pytest.raises(ValueError, match="lacks column"):
-        pr.prediction_strips_figure(rows.drop(columns="mse"))
+        pr.picture_strips(rows.drop(columns="mse"))
 
 
 # ---------------------------------------------------------------- errors and robustness
 
 
-def test_missing_rows_raise_naming_what_is_missing():
-    main = _prediction_rows()
-    with pytest.raises(ValueError, match="experiment 'basis_sweep'"):
-        pr.fig4_7_basis_sweep(main)
-    with pytest.raises(ValueError, match=r"metric 'mse_frame' among the rows with experiment"):
-        pr.fig_prediction_horizon(main)
-    with pytest.raises(ValueError, match="experiment 'kl'"):
-        pr.fig_kl_prediction(main, "lstm_vae")
-    kl = _prediction_rows("kl", spaces=("lstm_vae",))
-    with pytest.raises(ValueError, match=r"space 'lstm_vae_linear'.*present: \['lstm_vae'\]"):
-        pr.fig_kl_prediction(kl, "lstm_vae_linear")
-    with pytest.raises(ValueError, match="estimate 'sample'"):
-        pr.fig4_9_prediction(main, estimate="sample")
-    with pytest.raises(ValueError, match="lacks column"):
-        pr.fig4_9_prediction(main.drop(columns="status"))
-    broken = main.assign(status="failed: LinAlgError", value=np.nan)
+def test_the_rows_are_checked():
+    main = prediction_table()
+    rows = selected(main)
+    with pytest.raises(ValueError, match="lacks column.*'status'"):
+        pr.fig4_9_prediction(rows.drop(columns="status"))
+    with pytest.raises(ValueError, match="lack the column 'ok'.*prediction_rows"):
+        pr.fig4_9_prediction(main)
+    with pytest.raises(ValueError, match="no prediction rows to draw"):
+        pr.fig4_9_prediction(rows.iloc[:0])
+    broken = selected(main.assign(status="failed: LinAlgError", value=np.nan))
     with pytest.raises(ValueError, match="none of the selected predictions is ok"):
         pr.fig4_9_prediction(broken)
+    # a row with status ok but no value is not ok either
+    with pytest.raises(ValueError, match="none of the selected predictions is ok"):
+        pr.fig4_9_prediction(selected(main.assign(value=np.inf)))
+
+
+def test_rows_of_several_selections_are_refused():
+    mixed = selected(prediction_table(methods=("promp", "gru")))
+    with pytest.raises(ValueError, match=r"several values of 'method' \(\['gru', 'promp'\]\)"):
+        pr.fig4_9_prediction(mixed)
+    both = selected(pd.concat([prediction_table(), prediction_table(estimate="sample")]))
+    with pytest.raises(ValueError, match="several values of 'estimate'"):
+        pr.fig_method_comparison(both, ["joint", "linear", "lstm_vae"])
 
 
 def test_mixed_settings_raise():
-    main = _prediction_rows()
-    other = _prediction_rows(bases=(("gaussian", 7, 0.05),))
+    main = prediction_table()
+    other = prediction_table(bases=(("gaussian", 7, 0.05),))
     with pytest.raises(ValueError, match=r"\['n_basis', 'width'\]"):
-        pr.fig4_9_prediction(pd.concat([main, other]))
+        pr.fig4_9_prediction(selected(pd.concat([main, other])))
+
+
+def test_not_ok_text_counts_predictions_not_rows():
+    table = prediction_table(metric="mse_frame", spaces=("joint",), observed=(30,), samples=2,
+                             actions=("A001",))  # fmt: skip
+    assert pr.not_ok_text(selected(table)) == ""
+    one = table.index[(table["sample_id"] == table["sample_id"].iloc[0]) & (table["frame"] > 40)]
+    assert pr.not_ok_text(selected(spoil(table, one, "nan"))) == "1 of 2 predictions not ok"
 
 
 @pytest.mark.parametrize(
     ("func", "experiment", "metric"),
     [
-        (pr.fig4_7_basis_sweep, "basis_sweep", "mse"),
         (pr.fig4_9_prediction, "main", "mse"),
         (lambda rows: pr.fig_kl_prediction(rows, "lstm_vae"), "kl", "mse"),
         (pr.fig_prediction_horizon, "main", "mse_frame"),
+        (lambda rows: pr.fig_method_comparison(rows, ["lstm_vae"]), "main", "mse"),
     ],
 )
 def test_single_seed_action_and_fraction_draw(func, experiment, metric, tmp_path):
-    rows = _prediction_rows(experiment, spaces=("lstm_vae",), seeds=(0,), actions=("A007",),
-                            observed=(30,), samples=1, metric=metric)  # fmt: skip
-    fig = func(rows)
-    assert len(_panels(fig)) == 1
-    _saves(fig, tmp_path, experiment)
-
-
-# ---------------------------------------------------------------- 4.10, 4.11, A.4-A.7, calibration
-
-
-def _diamond_values(ax) -> np.ndarray:
-    """The y values of the pointplot diamonds of an axis (the means over seeds)."""
-    ys = [ln.get_ydata() for ln in ax.lines if ln.get_marker() == "D"]
-    return np.concatenate(ys) if ys else np.array([])
-
-
-def test_method_comparison_over_the_actions_and_per_action(tmp_path):
-    methods = ("promp", "lstm3lr", "gru", "zero_velocity", "constant_velocity")
-    rows = _prediction_rows(spaces=("lstm", "lstm_vae", "linear"), methods=methods)
-    fig = pr.fig_method_comparison(rows, ["lstm", "lstm_vae"])
-    axes = _panels(fig)
-    assert len(axes) == len(OBSERVED)
-    chosen = rows[rows["space"].isin(["lstm", "lstm_vae"])]
-    for ax, k in zip(axes, OBSERVED, strict=True):
-        part = chosen[chosen["observed"] == k]
-        expected = _ok_mean(part, ["space", "method", "seed"]).groupby(["space", "method"]).mean()
-        np.testing.assert_allclose(np.sort(_diamond_values(ax)), np.sort(expected.to_numpy()))
-        assert [t.get_text() for t in ax.get_xticklabels()] == ["LSTM AE", "LSTM VAE"]
-    per_action = pr.fig_method_comparison(rows, ["lstm", "lstm_vae"], per_action=True)
-    assert len(_panels(per_action)) == 2 * len(OBSERVED)
-    _saves(per_action, tmp_path, "figA_4")
-    with pytest.raises(ValueError, match="no main mse rows of the spaces"):
-        pr.fig_method_comparison(rows, ["rnn"])
-
-
-def test_calibration_panels_with_nominal_lines(tmp_path):
-    rows = pd.concat([
-        _prediction_rows(spaces=("joint", "lstm_vae"), metric=metric).assign(estimate="predictive")
-        for metric in ("coverage_50", "coverage_95", "nll")
-    ], ignore_index=True)  # fmt: skip
-    axes = _panels(pr.fig_calibration(rows))
-    assert [ax.get_title() for ax in axes] == [pr.CALIBRATION_LABELS[m] for m in
-                                               ("coverage_50", "coverage_95", "nll")]  # fmt: skip
-    nominal = [{ln.get_ydata()[0] for ln in ax.lines if ln.get_ls() == "--"} for ax in axes]
-    assert nominal == [{0.5}, {0.95}, set()]
-    nll = rows[rows["metric"] == "nll"].assign(seed=lambda r: r["seed"].fillna(-1))
-    expected = _ok_mean(nll, ["space", "observed", "seed"]).groupby(["space", "observed"]).mean()
-    np.testing.assert_allclose(np.sort(_diamond_values(axes[2])), np.sort(expected.to_numpy()))
-    _saves(axes[0].figure, tmp_path, "calibration")
+    table = prediction_table(experiment, spaces=("lstm_vae",), seeds=(0,), actions=("A007",),
+                             observed=(30,), samples=1, metric=metric)  # fmt: skip
+    fig = func(selected(table))
+    assert len(panels(fig)) == 1
+    saves(fig, tmp_path, experiment)

@@ -1,26 +1,21 @@
-"""Tests of aepromp.realism, the Kinect v2 realism statistics, and of their figure."""
+"""Tests of aepromp.realism, the Kinect v2 realism statistics (their figure:
+tests/test_plots_realism.py)."""
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
-from matplotlib.figure import Figure
 
 from aepromp import realism, synthetic
+from aepromp.frames import bodies_by_sample
 from aepromp.ntu import SampleName
-from aepromp.plots.realism import data_realism_figure
 from aepromp.skeleton import BONES, INFERRED, JOINT, N_JOINTS, NOT_TRACKED, TRACKED
-from aepromp.tables import bodies_by_sample, frames_table
-from skeletons import SEATED, STANDING, pose
+from conftest import SEATED, STANDING, pose
+from realism_helpers import CONFIG, REFERENCE, SYNTHETIC, default_samples, generated, realism_inputs
 
-CONFIG = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
-REFERENCE = CONFIG["realism"]["reference"]
-SYNTHETIC = CONFIG["synthetic"]
 FPS = 30.0
 
 
@@ -42,26 +37,6 @@ def chi3_median() -> float:
         cdf = math.erf(x / math.sqrt(2)) - math.sqrt(2 / math.pi) * x * math.exp(-(x**2) / 2)
         low, high = (x, high) if cdf < 0.5 else (low, x)
     return low
-
-
-def default_samples(per_action: int) -> list[SampleName]:
-    """``per_action`` sample names per action of the default synthetic set, each with another
-    performer and spread over the cameras and replications."""
-    names = []
-    for k in range(per_action):
-        for j, action in enumerate(CONFIG["data"]["actions"]):
-            performer = 1 + (3 * k + 8 * j) % SYNTHETIC["n_performers"]
-            camera = SYNTHETIC["cameras"][(k + j) % len(SYNTHETIC["cameras"])]
-            replication = 1 + k % SYNTHETIC["n_replications"]
-            setup = synthetic.setup_of(performer)
-            names.append(SampleName(setup, camera, performer, replication, int(action[1:])))
-    return names
-
-
-def generated(name: SampleName):
-    """The main body and the manifest row of a fault-free sample of the default set."""
-    skeleton_file, row = synthetic.generate_sample(name, seed=SYNTHETIC["seed"], fault_rate=0.0)
-    return skeleton_file.bodies[0], row
 
 
 # ---------------------------------------------------------------- statistics
@@ -190,28 +165,13 @@ def test_the_default_synthetic_set_is_as_noisy_as_a_kinect() -> None:
     assert not outside, f"per-action medians outside {REFERENCE}: {outside}"
 
 
-# ---------------------------------------------------------------- table and figure
+# ---------------------------------------------------------------- table
 
 
 @pytest.fixture(scope="module")
 def table_inputs() -> tuple[pd.DataFrame, pd.DataFrame, dict[str, bool]]:
     """A frames table of 10 main bodies (at least one sitting) and their samples table."""
-    names = default_samples(2) + [
-        SampleName(synthetic.setup_of(p), 2, p, 1, 23) for p in range(1, 41)
-    ]
-    parts, samples, sitting = [], [], {}
-    for name in names:
-        body, row = generated(name)
-        if len(parts) >= 8 and not row["sitting"]:
-            continue
-        parts.append(frames_table(str(name), [body]))
-        samples.append({"sample_id": str(name), "action": name.action_id, "source": "synthetic"})
-        sitting[str(name)] = row["sitting"]
-        if len(parts) == 10:
-            break
-    assert any(sitting.values())
-    kept = pd.concat(parts, ignore_index=True).sample(frac=1.0, random_state=0)
-    return kept, pd.DataFrame(samples), sitting
+    return realism_inputs()
 
 
 def test_realism_table_is_tidy_and_leaves_out_undefined_heights(table_inputs) -> None:
@@ -255,15 +215,3 @@ def test_realism_table_checks_its_inputs(table_inputs) -> None:
     second_body = kept[kept["sample_id"] == samples["sample_id"].iloc[0]].assign(body_id=1)
     with pytest.raises(ValueError, match="several bodies"):
         realism.realism_table(pd.concat([kept, second_body]), samples, REFERENCE)
-
-
-def test_data_realism_figure_has_a_panel_and_a_band_per_metric(table_inputs) -> None:
-    kept, samples, _ = table_inputs
-    fig = data_realism_figure(realism.realism_table(kept, samples, REFERENCE))
-    assert isinstance(fig, Figure)
-    panels = [ax for ax in fig.axes if ax.get_visible() and ax.axison]
-    assert len(panels) == len(realism.METRICS)
-    for ax in panels:
-        assert ax.patches, "the reference band"
-        assert ax.get_xticklabels()[0].get_text().startswith("A0")
-    assert "synthetic (10 samples)" in fig.get_suptitle()

@@ -15,6 +15,7 @@ from aepromp.preprocess import AlignTrimConfig, smoothed_speed
 from aepromp.skeleton import BONES, JOINT, JOINT_NAMES, NOT_TRACKED, TRACKED
 from aepromp.synthetic import sensor
 from aepromp.synthetic.performers import HEIGHT_RANGE
+from aepromp.tables import MANIFEST
 
 SEED = 11
 ACTION_IDS = list(THESIS_ACTIONS)
@@ -258,7 +259,7 @@ def test_idle_lead_in_is_still_and_the_action_onset_is_fast() -> None:
 def test_files_read_back_with_the_manifest(dataset: tuple[Path, pd.DataFrame]) -> None:
     out, manifest = dataset
     assert len(manifest) == 3 * 2 * 5
-    assert list(manifest.columns) == list(synthetic.MANIFEST_DTYPES)
+    assert list(manifest.columns) == list(MANIFEST.columns)
     pd.testing.assert_frame_equal(pd.read_parquet(out / synthetic.MANIFEST), manifest)
     assert sorted(p.stem for p in out.glob("*.skeleton")) == sorted(manifest["sample_id"])
     assert (manifest["setup"] == 1 + (manifest["performer"] - 1) % 17).all()

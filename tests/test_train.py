@@ -1,17 +1,36 @@
-"""The training loop and the evaluation metrics of the autoencoders (section 4.3)."""
+"""Training (:mod:`aepromp.train`): the loop and the evaluation metrics of the autoencoders
+(section 4.3), the learned prediction baselines and the action classifier."""
 
 from __future__ import annotations
 
 import logging
+import time
 
 import numpy as np
 import pandas as pd
 import pytest
 import torch
 
-from aepromp.models import AEConfig, Autoencoder, build_autoencoder, load_model, save_model
+from aepromp.models.autoencoders import (
+    AEConfig,
+    Autoencoder,
+    build_autoencoder,
+    load_model,
+    save_model,
+)
+from aepromp.models.baselines import BaselineConfig
+from aepromp.models.classifier import ClassifierConfig, predicted_labels
 from aepromp.skeleton import JOINT_NAMES
-from aepromp.train import HISTORY_COLUMNS, TrainConfig, evaluate, train_autoencoder
+from aepromp.train import (
+    HISTORY_COLUMNS,
+    TrainConfig,
+    evaluate,
+    train_autoencoder,
+    train_baseline,
+    train_classifier,
+)
+from model_helpers import ACTIONS
+from model_helpers import SMALL as CLASSIFIER_SMALL
 
 T = 20
 SMALL = {"latent": 4, "hidden": 16}
@@ -189,8 +208,8 @@ def test_numpy_scalars_are_accepted(data, tmp_path) -> None:
     train_cfg = TrainConfig(epochs=np.int64(1), batch_size=np.int64(4), seq_len=np.int64(T))
     assert type(model_cfg.latent) is int and type(train_cfg.epochs) is int
     result = train_autoencoder(model_cfg, train_cfg, train, test, progress=False)
-    save_model(result.model, tmp_path)
-    assert load_model(tmp_path).config == AEConfig("lstm", **SMALL)
+    save_model(result.model, tmp_path / "model.pt")
+    assert load_model(tmp_path / "model.pt").config == AEConfig("lstm", **SMALL)
 
 
 @pytest.mark.parametrize(
@@ -210,6 +229,122 @@ def test_invalid_inputs_raise(which: str, field: str, data) -> None:
         train_autoencoder(AEConfig("linear", **SMALL), cfg, train, test, progress=False)
 
 
-def test_unknown_model_raises() -> None:
-    with pytest.raises(ValueError, match="model"):
-        AEConfig("transformer")
+# ---------------------------------------------------------------- the learned baselines
+
+
+def test_baseline_training_is_deterministic_for_a_seed_and_learns() -> None:
+    t = np.linspace(0, 2 * np.pi, 20)
+    phases = np.random.default_rng(7).uniform(0, 2 * np.pi, size=(24, 1))
+    latent = np.stack([np.sin(t + phases), np.cos(t + phases)], axis=-1).astype(np.float32)
+    config = BaselineConfig("lstm3lr", latent=2, hidden=16, layers=3)
+    settings = TrainConfig(epochs=30, lr=0.01, batch_size=8, seq_len=20, seed=3)
+    first, again = (train_baseline(config, settings, latent, progress=False) for _ in range(2))
+    for a, b in zip(first.model.state_dict().values(), again.model.state_dict().values(),
+                    strict=True):  # fmt: skip
+        assert torch.equal(a, b)
+    pd.testing.assert_frame_equal(first.history.drop(columns="seconds"),
+                                  again.history.drop(columns="seconds"))  # fmt: skip
+    history = first.history["train_mse"]
+    assert history.iloc[-1] < 0.2 * history.iloc[0]
+    other = train_baseline(
+        config, TrainConfig(epochs=1, seed=4, seq_len=20), latent, progress=False
+    )
+    assert not torch.equal(next(iter(other.model.state_dict().values())),
+                           next(iter(first.model.state_dict().values())))  # fmt: skip
+
+
+# ---------------------------------------------------------------- the action classifier
+
+
+@pytest.fixture
+def one_thread():
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)
+
+
+def sinusoids(per_class: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Class k: sinusoids of frequency k + 1 (random phase, amplitude 1) on the first 6
+    coordinates; noise (sd 0.1) on all 75."""
+    rng = np.random.default_rng(seed)
+    labels = np.repeat(np.arange(len(ACTIONS)), per_class)
+    phase = rng.uniform(0, 2 * np.pi, (len(labels), 1, 1))
+    t = np.arange(T)[None, :, None] / T
+    x = 0.1 * rng.standard_normal((len(labels), T, 75))
+    x[:, :, :6] += np.sin(2 * np.pi * (labels[:, None, None] + 1) * t + phase)
+    return x.astype(np.float32), labels
+
+
+@pytest.fixture(scope="module")
+def labelled() -> tuple[np.ndarray, np.ndarray]:
+    return sinusoids(per_class=20, seed=0)
+
+
+def fit_classifier(data, seed: int = 0, epochs: int = 3):
+    x, y = data
+    cfg = TrainConfig(epochs=epochs, lr=1e-2, batch_size=10, seed=seed, threads=1)
+    return train_classifier(ClassifierConfig(ACTIONS, **CLASSIFIER_SMALL), cfg, x, y,
+                            progress=False)  # fmt: skip
+
+
+def with_nan(x: np.ndarray) -> np.ndarray:
+    x = x.copy()
+    x[3, 4, 5] = np.nan
+    return x
+
+
+@pytest.mark.usefixtures("one_thread")
+def test_classifier_same_seed_same_result_different_seed_different(labelled, caplog) -> None:
+    with caplog.at_level(logging.INFO, logger="aepromp.train"):
+        runs = [fit_classifier(labelled, seed=seed) for seed in (0, 0, 1)]
+    assert sum("train_accuracy" in r.getMessage() for r in caplog.records) == 9
+    history = runs[0].history
+    assert list(history.columns) == ["epoch", "train_loss", "train_accuracy", "seconds"]
+    assert history["epoch"].tolist() == [1, 2, 3]
+    assert history["train_accuracy"].between(0, 1).all()
+    assert runs[0].history["train_loss"].tolist() == runs[1].history["train_loss"].tolist()
+    same = zip(*(run.model.state_dict().values() for run in runs[:2]), strict=True)
+    assert all(torch.equal(u, v) for u, v in same)
+    assert runs[0].history["train_loss"].tolist() != runs[2].history["train_loss"].tolist()
+    first, other = runs[0].model.state_dict(), runs[2].model.state_dict()
+    assert not torch.equal(first["embed.weight"], other["embed.weight"])
+    metrics = runs[0].metrics
+    assert metrics["metric"].tolist() == ["train_accuracy", "seconds"]
+    assert metrics["frame"].isna().all() and metrics["joint"].isna().all()
+    x, y = labelled
+    accuracy = np.mean(predicted_labels(runs[0].model, x) == y)
+    assert metrics["value"].iloc[0] == pytest.approx(accuracy)
+    assert metrics["value"].iloc[1] == pytest.approx(runs[0].seconds)
+    assert not runs[0].model.training
+
+
+@pytest.mark.usefixtures("one_thread")
+def test_the_classifier_learns_a_tiny_problem_well_above_chance(labelled) -> None:
+    tic = time.perf_counter()
+    result = fit_classifier(labelled, epochs=25)
+    seconds = time.perf_counter() - tic
+    test_x, test_y = sinusoids(per_class=10, seed=1)
+    accuracy = np.mean(predicted_labels(result.model, test_x) == test_y)
+    assert accuracy >= 0.8, accuracy  # chance: 1/3
+    assert result.history["train_loss"].iloc[-1] < 0.5 * result.history["train_loss"].iloc[0]
+    assert seconds < 30, seconds
+
+
+@pytest.mark.usefixtures("one_thread")
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda x, y: (x, y[:-1]), r"labels must be an \(60,\) array, one per trajectory"),
+        (lambda x, y: (x, y[:, None]), r"labels must be an \(60,\) array"),
+        (lambda x, y: (x, np.where(y == 2, 3, y)), r"labels must lie in \[0, 3\), got .* \[0, 3\]"),
+        (lambda x, y: (x, y - 1), r"labels must lie in \[0, 3\)"),
+        (lambda x, y: (x, y.astype(float)), "labels must be integer class indices"),
+        (lambda x, y: (x[..., :74], y), r"trajectories must be an \(N, T, 75\) array"),
+        (lambda x, y: (x[0], y), r"trajectories must be an \(N, T, 75\) array"),
+        (lambda x, y: (with_nan(x), y), "trajectories must be finite"),
+    ],
+)
+def test_bad_classifier_input_raises(labelled, change, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        fit_classifier(change(*labelled), epochs=1)

@@ -49,7 +49,7 @@ def validate_config(config: dict[str, Any], schema: Mapping[str, Any]) -> dict[s
     Raises :class:`ConfigError` listing every violation, one per line, each with its key.
     Also checks what a schema cannot: the real-data directory must exist, the synthetic
     source can only generate the actions it has scripts for, and ``figures.actions``
-    names single-action figures of the registry (:mod:`aepromp.figures`).
+    names single-action figures of the registry (:mod:`aepromp.figures.registry`).
     """
     _fill_defaults(config, schema)
     validator = jsonschema.Draft202012Validator(schema)
@@ -158,7 +158,7 @@ def _check_synthetic_actions(config: Mapping[str, Any]) -> list[str]:
 
 
 def _check_figure_actions(config: Mapping[str, Any]) -> list[str]:
-    from .figures import FIGURES
+    from .figures.registry import FIGURES
 
     allowed = sorted(key for key, spec in FIGURES.items() if spec.single_action)
     unknown = sorted(set(config.get("figures", {}).get("actions", {})) - set(allowed))

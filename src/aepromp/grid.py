@@ -16,14 +16,15 @@ from typing import Any
 
 import pandas as pd
 
+from .names import model_label, number_text
+from .tables import AE_RUNS, RUN_COLUMNS
+
 #: The parameters that identify a training run, in the order of the run directories.
-RUN_PARAMS = (
-    "model", "latent", "hidden", "batch_size", "seq_len", "kl_factor", "init_state", "seed",
-)  # fmt: skip
-RUN_DTYPES = {
-    "model": "string", "latent": "int64", "hidden": "int64", "batch_size": "int64",
-    "seq_len": "int64", "kl_factor": "float64", "init_state": "string", "seed": "int64",
-}  # fmt: skip
+RUN_PARAMS: tuple[str, ...] = tuple(RUN_COLUMNS)
+#: Their dtypes in the table of runs (``ae_runs.parquet``).
+RUN_DTYPES: dict[str, str] = {name: AE_RUNS.columns[name] for name in RUN_PARAMS}
+#: The settings of a run besides its model and seed (what an experiment varies).
+RUN_SETTINGS: tuple[str, ...] = tuple(p for p in RUN_PARAMS if p not in ("model", "seed"))
 
 
 def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
@@ -53,8 +54,7 @@ def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
         grid["models"], ("zeros", "learned"), cfg["seeds"]
     ):
         add("init_state", model=model, init_state=init, seed=run_seed)
-    table = pd.DataFrame(rows, columns=["experiment", *RUN_PARAMS])
-    return table.astype(RUN_DTYPES).astype({"experiment": "string"})
+    return AE_RUNS.conform(pd.DataFrame(rows, columns=list(AE_RUNS.columns)))
 
 
 def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
@@ -87,3 +87,42 @@ def experiment_rows(grid: pd.DataFrame, runs: pd.DataFrame, experiment: str) -> 
         present = sorted(runs["experiment"].dropna().unique())
         raise ValueError(f"no runs of experiment {experiment!r} in ae_runs (present: {present})")
     return grid.merge(wanted.drop_duplicates(), on=list(RUN_PARAMS))
+
+
+def typed_run(run: Mapping[str, Any]) -> dict[str, Any]:
+    """The run parameters ``run`` (e.g. the strings of a Snakemake wildcard) as the Python
+    values of their :data:`RUN_DTYPES`."""
+    return pd.DataFrame([dict(run)]).astype(RUN_DTYPES).iloc[0].to_dict()
+
+
+def picture_runs(
+    variants: Sequence[str], config: Mapping[str, Any]
+) -> list[tuple[str, dict[str, Any] | None]]:
+    """``(label, run)`` of every strip of a prediction picture (thesis figures 4.14-4.17)
+    with ``variants``: ``"joint"`` (run None: the joint space), a model id (the main setting
+    at ``prediction.pictures.seed``) or ``"<model>@kl"`` (that model at each of
+    ``prediction.pictures.kl_factors``; the KL runs are the grid seed's)."""
+    ae, pictures = config["autoencoders"], config["prediction"]["pictures"]
+    strips: list[tuple[str, dict[str, Any] | None]] = []
+    for variant in variants:
+        model, _, kl = variant.partition("@")
+        if model == "joint":
+            strips.append(("joint-space ProMP", None))
+        elif kl:
+            strips += [
+                (f"{model_label(model)}, KL {number_text(float(f))}",
+                 {**ae["main"], "model": model, "kl_factor": float(f), "seed": ae["grid_seed"]})
+                for f in pictures["kl_factors"]
+            ]  # fmt: skip
+        else:
+            strips.append((model_label(model), {**ae["main"], "model": model,
+                                                "seed": pictures["seed"]}))  # fmt: skip
+    return strips
+
+
+def generator_keys(models: Sequence[str], baseline_models: Sequence[str]) -> list[tuple[str, str]]:
+    """``(model, space)`` of every generator of the pipeline (the ``generation`` table's
+    keys): real motion, the joint-space ProMP, the AE-ProMPs of ``models`` and LSTM-3LR in
+    the spaces of ``baseline_models``."""
+    return [("real", "real"), ("joint", "joint"), *((m, m) for m in models),
+            *(("lstm3lr", m) for m in baseline_models)]  # fmt: skip

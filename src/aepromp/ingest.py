@@ -21,8 +21,8 @@ import pandas as pd
 from tqdm import tqdm
 
 from .actions import ACTION_NAMES
+from .frames import empty_frames_table, frames_table
 from .ntu import SampleName, SkeletonFormatError, read_skeleton
-from .tables import empty_frames_table, frames_table
 
 log = logging.getLogger(__name__)
 T = TypeVar("T")

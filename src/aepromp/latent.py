@@ -1,9 +1,6 @@
-"""Latent trajectories: a split of the aligned trajectories encoded by trained autoencoders.
-
-The autoencoders map every frame of a ``(N, T, 75)`` trajectory tensor to a latent frame
-(``(N, T, latent)``, DESIGN.md section 3); the 2-dimensional latent pictures of thesis
-figures 4.6, A.2 and A.3 and the ProMPs of sections 4.4-4.5 work on these.
-"""
+"""The 2-dimensional latent trajectories of thesis figures 4.6, A.2 and A.3: test samples of
+each action encoded by the autoencoders trained with a latent dimension of 2 (the encoding
+itself is :func:`aepromp.spaces.encode`)."""
 
 from __future__ import annotations
 
@@ -11,26 +8,12 @@ from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
-import torch
 
 from .actions import ACTION_NAMES
-from .models import Autoencoder
-
-
-def encode(model: Autoencoder, trajectories: np.ndarray) -> np.ndarray:
-    """Latent trajectories ``(N, T, latent)`` float32 of ``(N, T, 75)`` trajectories.
-
-    Deterministic: the VAEs average their posterior samples with the fixed default
-    generator of :meth:`Autoencoder.encode`.
-    """
-    with torch.no_grad():
-        return model.encode(torch.as_tensor(trajectories, dtype=torch.float32)).numpy()
-
-
-def decode(model: Autoencoder, latent: np.ndarray) -> np.ndarray:
-    """Joint-space trajectories ``(N, T, 75)`` float32 of latent trajectories ``(N, T, latent)``."""
-    with torch.no_grad():
-        return model.decode(torch.as_tensor(latent, dtype=torch.float32)).numpy()
+from .frames import trajectory_tensor
+from .models.autoencoders import Autoencoder
+from .spaces import encode
+from .tables import AE_LATENT2D
 
 
 def held_out_samples(split: pd.DataFrame, action: str, limit: int | None = None) -> list[str]:
@@ -41,8 +24,7 @@ def held_out_samples(split: pd.DataFrame, action: str, limit: int | None = None)
 
 def latent2d_table(
     models: Sequence[Autoencoder],
-    sample_ids: Sequence[str],
-    trajectories: np.ndarray,
+    trajectories: pd.DataFrame,
     split: pd.DataFrame,
     actions: Sequence[str],
     n_trajectories: int,
@@ -50,9 +32,8 @@ def latent2d_table(
     """2-dimensional latent trajectories of test samples (thesis figures 4.6, A.2, A.3).
 
     For every action of ``actions`` its first ``n_trajectories`` test samples (sorted by
-    id) are encoded by every model of ``models`` (one latent-2 model per architecture;
-    ``trajectories[i]`` belongs to ``sample_ids[i]``). Columns: ``model``, ``action``,
-    ``action_name``, ``sample_id``, ``frame``, ``z0``, ``z1``.
+    id; ``trajectories``: the trajectories table) are encoded by every model of ``models``
+    (one latent-2 model per architecture). Columns: :data:`aepromp.tables.AE_LATENT2D`.
     """
     names = [model.config.model for model in models]
     if len(set(names)) != len(names):
@@ -60,13 +41,14 @@ def latent2d_table(
     wrong = [m.config.model for m in models if m.config.latent != 2]
     if wrong:
         raise ValueError(f"expected latent-2 models, got other latent sizes for {wrong}")
+    sample_ids, tensor = trajectory_tensor(trajectories)
     position = {sample_id: i for i, sample_id in enumerate(sample_ids)}
     parts = []
     for action in actions:
         chosen = held_out_samples(split, action, n_trajectories)
         if not chosen:
             continue
-        batch = trajectories[[position[sample_id] for sample_id in chosen]]
+        batch = tensor[[position[sample_id] for sample_id in chosen]]
         for model in models:
             z = encode(model, batch)
             n, n_frames, _ = z.shape
@@ -76,5 +58,6 @@ def latent2d_table(
                 "frame": np.tile(np.arange(n_frames), n), "z0": z[..., 0].ravel(),
                 "z1": z[..., 1].ravel(),
             }))  # fmt: skip
-    columns = ["model", "action", "action_name", "sample_id", "frame", "z0", "z1"]
-    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame(columns=columns)
+    return (
+        AE_LATENT2D.conform(pd.concat(parts, ignore_index=True)) if parts else AE_LATENT2D.empty()
+    )

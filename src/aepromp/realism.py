@@ -47,8 +47,9 @@ import numpy as np
 import pandas as pd
 
 from .actions import action_name
+from .frames import bodies_by_sample
 from .skeleton import BONES, JOINT, N_JOINTS, NOT_TRACKED
-from .tables import COORD_COLUMNS, STATE_COLUMNS, bodies_by_sample
+from .tables import COORD_COLUMNS, STATE_COLUMNS
 
 #: The statistics, in table order (see the module docstring for their definitions).
 METRICS: tuple[str, ...] = (

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .promp import ProMP, _check_noise
+from .promp import ProMP, check_noise
 
 INSTALL_HINT = "install the bench extra: pip install -e '.[bench]' (pinned in environment.lock)"
 LIBRARY_RIDGE = 1e-12  # the default lmbda of movement_primitives' ProMP.weights
@@ -72,7 +72,7 @@ class MovementPrimitivesProMP:
     """
 
     def __init__(self, library_promp: Any, n_frames: int | None, noise: float) -> None:
-        _check_noise(noise)
+        check_noise(noise)
         self.library_promp = library_promp
         self.n_frames = n_frames
         self.noise = float(noise)

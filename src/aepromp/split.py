@@ -7,12 +7,39 @@ demonstrations of its action, drawn here from the training split with a fixed se
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterable
 
 import numpy as np
 import pandas as pd
 
-from .tables import trajectory_tensor
+from .frames import trajectory_tensor
+from .tables import SPLIT
+
+log = logging.getLogger(__name__)
+
+
+def split_aligned_samples(
+    report: pd.DataFrame,
+    trims: pd.DataFrame,
+    train_performers: Iterable[int],
+    n_promp_demos: int,
+    seed: int,
+) -> pd.DataFrame:
+    """The split (:func:`split_samples`) of the samples that the filter kept (``report``:
+    ``filter_report.parquet``) and align_trim aligned (``trims``: ``trims.parquet``); every
+    kept sample that could not be aligned is left out with a logged warning that says why."""
+    unaligned = trims[trims["status"] != "aligned"]
+    for sample_id, status, detail in unaligned[["sample_id", "status", "detail"]].itertuples(
+        index=False
+    ):
+        log.warning("split: %s left out, align_trim found it %s: %s", sample_id, status, detail)
+    usable = set(trims.loc[trims["status"] == "aligned", "sample_id"])
+    kept = report[(report["status"] == "kept") & report["sample_id"].isin(usable)]
+    split = split_samples(kept, train_performers, n_promp_demos, seed)
+    log.info("split: %s; %d ProMP demonstrations", split.groupby("split").size().to_dict(),
+             int(split["promp_demo"].sum()))  # fmt: skip
+    return split
 
 
 def split_samples(
@@ -46,8 +73,7 @@ def split_samples(
             f"config key 'split.train_performers': no training samples for action(s)"
             f" {', '.join(missing)}"
         )
-    out["split"] = out["split"].astype("string")
-    return out.reset_index(drop=True)
+    return SPLIT.conform(out.reset_index(drop=True))
 
 
 def first_demonstrations(split: pd.DataFrame) -> dict[str, str]:
@@ -70,3 +96,20 @@ def split_tensors(trajectories: pd.DataFrame, split: pd.DataFrame) -> tuple[np.n
     ids, tensor = trajectory_tensor(trajectories)
     labels = split.set_index("sample_id")["split"].reindex(ids).to_numpy()
     return tensor[labels == "train"], tensor[labels == "test"]
+
+
+def motions_by_action(
+    trajectories: pd.DataFrame, split: pd.DataFrame, which: str
+) -> dict[str, np.ndarray]:
+    """Action -> ``(n, T, 75)`` trajectories of the split part ``which`` (``train``,
+    ``test``, or ``demos``: the ProMP demonstrations), sorted by sample id."""
+    ids, tensor = trajectory_tensor(trajectories)
+    position = {sample_id: i for i, sample_id in enumerate(ids)}
+    rows = split[split["sample_id"].isin(position)]
+    chosen = rows["promp_demo"] if which == "demos" else rows["split"] == which
+    out = {}
+    for action, group in rows[chosen].groupby("action", sort=True):
+        out[str(action)] = tensor[[position[s] for s in sorted(group["sample_id"])]]
+    if not out:
+        raise ValueError(f"no {which} trajectories in the split")
+    return out

@@ -1,18 +1,18 @@
-"""Parquet tables of the pipeline: column layouts, read/write helpers, tensors <-> tables.
+"""Parquet tables of the pipeline: one declared schema per table, read/write, provenance.
 
-Layouts (one row per observation, typed columns; see DESIGN.md section 3):
-
-- frames (``results/data/frames.parquet``, ``results/data/kept.parquet``):
-  ``sample_id``, ``body_id`` (int64), ``frame`` (int32), the 75 coordinates
-  ``<joint>_x``/``_y``/``_z`` (float32, metres) and the 25 ``<joint>_state`` (int8).
-- trajectories (``results/data/trajectories.parquet``): ``sample_id``, ``frame`` and the
-  75 coordinates, exactly ``seq_len`` frames per sample.
+Every table the pipeline writes has one :class:`Schema` here: its columns in order and their
+pandas dtypes. Its writer passes the schema to :func:`write_table` (which refuses a table
+with other columns and casts to the declared dtypes) and its readers to :func:`read_table`
+or :meth:`Schema.require` (which name the columns a table lacks). Tables are tidy: one row
+per observation, typed columns, no pickles (docs/architecture.md, "Table contracts").
+Where each table lives is :mod:`aepromp.layout`'s business.
 """
 
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -20,67 +20,160 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .ntu import Body
-from .skeleton import JOINT_NAMES, N_JOINTS
+from .skeleton import JOINT_NAMES
 
+#: The 75 coordinate columns of a skeleton frame, ``x, y, z`` interleaved per joint in NTU
+#: joint order (metres), and the 25 tracking states.
 COORD_COLUMNS: list[str] = [f"{joint}_{axis}" for joint in JOINT_NAMES for axis in "xyz"]
 STATE_COLUMNS: list[str] = [f"{joint}_state" for joint in JOINT_NAMES]
 
 
-def frames_table(sample_id: str, bodies: Sequence[Body]) -> pd.DataFrame:
-    """The frames-table rows of one sample: one row per (body, frame)."""
-    if not bodies:
-        return empty_frames_table()
-    parts = []
-    for body in bodies:
-        n = len(body.frames)
-        part = pd.DataFrame(
-            np.asarray(body.joints, dtype=np.float32).reshape(n, -1), columns=COORD_COLUMNS
-        )
-        states = pd.DataFrame(np.asarray(body.tracking, dtype=np.int8), columns=STATE_COLUMNS)
-        part = pd.concat([part, states], axis=1)
-        part.insert(0, "frame", np.asarray(body.frames, dtype=np.int32))
-        part.insert(0, "body_id", np.int64(body.body_id))
-        part.insert(0, "sample_id", sample_id)
-        parts.append(part)
-    return pd.concat(parts, ignore_index=True)
+@dataclass(frozen=True)
+class Schema:
+    """One table's columns, in order, and their pandas dtypes (``"str"`` is pandas' default
+    text dtype, ``"string"`` the one with ``pd.NA``; capitalised integer and float dtypes
+    are nullable)."""
+
+    name: str
+    columns: Mapping[str, str]
+
+    def require(self, table: pd.DataFrame, what: str | None = None) -> None:
+        """Raise ValueError naming the declared columns that ``table`` lacks."""
+        missing = [c for c in self.columns if c not in table.columns]
+        if missing:
+            raise ValueError(
+                f"{what or self.name} table lacks column(s) {missing}; has {list(table.columns)}"
+            )
+
+    def conform(self, table: pd.DataFrame) -> pd.DataFrame:
+        """``table`` with exactly the declared columns, in order, cast to their dtypes;
+        raises ValueError naming missing or undeclared columns."""
+        self.require(table)
+        extra = [c for c in table.columns if c not in self.columns]
+        if extra:
+            raise ValueError(f"{self.name} table has undeclared column(s) {extra}")
+        return table[list(self.columns)].astype(dict(self.columns))
+
+    def empty(self) -> pd.DataFrame:
+        """A table of this schema without rows."""
+        return pd.DataFrame({c: pd.Series(dtype=t) for c, t in self.columns.items()})
 
 
-def empty_frames_table() -> pd.DataFrame:
-    """A frames table with no rows and the right column types."""
-    columns = {
-        "sample_id": pd.Series(dtype=str),
-        "body_id": pd.Series(dtype=np.int64),
-        "frame": pd.Series(dtype=np.int32),
-    }
-    columns.update({c: pd.Series(dtype=np.float32) for c in COORD_COLUMNS})
-    columns.update({c: pd.Series(dtype=np.int8) for c in STATE_COLUMNS})
-    return pd.DataFrame(columns)
+def _coordinates(dtype: str = "float32") -> dict[str, str]:
+    return dict.fromkeys(COORD_COLUMNS, dtype)
 
 
-def bodies_by_sample(frames: pd.DataFrame) -> dict[str, list[Body]]:
-    """Group a frames table back into bodies per sample (bodies in order of first frame).
+#: The parameters that identify an autoencoder run, in the order of the run directories,
+#: with their dtypes in the per-run tables (:mod:`aepromp.grid` builds the runs).
+RUN_COLUMNS = {
+    "model": "str", "latent": "int64", "hidden": "int64", "batch_size": "int64",
+    "seq_len": "int64", "kl_factor": "float64", "init_state": "str", "seed": "int64",
+}  # fmt: skip
+_SAMPLE = {
+    "sample_id": "string", "setup": "Int16", "camera": "Int16", "performer": "Int16",
+    "replication": "Int16", "action": "string", "action_name": "string", "n_frames": "int32",
+    "n_bodies": "int32", "source": "string",
+}  # fmt: skip
+_FRAMES = {"sample_id": "str", "body_id": "int64", "frame": "int32", **_coordinates(),
+           **dict.fromkeys(STATE_COLUMNS, "int8")}  # fmt: skip
 
-    The inverse of :func:`frames_table` for the geometry: ``info`` and
-    ``joint_extra`` are not stored in the table and come back as None.
-    """
-    out: dict[str, list[Body]] = {}
-    if frames.empty:
-        return out
-    frames = frames.sort_values(["sample_id", "body_id", "frame"], kind="stable")
-    coords = frames[COORD_COLUMNS].to_numpy(np.float64).reshape(len(frames), N_JOINTS, 3)
-    states = frames[STATE_COLUMNS].to_numpy(np.int8)
-    frame_idx = frames["frame"].to_numpy(np.int64)
-    sample_ids = frames["sample_id"].to_numpy()
-    body_ids = frames["body_id"].to_numpy(np.int64)
-    new_body = (sample_ids[1:] != sample_ids[:-1]) | (body_ids[1:] != body_ids[:-1])
-    starts = [0, *(np.flatnonzero(new_body) + 1).tolist(), len(frames)]
-    for a, b in zip(starts[:-1], starts[1:], strict=True):
-        body = Body(int(body_ids[a]), frame_idx[a:b], coords[a:b], states[a:b])
-        out.setdefault(str(sample_ids[a]), []).append(body)
-    for bodies in out.values():
-        bodies.sort(key=lambda body: int(body.frames[0]))
-    return out
+MANIFEST = Schema("manifest", {
+    "sample_id": "str", "setup": "int64", "camera": "int64", "performer": "int64",
+    "replication": "int64", "action": "str", "n_frames": "int64", "idle_frames": "int64",
+    "sitting": "bool", "left_handed": "bool", "fault": "str", "performer_height": "float64",
+})  # fmt: skip
+SAMPLES = Schema("samples", {**_SAMPLE, "status": "string", "path": "string"})
+FRAMES = Schema("frames", _FRAMES)
+KEPT = Schema("kept", _FRAMES)
+FILTER_REPORT = Schema("filter_report", {
+    **_SAMPLE, "status": "str", "path": "string", "detail": "str", "main_body_id": "Int64",
+    "n_frames_main": "Int64",
+})  # fmt: skip
+DROPPED_BODIES = Schema("dropped_bodies", {"sample_id": "str", "body_id": "int64",
+                                           "reason": "str"})  # fmt: skip
+TRAJECTORIES = Schema("trajectories", {"sample_id": "str", "frame": "int32", **_coordinates()})
+TRIMS = Schema("trims", {
+    "sample_id": "string", "status": "string", "detail": "string", "n_frames_in": "int64",
+    "n_interpolated_frames": "int64", "trim_frame": "Int64", "n_frames_after_trim": "Int64",
+    "n_padded": "Int64", "speed_crossed": "boolean", "yaw_deg": "Float64",
+})  # fmt: skip
+SPLIT = Schema("split", {"sample_id": "string", "action": "string", "performer": "Int16",
+                         "split": "string", "promp_demo": "bool"})  # fmt: skip
+FILTER_SUMMARY = Schema("filter_summary", {"action": "string", "action_name": "str",
+                                           "status": "str", "count": "int64"})  # fmt: skip
+DATA_REALISM = Schema("data_realism", {
+    "source": "str", "action": "str", "action_name": "str", "sample_id": "str", "metric": "str",
+    "value": "float64", "reference_low": "float64", "reference_high": "float64",
+})  # fmt: skip
+#: One autoencoder run's test metrics (``results/ae/<run>/metrics.parquet``); ``ae_grid``
+#: gathers them.
+AE_METRICS = Schema("ae_metrics", {
+    "metric": "string", "frame": "Int64", "joint": "string", "value": "float64", **RUN_COLUMNS,
+    "epochs": "int64",
+})  # fmt: skip
+AE_GRID = Schema("ae_grid", AE_METRICS.columns)
+AE_HISTORY = Schema("ae_history", {
+    "epoch": "int64", "train_loss": "float64", "train_mse": "float64", "train_kl": "float64",
+    "test_mse": "float64", "seconds": "float64", **RUN_COLUMNS,
+})  # fmt: skip
+AE_RUNS = Schema("ae_runs", {"experiment": "string", **RUN_COLUMNS, "model": "string",
+                             "init_state": "string"})  # fmt: skip
+AE_LATENT2D = Schema("ae_latent2d", {
+    "model": "str", "action": "str", "action_name": "str", "sample_id": "str", "frame": "int64",
+    "z0": "float32", "z1": "float32",
+})  # fmt: skip
+#: Every prediction (one per test trajectory x method x observed x seed x metric); the
+#: per-space parts (``results/prediction/<run>/*.parquet``) have the same columns.
+PREDICTION = Schema("prediction", {
+    "experiment": "string", "space": "string", "method": "string", "model": "string",
+    "latent": "Int64", "hidden": "Int64", "batch_size": "Int64", "seq_len": "Int64",
+    "kl_factor": "Float64", "init_state": "string", "seed": "Int64", "epochs": "Int64",
+    "action": "string", "action_name": "string", "sample_id": "string", "observed": "int64",
+    "observed_fraction": "float64", "estimate": "string", "promp_basis": "string",
+    "n_basis": "Int64", "width": "Float64", "metric": "string", "frame": "Int64",
+    "value": "float64", "status": "string",
+})  # fmt: skip
+PREDICTION_TIMING = Schema("prediction_timing", {
+    "method": "str", "space": "str", "action": "str", "mode": "str", "observed": "int64",
+    "seconds": "float64", "repeats": "int64", "n_trajectories": "int64", "threads": "int64",
+})  # fmt: skip
+PREDICTION_PICTURES = Schema("prediction_pictures", {
+    "figure": "str", "label": "str", "order": "int64", "sample_id": "str", "action": "str",
+    "observed": "int64", "mse": "float64", "seconds": "float64", "frame": "int64",
+    **_coordinates(),
+})  # fmt: skip
+BASELINE_HISTORY = Schema("baseline_history", {
+    "epoch": "int64", "train_mse": "float64", "seconds": "float64", "method": "str",
+    **RUN_COLUMNS,
+})  # fmt: skip
+CLASSIFIER_HISTORY = Schema("classifier_history", {
+    "epoch": "int64", "train_loss": "float64", "train_accuracy": "float64", "seconds": "float64",
+})  # fmt: skip
+#: Generated-motion quality; the per-job parts (``results/generation/<run>/quality.parquet``)
+#: have the same columns.
+GENERATION = Schema("generation", {
+    "model": "string", "space": "string", "seed": "int64", "generation_seed": "int64",
+    "action": "string", "metric": "string", "value": "float64", "n": "int64",
+})  # fmt: skip
+GENERATION_TIMING = Schema("generation_timing", {
+    "model": "str", "space": "str", "mode": "str", "seconds": "float64", "repeats": "int64",
+    "n_trajectories": "int64", "threads": "int64",
+})  # fmt: skip
+GENERATION_EXAMPLES = Schema("generation_examples", {
+    "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
+    "frame": "int64", **_coordinates(),
+})  # fmt: skip
+
+#: Every schema by table name.
+SCHEMAS: dict[str, Schema] = {
+    schema.name: schema
+    for schema in (
+        MANIFEST, SAMPLES, FRAMES, KEPT, FILTER_REPORT, DROPPED_BODIES, TRAJECTORIES, TRIMS,
+        SPLIT, FILTER_SUMMARY, DATA_REALISM, AE_METRICS, AE_GRID, AE_HISTORY, AE_RUNS,
+        AE_LATENT2D, PREDICTION, PREDICTION_TIMING, PREDICTION_PICTURES, BASELINE_HISTORY,
+        CLASSIFIER_HISTORY, GENERATION, GENERATION_TIMING, GENERATION_EXAMPLES,
+    )
+}  # fmt: skip
 
 
 def provenance(**extra: object) -> dict[str, str]:
@@ -102,9 +195,14 @@ def provenance(**extra: object) -> dict[str, str]:
     return {"aepromp.provenance": json.dumps(meta, sort_keys=True, default=str)}
 
 
-def write_table(df: pd.DataFrame, path: str | Path, **metadata: object) -> None:
-    """Write ``df`` as Parquet (zstd) with provenance metadata; creates parent folders."""
+def write_table(df: pd.DataFrame, path: str | Path, schema: Schema, **metadata: object) -> None:
+    """Write ``df`` as Parquet (zstd) with provenance metadata, conformed to its ``schema``
+    (:meth:`Schema.conform`); creates parent folders."""
     path = Path(path)
+    try:
+        df = schema.conform(df)
+    except ValueError as error:
+        raise ValueError(f"cannot write {path}: {error}") from None
     path.parent.mkdir(parents=True, exist_ok=True)
     table = pa.Table.from_pandas(df, preserve_index=False)
     schema_meta = dict(table.schema.metadata or {})
@@ -112,9 +210,25 @@ def write_table(df: pd.DataFrame, path: str | Path, **metadata: object) -> None:
     pq.write_table(table.replace_schema_metadata(schema_meta), path, compression="zstd")
 
 
-def read_table(path: str | Path, columns: Sequence[str] | None = None) -> pd.DataFrame:
-    """Read a Parquet table written by :func:`write_table`."""
-    return pd.read_parquet(path, columns=list(columns) if columns is not None else None)
+def read_table(
+    path: str | Path, schema: Schema | None = None, columns: Sequence[str] | None = None
+) -> pd.DataFrame:
+    """Read a Parquet table written by :func:`write_table` (only ``columns``, if given);
+    with its ``schema``, a table that lacks a declared column is refused, naming the file."""
+    table = pd.read_parquet(path, columns=list(columns) if columns is not None else None)
+    if schema is not None and columns is None:
+        try:
+            schema.require(table)
+        except ValueError as error:
+            raise ValueError(f"{path}: {error}") from None
+    return table
+
+
+def read_concat(paths: Sequence[str | Path], schema: Schema) -> pd.DataFrame:
+    """The tables at ``paths`` (each of ``schema``, :func:`read_table`) one after another."""
+    if not paths:
+        raise ValueError(f"no {schema.name} tables to gather")
+    return pd.concat([read_table(path, schema) for path in paths], ignore_index=True)
 
 
 def read_provenance(path: str | Path) -> dict[str, object]:
@@ -122,14 +236,6 @@ def read_provenance(path: str | Path) -> dict[str, object]:
     meta = pq.read_schema(path).metadata or {}
     raw = meta.get(b"aepromp.provenance")
     return json.loads(raw) if raw else {}
-
-
-def trajectory_tensor(trajectories: pd.DataFrame) -> tuple[list[str], np.ndarray]:
-    """Sample ids and the ``(N, T, 75)`` float32 tensor of a trajectories table."""
-    trajectories = trajectories.sort_values(["sample_id", "frame"], kind="stable")
-    ids = trajectories["sample_id"].drop_duplicates().tolist()
-    values = trajectories[COORD_COLUMNS].to_numpy(np.float32)
-    return ids, values.reshape(len(ids), -1, len(COORD_COLUMNS))
 
 
 #: Columns that may differ between two runs of the same config: file paths and wall times.

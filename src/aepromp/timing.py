@@ -1,67 +1,32 @@
-"""One timing harness for prediction and generation: medians of repeated wall times.
-
-Wall times on a shared machine are noisy, so every number is the median of ``repeats``
-timed calls after ``warmup`` untimed ones (which also fill caches and let torch pick its
-kernels), with the thread count the caller set (the pipeline pins one thread). A batched
-call is reported per trajectory, so that "one at a time" and "all at once" compare
-directly (thesis figure 4.8 times one 50-frame prediction).
+"""Prediction and generation timing (thesis figures 4.8 and 4.18), timed with
+:mod:`aepromp.stopwatch`: medians of one-thread calls, one at a time and batched (per item).
 """
 
 from __future__ import annotations
 
-import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from .prediction import (
+from . import reference
+from .frames import trajectory_tensor
+from .generation.generators import Generator, generators
+from .prediction.cases import action_batches, observed_frames
+from .prediction.predictors import (
     VELOCITY_BASELINES,
     Predictor,
-    PrompSettings,
-    Space,
-    action_batches,
     learned_predictor,
-    observed_frames,
-    predict,
     promp_predictor,
 )
+from .prediction.protocol import predict
 from .promp import ProMP
+from .spaces import PrompSettings, Space
+from .stopwatch import time_calls
+from .tables import GENERATION_TIMING, PREDICTION_TIMING
 
-
-def median_seconds(fn: Callable[[], object], *, warmup: int, repeats: int) -> float:
-    """The median wall time (s) of ``repeats`` calls of ``fn`` after ``warmup`` calls."""
-    if repeats < 1 or warmup < 0:
-        raise ValueError(f"need repeats >= 1 and warmup >= 0, got {repeats} and {warmup}")
-    for _ in range(warmup):
-        fn()
-    times = np.empty(repeats)
-    for i in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times[i] = time.perf_counter() - start
-    return float(np.median(times))
-
-
-def time_calls(
-    call: Callable[[int], object], n_batch: int, *, warmup: int, repeats: int, batched: bool = True
-) -> list[dict[str, object]]:
-    """Seconds per item of ``call(n)``, which handles ``n`` items (trajectories, motions).
-
-    "single": ``call(1)``, median of ``repeats`` after ``warmup``; "batched" (if
-    ``batched``): ``call(n_batch)``, the median divided by ``n_batch``, with a tenth of the
-    warm-up and repeats (at least 1 and 3): each call already averages over the batch.
-    Rows: ``mode``, ``seconds``, ``repeats``, ``n_trajectories``.
-    """
-    modes = {"single": (1, warmup, repeats)}
-    if batched:
-        modes["batched"] = (n_batch, max(1, warmup // 10), max(3, repeats // 10))
-    rows = []
-    for mode, (n, warm, count) in modes.items():
-        seconds = median_seconds(lambda n=n: call(n), warmup=warm, repeats=count)
-        rows.append({"mode": mode, "seconds": seconds / n, "repeats": count, "n_trajectories": n})
-    return rows
+# ---------------------------------------------------------------- prediction (figure 4.8)
 
 
 def time_prediction(
@@ -90,42 +55,38 @@ def reference_predictor(promp: ProMP, n_frames: int, noise: float) -> Predictor 
     """movement_primitives' frame-by-frame conditioning of the same weight distribution
     (the way the thesis conditioned), one trajectory at a time; None when the library is
     not installed or has no such basis (:mod:`aepromp.reference`: Gaussian bases only)."""
-    from . import reference
-
     if not reference.available() or promp.basis != "gaussian":
         return None
     mp = reference.MovementPrimitivesProMP.from_promp(promp, noise=noise)
     return lambda observed: mp.predict(observed[0], n_frames)[None]
 
 
-def timing_table(
-    spaces: Sequence[Space],
+def prediction_timing_table(
+    spaces: Sequence[tuple[Space, Mapping[str, Any]]],
     trajectories: pd.DataFrame,
     split: pd.DataFrame,
     promp: Mapping[str, Any],
     prediction: Mapping[str, Any],
     threads: int,
-    learned: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> pd.DataFrame:
     """Thesis figure 4.8: per space and number of observed frames, the seconds to predict
     one 50-frame trajectory (:func:`time_prediction`), for the test trajectories of the
     first action, with the ProMP fitted on its demonstrations; the velocity baselines and
-    the ``learned`` baselines (space name -> method -> trained model) the same way; and the
+    the learned baselines of each space (``spaces``: (space, method -> trained model)) the
+    same way; and the
     movement_primitives reference (single predictions, ``timing.reference_repeats`` of them,
     no warm-up).
 
     Columns: ``method``, ``space``, ``action``, ``mode``, ``observed``, ``seconds``,
     ``repeats``, ``n_trajectories``, ``threads``.
     """
-    from .tables import trajectory_tensor
-
     config = prediction["timing"]
     ids, tensor = trajectory_tensor(trajectories)
     demos, batch = next(iter(action_batches(ids, tensor, split)))
     settings = PrompSettings(**promp)
     n_frames = tensor.shape[1]
     rows = []
-    for space in spaces:
+    for space, learned in spaces:
         fitted = settings.fit(space.encode(demos))
         reference = None
         if config["reference_repeats"]:
@@ -133,7 +94,7 @@ def timing_table(
         for k in observed_frames(prediction["observed"], n_frames):
             predictors = {"promp": promp_predictor(fitted, k, n_frames, settings.noise)}
             predictors.update({m: build(n_frames) for m, build in VELOCITY_BASELINES.items()})
-            for method, model in (learned or {}).get(space.name, {}).items():
+            for method, model in learned.items():
                 predictors[method] = learned_predictor(model, n_frames)
             for method, predictor in predictors.items():
                 timed = time_prediction(
@@ -157,7 +118,49 @@ def timing_table(
                 )
                 rows += [{"method": "movement_primitives", "space": space.name, **row}
                          for row in timed]  # fmt: skip
-    table = pd.DataFrame(rows).assign(action=batch.action, threads=threads)
-    columns = ["method", "space", "action", "mode", "observed", "seconds", "repeats",
-               "n_trajectories", "threads"]  # fmt: skip
-    return table[columns]
+    return PREDICTION_TIMING.conform(
+        pd.DataFrame(rows).assign(action=batch.action, threads=threads)
+    )
+
+
+# ---------------------------------------------------------------- generation (figure 4.18)
+
+
+def generation_timing_rows(
+    named: Mapping[str, Mapping[str, Generator]],
+    space: str,
+    *,
+    n_batch: int,
+    warmup: int,
+    repeats: int,
+) -> list[dict[str, Any]]:
+    """Thesis figure 4.18: seconds to generate one motion of the first action per
+    generator (fitting excluded, decoding included), one at a time and ``n_batch`` at once
+    (:func:`aepromp.stopwatch.time_calls`). Rows: ``model``, ``space``, ``mode``,
+    ``seconds``, ``repeats``, ``n_trajectories``."""
+    rows = []
+    for model, by_action in named.items():
+        generate = next(iter(by_action.values()))
+        timed = time_calls(lambda n, g=generate: g(n, 0), n_batch, warmup=warmup, repeats=repeats)
+        rows += [{"model": model, "space": space, **row} for row in timed]
+    return rows
+
+
+def generation_timing_table(
+    spaces: Sequence[tuple[Space, Mapping[str, Any]]],
+    trajectories: pd.DataFrame,
+    split: pd.DataFrame,
+    promp: Mapping[str, Any],
+    generation: Mapping[str, Any],
+    threads: int,
+) -> pd.DataFrame:
+    """Thesis figure 4.18 (:func:`generation_timing_rows`) of the generators of every
+    ``(space, method -> trained baseline)`` of ``spaces`` (LSTM-3LR where it has one),
+    ``generation.n_samples`` motions per batched call."""
+    timing = generation["timing"]
+    rows = []
+    for space, learned in spaces:
+        named = generators(space, trajectories, split, promp, generation, learned.get("lstm3lr"))
+        rows += generation_timing_rows(named, space.name, n_batch=generation["n_samples"],
+                            warmup=timing["warmup"], repeats=timing["repeats"])  # fmt: skip
+    return GENERATION_TIMING.conform(pd.DataFrame(rows).assign(threads=threads))

@@ -28,8 +28,7 @@ import pandas as pd
 import torch
 from tqdm.auto import tqdm
 
-from aepromp.models import AEConfig, Autoencoder, build_autoencoder
-from aepromp.models.autoencoders import positive_int
+from aepromp.models.autoencoders import AEConfig, Autoencoder, build_autoencoder, positive_int
 from aepromp.models.baselines import BaselineConfig, NextFramePredictor, build_baseline
 from aepromp.models.classifier import (
     ActionClassifier,
@@ -38,19 +37,15 @@ from aepromp.models.classifier import (
     predicted_labels,
 )
 from aepromp.skeleton import JOINT_NAMES
+from aepromp.spaces import encode
+from aepromp.tables import AE_HISTORY, AE_METRICS, BASELINE_HISTORY, RUN_COLUMNS
 
 logger = logging.getLogger("aepromp.train")
 
 #: Columns of the tidy metric tables of ``evaluate`` and ``TrainResult.metrics``.
 METRIC_COLUMNS: tuple[str, ...] = ("metric", "frame", "joint", "value")
-HISTORY_COLUMNS: tuple[str, ...] = (
-    "epoch",
-    "train_loss",
-    "train_mse",
-    "train_kl",
-    "test_mse",
-    "seconds",
-)
+#: Columns of an autoencoder's per-epoch history (before its run parameters are added).
+HISTORY_COLUMNS: tuple[str, ...] = tuple(c for c in AE_HISTORY.columns if c not in RUN_COLUMNS)
 
 
 @dataclass(frozen=True)
@@ -243,6 +238,28 @@ def train_autoencoder(
         return _fit(model_cfg, train_cfg, train, test, progress)
 
 
+def train_ae_run(
+    run: Mapping[str, Any], settings: Mapping[str, Any], train: np.ndarray, test: np.ndarray,
+    threads: int = 1,
+) -> TrainResult:  # fmt: skip
+    """The autoencoder run ``run`` (the parameters of :data:`aepromp.grid.RUN_PARAMS`)
+    trained with ``settings`` (``epochs``, ``lr`` of the ``autoencoders`` config section);
+    its metrics and history carry the run's parameters (and the metrics its epochs)."""
+    model_cfg = AEConfig(
+        model=run["model"], latent=run["latent"], hidden=run["hidden"],
+        init_state=run["init_state"],
+    )  # fmt: skip
+    train_cfg = TrainConfig(
+        epochs=settings["epochs"], lr=settings["lr"], batch_size=run["batch_size"],
+        seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"], threads=threads,
+    )  # fmt: skip
+    logger.info("training %s on %d trajectories, testing on %d", model_cfg, len(train), len(test))
+    result = train_autoencoder(model_cfg, train_cfg, train, test)
+    metrics = AE_METRICS.conform(result.metrics.assign(**run, epochs=train_cfg.epochs))
+    history = AE_HISTORY.conform(result.history.assign(**run))
+    return TrainResult(result.model, history, metrics, result.seconds)
+
+
 @contextlib.contextmanager
 def _threads(threads: int) -> Iterator[None]:
     """Run with torch's thread count set to ``threads``, restored afterwards."""
@@ -357,22 +374,23 @@ def train_latent_baseline(
     method: str,
     autoencoder: Autoencoder,
     train: np.ndarray,
-    settings: dict,
-    seed: int,
+    settings: Mapping[str, Any],
+    run: Mapping[str, Any],
     threads: int = 1,
 ) -> TrainResult:
     """A learned baseline (``settings``: the ``baselines`` config section) trained in the
-    latent space of the frozen ``autoencoder`` on its encodings of the ``(N, T, 75)``
-    training trajectories (all actions pooled), seeded with the autoencoder run's seed."""
-    from aepromp.latent import encode
-
+    latent space of the frozen ``autoencoder`` of the run ``run`` on its encodings of the
+    ``(N, T, 75)`` training trajectories (all actions pooled), seeded with the run's seed;
+    its history carries the method and the run's parameters."""
     latent = encode(autoencoder, train)
     config = BaselineConfig(method=method, latent=latent.shape[-1], **settings[method])
     train_cfg = TrainConfig(
         epochs=settings["epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
-        seq_len=latent.shape[1], seed=seed, threads=threads,
+        seq_len=latent.shape[1], seed=run["seed"], threads=threads,
     )  # fmt: skip
-    return train_baseline(config, train_cfg, latent)
+    result = train_baseline(config, train_cfg, latent)
+    history = BASELINE_HISTORY.conform(result.history.assign(method=method, **run))
+    return TrainResult(result.model, history, result.metrics, result.seconds)
 
 
 def train_classifier(

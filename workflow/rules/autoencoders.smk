@@ -1,9 +1,5 @@
-from snakemake.utils import Paramspace
-
-from aepromp.grid import unique_runs
-
-AE = "results/ae"
-AE_RUNS = Paramspace(unique_runs(config["autoencoders"]))
+# The autoencoder grid (thesis section 4.3): one training job per unique run of the config's
+# experiments (aepromp.grid), gathered into ae_grid; the 2D latent trajectories of 4.6, A.2, A.3.
 
 
 rule train_ae:
@@ -11,39 +7,41 @@ rule train_ae:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        model=f"{AE}/{AE_RUNS.wildcard_pattern}/model.pt",
-        config=f"{AE}/{AE_RUNS.wildcard_pattern}/model.json",
-        metrics=f"{AE}/{AE_RUNS.wildcard_pattern}/metrics.parquet",
-        history=f"{AE}/{AE_RUNS.wildcard_pattern}/history.parquet",
+        model=layout.ae_file(AE_RUN, "model.pt"),
+        config=layout.ae_file(AE_RUN, "model.json"),
+        metrics=layout.ae_file(AE_RUN, "metrics.parquet"),
+        history=layout.ae_file(AE_RUN, "history.parquet"),
     log:
-        f"{LOGS}/train_ae/{AE_RUNS.wildcard_pattern}.log",
+        layout.log("train_ae", AE_RUN),
     benchmark:
-        f"{BENCHMARKS}/train_ae/{AE_RUNS.wildcard_pattern}.tsv"
-    threads: config["autoencoders"]["threads"]
+        layout.benchmark("train_ae", AE_RUN)
+    threads: _AE_CFG["threads"]
     resources:
         **RESOURCES["train"],
     params:
         run=get_run,
         settings=train_settings(),
-        out_dir=lambda wildcards, output: str(Path(output.model).parent),
     shell:
         "aepromp train-ae --trajectories {input.trajectories} --split {input.split}"
         " --run {params.run:q} --settings {params.settings:q} --threads {threads}"
-        " --out-dir {params.out_dir} 2> {log}"
+        " --model {output.model} --metrics {output.metrics} --history {output.history}"
+        " 2> {log}"
 
 
 rule gather_ae:
     input:
-        expand(f"{AE}/{{run}}/metrics.parquet", run=AE_RUNS.instance_patterns),
+        expand(
+            layout.ae_file("{run}", "metrics.parquet"), run=AE_RUNS.instance_patterns
+        ),
     output:
-        grid=f"{TABLES}/ae_grid.parquet",
-        runs=f"{TABLES}/ae_runs.parquet",
+        grid=layout.result_table("ae_grid"),
+        runs=layout.result_table("ae_runs"),
     log:
-        f"{LOGS}/gather_ae.log",
+        layout.log("gather_ae"),
     resources:
         **RESOURCES["small"],
     params:
-        settings=json.dumps(config["autoencoders"], sort_keys=True),
+        settings=settings("autoencoders"),
     shell:
         "aepromp gather-ae {input} --settings {params.settings:q} --grid {output.grid}"
         " --runs {output.runs} 2> {log}"
@@ -51,17 +49,17 @@ rule gather_ae:
 
 rule encode_latent2d:
     input:
-        models=[f"{run}/model.pt" for run in latent2d_runs()],
+        models=latent2d_models(),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{TABLES}/ae_latent2d.parquet",
+        layout.result_table("ae_latent2d"),
     log:
-        f"{LOGS}/encode_latent2d.log",
+        layout.log("encode_latent2d"),
     resources:
         **RESOURCES["small"],
     params:
-        n=config["autoencoders"]["latent2d"]["n_trajectories"],
+        n=_AE_CFG["latent2d"]["n_trajectories"],
         actions=latent2d_actions(),
     shell:
         "aepromp encode-latent2d {input.models} --trajectories {input.trajectories}"

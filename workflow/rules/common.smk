@@ -1,18 +1,28 @@
-# Shared by all rule files -- the config check, the result folders, the job resources and every
-# input, params and output function of the rules (grouped by the rule file that uses them).
+# Shared by all rule files and included first -- the config check, every path (from
+# aepromp.layout), every Paramspace and constant, the job resources and every input, params and
+# output function of the rules. No rule file uses a name that a later file defines.
 
 import json
 import os
 import shlex
-from pathlib import Path
 
 import pandas as pd
+from snakemake.utils import Paramspace
 
+from aepromp import arguments, layout
+from aepromp.arguments import SpaceFiles, Strip
 from aepromp.actions import action_slug
 from aepromp.config import load_schema, validate_config
-from aepromp.figures import FIGURES, figure_action, picture_variants, wanted_figures
-from aepromp.generation import generator_file
-from aepromp.grid import RUN_PARAMS, experiment_runs
+from aepromp.figures.registry import (
+    FIGURES,
+    SECTION_GENERATION,
+    figure_action,
+    figure_file,
+    figure_settings,
+    wanted_figures,
+)
+from aepromp.grid import RUN_PARAMS, generator_keys, picture_runs, runs_of, unique_runs
+from aepromp.models.registry import BASELINES
 
 validate_config(
     config, load_schema(workflow.source_path("../schemas/config.schema.yaml"))
@@ -28,30 +38,57 @@ RESOURCES = {
     "data": {"mem_mb": 4000, "runtime": 30},
 }
 
-DATA = "results/data"
-TABLES = "results/tables"
-FIGURES_DIR = "results/figures"
-LOGS = "results/logs"
-BENCHMARKS = "results/benchmarks"
+_AE_CFG = config["autoencoders"]
+#: Every autoencoder run the grid trains (one job each).
+AE_RUNS = Paramspace(unique_runs(_AE_CFG))
+#: The main runs: the baselines are trained and predicted, and generation runs, in their spaces.
+MAIN_RUNS = Paramspace(runs_of(_AE_CFG, ["main"]))
+#: Autoencoder runs whose spaces the prediction protocol runs in: the main models and the KL grid.
+PREDICTION_RUNS = Paramspace(runs_of(_AE_CFG, ["main", "kl"]))
+#: The main models of the basis sweep's and the timings' seeds.
+SWEEP_RUNS = Paramspace(
+    runs_of(_AE_CFG, ["main"], seed=config["prediction"]["sweep"]["seed"])
+)
+TIMING_RUNS = Paramspace(
+    runs_of(_AE_CFG, ["main"], seed=config["prediction"]["timing"]["seed"])
+)
+GENERATION_TIMING_RUNS = Paramspace(
+    runs_of(_AE_CFG, ["main"], seed=config["generation"]["timing"]["seed"])
+)
+#: (model, space) of every generator whose examples become GIFs, in figure order.
+GIF_GENERATORS = generator_keys(_AE_CFG["models"], config["baselines"]["models"])
+
+#: The Paramspace patterns of the per-run files.
+AE_RUN = AE_RUNS.wildcard_pattern
+MAIN_RUN = MAIN_RUNS.wildcard_pattern
+PREDICTION_RUN = PREDICTION_RUNS.wildcard_pattern
 
 
 def settings(section):
-    """A config section as a JSON string for the `aepromp --settings` option."""
+    """A config section as a JSON string for an `aepromp ... --<section>` option."""
     return json.dumps(config[section], sort_keys=True)
+
+
+def sections(*names):
+    """The config sections ``names`` as `aepromp` options (``--promp '{...}' ...``)."""
+    return " ".join(f"--{name} {shlex.quote(settings(name))}" for name in names)
+
+
+# ---------------------------------------------------------------- the data (data.smk)
 
 
 def get_skeleton_dir(wildcards):
     """The directory of .skeleton files: the synthetic set, or the user's NTU RGB-D files."""
     if config["data"]["source"] == "ntu":
         return config["data"]["ntu_dir"]
-    return rules.synthesize.output.skeletons
+    return layout.synthetic_skeletons()
 
 
 def get_missing_list(wildcards):
     """The release's missing-skeleton list: the user's (ntu) or the one synthesize writes."""
     if config["data"]["source"] == "ntu":
         return config["data"]["missing_list"] or []
-    return rules.synthesize.output.missing
+    return layout.synthetic_missing_list()
 
 
 def get_exclusions(wildcards):
@@ -60,31 +97,22 @@ def get_exclusions(wildcards):
 
 def get_final_outputs():
     return [
-        f"{DATA}/trajectories.parquet",
-        f"{DATA}/split.parquet",
-        f"{TABLES}/filter_summary.parquet",
-        f"{TABLES}/data_realism.parquet",
-        f"{TABLES}/ae_grid.parquet",
-        f"{TABLES}/prediction.parquet",
-        f"{TABLES}/generation.parquet",
+        layout.data_table("trajectories"),
+        layout.data_table("split"),
+        *map(layout.result_table, ["filter_summary", "data_realism", "ae_grid"]),
+        *map(layout.result_table, ["prediction", "generation"]),
         *generation_gifs(),
-        *[f"{FIGURES_DIR}/{name}.png" for name in wanted_figures(config)],
+        *[layout.figure(name) for name in wanted_figures(config)],
     ]
 
 
 # ---------------------------------------------------------------- the autoencoder grid (autoencoders.smk)
 
 
-def latent2d_runs():
-    """Run directories of the latent-2 models of figures 4.6, A.2, A.3."""
-    runs = experiment_runs(config["autoencoders"])
-    wanted = runs.loc[runs["experiment"] == "latent2d", list(RUN_PARAMS)]
-    chosen = AE_RUNS.dataframe.reset_index(drop=True).merge(
-        wanted.assign(chosen=True), how="left"
-    )
-    patterns = AE_RUNS.instance_patterns
+def latent2d_models():
+    """model.pt of the latent-2 runs of figures 4.6, A.2, A.3."""
     return [
-        f"{AE}/{p}" for p, hit in zip(patterns, chosen["chosen"].fillna(False)) if hit
+        get_run_model(run) for run in runs_of(_AE_CFG, ["latent2d"]).to_dict("records")
     ]
 
 
@@ -99,38 +127,12 @@ def latent2d_actions():
 
 
 def get_run(wildcards):
-    """The run's hyper-parameters (as strings) for `aepromp train-ae --run`."""
+    """The run's hyper-parameters (as strings) for `aepromp ... --run`."""
     return json.dumps({name: wildcards[name] for name in RUN_PARAMS})
 
 
 def train_settings():
-    cfg = config["autoencoders"]
-    return json.dumps({k: cfg[k] for k in ("epochs", "lr")})
-
-
-# ---------------------------------------------------------------- movement prediction (prediction.smk)
-
-
-def get_learned_baselines(wildcards):
-    """The trained baselines of a main run's space (none unless baselines.models has it)."""
-    if wildcards.model not in config["baselines"]["models"]:
-        return {}
-    run = Path(f"{AE}/{MAIN_RUNS.wildcard_pattern}".format(**wildcards)).relative_to(AE)
-    return {
-        method: f"{BASELINES}/{method}/{run}/model.pt" for method in LEARNED_BASELINES
-    }
-
-
-def baseline_arguments(wildcards, input):
-    """`--baseline METHOD MODEL` of every trained baseline among the inputs."""
-    return " ".join(
-        f"--baseline {m} {input[m]}" for m in LEARNED_BASELINES if m in input.keys()
-    )
-
-
-def predict_settings():
-    """The promp and prediction config sections as `aepromp predict` options."""
-    return f"--promp {shlex.quote(settings('promp'))} --prediction {shlex.quote(settings('prediction'))}"
+    return json.dumps({k: _AE_CFG[k] for k in ("epochs", "lr")})
 
 
 def get_run_model(run):
@@ -139,65 +141,88 @@ def get_run_model(run):
     hit = (runs[list(run)] == pd.Series(run)).all(axis=1)
     if not hit.any():
         raise ValueError(f"the autoencoder run {run} is not trained by the grid")
-    return f"{AE}/{list(AE_RUNS.instance_patterns)[int(hit.idxmax())]}/model.pt"
+    return layout.ae_file(
+        list(AE_RUNS.instance_patterns)[int(hit.idxmax())], "model.pt"
+    )
 
 
-def picture_figures():
-    """(figure spec, action) of every prediction picture whose action is configured."""
-    return [
-        (spec, figure_action(spec, config))
-        for spec in FIGURES.values()
-        if "prediction_pictures" in spec.tables
-        and figure_action(spec, config) in config["data"]["actions"]
-    ]
+# ---------------------------------------------------------------- movement prediction (prediction.smk)
+
+
+def run_of(wildcards):
+    """The run directory part of the wildcards of a main run."""
+    return MAIN_RUN.format(**wildcards)
+
+
+def get_learned_baselines(wildcards):
+    """The trained baselines of a main run's space (none unless baselines.models has it)."""
+    if wildcards.model not in config["baselines"]["models"]:
+        return {}
+    return {
+        m: layout.baseline_file(m, run_of(wildcards), "model.pt") for m in BASELINES
+    }
+
+
+def space_argument(wildcards, input):
+    """`--space` of a main run: its autoencoder and the trained baselines among the inputs."""
+    baselines = {m: input[m] for m in BASELINES if m in input.keys()}
+    return shlex.quote(arguments.dump_record(SpaceFiles(input.model, baselines)))
 
 
 def picture_strips():
-    """(figure id, action, label, model.pt or 'joint') of every strip of the pictures."""
+    """The Strip records of every prediction picture whose action is configured."""
     return [
-        (spec.id, action, label, "joint" if run is None else get_run_model(run))
-        for spec, action in picture_figures()
-        for label, run in picture_variants(spec, config)
+        Strip(spec.id, action, label, None if run is None else get_run_model(run))
+        for spec in FIGURES.values()
+        if "prediction_pictures" in spec.tables
+        and (action := figure_action(spec, config)) in config["data"]["actions"]
+        for label, run in picture_runs(spec.params["variants"], config)
     ]
 
 
-def timed_baselines():
-    """(AE model.pt, method, baseline model.pt) of the learned baselines of the timed runs."""
-    return [
-        (f"{AE}/{run}/model.pt", method, f"{BASELINES}/{method}/{run}/model.pt")
-        for run, model in zip(
-            TIMING_RUNS.instance_patterns, TIMING_RUNS.dataframe["model"]
+def timed_spaces(runs, methods):
+    """The SpaceFiles of the joint space and the `runs` (a Paramspace), each with its trained
+    baselines of `methods` where baselines.models has its model."""
+    return [SpaceFiles(None, {})] + [
+        SpaceFiles(
+            layout.ae_file(run, "model.pt"),
+            {
+                m: layout.baseline_file(m, run, "model.pt")
+                for m in methods
+                if model in config["baselines"]["models"]
+            },
         )
-        if model in config["baselines"]["models"]
-        for method in LEARNED_BASELINES
+        for run, model in zip(runs.instance_patterns, runs.dataframe["model"])
     ]
+
+
+def model_files(records):
+    """Every model.pt that the records (SpaceFiles or Strip) name, once each."""
+    paths = [
+        path
+        for record in records
+        for path in [record.model, *getattr(record, "baselines", {}).values()]
+        if path is not None
+    ]
+    return list(dict.fromkeys(paths))
 
 
 # ---------------------------------------------------------------- motion generation (generation.smk)
 
 
-def generation_settings():
-    """The promp and generation config sections as `aepromp` options."""
-    return f"--promp {shlex.quote(settings('promp'))} --generation {shlex.quote(settings('generation'))}"
-
-
 def get_lstm3lr(wildcards):
     """The trained LSTM-3LR of a main run's space, if baselines.models has it."""
     return {
-        method: path
-        for method, path in get_learned_baselines(wildcards).items()
-        if method == "lstm3lr"
+        m: path
+        for m, path in get_learned_baselines(wildcards).items()
+        if m == "lstm3lr"
     }
-
-
-def lstm3lr_argument(wildcards, input):
-    return f"--lstm3lr {input.lstm3lr}" if "lstm3lr" in input.keys() else ""
 
 
 def generation_gifs():
     """Every GIF that `rule all` builds, one per configured action and generator."""
     return [
-        f"{GIFS}/{action_slug(action)}/{generator_file(*key)}.gif"
+        layout.gif(action_slug(action), *key)
         for action in config["data"]["actions"]
         for key in GIF_GENERATORS
     ]
@@ -205,31 +230,8 @@ def generation_gifs():
 
 def generation_parts(name):
     """The `name` (quality or examples) tables of every generation job."""
-    return [
-        *expand(
-            f"{GENERATION}/{{run}}/{name}.parquet", run=MAIN_RUNS.instance_patterns
-        ),
-        f"{GENERATION}/joint/{name}.parquet",
-        f"{GENERATION}/real/{name}.parquet",
-    ]
-
-
-def timed_generators():
-    """(AE model.pt, its LSTM-3LR model.pt or '-') of the timed runs."""
-    return [
-        (
-            f"{AE}/{run}/model.pt",
-            (
-                f"{BASELINES}/lstm3lr/{run}/model.pt"
-                if model in config["baselines"]["models"]
-                else "-"
-            ),
-        )
-        for run, model in zip(
-            GENERATION_TIMING_RUNS.instance_patterns,
-            GENERATION_TIMING_RUNS.dataframe["model"],
-        )
-    ]
+    spaces = [*MAIN_RUNS.instance_patterns, "joint", "real"]
+    return [layout.generation_part(space, name) for space in spaces]
 
 
 # ---------------------------------------------------------------- the figures (figures.smk)

@@ -4,11 +4,11 @@ wildcard_constraints:
 
 rule synthesize:
     output:
-        skeletons=directory("resources/synthetic/skeletons"),
-        missing="resources/synthetic/samples_with_missing_skeletons.txt",
-        manifest="resources/synthetic/manifest.parquet",
+        skeletons=directory(layout.synthetic_skeletons()),
+        missing=layout.synthetic_missing_list(),
+        manifest=layout.synthetic_manifest(),
     log:
-        f"{LOGS}/synthesize.log",
+        layout.log("synthesize"),
     threads: config["threads"]["synthesize"]
     resources:
         **RESOURCES["data"],
@@ -25,12 +25,12 @@ rule ingest:
     input:
         get_skeleton_dir,
     output:
-        samples=f"{DATA}/samples.parquet",
-        frames=f"{DATA}/frames.parquet",
+        samples=layout.data_table("samples"),
+        frames=layout.data_table("frames"),
     log:
-        f"{LOGS}/ingest.log",
+        layout.log("ingest"),
     benchmark:
-        f"{BENCHMARKS}/ingest.tsv"
+        layout.benchmark("ingest")
     threads: config["threads"]["ingest"]
     resources:
         **RESOURCES["data"],
@@ -49,14 +49,14 @@ rule filter:
         missing=get_missing_list,
         exclusions=get_exclusions,
     output:
-        report=f"{DATA}/filter_report.parquet",
-        kept=f"{DATA}/kept.parquet",
-        dropped=f"{DATA}/dropped_bodies.parquet",
-        summary=f"{TABLES}/filter_summary.parquet",
+        report=layout.data_table("filter_report"),
+        kept=layout.data_table("kept"),
+        dropped=layout.data_table("dropped_bodies"),
+        summary=layout.result_table("filter_summary"),
     log:
-        f"{LOGS}/filter.log",
+        layout.log("filter"),
     benchmark:
-        f"{BENCHMARKS}/filter.tsv"
+        layout.benchmark("filter")
     resources:
         **RESOURCES["data"],
     params:
@@ -79,12 +79,12 @@ rule align_trim:
     input:
         kept=rules.filter.output.kept,
     output:
-        trajectories=f"{DATA}/trajectories.parquet",
-        trims=f"{DATA}/trims.parquet",
+        trajectories=layout.data_table("trajectories"),
+        trims=layout.data_table("trims"),
     log:
-        f"{LOGS}/align_trim.log",
+        layout.log("align_trim"),
     benchmark:
-        f"{BENCHMARKS}/align_trim.tsv"
+        layout.benchmark("align_trim")
     resources:
         **RESOURCES["data"],
     params:
@@ -99,9 +99,9 @@ rule split:
         report=rules.filter.output.report,
         trims=rules.align_trim.output.trims,
     output:
-        f"{DATA}/split.parquet",
+        layout.data_table("split"),
     log:
-        f"{LOGS}/split.log",
+        layout.log("split"),
     resources:
         **RESOURCES["small"],
     params:
@@ -117,9 +117,9 @@ rule measure_realism:
         kept=rules.filter.output.kept,
         report=rules.filter.output.report,
     output:
-        f"{TABLES}/data_realism.parquet",
+        layout.result_table("data_realism"),
     log:
-        f"{LOGS}/measure_realism.log",
+        layout.log("measure_realism"),
     resources:
         **RESOURCES["small"],
     params:

@@ -1,7 +1,5 @@
-# One rule per figure of the registry (aepromp.figures.FIGURES): its tables in, the figure
-# and its caption (filled from the config and the data) out.
-
-from aepromp.figures import FIGURES, figure_file, figure_settings
+# One rule per figure of the registry (aepromp.figures.registry.FIGURES): its tables in, the
+# figure and its caption (filled from the config and the data) out.
 
 #: The tables that figures read, by the names the registry uses.
 FIGURE_TABLES = {
@@ -33,13 +31,13 @@ for spec in FIGURES.values():
             **{table: FIGURE_TABLES[table] for table in spec.tables},
         output:
             figure=report(
-                f"{FIGURES_DIR}/{name}.png",
-                caption=os.path.abspath(f"{FIGURES_DIR}/{name}.rst"),
+                layout.figure(name),
+                caption=os.path.abspath(layout.caption(name)),
                 category=spec.section,
             ),
-            caption=f"{FIGURES_DIR}/{name}.rst",
+            caption=layout.caption(name),
         log:
-            f"{LOGS}/figures/{spec.id}.log",
+            layout.log("figures", spec.id),
         resources:
             **RESOURCES["small"],
         params:

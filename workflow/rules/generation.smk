@@ -2,70 +2,53 @@
 # joint space, LSTM-3LR from a random first frame, measured with an action classifier's
 # features (aepromp.generation); timing, examples and GIFs.
 
-from aepromp.actions import action_slug
-from aepromp.generation import generator_file, generator_keys
-
-GENERATION = "results/generation"
-CLASSIFIER = "results/classifier"
-GIFS = f"{FIGURES_DIR}/gifs"
-_GENERATION_CFG = config["generation"]
-#: The main models of the timing's seed (figure 4.18).
-GENERATION_TIMING_RUNS = Paramspace(
-    runs_of(config["autoencoders"], ["main"], seed=_GENERATION_CFG["timing"]["seed"])
-)
-#: (model, space) of every generator whose examples become GIFs, in figure order.
-GIF_GENERATORS = generator_keys(
-    config["autoencoders"]["models"], config["baselines"]["models"]
-)
-
 
 rule train_classifier:
     input:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        model=f"{CLASSIFIER}/model.pt",
-        config=f"{CLASSIFIER}/model.json",
-        history=f"{CLASSIFIER}/history.parquet",
+        model=layout.classifier_file("model.pt"),
+        config=layout.classifier_file("model.json"),
+        history=layout.classifier_file("history.parquet"),
     log:
-        f"{LOGS}/train_classifier.log",
+        layout.log("train_classifier"),
     benchmark:
-        f"{BENCHMARKS}/train_classifier.tsv"
-    threads: _GENERATION_CFG["threads"]
+        layout.benchmark("train_classifier")
+    threads: config["generation"]["threads"]
     resources:
         **RESOURCES["train"],
     params:
-        settings=json.dumps(_GENERATION_CFG["classifier"], sort_keys=True),
-        out_dir=lambda wildcards, output: str(Path(output.model).parent),
+        settings=json.dumps(config["generation"]["classifier"], sort_keys=True),
     shell:
         "aepromp train-classifier --trajectories {input.trajectories} --split {input.split}"
-        " --settings {params.settings:q} --threads {threads} --out-dir {params.out_dir}"
-        " 2> {log}"
+        " --settings {params.settings:q} --threads {threads} --out {output.model}"
+        " --history {output.history} 2> {log}"
 
 
 rule generate_ae:
     input:
         unpack(get_lstm3lr),
-        model=f"{AE}/{MAIN_RUNS.wildcard_pattern}/model.pt",
+        model=layout.ae_file(MAIN_RUN, "model.pt"),
         classifier=rules.train_classifier.output.model,
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        quality=f"{GENERATION}/{MAIN_RUNS.wildcard_pattern}/quality.parquet",
-        examples=f"{GENERATION}/{MAIN_RUNS.wildcard_pattern}/examples.parquet",
+        quality=layout.generation_part(MAIN_RUN, "quality"),
+        examples=layout.generation_part(MAIN_RUN, "examples"),
     log:
-        f"{LOGS}/generate_ae/{MAIN_RUNS.wildcard_pattern}.log",
+        layout.log("generate_ae", MAIN_RUN),
     benchmark:
-        f"{BENCHMARKS}/generate_ae/{MAIN_RUNS.wildcard_pattern}.tsv"
-    threads: _GENERATION_CFG["threads"]
+        layout.benchmark("generate_ae", MAIN_RUN)
+    threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
     params:
+        space=space_argument,
         run=get_run,
-        lstm3lr=lstm3lr_argument,
-        settings=generation_settings(),
+        settings=sections("promp", "generation"),
     shell:
-        "aepromp evaluate-generation --model {input.model} --run {params.run:q} {params.lstm3lr}"
+        "aepromp evaluate-generation --space {params.space} --run {params.run:q}"
         " --classifier {input.classifier} --trajectories {input.trajectories}"
         " --split {input.split} {params.settings} --threads {threads}"
         " --quality {output.quality} --examples {output.examples} 2> {log}"
@@ -77,18 +60,18 @@ rule generate_joint:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        quality=f"{GENERATION}/joint/quality.parquet",
-        examples=f"{GENERATION}/joint/examples.parquet",
+        quality=layout.generation_part("joint", "quality"),
+        examples=layout.generation_part("joint", "examples"),
     log:
-        f"{LOGS}/generate_joint.log",
+        layout.log("generate_joint"),
     benchmark:
-        f"{BENCHMARKS}/generate_joint.tsv"
-    threads: _GENERATION_CFG["threads"]
+        layout.benchmark("generate_joint")
+    threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
     params:
-        source="",
-        settings=generation_settings(),
+        source="--space " + shlex.quote(arguments.dump_record(SpaceFiles(None, {}))),
+        settings=sections("promp", "generation"),
     shell:
         "aepromp evaluate-generation {params.source} --classifier {input.classifier}"
         " --trajectories {input.trajectories} --split {input.split} {params.settings}"
@@ -97,15 +80,15 @@ rule generate_joint:
 
 use rule generate_joint as generation_real with:
     output:
-        quality=f"{GENERATION}/real/quality.parquet",
-        examples=f"{GENERATION}/real/examples.parquet",
+        quality=layout.generation_part("real", "quality"),
+        examples=layout.generation_part("real", "examples"),
     log:
-        f"{LOGS}/generation_real.log",
+        layout.log("generation_real"),
     benchmark:
-        f"{BENCHMARKS}/generation_real.tsv"
+        layout.benchmark("generation_real")
     params:
         source="--real",
-        settings=generation_settings(),
+        settings=sections("promp", "generation"),
 
 
 rule gather_generation:
@@ -113,10 +96,10 @@ rule gather_generation:
         quality=generation_parts("quality"),
         examples=generation_parts("examples"),
     output:
-        quality=f"{TABLES}/generation.parquet",
-        examples=f"{TABLES}/generation_examples.parquet",
+        quality=layout.result_table("generation"),
+        examples=layout.result_table("generation_examples"),
     log:
-        f"{LOGS}/gather_generation.log",
+        layout.log("gather_generation"),
     resources:
         **RESOURCES["small"],
     shell:
@@ -126,24 +109,23 @@ rule gather_generation:
 
 rule time_generation:
     input:
-        models=[model for model, _ in timed_generators()],
-        baselines=[b for _, b in timed_generators() if b != "-"],
+        models=model_files(timed_spaces(GENERATION_TIMING_RUNS, ["lstm3lr"])),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{TABLES}/generation_timing.parquet",
+        layout.result_table("generation_timing"),
     log:
-        f"{LOGS}/time_generation.log",
+        layout.log("time_generation"),
     benchmark:
-        f"{BENCHMARKS}/time_generation.tsv"
+        layout.benchmark("time_generation")
     threads: 1  # the timing's own: medians of one-thread generations
     resources:
         **RESOURCES["small"],
     params:
-        generators=" ".join(f"--generator {m} {b}" for m, b in timed_generators()),
-        settings=generation_settings(),
+        spaces=arguments.dump(timed_spaces(GENERATION_TIMING_RUNS, ["lstm3lr"])),
+        settings=sections("promp", "generation"),
     shell:
-        "aepromp time-generation {params.generators} --trajectories {input.trajectories}"
+        "aepromp time-generation --spaces {params.spaces:q} --trajectories {input.trajectories}"
         " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
 
 
@@ -153,24 +135,24 @@ rule generation_gifs:
     output:
         [
             report(
-                f"{GIFS}/{{slug}}/{generator_file(*key)}.gif",
+                layout.gif("{slug}", *key),
                 caption="../report/generation_gif.rst",
-                category="4.5 Motion generation",
+                category=SECTION_GENERATION,
                 subcategory="{slug}",
             )
             for key in GIF_GENERATORS
         ],
     log:
-        f"{LOGS}/generation_gifs/{{slug}}.log",
+        layout.log("generation_gifs", "{slug}"),
     resources:
         **RESOURCES["small"],
     params:
         action=lambda wildcards: {
             action_slug(a): a for a in config["data"]["actions"]
         }[wildcards.slug],
-        seed=_GENERATION_CFG["examples_seed"],
-        dpi=_GENERATION_CFG["gif_dpi"],
-        out_dir=lambda wildcards: f"{GIFS}/{wildcards.slug}",
+        seed=config["generation"]["examples_seed"],
+        dpi=config["generation"]["gif_dpi"],
+        out_dir=lambda wildcards: layout.gif_dir(wildcards.slug),
     shell:
         "aepromp generation-gifs --examples {input} --action {params.action}"
         " --seed {params.seed} --dpi {params.dpi} --out-dir {params.out_dir} 2> {log}"

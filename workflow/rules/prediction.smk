@@ -1,49 +1,30 @@
 # Movement prediction (thesis section 4.4): the ProMP protocol in every space, the basis
-# sweep, timing and the prediction pictures; aepromp.prediction holds the protocol.
-
-import shlex
-
-from aepromp.grid import runs_of
-
-PREDICTION = "results/prediction"
-_PREDICTION_CFG = config["prediction"]
-#: Autoencoder runs whose spaces the protocol runs in: the main models and the KL grid.
-PREDICTION_RUNS = Paramspace(runs_of(config["autoencoders"], ["main", "kl"]))
-#: The main models of the basis sweep's and the timing's seeds.
-SWEEP_RUNS = Paramspace(
-    runs_of(config["autoencoders"], ["main"], seed=_PREDICTION_CFG["sweep"]["seed"])
-)
-TIMING_RUNS = Paramspace(
-    runs_of(config["autoencoders"], ["main"], seed=_PREDICTION_CFG["timing"]["seed"])
-)
-#: The main runs: the baselines are predicted in each of their spaces.
-MAIN_RUNS = Paramspace(runs_of(config["autoencoders"], ["main"]))
-BASELINES = "results/baselines"
-LEARNED_BASELINES = ("lstm3lr", "gru")
+# sweep, the learned and velocity baselines, timing and the prediction pictures
+# (aepromp.prediction, aepromp.timing).
 
 
 wildcard_constraints:
-    method="|".join(LEARNED_BASELINES),
+    method="|".join(BASELINES),
 
 
 rule predict_ae:
     input:
-        model=f"{AE}/{PREDICTION_RUNS.wildcard_pattern}/model.pt",
+        model=layout.ae_file(PREDICTION_RUN, "model.pt"),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{PREDICTION}/{PREDICTION_RUNS.wildcard_pattern}/promp.parquet",
+        layout.prediction_part(PREDICTION_RUN, "promp"),
     log:
-        f"{LOGS}/predict_ae/{PREDICTION_RUNS.wildcard_pattern}.log",
+        layout.log("predict_ae", PREDICTION_RUN),
     benchmark:
-        f"{BENCHMARKS}/predict_ae/{PREDICTION_RUNS.wildcard_pattern}.tsv"
-    threads: _PREDICTION_CFG["threads"]
+        layout.benchmark("predict_ae", PREDICTION_RUN)
+    threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["small"],
     params:
         run=get_run,
-        settings=predict_settings(),
-        epochs=config["autoencoders"]["epochs"],
+        settings=sections("promp", "prediction"),
+        epochs=_AE_CFG["epochs"],
     shell:
         "aepromp predict --model {input.model} --run {params.run:q} --epochs {params.epochs}"
         " --trajectories {input.trajectories} --split {input.split} {params.settings}"
@@ -52,17 +33,17 @@ rule predict_ae:
 
 use rule predict_ae as sweep_ae with:
     output:
-        f"{PREDICTION}/{PREDICTION_RUNS.wildcard_pattern}/sweep.parquet",
+        layout.prediction_part(PREDICTION_RUN, "sweep"),
     log:
-        f"{LOGS}/sweep_ae/{PREDICTION_RUNS.wildcard_pattern}.log",
+        layout.log("sweep_ae", PREDICTION_RUN),
     benchmark:
-        f"{BENCHMARKS}/sweep_ae/{PREDICTION_RUNS.wildcard_pattern}.tsv"
+        layout.benchmark("sweep_ae", PREDICTION_RUN)
     resources:
         **RESOURCES["large"],
     params:
         run=get_run,
-        settings=predict_settings() + " --sweep",
-        epochs=config["autoencoders"]["epochs"],
+        settings=sections("promp", "prediction") + " --sweep",
+        epochs=_AE_CFG["epochs"],
 
 
 rule predict_joint:
@@ -70,16 +51,16 @@ rule predict_joint:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{PREDICTION}/joint/promp.parquet",
+        layout.prediction_part("joint", "promp"),
     log:
-        f"{LOGS}/predict_joint.log",
+        layout.log("predict_joint"),
     benchmark:
-        f"{BENCHMARKS}/predict_joint.tsv"
-    threads: _PREDICTION_CFG["threads"]
+        layout.benchmark("predict_joint")
+    threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["large"],
     params:
-        settings=predict_settings() + " --experiment main",
+        settings=sections("promp", "prediction") + " --experiment main",
     shell:
         "aepromp predict --trajectories {input.trajectories} --split {input.split}"
         " {params.settings} --threads {threads} --out {output} 2> {log}"
@@ -87,38 +68,39 @@ rule predict_joint:
 
 use rule predict_joint as sweep_joint with:
     output:
-        f"{PREDICTION}/joint/sweep.parquet",
+        layout.prediction_part("joint", "sweep"),
     log:
-        f"{LOGS}/sweep_joint.log",
+        layout.log("sweep_joint"),
     benchmark:
-        f"{BENCHMARKS}/sweep_joint.tsv"
+        layout.benchmark("sweep_joint")
     params:
-        settings=predict_settings() + " --sweep",
+        settings=sections("promp", "prediction") + " --sweep",
 
 
 rule gather_prediction:
     input:
         rows=[
             *expand(
-                f"{PREDICTION}/{{run}}/promp.parquet",
+                layout.prediction_part("{run}", "promp"),
                 run=PREDICTION_RUNS.instance_patterns,
             ),
             *expand(
-                f"{PREDICTION}/{{run}}/sweep.parquet", run=SWEEP_RUNS.instance_patterns
+                layout.prediction_part("{run}", "sweep"),
+                run=SWEEP_RUNS.instance_patterns,
             ),
             rules.predict_joint.output[0],
             rules.sweep_joint.output[0],
             *expand(
-                f"{PREDICTION}/{{run}}/baselines.parquet",
+                layout.prediction_part("{run}", "baselines"),
                 run=MAIN_RUNS.instance_patterns,
             ),
-            f"{PREDICTION}/joint/baselines.parquet",
+            layout.prediction_part("joint", "baselines"),
         ],
         runs=rules.gather_ae.output.runs,
     output:
-        f"{TABLES}/prediction.parquet",
+        layout.result_table("prediction"),
     log:
-        f"{LOGS}/gather_prediction.log",
+        layout.log("gather_prediction"),
     resources:
         **RESOURCES["small"],
     shell:
@@ -127,103 +109,97 @@ rule gather_prediction:
 
 rule predict_pictures:
     input:
-        models=[model for *_, model in picture_strips() if model != "joint"],
+        models=model_files(picture_strips()),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{TABLES}/prediction_pictures.parquet",
+        layout.result_table("prediction_pictures"),
     log:
-        f"{LOGS}/predict_pictures.log",
-    threads: _PREDICTION_CFG["threads"]
+        layout.log("predict_pictures"),
+    threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["small"],
     params:
-        variants=" ".join(
-            "--variant " + " ".join(shlex.quote(str(part)) for part in strip)
-            for strip in picture_strips()
-        ),
+        strips=arguments.dump(picture_strips()),
         promp=settings("promp"),
-        pictures=json.dumps(_PREDICTION_CFG["pictures"], sort_keys=True),
+        pictures=json.dumps(config["prediction"]["pictures"], sort_keys=True),
     shell:
-        "aepromp predict-pictures {params.variants} --trajectories {input.trajectories}"
+        "aepromp predict-pictures --strips {params.strips:q} --trajectories {input.trajectories}"
         " --split {input.split} --promp {params.promp:q} --pictures {params.pictures:q}"
         " --threads {threads} --out {output} 2> {log}"
 
 
 rule time_prediction:
     input:
-        models=expand(f"{AE}/{{run}}/model.pt", run=TIMING_RUNS.instance_patterns),
-        baselines=[baseline for *_, baseline in timed_baselines()],
+        models=model_files(timed_spaces(TIMING_RUNS, BASELINES)),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{TABLES}/prediction_timing.parquet",
+        layout.result_table("prediction_timing"),
     log:
-        f"{LOGS}/time_prediction.log",
+        layout.log("time_prediction"),
     benchmark:
-        f"{BENCHMARKS}/time_prediction.tsv"
+        layout.benchmark("time_prediction")
     threads: 1  # the timing's own: medians of one-thread predictions
     resources:
         **RESOURCES["small"],
     params:
-        settings=predict_settings(),
-        baselines=" ".join(f"--baseline {' '.join(b)}" for b in timed_baselines()),
+        spaces=arguments.dump(timed_spaces(TIMING_RUNS, BASELINES)),
+        settings=sections("promp", "prediction"),
     shell:
-        "aepromp time-prediction {input.models} {params.baselines}"
-        " --trajectories {input.trajectories}"
+        "aepromp time-prediction --spaces {params.spaces:q} --trajectories {input.trajectories}"
         " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
 
 
 rule train_baseline:
     input:
-        model=f"{AE}/{MAIN_RUNS.wildcard_pattern}/model.pt",
+        model=layout.ae_file(MAIN_RUN, "model.pt"),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        model=f"{BASELINES}/{{method}}/{MAIN_RUNS.wildcard_pattern}/model.pt",
-        config=f"{BASELINES}/{{method}}/{MAIN_RUNS.wildcard_pattern}/model.json",
-        history=f"{BASELINES}/{{method}}/{MAIN_RUNS.wildcard_pattern}/history.parquet",
+        model=layout.baseline_file("{method}", MAIN_RUN, "model.pt"),
+        config=layout.baseline_file("{method}", MAIN_RUN, "model.json"),
+        history=layout.baseline_file("{method}", MAIN_RUN, "history.parquet"),
     log:
-        f"{LOGS}/train_baseline/{{method}}/{MAIN_RUNS.wildcard_pattern}.log",
+        layout.log("train_baseline", "{method}", MAIN_RUN),
     benchmark:
-        f"{BENCHMARKS}/train_baseline/{{method}}/{MAIN_RUNS.wildcard_pattern}.tsv"
+        layout.benchmark("train_baseline", "{method}", MAIN_RUN)
     threads: config["baselines"]["threads"]
     resources:
         **RESOURCES["train"],
     params:
         run=get_run,
         settings=settings("baselines"),
-        out_dir=lambda wildcards, output: str(Path(output.model).parent),
     shell:
         "aepromp train-baseline --method {wildcards.method} --model {input.model}"
         " --run {params.run:q} --trajectories {input.trajectories} --split {input.split}"
-        " --settings {params.settings:q} --threads {threads} --out-dir {params.out_dir}"
-        " 2> {log}"
+        " --settings {params.settings:q} --threads {threads} --out {output.model}"
+        " --history {output.history} 2> {log}"
 
 
 rule predict_baselines:
     input:
         unpack(get_learned_baselines),
-        model=f"{AE}/{MAIN_RUNS.wildcard_pattern}/model.pt",
+        model=layout.ae_file(MAIN_RUN, "model.pt"),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{PREDICTION}/{MAIN_RUNS.wildcard_pattern}/baselines.parquet",
+        layout.prediction_part(MAIN_RUN, "baselines"),
     log:
-        f"{LOGS}/predict_baselines/{MAIN_RUNS.wildcard_pattern}.log",
+        layout.log("predict_baselines", MAIN_RUN),
     benchmark:
-        f"{BENCHMARKS}/predict_baselines/{MAIN_RUNS.wildcard_pattern}.tsv"
-    threads: _PREDICTION_CFG["threads"]
+        layout.benchmark("predict_baselines", MAIN_RUN)
+    threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["small"],
     params:
+        space=space_argument,
         run=get_run,
-        baselines=baseline_arguments,
         prediction=settings("prediction"),
-        epochs=config["autoencoders"]["epochs"],
+        epochs=_AE_CFG["epochs"],
     shell:
-        "aepromp predict-baselines --model {input.model} --run {params.run:q}"
-        " --epochs {params.epochs} {params.baselines} --trajectories {input.trajectories}"
+        "aepromp predict-baselines --space {params.space} --run {params.run:q}"
+        " --epochs {params.epochs} --trajectories {input.trajectories}"
         " --split {input.split} --prediction {params.prediction:q} --threads {threads}"
         " --out {output} 2> {log}"
 
@@ -233,13 +209,14 @@ rule predict_joint_baselines:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        f"{PREDICTION}/joint/baselines.parquet",
+        layout.prediction_part("joint", "baselines"),
     log:
-        f"{LOGS}/predict_joint_baselines.log",
+        layout.log("predict_joint_baselines"),
     resources:
         **RESOURCES["small"],
     params:
+        space=shlex.quote(arguments.dump_record(SpaceFiles(None, {}))),
         prediction=settings("prediction"),
     shell:
-        "aepromp predict-baselines --trajectories {input.trajectories} --split {input.split}"
-        " --prediction {params.prediction:q} --out {output} 2> {log}"
+        "aepromp predict-baselines --space {params.space} --trajectories {input.trajectories}"
+        " --split {input.split} --prediction {params.prediction:q} --out {output} 2> {log}"

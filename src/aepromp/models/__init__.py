@@ -1,27 +1,5 @@
-"""Autoencoders of skeleton trajectories (Baierl 2020, chapter 3, fig. 3.1)."""
-
-from aepromp.models.autoencoders import (
-    DEFAULT_ENCODE_SEED,
-    INIT_STATES,
-    MODEL_NAMES,
-    AEConfig,
-    AEOutput,
-    Autoencoder,
-    build_autoencoder,
-    kl_to_standard_normal,
-    load_model,
-    save_model,
-)
-
-__all__ = [
-    "DEFAULT_ENCODE_SEED",
-    "INIT_STATES",
-    "MODEL_NAMES",
-    "AEConfig",
-    "AEOutput",
-    "Autoencoder",
-    "build_autoencoder",
-    "kl_to_standard_normal",
-    "load_model",
-    "save_model",
-]
+"""The neural networks of the pipeline, one module each: :mod:`~aepromp.models.autoencoders`
+(Baierl 2020, chapter 3, fig. 3.1), :mod:`~aepromp.models.baselines` (LSTM-3LR and the
+residual GRU), :mod:`~aepromp.models.classifier` (the evaluation action classifier),
+:mod:`~aepromp.models.store` (their files) and :mod:`~aepromp.models.registry` (their ids,
+without torch)."""

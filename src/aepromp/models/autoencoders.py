@@ -36,17 +36,8 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
+from .registry import AUTOENCODERS, INIT_STATES
 from .store import load_module, save_module
-
-MODEL_NAMES: tuple[str, ...] = (
-    "linear",
-    "rnn",
-    "lstm",
-    "lstm_vae",
-    "lstm_ae_linear",
-    "lstm_vae_linear",
-)
-INIT_STATES: tuple[str, ...] = ("zeros", "learned")
 
 #: (encoder kind, decoder kind) of every model; kinds are "linear", "rnn", "lstm", "vae".
 _ARCHITECTURES: dict[str, tuple[str, str]] = {
@@ -80,8 +71,8 @@ class AEConfig:
     vae_samples: int = 10
 
     def __post_init__(self) -> None:
-        if self.model not in MODEL_NAMES:
-            raise ValueError(f"model must be one of {MODEL_NAMES}, got {self.model!r}")
+        if self.model not in AUTOENCODERS:
+            raise ValueError(f"model must be one of {AUTOENCODERS}, got {self.model!r}")
         for name in ("latent", "hidden", "n_input", "vae_samples"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
         if self.init_state not in INIT_STATES:
@@ -308,11 +299,11 @@ def build_autoencoder(cfg: AEConfig) -> Autoencoder:
     return Autoencoder(cfg)
 
 
-def save_model(model: Autoencoder, directory: str | Path) -> None:
-    """Write ``directory/model.pt`` (state dict) and ``directory/model.json`` (config)."""
-    save_module(model, directory)
+def save_model(model: Autoencoder, path: str | Path) -> None:
+    """Write the state dict to ``path`` (``model.pt``) and the config beside it (``model.json``)."""
+    save_module(model, path)
 
 
-def load_model(directory: str | Path) -> Autoencoder:
-    """The autoencoder saved by ``save_model`` in ``directory``, in eval mode."""
-    return load_module(directory, AEConfig, build_autoencoder)
+def load_model(path: str | Path) -> Autoencoder:
+    """The autoencoder saved by ``save_model`` at ``path`` (its ``model.pt``), in eval mode."""
+    return load_module(path, AEConfig, build_autoencoder)

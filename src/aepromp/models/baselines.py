@@ -24,9 +24,9 @@ import torch
 from torch import Tensor, nn
 
 from .autoencoders import positive_int
+from .registry import BASELINES
 from .store import load_module, save_module
 
-BASELINES: tuple[str, ...] = ("lstm3lr", "gru")
 #: ``step(frames (B, t, L), state) -> (next frames (B, t, L), state)``.
 Step = Callable[[Tensor, object], tuple[Tensor, object]]
 
@@ -94,11 +94,11 @@ def build_baseline(config: BaselineConfig) -> NextFramePredictor:
     return NextFramePredictor(config, nn.GRU, residual=True)
 
 
-def save_baseline(model: NextFramePredictor, directory: str | Path) -> None:
-    """Write ``directory/model.pt`` (state dict) and ``directory/model.json`` (config)."""
-    save_module(model, directory)
+def save_baseline(model: NextFramePredictor, path: str | Path) -> None:
+    """Write the state dict to ``path`` (``model.pt``) and the config beside it (``model.json``)."""
+    save_module(model, path)
 
 
-def load_baseline(directory: str | Path) -> NextFramePredictor:
-    """The baseline saved by :func:`save_baseline` in ``directory``, in eval mode."""
-    return load_module(directory, BaselineConfig, build_baseline)
+def load_baseline(path: str | Path) -> NextFramePredictor:
+    """The baseline saved by :func:`save_baseline` at ``path`` (its ``model.pt``), in eval mode."""
+    return load_module(path, BaselineConfig, build_baseline)

@@ -87,14 +87,15 @@ def build_classifier(config: ClassifierConfig) -> ActionClassifier:
     return ActionClassifier(config)
 
 
-def save_classifier(model: ActionClassifier, directory: str | Path) -> None:
-    """Write ``directory/model.pt`` (state dict) and ``directory/model.json`` (config)."""
-    save_module(model, directory)
+def save_classifier(model: ActionClassifier, path: str | Path) -> None:
+    """Write the state dict to ``path`` (``model.pt``) and the config beside it (``model.json``)."""
+    save_module(model, path)
 
 
-def load_classifier(directory: str | Path) -> ActionClassifier:
-    """The classifier saved by :func:`save_classifier` in ``directory``, in eval mode."""
-    return load_module(directory, ClassifierConfig, build_classifier)
+def load_classifier(path: str | Path) -> ActionClassifier:
+    """The classifier saved by :func:`save_classifier` at ``path`` (its ``model.pt``), in
+    eval mode."""
+    return load_module(path, ClassifierConfig, build_classifier)
 
 
 def classifier_features(

@@ -1,17 +1,14 @@
-"""Figures of the data stages: the filter summary and thesis figure A.1 (skeleton strips)."""
+"""Figures of the data stages: the filter summary (thesis figure A.1, the skeleton strips, is
+:func:`aepromp.plots.skeleton.strips_figure`)."""
 
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
-import numpy as np
 import pandas as pd
 import seaborn as sns
-from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
-from ..actions import ACTION_NAMES
 from ..preprocess import STATUSES
-from ..skeleton import BONES
 
 
 def filter_summary_figure(summary: pd.DataFrame) -> Figure:
@@ -32,33 +29,4 @@ def filter_summary_figure(summary: pd.DataFrame) -> Figure:
     kept = int(summary.loc[summary["status"] == "kept", "count"].sum())
     ax.set_title(f"Filtering: {kept} of {total} samples kept")
     ax.legend(title="action", loc="lower right", frameon=True)
-    return fig
-
-
-def skeleton_strips_figure(
-    strips: dict[str, np.ndarray], n_poses: int = 8, spacing: float = 0.6
-) -> Figure:
-    """Thesis figure A.1: poses over time of one sample per action, front view.
-
-    ``strips`` maps an action id to its aligned trajectory ``(T, 25, 3)``; ``n_poses``
-    evenly spaced frames are drawn left to right, their colour darkening with time.
-    """
-    fig, axes = plt.subplots(len(strips), 1, figsize=(1.1 * n_poses, 1.9 * len(strips)),
-                             squeeze=False)  # fmt: skip
-    cmap = plt.get_cmap("viridis")
-    for ax, (action, joints) in zip(axes[:, 0], strips.items(), strict=True):
-        frames = np.linspace(0, len(joints) - 1, n_poses).round().astype(int)
-        for k, t in enumerate(frames):
-            pose = joints[t, :, :2] + np.array([k * spacing, 0.0])
-            segments = [pose[[a, b]] for a, b in BONES]
-            color = cmap(0.15 + 0.7 * k / max(1, n_poses - 1))
-            ax.add_collection(LineCollection(segments, colors=[color], linewidths=1.6))
-            ax.scatter(*pose.T, s=3, color=color, zorder=3)
-            ax.text(k * spacing, joints[:, :, 1].min() - 0.15, f"t={t}", ha="center",
-                    fontsize=6)  # fmt: skip
-        ax.set_aspect("equal")
-        ax.autoscale_view()
-        ax.set_title(f"{action} {ACTION_NAMES.get(action, '')}", fontsize=8, loc="left")
-        ax.set_axis_off()
-    fig.tight_layout()
     return fig

@@ -43,7 +43,6 @@ from __future__ import annotations
 from .cameras import Camera, Recording, clean_joints, make_camera, record
 from .dataset import (
     MANIFEST,
-    MANIFEST_DTYPES,
     MISSING_LIST,
     generate_dataset,
     generate_sample,
@@ -63,7 +62,6 @@ __all__ = [
     "FAULTS",
     "FPS",
     "MANIFEST",
-    "MANIFEST_DTYPES",
     "MISSING_LIST",
     "Camera",
     "Key",

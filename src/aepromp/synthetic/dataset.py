@@ -15,6 +15,8 @@ from tqdm import tqdm
 from ..actions import THESIS_ACTIONS
 from ..ntu import SampleName, SkeletonFile, write_skeleton
 from ..skeleton import N_JOINTS, TRACKED
+from ..tables import MANIFEST as MANIFEST_SCHEMA
+from ..tables import write_table
 from .cameras import CAMERA_VIEW_DEG, record
 from .faults import (
     DROPOUT_GAPS,
@@ -49,20 +51,6 @@ MISSING_HEADER = (
     "their .skeleton files hold no body in any frame.",
     "One sample name per line:",
 )
-MANIFEST_DTYPES: dict[str, str] = {
-    "sample_id": "str",
-    "setup": "int64",
-    "camera": "int64",
-    "performer": "int64",
-    "replication": "int64",
-    "action": "str",
-    "n_frames": "int64",
-    "idle_frames": "int64",
-    "sitting": "bool",
-    "left_handed": "bool",
-    "fault": "str",
-    "performer_height": "float64",
-}
 
 
 def generate_sample(
@@ -219,10 +207,14 @@ def generate_dataset(
     fault_rate: float = 0.03,
     workers: int = 1,
     progress: bool | None = None,
+    missing_list: str | Path | None = None,
+    manifest_path: str | Path | None = None,
 ) -> pd.DataFrame:
     """Write the synthetic data set to ``out_dir`` and return its manifest.
 
-    Writes ``<SsssCcccPpppRrrrAaaa>.skeleton`` for every sample of :func:`sample_grid`,
+    Writes ``<SsssCcccPpppRrrrAaaa>.skeleton`` for every sample of :func:`sample_grid`, and
+    to ``missing_list`` and ``manifest_path`` (default: :data:`MISSING_LIST` and
+    :data:`MANIFEST` in ``out_dir``; the release keeps its list beside the data)
     ``samples_with_missing_skeletons.txt`` (the files whose every frame has no body, in
     the release's format) and ``manifest.parquet``, the ground truth with one row per
     file: sample_id, setup, camera, performer, replication, action (``"A001"``),
@@ -250,8 +242,11 @@ def generate_dataset(
     rows = list(
         tqdm(_run(task, names, workers), total=len(names), disable=not show, desc="synthesize")
     )
-    manifest = pd.DataFrame(rows, columns=list(MANIFEST_DTYPES)).astype(MANIFEST_DTYPES)
+    manifest = MANIFEST_SCHEMA.conform(pd.DataFrame(rows, columns=list(MANIFEST_SCHEMA.columns)))
     missing = manifest.loc[manifest["fault"] == "no_skeleton", "sample_id"]
-    write_missing_list(out / MISSING_LIST, list(missing))
-    manifest.to_parquet(out / MANIFEST, index=False)
+    missing_list = Path(missing_list or out / MISSING_LIST)
+    missing_list.parent.mkdir(parents=True, exist_ok=True)
+    write_missing_list(missing_list, list(missing))
+    write_table(manifest, manifest_path or out / MANIFEST, MANIFEST_SCHEMA, step="synthesize",
+                seed=seed)  # fmt: skip
     return manifest

@@ -1,0 +1,179 @@
+"""Motion generation (thesis section 4.5): train-classifier, evaluate-generation,
+gather-generation, time-generation, generate."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+from pathlib import Path
+
+import torch
+
+from .. import layout
+from ..config import load_config
+from ..generation.examples import write_motions
+from ..generation.experiments import real_tables, space_tables
+from ..generation.generators import sample_action
+from ..grid import typed_run
+from ..models.classifier import load_classifier, save_classifier
+from ..spaces import load_space, load_space_files
+from ..split import motions_by_action
+from ..tables import (
+    CLASSIFIER_HISTORY,
+    GENERATION,
+    GENERATION_EXAMPLES,
+    GENERATION_TIMING,
+    SPLIT,
+    TRAJECTORIES,
+    read_concat,
+    read_table,
+    write_table,
+)
+from ..timing import generation_timing_table
+from ..train import train_action_classifier
+from .options import (
+    Command,
+    add_data,
+    add_sections,
+    add_spaces,
+    add_threads,
+    command,
+    json_object,
+    require_files,
+)
+
+log = logging.getLogger("aepromp")
+COMMANDS: dict[str, Command] = {}
+
+
+def _classifier_arguments(p: argparse.ArgumentParser) -> None:
+    add_data(p)
+    p.add_argument("--settings", type=json_object, required=True,
+                   help="JSON: generation.classifier config section")  # fmt: skip
+    add_threads(p)
+    p.add_argument("--out", required=True, help="output: model.pt (model.json beside it)")
+    p.add_argument("--history", required=True, help="output: history.parquet")
+
+
+@command(COMMANDS, "train-classifier", "train the evaluation action classifier",
+         _classifier_arguments)  # fmt: skip
+def train_classifier(args: argparse.Namespace) -> None:
+    train = motions_by_action(read_table(args.trajectories, TRAJECTORIES),
+                              read_table(args.split, SPLIT), "train")  # fmt: skip
+    result = train_action_classifier(train, args.settings, args.threads)
+    save_classifier(result.model, args.out)
+    write_table(result.history, args.history, CLASSIFIER_HISTORY, step="train_classifier",
+                settings=args.settings)  # fmt: skip
+    accuracy = result.metrics.set_index("metric")["value"]["train_accuracy"]
+    log.info("action classifier of %s: train accuracy %.3f in %.1f s", ", ".join(train),
+             accuracy, result.seconds)  # fmt: skip
+
+
+def _evaluate_arguments(p: argparse.ArgumentParser) -> None:
+    add_spaces(p, one=True, required=False)
+    p.add_argument("--run", type=json_object, help="JSON: the run's parameters (with --space)")
+    p.add_argument("--real", action="store_true", help="measure real test motion instead")
+    p.add_argument("--classifier", required=True, help="model.pt of the action classifier")
+    add_data(p)
+    add_sections(p, "promp", "generation")
+    add_threads(p)
+    p.add_argument("--quality", required=True, help="output: quality rows (.parquet)")
+    p.add_argument("--examples", required=True, help="output: example motions (.parquet)")
+
+
+@command(COMMANDS, "evaluate-generation", "generate motion in one space, measure it",
+         _evaluate_arguments)  # fmt: skip
+def evaluate_generation(args: argparse.Namespace) -> None:
+    if args.real == (args.space is not None):
+        raise ValueError("evaluate-generation needs either --space or --real")
+    torch.set_num_threads(args.threads)
+    classifier = load_classifier(args.classifier)
+    trajectories, split = read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT)
+    if args.real:
+        quality, examples = real_tables(classifier, trajectories, split, args.generation)
+    else:
+        space, learned = load_space_files(args.space)
+        seed = typed_run(args.run)["seed"] if args.run else 0
+        quality, examples = space_tables(space, learned, seed, classifier, trajectories, split,
+                                         args.promp, args.generation)  # fmt: skip
+    meta = {"step": "evaluate_generation", "run": args.run, "generation": args.generation}
+    write_table(quality, args.quality, GENERATION, **meta)
+    write_table(examples, args.examples, GENERATION_EXAMPLES, **meta)
+    overall = quality[quality["action"] == "all"].groupby(["model", "metric"])["value"].mean()
+    log.info("generation quality (mean over seeds, all actions):\n%s", overall.to_string())
+
+
+def _gather_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--quality", nargs="+", required=True, help="quality rows of every job")
+    p.add_argument("--examples", nargs="+", required=True, help="examples of every job")
+    p.add_argument("--out", required=True, help="output: generation.parquet")
+    p.add_argument("--out-examples", required=True, help="output: generation_examples.parquet")
+
+
+@command(COMMANDS, "gather-generation", "the generation tables of all generators",
+         _gather_arguments)  # fmt: skip
+def gather_generation(args: argparse.Namespace) -> None:
+    jobs = ((args.quality, args.out, GENERATION),
+            (args.examples, args.out_examples, GENERATION_EXAMPLES))  # fmt: skip
+    for paths, out, schema in jobs:
+        rows = read_concat(paths, schema)
+        write_table(rows, out, schema, step="gather_generation")
+        log.info("%s: %d rows of %d files", out, len(rows), len(paths))
+
+
+def _timing_arguments(p: argparse.ArgumentParser) -> None:
+    add_spaces(p)
+    add_data(p)
+    add_sections(p, "promp", "generation")
+    add_threads(p, "torch threads (the timing's)")
+    p.add_argument("--out", required=True, help="output: generation_timing.parquet")
+
+
+@command(COMMANDS, "time-generation", "generation time per generator (figure 4.18)",
+         _timing_arguments)  # fmt: skip
+def time_generation(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    table = generation_timing_table(
+        [load_space_files(files) for files in args.spaces],
+        read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT), args.promp,
+        args.generation, args.threads,
+    )  # fmt: skip
+    write_table(table, args.out, GENERATION_TIMING, step="time_generation",
+                timing=args.generation["timing"])  # fmt: skip
+    for row in table.itertuples(index=False):
+        log.info("%s %s %s: %.3g ms", row.model, row.space, row.mode, 1e3 * row.seconds)
+
+
+def _generate_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--run", required=True,
+                   help="the autoencoder run directory (results/ae/...), or joint")  # fmt: skip
+    p.add_argument("--action", required=True, help="action id, e.g. A007")
+    p.add_argument("--n", type=int, default=1, help="number of motions")
+    p.add_argument("--seed", type=int, default=0, help="sampling seed")
+    p.add_argument("--out", required=True,
+                   help="output: .gif (side by side) or .parquet (frames table)")  # fmt: skip
+    p.add_argument("--configfile", nargs="*", default=[],
+                   help=f"config files merged over {layout.CONFIG} (as snakemake)")  # fmt: skip
+    p.add_argument("--data", default=layout.DATA,
+                   help="directory of trajectories.parquet and split.parquet")  # fmt: skip
+    add_threads(p)
+
+
+@command(COMMANDS, "generate", "sample new motion of an action from a trained run",
+         _generate_arguments)  # fmt: skip
+def generate(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    config = load_config(layout.CONFIG, args.configfile, layout.CONFIG_SCHEMA)
+    model = None if args.run == "joint" else str(Path(args.run) / layout.MODEL_FILE)
+    data = [layout.data_table(name, args.data) for name in ("trajectories", "split")]
+    require_files([*([model] if model else []), *data])
+    space = load_space(model)
+    motion = sample_action(
+        space, read_table(data[0], TRAJECTORIES), read_table(data[1], SPLIT), config["promp"],
+        config["generation"], args.action, args.n, args.seed,
+    )  # fmt: skip
+    write_motions(motion, args.out, name=f"{args.action}_generated_seed{args.seed}",
+                  fps=config["generation"]["fps"],
+                  title=f"{args.action} from {space.name}, seed {args.seed}", step="generate",
+                  run=args.run, action=args.action, seed=args.seed)  # fmt: skip
+    log.info("%d motions of %s from %s written to %s", args.n, args.action, space.name, args.out)

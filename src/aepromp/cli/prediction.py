@@ -1,0 +1,186 @@
+"""Movement prediction (thesis section 4.4): predict, train-baseline, predict-baselines,
+gather-prediction, predict-pictures, time-prediction."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+
+import torch
+
+from ..arguments import Strip
+from ..grid import typed_run
+from ..models.autoencoders import load_model
+from ..models.baselines import save_baseline
+from ..models.registry import BASELINES
+from ..prediction.experiments import baseline_table, prediction_table
+from ..prediction.pictures import pictures_table
+from ..prediction.rows import label_experiments
+from ..spaces import load_space, load_space_files
+from ..split import split_tensors
+from ..tables import (
+    AE_RUNS,
+    BASELINE_HISTORY,
+    PREDICTION,
+    PREDICTION_PICTURES,
+    PREDICTION_TIMING,
+    SPLIT,
+    TRAJECTORIES,
+    read_concat,
+    read_table,
+    write_table,
+)
+from ..timing import prediction_timing_table
+from ..train import train_latent_baseline
+from .options import (
+    Command,
+    add_data,
+    add_sections,
+    add_spaces,
+    add_threads,
+    command,
+    json_object,
+    records,
+)
+
+log = logging.getLogger("aepromp")
+COMMANDS: dict[str, Command] = {}
+
+
+def _add_run(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--run", type=json_object, help="JSON: the run's parameters (with --model)")
+    p.add_argument("--epochs", type=int, help="the run's training epochs (with --model)")
+
+
+def _predict_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
+    _add_run(p)
+    add_data(p)
+    add_sections(p, "promp", "prediction")
+    p.add_argument("--sweep", action="store_true", help="the basis sweep (figure 4.7)")
+    p.add_argument("--experiment", help="experiment label (default: from ae_runs when gathered)")
+    add_threads(p)
+    p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
+
+
+@command(COMMANDS, "predict", "ProMP movement prediction in one space (section 4.4)",
+         _predict_arguments)  # fmt: skip
+def predict(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    rows = prediction_table(
+        load_space(args.model), read_table(args.trajectories, TRAJECTORIES),
+        read_table(args.split, SPLIT), args.promp, args.prediction, sweep=args.sweep,
+        experiment=args.experiment, run=typed_run(args.run) if args.run else None,
+        epochs=args.epochs,
+    )  # fmt: skip
+    meta = {"step": "predict", "run": args.run, "promp": args.promp, "prediction": args.prediction}
+    write_table(rows, args.out, PREDICTION, **meta)
+    statuses = rows.loc[rows["metric"] == "mse", "status"].value_counts().to_dict()
+    log.info("%s: %d rows; predictions %s", rows["space"].iloc[0], len(rows), statuses)
+
+
+def _train_baseline_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--method", required=True, choices=list(BASELINES))
+    p.add_argument("--model", required=True, help="model.pt of the autoencoder run")
+    p.add_argument("--run", type=json_object, required=True, help="JSON: the run's parameters")
+    add_data(p)
+    p.add_argument("--settings", type=json_object, required=True,
+                   help="JSON: baselines config section")  # fmt: skip
+    add_threads(p)
+    p.add_argument("--out", required=True, help="output: model.pt (model.json beside it)")
+    p.add_argument("--history", required=True, help="output: history.parquet")
+
+
+@command(COMMANDS, "train-baseline", "train LSTM-3LR or GRU in an AE's latent space",
+         _train_baseline_arguments)  # fmt: skip
+def train_baseline(args: argparse.Namespace) -> None:
+    run = typed_run(args.run)
+    train, _ = split_tensors(read_table(args.trajectories, TRAJECTORIES),
+                             read_table(args.split, SPLIT))  # fmt: skip
+    result = train_latent_baseline(args.method, load_model(args.model), train, args.settings,
+                                   run, args.threads)  # fmt: skip
+    save_baseline(result.model, args.out)
+    meta = {"step": "train_baseline", "method": args.method, "run": args.run}
+    write_table(result.history, args.history, BASELINE_HISTORY, **meta)
+    log.info("%s in the space of %s: train MSE %.3g in %.1f s", args.method, run["model"],
+             result.history["train_mse"].iloc[-1], result.seconds)  # fmt: skip
+
+
+def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:
+    add_spaces(p, one=True)
+    _add_run(p)
+    add_data(p)
+    add_sections(p, "prediction")
+    add_threads(p)
+    p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
+
+
+@command(COMMANDS, "predict-baselines", "the prediction baselines in one space",
+         _predict_baselines_arguments)  # fmt: skip
+def predict_baselines(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    space, learned = load_space_files(args.space)
+    rows = baseline_table(
+        space, read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT),
+        args.prediction, learned, run=typed_run(args.run) if args.run else None,
+        epochs=args.epochs,
+    )  # fmt: skip
+    write_table(rows, args.out, PREDICTION, step="predict_baselines", run=args.run)
+    log.info("baselines %s: %d rows", sorted(set(rows["method"])), len(rows))
+
+
+def _gather_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("rows", nargs="+", help="the .parquet files of aepromp predict")
+    p.add_argument("--runs", required=True, help="ae_runs.parquet (which experiment uses a run)")
+    p.add_argument("--out", required=True, help="output: prediction.parquet")
+
+
+@command(COMMANDS, "gather-prediction", "the prediction table of all spaces", _gather_arguments)
+def gather_prediction(args: argparse.Namespace) -> None:
+    rows = label_experiments(read_concat(args.rows, PREDICTION), read_table(args.runs, AE_RUNS),
+                             ["main", "kl"])  # fmt: skip
+    write_table(rows, args.out, PREDICTION, step="gather_prediction")
+    log.info("prediction table: %d rows of %d files", len(rows), len(args.rows))
+
+
+def _pictures_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--strips", type=records(Strip), required=True,
+                   help="JSON: the strips (figure, action, label, model.pt or null)")  # fmt: skip
+    add_data(p)
+    add_sections(p, "promp", "pictures")
+    add_threads(p)
+    p.add_argument("--out", required=True, help="output: prediction_pictures.parquet")
+
+
+@command(COMMANDS, "predict-pictures", "prediction pictures (figures 4.14-4.17)",
+         _pictures_arguments)  # fmt: skip
+def predict_pictures(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    table = pictures_table(args.strips, read_table(args.trajectories, TRAJECTORIES),
+                           read_table(args.split, SPLIT), args.promp, args.pictures)  # fmt: skip
+    write_table(table, args.out, PREDICTION_PICTURES, step="predict_pictures",
+                pictures=args.pictures)  # fmt: skip
+
+
+def _timing_arguments(p: argparse.ArgumentParser) -> None:
+    add_spaces(p)
+    add_data(p)
+    add_sections(p, "promp", "prediction")
+    add_threads(p, "torch threads (the timing's)")
+    p.add_argument("--out", required=True, help="output: prediction_timing.parquet")
+
+
+@command(COMMANDS, "time-prediction", "prediction time per space (figure 4.8)",
+         _timing_arguments)  # fmt: skip
+def time_prediction(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    table = prediction_timing_table(
+        [load_space_files(files) for files in args.spaces],
+        read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT), args.promp,
+        args.prediction, args.threads,
+    )  # fmt: skip
+    write_table(table, args.out, PREDICTION_TIMING, step="time_prediction",
+                timing=args.prediction["timing"])  # fmt: skip
+    for row in table.itertuples(index=False):
+        log.info("%s %s %s k=%d: %.3g ms", row.method, row.space, row.mode, row.observed,
+                 1e3 * row.seconds)  # fmt: skip

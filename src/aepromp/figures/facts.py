@@ -1,0 +1,253 @@
+"""Caption facts: the values that fill a figure's caption template
+(:attr:`aepromp.figures.registry.FigureSpec.caption`), computed from the rows the figure
+drew, so that no caption states a number that the config or the data can change."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import pandas as pd
+
+from ..actions import action_label
+from ..grid import RUN_SETTINGS
+from ..names import (
+    MODEL_NAMES,
+    count_text,
+    generator_label,
+    generator_order,
+    join,
+    method_label,
+    model_label,
+    number_text,
+    ordered,
+)
+from .select import SEEDLESS_GENERATORS
+
+
+def models_text(models: Sequence[str]) -> str:
+    """The display names of ``models`` in display order."""
+    return join(model_label(m) for m in ordered(models, list(MODEL_NAMES)))
+
+
+def actions_text(actions: Sequence[str]) -> str:
+    """``"A001 drink water, A007 throw"``: the sorted actions with their names."""
+    return join(action_label(a) for a in sorted(set(actions)))
+
+
+# ---------------------------------------------------------------- data
+
+
+def filter_summary_facts(summary: pd.DataFrame) -> dict[str, Any]:
+    """Samples, kept samples, actions and drop reasons of the filter summary."""
+    dropped = summary.loc[summary["status"] != "kept"]
+    reasons = dropped.groupby("status", sort=False)["count"].sum()
+    return {
+        "n_samples": int(summary["count"].sum()),
+        "n_kept": int(summary.loc[summary["status"] == "kept", "count"].sum()),
+        "actions": actions_text(summary["action"].unique()),
+        "reasons": join(f"{status} {count}" for status, count in reasons.items()) or "none",
+    }
+
+
+def realism_facts(table: pd.DataFrame) -> dict[str, Any]:
+    """Source, samples and actions of the realism table."""
+    return {
+        "source": join(sorted(table["source"].unique())),
+        "n_samples": table["sample_id"].nunique(),
+        "actions": actions_text(table["action"].unique()),
+    }
+
+
+def skeleton_samples_facts(
+    chosen: Mapping[str, str], n_frames: int, n_poses: int
+) -> dict[str, Any]:
+    """Figure A.1: the sample shown per action (``chosen``: action -> sample id)."""
+    return {
+        "seq_len": n_frames,
+        "n_poses": n_poses,
+        "actions": join(action_label(a) for a in chosen),
+        "samples": join(chosen.values()),
+    }
+
+
+# ---------------------------------------------------------------- autoencoders
+
+
+def run_facts(rows: pd.DataFrame, vary: Sequence[str] = ()) -> dict[str, Any]:
+    """Caption values of autoencoder-grid rows: models, seeds, epochs and each fixed
+    setting (:data:`aepromp.grid.RUN_SETTINGS`) as text; a setting in ``vary`` or with
+    several values lists them."""
+    facts: dict[str, Any] = {
+        "models": models_text(rows["model"].unique()),
+        "n_models": rows["model"].nunique(),
+        "seeds": count_text(rows.groupby(["model", *vary])["seed"].nunique(), "seed"),
+        "epochs": join(sorted(rows["epochs"].unique())),
+    }
+    for name in RUN_SETTINGS:
+        facts[name] = join(number_text(v) for v in sorted(rows[name].unique()))
+    return facts
+
+
+def latent2d_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """Trajectories per model and the models of a 2D latent picture."""
+    per_model = rows.groupby("model")["sample_id"].nunique()
+    return {
+        "trajectories": count_text(per_model, "test trajectory", "test trajectories"),
+        "models": models_text(rows["model"].unique()),
+    }
+
+
+# ---------------------------------------------------------------- prediction
+
+
+def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """Caption values of prediction rows: spaces, observed frames, trajectories, seeds,
+    methods, and how many predictions were not ok."""
+    present = set(rows["space"])
+    spaces = [s for s in ["joint", *ordered(present - {"joint"}, list(MODEL_NAMES))]
+              if s in present]  # fmt: skip
+    seeds = rows.loc[rows["space"] != "joint"].groupby("space")["seed"].nunique()
+    per_trajectory = rows.drop_duplicates(["space", "method", "seed", "sample_id", "observed",
+                                           "n_basis", "width", "promp_basis"])  # fmt: skip
+    methods = ordered(rows["method"].unique(), ["promp", "lstm3lr", "gru", "zero_velocity",
+                                                "constant_velocity"])  # fmt: skip
+    return {
+        "spaces": join("joint space" if s == "joint" else model_label(s) for s in spaces),
+        "observed": join(sorted(rows["observed"].unique())),
+        "fractions": join(f"{f:.0%}" for f in sorted(rows["observed_fraction"].unique())),
+        "n_trajectories": rows["sample_id"].nunique(),
+        "actions": actions_text(rows["action"].unique()),
+        "seeds": count_text(seeds, "seed") if len(seeds) else "no seed",
+        "n_unstable": int((per_trajectory["status"] != "ok").sum()),
+        "n_predictions": len(per_trajectory),
+        "n_basis": join(sorted(rows["n_basis"].dropna().unique())),
+        "width": join(number_text(float(w)) for w in sorted(rows["width"].dropna().unique())),
+        "basis": join(sorted(rows["promp_basis"].dropna().unique())),
+        "kl_factors": join(
+            number_text(float(f)) for f in sorted(rows["kl_factor"].dropna().unique())
+        ),  # fmt: skip
+        "methods": join(method_label(m).replace("\n", " ") for m in methods),
+    }
+
+
+def calibration_facts(promp: pd.DataFrame, rows: pd.DataFrame) -> dict[str, Any]:
+    """:func:`prediction_facts` of the ProMP's calibration rows ``promp``, with their means
+    in joint and latent spaces, and the deterministic methods among ``rows``."""
+    facts = prediction_facts(promp)
+    ok = promp[promp["status"] == "ok"]
+    joint = ok[ok["space"] == "joint"].groupby("metric")["value"].mean()
+    latent = ok[ok["space"] != "joint"].groupby("metric")["value"].mean()
+    facts["joint"] = ", ".join(f"{m} {joint[m]:.3g}" for m in joint.index) or "none"
+    facts["latent"] = ", ".join(f"{m} {latent[m]:.3g}" for m in latent.index) or "none"
+    facts["deterministic"] = join(sorted(set(rows.loc[rows["status"] == "deterministic",
+                                                      "method"])))  # fmt: skip
+    return facts
+
+
+def prediction_timing_facts(timing: pd.DataFrame) -> dict[str, Any]:
+    """Figure 4.8: repeats, threads and the ProMP's single-prediction medians per space
+    from the fewest observed frames, and whether the reference was timed."""
+    single = timing[(timing["mode"] == "single") & (timing["method"] == "promp")]
+    fewest = single[single["observed"] == single["observed"].min()].set_index("space")["seconds"]
+    reference = timing[timing["method"] == "movement_primitives"]
+    return {
+        "observed": join(sorted(timing["observed"].unique())),
+        "repeats": join(sorted(single["repeats"].unique())),
+        "threads": join(sorted(timing["threads"].unique())),
+        "k": int(single["observed"].min()),
+        "medians": join(
+            f"{'joint space' if s == 'joint' else model_label(s)} {1e3 * t:.3g} ms"
+            for s, t in fewest.items()
+        ),  # fmt: skip
+        "reference": (
+            "movement_primitives' frame-by-frame conditioning (the thesis' way) is drawn as "
+            "a reference"
+            if len(reference)
+            else "movement_primitives is not installed: no reference row"
+        ),
+    }
+
+
+def picture_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """Figures 4.14-4.17: the sample, the observed frames and each strip's MSE and time."""
+    strips = rows.drop_duplicates("label").sort_values("order")
+    predicted = strips[strips["mse"].notna()]
+    return {
+        "sample_id": strips["sample_id"].iloc[0],
+        "k": int(strips["observed"].iloc[0]),
+        "n_frames": rows["frame"].nunique(),
+        "strips": "; ".join(
+            f"{label}: MSE {mse:.3g} m², {1e3 * seconds:.3g} ms"
+            for label, mse, seconds in predicted[["label", "mse", "seconds"]].itertuples(
+                index=False
+            )
+        ),
+    }
+
+
+# ---------------------------------------------------------------- generation
+
+
+def metric_text(rows: pd.DataFrame, metric: str) -> str:
+    """``"<generator> <mean>"`` of ``metric`` over all actions, seeds and generation seeds,
+    in the figures' order of the generators."""
+    means = rows[(rows["metric"] == metric) & (rows["action"] == "all")].groupby(
+        ["model", "space"])["value"].mean()  # fmt: skip
+    return "; ".join(f"{generator_label(m, s)} {means[(m, s)]:.3g}"
+                     for m, s in generator_order(means.index))  # fmt: skip
+
+
+def generation_quality_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """The quality figure: seeds, actions, the real row's accuracy and FID, the pairs of
+    the diversity, every generator's FID and the lowest."""
+    every = rows[rows["action"] == "all"]
+    fid = every[(every["metric"] == "fid") & (every["model"] != "real")]
+    best = fid.groupby(["model", "space"])["value"].mean().idxmin()
+    real = every[every["model"] == "real"].groupby("metric")["value"].mean()
+    pairs = every[every["metric"] == "diversity"]["n"]
+    seeded = rows[~rows["model"].isin(SEEDLESS_GENERATORS)]
+    return {
+        "seeds": count_text(seeded.groupby(["model", "space"])["seed"].nunique(), "AE seed"),
+        "generation_seeds": rows["generation_seed"].nunique(),
+        "actions": actions_text(set(rows["action"]) - {"all"}),
+        "accuracy": f"{real['accuracy']:.3f}",
+        "real_fid": f"{real['fid']:.3g}",
+        "pairs": join(sorted(pairs.unique())),
+        "best": generator_label(*best),
+        "fid": metric_text(rows, "fid"),
+    }
+
+
+def generation_timing_facts(timing: pd.DataFrame) -> dict[str, Any]:
+    """Figure 4.18: repeats, threads, batch size and the single-motion medians."""
+    single = timing[timing["mode"] == "single"]
+    return {
+        "repeats": join(sorted(single["repeats"].unique())),
+        "threads": join(sorted(timing["threads"].unique())),
+        "batch": join(
+            sorted(timing.loc[timing["mode"] == "batched", "n_trajectories"].unique())
+        ),  # fmt: skip
+        "medians": "; ".join(
+            f"{generator_label(m, s)} {1e3 * t:.3g} ms"
+            for m, s, t in single[["model", "space", "seconds"]].itertuples(index=False)
+        ),
+    }
+
+
+def joint_promp_seconds(timing: pd.DataFrame) -> dict[str, float] | None:
+    """The reference line of figure 4.18: the joint-space ProMP, one motion at a time."""
+    single = timing[timing["mode"] == "single"]
+    joint = single.loc[single["model"] == "joint", "seconds"]
+    return {"joint-space ProMP, one at a time": float(joint.iloc[0])} if len(joint) else None
+
+
+def generation_picture_facts(examples: pd.DataFrame, rows: pd.DataFrame, seed: int) -> dict:
+    """Figures 4.19-4.21: the AE seed, frames, and per generator the share of this action's
+    motions recognised and their bone-length deviation (``rows``: the action's quality)."""
+    return {
+        "seed": seed,
+        "n_frames": examples["frame"].nunique(),
+        "accuracy": metric_text(rows.assign(action="all"), "accuracy"),
+        "bones": metric_text(rows.assign(action="all"), "bone_length_deviation"),
+    }

@@ -1,0 +1,89 @@
+"""The draw functions of the movement-prediction section (thesis section 4.4): figures 4.7-4.17,
+the calibration and the horizon figure."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import pandas as pd
+
+from ..actions import action_label
+from ..plots import prediction as plots
+from ..plots.skeleton import strips_figure
+from ..plots.sweep import fig4_7_basis_sweep
+from ..plots.timing import fig4_8_timing
+from . import facts
+from .draw import Drawn, FigureInputs
+from .select import action_half, picture_rows, prediction_rows
+
+#: Prediction times the thesis measured (section 4.4.2), drawn as reference marks (s).
+THESIS_PREDICTION_SECONDS = {"thesis: joint-space ProMP": 5.0, "thesis: AE-ProMP": 0.1}
+
+
+def _rows(inputs: FigureInputs, **conditions: object) -> pd.DataFrame:
+    """The prediction rows of ``conditions`` (:func:`aepromp.figures.select.prediction_rows`)."""
+    return prediction_rows(inputs.tables["prediction"], inputs.figure, **conditions)
+
+
+def basis_sweep(inputs: FigureInputs) -> Drawn:
+    """Thesis figure 4.7."""
+    rows = _rows(inputs, experiment="basis_sweep", metric="mse", estimate="mean", method="promp")
+    return Drawn(fig4_7_basis_sweep(rows), facts.prediction_facts(rows))
+
+
+def per_action(inputs: FigureInputs) -> Drawn:
+    """Thesis figure 4.9."""
+    rows = _rows(inputs, experiment="main", metric="mse", estimate="mean", method="promp")
+    return Drawn(plots.fig4_9_prediction(rows), facts.prediction_facts(rows))
+
+
+def kl(inputs: FigureInputs, model: str) -> Drawn:
+    """Thesis figures 4.12 (``model`` lstm_vae) and 4.13 (lstm_vae_linear)."""
+    rows = _rows(inputs, experiment="kl", metric="mse", estimate="mean", method="promp",
+                 space=model)  # fmt: skip
+    return Drawn(plots.fig_kl_prediction(rows, model), facts.prediction_facts(rows))
+
+
+def comparison(
+    inputs: FigureInputs, spaces: Sequence[str], per_action: bool, half: int | None
+) -> Drawn:
+    """Thesis figures 4.10, 4.11 (``per_action`` False) and A.4-A.7: the methods in
+    ``spaces``, for the first (``half`` 0) or the second (1) half of the actions (None:
+    all)."""
+    rows = _rows(inputs, experiment="main", metric="mse", estimate="mean")
+    rows = action_half(rows[rows["space"].isin(spaces)], half)
+    if rows.empty:
+        raise ValueError(f"{inputs.figure}: no main mse rows of the spaces {list(spaces)}")
+    figure = plots.fig_method_comparison(rows, spaces, per_action=per_action)
+    return Drawn(figure, facts.prediction_facts(rows))
+
+
+def horizon(inputs: FigureInputs) -> Drawn:
+    """The prediction MSE per predicted frame."""
+    rows = _rows(inputs, experiment="main", metric="mse_frame", estimate="mean")
+    return Drawn(plots.fig_prediction_horizon(rows), facts.prediction_facts(rows))
+
+
+def calibration(inputs: FigureInputs) -> Drawn:
+    """The calibration of the ProMP's predictive distribution."""
+    rows = _rows(inputs, experiment="main", estimate="predictive")
+    promp = _rows(inputs, experiment="main", estimate="predictive", method="promp")
+    return Drawn(plots.fig_calibration(promp), facts.calibration_facts(promp, rows))
+
+
+def timing(inputs: FigureInputs) -> Drawn:
+    """Thesis figure 4.8."""
+    table = inputs.tables["prediction_timing"]
+    return Drawn(fig4_8_timing(table, THESIS_PREDICTION_SECONDS),
+                 facts.prediction_timing_facts(table))  # fmt: skip
+
+
+def pictures(inputs: FigureInputs, variants: Sequence[str]) -> Drawn:
+    """Thesis figures 4.14-4.17 (``variants``: the strips' spaces, :func:`aepromp.grid.
+    picture_runs`)."""
+    rows = picture_rows(inputs.tables["prediction_pictures"], inputs.figure)
+    first = rows.sort_values("order").iloc[0]
+    title = (f"{action_label(first['action'])}, sample {first['sample_id']}: "
+             f"{int(first['observed'])} of {rows['frame'].nunique()} frames observed")  # fmt: skip
+    figure = strips_figure(plots.picture_strips(rows), plots.PICTURE_POSES, title, legend=True)
+    return Drawn(figure, facts.picture_facts(rows))

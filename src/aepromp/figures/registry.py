@@ -1,0 +1,466 @@
+"""The registry of figures: every figure the pipeline draws, declared once.
+
+A :class:`FigureSpec` states what a figure is: its id (the thesis figure number, or a new
+name), its file, the tables it reads, the config values it uses, the function that draws
+it, its caption template and its report section. The Snakemake rules of
+``workflow/rules/figures.smk``, ``rule all``, the choices of ``aepromp plot`` and the
+captions of ``snakemake --report`` are all generated from :data:`FIGURES`.
+
+Captions are :meth:`str.format` templates whose fields the figure's draw function fills
+from the data it drew and the config values it was given (:mod:`aepromp.figures.facts`), so
+that no caption states a number that the config can change. A figure that shows one action
+takes it from ``figures.actions[<id>]``; when that action is not among ``data.actions`` the
+figure is left out of ``rule all``, and drawing it anyway gives a placeholder that says why.
+
+Importing this module is cheap (Snakemake does it when it parses the workflow): a spec
+names its draw function as ``"<module>.<function>"`` of :mod:`aepromp.figures`, imported
+only when the figure is drawn (:func:`aepromp.figures.draw.draw_figure`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..actions import action_slug
+
+#: Report categories, in the order of the thesis.
+SECTION_DATA = "4.1-4.2 Data"
+SECTION_AUTOENCODERS = "4.3 Autoencoders"
+SECTION_PREDICTION = "4.4 Movement prediction"
+SECTION_GENERATION = "4.5 Motion generation"
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure of the pipeline.
+
+    ``id``: thesis number (``fig4_2``, ``figA_1``) or a new name; the rule name.
+    ``file``: file name in ``results/figures`` without ``.png``; ``{action}`` stands for
+        the name of a single-action figure's action (:func:`aepromp.actions.action_slug`).
+    ``section``: the report category (a thesis section).
+    ``tables``: names of the tables it reads (``figures.smk`` maps them to rule outputs).
+    ``draw``: its draw function, ``"<module>.<function>"`` of :mod:`aepromp.figures`; it
+        turns :class:`aepromp.figures.draw.FigureInputs` (and ``params``) into
+        :class:`aepromp.figures.draw.Drawn`.
+    ``caption``: the caption template, filled from ``Drawn.facts``.
+    ``settings``: dotted config keys it reads (only these re-run it when changed).
+    ``single_action``: it shows the one action ``figures.actions[id]``.
+    ``params``: the draw function's keyword arguments (e.g. the spaces of a comparison).
+    ``min_actions``: it is only drawn with at least this many ``data.actions``.
+    """
+
+    id: str
+    file: str
+    section: str
+    tables: tuple[str, ...]
+    draw: str
+    caption: str
+    settings: tuple[str, ...] = ()
+    single_action: bool = False
+    params: Mapping[str, Any] = field(default_factory=dict)
+    min_actions: int = 1
+
+
+# ---------------------------------------------------------------- spec builders
+
+
+def _comparison_spec(
+    figure_id: str, file: str, spaces: Sequence[str], text: str, half: int | None = None
+) -> FigureSpec:
+    """Thesis figure 4.10/4.11 (``half`` None) or A.4-A.7: the ProMP against the baselines."""
+    per_action = half is not None
+    scope = "per action ({actions})" if per_action else "over the actions ({actions})"
+    return FigureSpec(
+        figure_id, file, SECTION_PREDICTION, ("prediction",), "prediction.comparison",
+        text + " prediction MSE (m², predicted frames, joint space) of {methods} in the latent "
+        "spaces of {spaces} ({seeds} each; the learned baselines trained per seed), after "
+        "observing {fractions} of the frames, " + scope + ": dots are seeds, diamonds their "
+        "mean with a 95 % bootstrap interval (min-max below 3 seeds). LSTM-3LR: three stacked "
+        "LSTM layers (Fragkiadaki et al. 2015); GRU: one residual GRU layer (Martinez et al. "
+        "2017); zero velocity repeats the last observed frame, constant velocity extrapolates "
+        "its last change. {n_unstable} of {n_predictions} predictions were not scored.",
+        params={"spaces": tuple(spaces), "per_action": per_action, "half": half},
+        min_actions=2 if half == 1 else 1,
+    )  # fmt: skip
+
+
+def _generation_picture_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
+    """Thesis figures 4.19-4.21: the generated motions of one action."""
+    return FigureSpec(
+        figure_id, figure_id + "_generation_{action}", SECTION_GENERATION,
+        ("generation_examples", "generation"), "generation.pictures",
+        f"Thesis figure {number}: generated *{{action_name}}* ({{action}}) motion of every "
+        "generator (AE seed {seed}, first generation seed), {n_frames} frames from the front, "
+        "beside a real test motion: the ProMPs sampled without conditioning in the latent "
+        "spaces and in joint space, decoded, and LSTM-3LR rolled out from a random first "
+        "latent frame. Recognised by the classifier (share of this action's generated "
+        "motions): {accuracy}. Bone-length deviation: {bones}. " + finding,
+        settings=("generation.examples_seed", "figures.poses_per_strip"), single_action=True,
+    )  # fmt: skip
+
+
+def _picture_spec(figure_id: str, number: str, variants: Sequence[str], text: str) -> FigureSpec:
+    """A prediction picture (thesis figures 4.14-4.17): ground truth and the predictions of
+    ``variants`` (``"joint"``, a main model, or ``"<model>@kl"``: that model at every KL
+    factor of ``prediction.pictures.kl_factors``)."""
+    return FigureSpec(
+        figure_id, figure_id + "_prediction_{action}", SECTION_PREDICTION,
+        ("prediction_pictures",), "prediction.pictures",
+        f"Thesis figure {number}: " + text + " *{action_name}* ({action}), test sample "
+        "{sample_id}: the ground truth and the ProMP's posterior-mean prediction after "
+        "observing {k} of {n_frames} frames (observed frames in grey, the prediction starts at "
+        "the marker); {strips} (one prediction, one thread).",
+        single_action=True, params={"variants": tuple(variants)},
+    )  # fmt: skip
+
+
+def _latent2d_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
+    """A 2D latent picture (thesis figures 4.6, A.2, A.3) of the action it is configured for."""
+    return FigureSpec(
+        figure_id, figure_id + "_latent2d_{action}", SECTION_AUTOENCODERS, ("ae_latent2d",),
+        "autoencoders.latent2d",
+        f"Thesis figure {number}: the 2-dimensional latent trajectories of {{trajectories}} of "
+        "*{action_name}* ({action}), one panel per autoencoder trained with a latent dimension "
+        "of 2 ({models}); each line becomes more opaque as time goes on, open circles mark the "
+        "first and black triangles the last frame. No error bars: every trajectory is drawn. "
+        + finding,
+        single_action=True,
+    )  # fmt: skip
+
+
+# ---------------------------------------------------------------- the registry
+
+
+FIGURES: dict[str, FigureSpec] = {
+    spec.id: spec
+    for spec in (
+        FigureSpec(
+            "filter_summary", "filter_summary", SECTION_DATA, ("filter_summary",),
+            "data.filter_summary",
+            "Samples per action ({actions}) and filter outcome: ``kept``, or the reason a "
+            "sample was dropped. Every input file is counted once: {n_kept} of {n_samples} "
+            "samples were kept; dropped: {reasons}.",
+        ),
+        FigureSpec(
+            "data_realism", "data_realism", SECTION_DATA, ("data_realism",), "data.data_realism",
+            "Kinect realism of the {source} data: per-sample statistics of the main body of "
+            "{n_samples} kept samples ({actions}): bone-length variation, jitter (distance to "
+            "the centred 5-frame moving average) of all joints and of the hands, joint "
+            "acceleration and head-to-feet height of standing performers "
+            "(definitions in ``aepromp.realism``). The shaded bands are the ranges measured on "
+            "real NTU RGB-D files (``realism.reference`` in the config).",
+        ),
+        FigureSpec(
+            "figA_1", "figA_1_skeleton_samples", SECTION_DATA, ("trajectories", "split"),
+            "data.skeleton_samples",
+            "Thesis figure A.1: one aligned, idle-trimmed {seq_len}-frame sample per action "
+            "({actions}; the first ProMP demonstration of each: {samples}), shown as {n_poses} "
+            "poses at evenly spaced frames from the front; colour darkens with time.",
+            settings=("figures.poses_per_strip",),
+        ),
+        FigureSpec(
+            "fig4_2", "fig4_2_ae_latent_hidden", SECTION_AUTOENCODERS, ("ae_grid", "ae_runs"),
+            "autoencoders.latent_hidden",
+            "Thesis figure 4.2: test reconstruction MSE by latent dimension (x: {latent}) and "
+            "hidden dimension (y: {hidden}), one heatmap per autoencoder ({models}), at batch "
+            "size {batch_size}, sequence length {seq_len}, KL factor {kl_factor} (variational "
+            "models), initial state {init_state} and {epochs} epochs; each cell is the mean "
+            "over {seeds} (annotated mean ± sd; the value alone for one seed), on one shared "
+            "logarithmic colour scale. The thesis found the linear AE lowest for every "
+            "setting, the recurrent models comparable to each other and struggling below a "
+            "latent size of six, the LSTM AE Linear better than the LSTM AE and the LSTM VAE "
+            "Linear the least stable; it warns that the differences are largely due to random "
+            "initialization and keeps a hidden dimension of 60 and a latent dimension of 16.",
+        ),
+        FigureSpec(
+            "fig4_3", "fig4_3_ae_batch_seq", SECTION_AUTOENCODERS, ("ae_grid", "ae_runs"),
+            "autoencoders.batch_seq",
+            "Thesis figure 4.3: test reconstruction MSE by batch size (y: {batch_size}) and "
+            "sequence length (x: {seq_len}) on full-body data, one heatmap per model "
+            "({models}) at hidden dimension {hidden}, latent dimension {latent} and {epochs} "
+            "epochs; each cell is the mean over {seeds} (annotated mean ± sd; the value alone "
+            "for one seed), on a shared logarithmic colour scale. The thesis found the MSE very "
+            "high for batch sizes above 40 and best for very small batches, with the RNN doing "
+            "well on short sequences where the LSTM still needs time to settle its cell state, "
+            "and kept sequence length 50 and batch size 10.",
+        ),
+        FigureSpec(
+            "fig4_4", "fig4_4_kl_lstm_vae", SECTION_AUTOENCODERS, ("ae_grid", "ae_runs"),
+            "autoencoders.kl",
+            "Thesis figure 4.4: test reconstruction MSE of the LSTM VAE against the KL factor "
+            "(the weight of the KL loss; {kl_factor}), on a symmetric-log axis whose shaded "
+            "left part holds KL factor 0, at latent {latent}, hidden {hidden} and {epochs} "
+            "epochs. Dots are single seeds ({seeds} per factor); the line is the mean over "
+            "seeds with seaborn's bootstrapped 95 % confidence interval (fixed bootstrap "
+            "seed). The thesis found the MSE rising with the influence of the KL loss, with "
+            "some randomness from initialization and test sampling, and kept a KL factor of "
+            "1e-6 (dashed line, where it is on the grid) for later experiments.",
+            params={"model": "lstm_vae"},
+        ),
+        FigureSpec(
+            "fig4_5", "fig4_5_kl_lstm_vae_linear", SECTION_AUTOENCODERS, ("ae_grid", "ae_runs"),
+            "autoencoders.kl",
+            "Thesis figure 4.5: as figure 4.4 for the LSTM VAE with the linear decoder (LSTM "
+            "VAE Linear): test reconstruction MSE against the KL factor ({kl_factor}; "
+            "symmetric-log axis, factor 0 in the shaded left part), single seeds ({seeds} per "
+            "factor) as dots and the mean over seeds with a bootstrapped 95 % confidence "
+            "interval. The thesis found it behaving like the LSTM VAE, its MSE growing as the "
+            "KL factor rises, and chose a KL factor of 1e-6 (dashed line, where it is on the "
+            "grid).",
+            params={"model": "lstm_vae_linear"},
+        ),
+        _latent2d_spec(
+            "fig4_6", "4.6",
+            "For *salute* the thesis found all AEs mapping the demonstrations very similarly, "
+            "most ending in the same point, the linear AE with the largest spread, and the LSTM "
+            "AE/VAE looking much like their linear-decoder counterparts.",
+        ),
+        _latent2d_spec(
+            "figA_2", "A.2",
+            "For *throw* the thesis found the LSTM VAE and LSTM VAE Linear ending throws in the "
+            "same hook towards the top left as salutes (both motions end by lowering the right "
+            "arm), the LSTM AEs less so and the linear and RNN AE least, with the chaotic middle "
+            "part differing in all models.",
+        ),
+        _latent2d_spec(
+            "figA_3", "A.3",
+            "For *hand waving*, the only one of the three actions with many sitting "
+            "demonstrations, the thesis found most AEs (perhaps not the LSTM AE) mapping sitting "
+            "and standing waves to two separate regions, most clearly the two VAEs with the "
+            "sitting variant lower.",
+        ),
+        FigureSpec(
+            "fig_init_state", "fig_init_state_first_frames", SECTION_AUTOENCODERS,
+            ("ae_grid", "ae_runs"), "autoencoders.init_state",
+            "Not a thesis figure: per-frame test reconstruction MSE (log scale) of the models "
+            "with a recurrent decoder ({models}) when the decoder starts from a zero state "
+            "versus a learned initial state, otherwise at the main setting (latent {latent}, "
+            "hidden {hidden}, batch {batch_size}, {epochs} epochs); the lines are the mean over "
+            "{seeds} with seaborn's bootstrapped 95 % confidence band (fixed bootstrap seed), "
+            "and each panel title gives the mean MSE of the first frames for both states. It "
+            "tests the thesis's explanation (sections 4.3.2 and 4.5) that the first few frames "
+            "decoded by the recurrent decoders are poor because of their initial state, a "
+            "disadvantage the linear-decoder models do not have.",
+        ),
+        FigureSpec(
+            "fig_ae_seeds", "fig_ae_main_seeds", SECTION_AUTOENCODERS, ("ae_grid", "ae_runs"),
+            "autoencoders.main_seeds",
+            "The autoencoders at the main setting of thesis section 4.3.5 ({models}; latent "
+            "{latent}, hidden {hidden}, batch {batch_size}, {seq_len} frames, KL factor "
+            "{kl_factor}, {epochs} epochs), each trained with {seeds}: test reconstruction MSE "
+            "of every seed (grey dots) and the mean with a 95 % bootstrap interval (bootstrap "
+            "seed 0). The thesis stresses that the random initialisation of the recurrent "
+            "models changes their results; this shows how much.",
+        ),
+        FigureSpec(
+            "fig4_7", "fig4_7_promp_basis", SECTION_PREDICTION, ("prediction",),
+            "prediction.basis_sweep",
+            "Thesis figure 4.7: prediction MSE (m², joint space, posterior mean) by the number "
+            "of basis functions ({n_basis}) and their width ({width}), for the {basis} bases, of "
+            "the ProMPs in the spaces of {spaces} (one seed), averaged over the actions "
+            "({actions}), the observed fractions ({fractions}) and the test trajectories. Marked "
+            "cells had predictions that were NaN, diverged (a joint farther than the "
+            "configured distance from the skeleton's origin) or failed: {n_unstable} of "
+            "{n_predictions} predictions; boxed cells are the thesis settings 25/0.001 "
+            "(prediction) and 7/0.05 (generation). The thesis found high degrees with high "
+            "widths unstable, the Von Mises basis unusable at low widths, and the recurrent "
+            "AEs more tolerant of the settings.",
+        ),
+        FigureSpec(
+            "fig4_8", "fig4_8_prediction_time", SECTION_PREDICTION, ("prediction_timing",),
+            "prediction.timing",
+            "Thesis figure 4.8: wall time to predict one 50-frame trajectory (encode the "
+            "observed frames, condition the ProMP, decode) per space, one at a time (median of "
+            "{repeats} calls after a warm-up, {threads} thread) and batched over all test "
+            "trajectories (per trajectory), log scale, for {observed} observed frames. From {k} "
+            "frames, one at a time: {medians}. {reference}; the horizontal lines are the "
+            "thesis' measurements (about 5 s in joint space, 0.1 s with an AE).",
+        ),
+        FigureSpec(
+            "fig4_9", "fig4_9_prediction_per_ae", SECTION_PREDICTION, ("prediction",),
+            "prediction.per_action",
+            "Thesis figure 4.9: prediction MSE (m², joint space, posterior mean, predicted "
+            "frames only) per action and space ({spaces}; {seeds} each, dots) after observing "
+            "{fractions} of the frames ({observed}), mean over the {n_trajectories} test "
+            "trajectories, then over seeds with a 95 % bootstrap interval. {n_unstable} of "
+            "{n_predictions} predictions were not scored (NaN or diverged). The thesis found "
+            "the error falling from 8 % to 60 % observed, hand waving and taking a selfie "
+            "hardest, drink water easiest, and the LSTM VAE spaces best.",
+        ),
+        FigureSpec(
+            "fig4_12", "fig4_12_kl_prediction_lstm_vae", SECTION_PREDICTION, ("prediction",),
+            "prediction.kl",
+            "Thesis figure 4.12: prediction MSE (m², posterior mean) per action of the ProMPs "
+            "in the spaces of LSTM VAEs trained with KL factors {kl_factors}, after observing "
+            "{fractions} of the frames; mean over the test trajectories. The thesis found the "
+            "opposite trend to reconstruction: the more KL loss, the lower the prediction error.",
+            params={"model": "lstm_vae"},
+        ),
+        FigureSpec(
+            "fig4_13", "fig4_13_kl_prediction_lstm_vae_linear", SECTION_PREDICTION,
+            ("prediction",), "prediction.kl",
+            "Thesis figure 4.13: as figure 4.12 for the LSTM VAE Linear (KL factors "
+            "{kl_factors}; {fractions} observed). The thesis drew the same conclusion, with "
+            "higher errors than the LSTM decoder below a KL factor of 1e-5.",
+            params={"model": "lstm_vae_linear"},
+        ),
+        _picture_spec(
+            "fig4_14", "4.14", ["lstm_vae@kl"],
+            "predictions in the latent spaces of LSTM VAEs trained with different KL factors, of",
+        ),
+        _picture_spec(
+            "fig4_15", "4.15", ["lstm_vae_linear@kl"],
+            "as figure 4.14 with the linear decoder (LSTM VAE Linear), for",
+        ),
+        _picture_spec(
+            "fig4_16", "4.16", ["joint", "linear", "rnn"],
+            "predictions of the joint-space ProMP and the ProMPs of the linear and the RNN AE, of",
+        ),
+        _picture_spec(
+            "fig4_17", "4.17", ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"],
+            "predictions of the ProMPs of the four LSTM-based AEs, of",
+        ),
+        _comparison_spec(
+            "fig4_10", "fig4_10_baselines_lstm_decoders", ["lstm", "lstm_vae"],
+            "Thesis figure 4.10: the ProMP against the baselines with LSTM decoders:",
+        ),
+        _comparison_spec(
+            "fig4_11", "fig4_11_baselines_linear_decoders", ["lstm_ae_linear", "lstm_vae_linear"],
+            "Thesis figure 4.11: the ProMP against the baselines with linear decoders:",
+        ),
+        _comparison_spec(
+            "figA_4", "figA_4_baselines_lstm_decoders_actions", ["lstm", "lstm_vae"],
+            "Thesis figure A.4 (first half of the actions): as figure 4.10,", half=0,
+        ),
+        _comparison_spec(
+            "figA_5", "figA_5_baselines_lstm_decoders_actions", ["lstm", "lstm_vae"],
+            "Thesis figure A.5 (the other actions): as figure 4.10,", half=1,
+        ),
+        _comparison_spec(
+            "figA_6", "figA_6_baselines_linear_decoders_actions",
+            ["lstm_ae_linear", "lstm_vae_linear"],
+            "Thesis figure A.6 (first half of the actions): as figure 4.11,", half=0,
+        ),
+        _comparison_spec(
+            "figA_7", "figA_7_baselines_linear_decoders_actions",
+            ["lstm_ae_linear", "lstm_vae_linear"],
+            "Thesis figure A.7 (the other actions): as figure 4.11,", half=1,
+        ),
+        FigureSpec(
+            "fig4_18", "fig4_18_generation_time", SECTION_GENERATION, ("generation_timing",),
+            "generation.timing",
+            "Thesis figure 4.18: wall time to generate one 50-frame motion per generator "
+            "(sample the fitted ProMP, or roll out LSTM-3LR from a random first frame, then "
+            "decode), one at a time (median of {repeats} calls after a warm-up, {threads} "
+            "thread) and {batch} at once (per motion), log scale; the dashed line is the "
+            "joint-space ProMP, the reference. One at a time: {medians}. "
+            "The thesis found generation much faster than prediction (no conditioning, 7 "
+            "instead of 25 bases) and the AE-ProMPs faster than LSTM-3LR.",
+        ),
+        _generation_picture_spec(
+            "fig4_19", "4.19",
+            "The thesis found the linear and LSTM-AE-linear decoders good right away but "
+            "conservative, and throw the hardest action for them.",
+        ),
+        _generation_picture_spec(
+            "fig4_20", "4.20",
+            "The thesis found the VAEs more static than the other models.",
+        ),
+        _generation_picture_spec(
+            "fig4_21", "4.21",
+            "The thesis saw salutes without recognisable movement (LSTM AE Linear) and "
+            "LSTM-3LR with an LSTM decoder barely of human shape.",
+        ),
+        FigureSpec(
+            "fig_generation_quality", "fig_generation_quality", SECTION_GENERATION,
+            ("generation",), "generation.quality",
+            "Not a thesis figure: generated motion measured as in the action-conditioned "
+            "generation literature (ACTOR, Petrovich et al. 2021), over all actions "
+            "({actions}); dots are AE seeds ({seeds}) x generation seeds "
+            "({generation_seeds}). FID and recognition accuracy use a GRU action classifier "
+            "trained on the training split (Guo et al. 2020), whose accuracy on the real test "
+            "motion is {accuracy}; diversity is the mean feature distance of {pairs} random "
+            "pairs, multimodality that of same-action pairs; bone-length deviation is "
+            "relative to the training data's median bone lengths, jerk the mean third "
+            "difference x fps³, and the seated share that of frames whose pelvis is below "
+            "``generation.seated_ratio`` of a leg length above the feet. The dashed lines "
+            "are real test motion measured against real training motion (FID {real_fid}). "
+            "FID: {fid}. Lowest FID: {best}.",
+        ),
+        FigureSpec(
+            "fig_calibration", "fig_prediction_calibration", SECTION_PREDICTION, ("prediction",),
+            "prediction.calibration",
+            "Not a thesis figure: calibration of the ProMP's predictive distribution in the "
+            "spaces of {spaces}, after observing {fractions} of the frames. In joint space the "
+            "posterior gives every predicted coordinate a Gaussian; in a latent space the "
+            "Gaussian is fitted to the decoded posterior samples (mean and variance per "
+            "coordinate). Shown: the fraction of true coordinates inside the central 50 % and "
+            "95 % intervals (a calibrated predictor gives 0.50 and 0.95, dashed) and the mean "
+            "negative log-likelihood of the truth per coordinate. Means: joint space {joint}; "
+            "latent spaces {latent}. The deterministic baselines ({deterministic}) have no "
+            "predictive distribution: their rows say so (status deterministic).",
+        ),
+        FigureSpec(
+            "fig_prediction_horizon", "fig_prediction_horizon", SECTION_PREDICTION,
+            ("prediction",), "prediction.horizon",
+            "Not a thesis figure: prediction MSE (m², posterior mean) of each predicted frame "
+            "against its distance from the last observed frame, per space ({spaces}; {seeds}), "
+            "after observing {fractions} of the frames; mean over actions, test trajectories "
+            "and seeds with a 95 % bootstrap band. The motion-prediction literature reports "
+            "this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
+        ),
+    )
+}  # fmt: skip
+
+
+# ---------------------------------------------------------------- config and files
+
+
+def _lookup(config: Mapping[str, Any], key: str) -> Any:
+    value: Any = config
+    for part in key.split("."):
+        value = value[part]
+    return value
+
+
+def figure_action(spec: FigureSpec, config: Mapping[str, Any]) -> str | None:
+    """The action a single-action figure shows (``figures.actions``), or None."""
+    if not spec.single_action:
+        return None
+    return config.get("figures", {}).get("actions", {}).get(spec.id)
+
+
+def figure_file(spec: FigureSpec, config: Mapping[str, Any]) -> str | None:
+    """The figure's file name (without ``.png``); None for a single-action figure that has
+    no action in ``figures.actions``."""
+    if not spec.single_action:
+        return spec.file
+    action = figure_action(spec, config)
+    return spec.file.format(action=action_slug(action)) if action else None
+
+
+def figure_settings(spec: FigureSpec, config: Mapping[str, Any]) -> dict[str, Any]:
+    """The config values the figure reads (its ``settings``; for single-action figures also
+    ``action`` and ``data.actions``), as ``aepromp plot --settings`` takes them."""
+    settings = {key: _lookup(config, key) for key in spec.settings}
+    if spec.single_action:
+        settings["action"] = figure_action(spec, config)
+        settings["data.actions"] = list(config["data"]["actions"])
+    return settings
+
+
+def wanted_figures(config: Mapping[str, Any]) -> list[str]:
+    """File names (without ``.png``) of the figures ``rule all`` builds: every figure but
+    the single-action ones whose action is not configured or not among ``data.actions``,
+    and those that need more actions than configured."""
+    wanted = []
+    for spec in FIGURES.values():
+        action = figure_action(spec, config)
+        if spec.single_action and action not in config["data"]["actions"]:
+            continue
+        if len(config["data"]["actions"]) < spec.min_actions:
+            continue
+        wanted.append(str(figure_file(spec, config)))
+    return wanted

@@ -1,0 +1,15 @@
+"""The models of the pipeline by id: the autoencoders of thesis figure 3.1 in the thesis'
+order, their decoder initial states, and the learned prediction baselines (thesis section
+4.4.4). A leaf without torch, so that Snakemake can read it while it parses the workflow;
+the display names are :mod:`aepromp.names`."""
+
+from __future__ import annotations
+
+#: The autoencoder architectures (:mod:`aepromp.models.autoencoders`).
+AUTOENCODERS: tuple[str, ...] = (
+    "linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear",
+)  # fmt: skip
+#: Initial states of a recurrent decoder.
+INIT_STATES: tuple[str, ...] = ("zeros", "learned")
+#: The learned next-frame baselines (:mod:`aepromp.models.baselines`).
+BASELINES: tuple[str, ...] = ("lstm3lr", "gru")

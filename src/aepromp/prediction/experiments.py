@@ -1,0 +1,231 @@
+"""The prediction experiments of thesis section 4.4 in one space: the ProMP protocol (the
+posterior mean, thesis eq. 2.14, and posterior samples, eq. 2.15, with calibration rows),
+the deterministic baselines and the basis sweep (thesis figure 4.7), and the tables of the
+pipeline steps ``aepromp predict`` and ``aepromp predict-baselines``.
+
+Per action, a ProMP (:mod:`aepromp.promp`) is fitted on the action's ProMP demonstrations
+encoded into a space (:mod:`aepromp.spaces`). Every test trajectory of the action is
+encoded, the first ``k`` frames are observed, and a predictor continues them to ``T``
+frames (:mod:`aepromp.prediction.protocol`); only the predicted frames are scored against
+the true aligned skeleton.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import asdict
+from functools import partial
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import torch
+from tqdm import tqdm
+
+from ..frames import trajectory_tensor
+from ..spaces import JointSpace, PrompSettings, Space, stream_seed
+from .calibration import CALIBRATION_METRICS, calibration
+from .cases import Case, encode_cases
+from .predictors import (
+    VELOCITY_BASELINES,
+    Predictor,
+    learned_predictor,
+    promp_predictor,
+    promp_samples,
+)
+from .protocol import complete, sample_scores, score
+from .rows import failed_rows, metric_rows, score_rows, typed, with_keys
+
+
+def evaluate_promp(
+    space: Space,
+    cases: Sequence[Case],
+    settings: PrompSettings,
+    *,
+    n_samples: int,
+    seed: int,
+    divergence_m: float,
+) -> pd.DataFrame:
+    """The ProMP prediction protocol in ``space`` (module docstring) for encoded ``cases``
+    (:func:`encode_cases`): per action and number of observed frames, the posterior mean
+    (``estimate`` "mean", with per-frame rows) and the mean error of ``n_samples``
+    posterior samples ("sample"; none if 0).
+
+    The samples of an action and ``k`` come from a generator seeded by ``(seed, action,
+    k)`` (:func:`stream_seed`), so they do not depend on the other actions or fractions.
+
+    Calibration rows (``estimate`` "predictive", :data:`CALIBRATION_METRICS`) judge the
+    predictive distribution: in joint space the posterior's Gaussian of every predicted
+    coordinate, in a latent space the Gaussian of the ``n_samples`` decoded samples (mean and
+    variance per coordinate; none without samples).
+    """
+    latent = not isinstance(space, JointSpace)
+    parts = []
+    for case in cases:
+        batch, n_frames = case.batch, case.batch.trajectories.shape[1]
+        truth = batch.trajectories
+        promp = settings.fit(case.demos)
+        for k, observed in case.observed.items():
+            predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
+            prediction = complete(space, observed, predicted)
+            scores = score(prediction, truth, case.truth, k, divergence_m)
+            parts.append(score_rows(batch, k, "mean", settings, scores, latent_metric=latent))
+            if not latent:  # the joint-space posterior gives each coordinate a variance
+                posterior = promp.condition(observed, noise=settings.noise, T=n_frames)
+                variance = posterior.variance(n_frames).numpy()[None, k:]
+                metrics = calibration(prediction.joints[:, k:], variance, truth[:, k:],
+                                      scores.status)  # fmt: skip
+                parts.append(metric_rows(batch, k, "predictive", settings, metrics,
+                                         scores.status))  # fmt: skip
+            if not n_samples:
+                continue
+            generator = torch.Generator().manual_seed(stream_seed(seed, int(batch.action[1:]), k))
+            draws = promp_samples(promp, observed, n_frames, settings.noise, n_samples, generator)
+            sampled, decoded = sample_scores(space, observed, draws, truth, case.truth,
+                                             divergence_m)  # fmt: skip
+            parts.append(score_rows(batch, k, "sample", settings, sampled, latent_metric=latent,
+                                    per_frame=False))  # fmt: skip
+            if latent:  # an AE-ProMP's predictive distribution: its decoded samples
+                decoded = decoded[:, :, k:]
+                metrics = calibration(decoded.mean(axis=1), decoded.var(axis=1, ddof=1),
+                                      truth[:, k:], sampled.status)  # fmt: skip
+                parts.append(metric_rows(batch, k, "predictive", settings, metrics,
+                                         sampled.status))  # fmt: skip
+    return typed(pd.concat(parts, ignore_index=True))
+
+
+def evaluate_predictor(
+    space: Space,
+    cases: Sequence[Case],
+    predictor: Callable[[int], Predictor],
+    *,
+    divergence_m: float,
+) -> pd.DataFrame:
+    """The protocol for a deterministic ``predictor`` (built per trajectory length): the
+    ``mean`` estimate with per-frame rows, and calibration rows that say it has no
+    predictive distribution (NaN values, status "deterministic")."""
+    latent = not isinstance(space, JointSpace)
+    parts = []
+    for case in cases:
+        batch, n_frames = case.batch, case.batch.trajectories.shape[1]
+        predict_frames = predictor(n_frames)
+        for k, observed in case.observed.items():
+            prediction = complete(space, observed, predict_frames(observed))
+            scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
+            parts.append(score_rows(batch, k, "mean", None, scores, latent_metric=latent))
+            none = np.full(len(batch.sample_ids), np.nan)
+            status = np.full(len(batch.sample_ids), "deterministic")
+            parts.append(metric_rows(batch, k, "predictive", None,
+                                     dict.fromkeys(CALIBRATION_METRICS, none), status))  # fmt: skip
+    return typed(pd.concat(parts, ignore_index=True))
+
+
+def sweep_settings(base: PrompSettings, grid: Mapping[str, Sequence[Any]]) -> list[PrompSettings]:
+    """``base`` with every combination of ``grid``'s ``basis``, ``n_basis`` and ``width``."""
+    return [
+        PrompSettings(**{**asdict(base), "basis": basis, "n_basis": int(n), "width": float(w)})
+        for basis in grid["basis"]
+        for n in grid["n_basis"]
+        for w in grid["width"]
+    ]
+
+
+def sweep_promp(
+    space: Space,
+    cases: Sequence[Case],
+    grid: Sequence[PrompSettings],
+    *,
+    divergence_m: float,
+    progress: Callable[[Sequence[PrompSettings]], Iterator[PrompSettings]] = iter,
+) -> pd.DataFrame:
+    """The basis sweep (thesis figure 4.7): the posterior-mean protocol of every setting of
+    ``grid`` on encoded ``cases``; a setting whose ProMP cannot be fitted or conditioned
+    gives rows with status "failed: <error>" instead of stopping the sweep."""
+    latent = not isinstance(space, JointSpace)
+    parts = []
+    for settings in progress(grid):
+        for case in cases:
+            batch, n_frames = case.batch, case.batch.trajectories.shape[1]
+            try:
+                promp = settings.fit(case.demos)
+            except ValueError as error:
+                parts += [failed_rows(batch, k, settings, error, latent_metric=latent)
+                          for k in case.observed]  # fmt: skip
+                continue
+            for k, observed in case.observed.items():
+                try:
+                    with np.errstate(all="ignore"):
+                        predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
+                        prediction = complete(space, observed, predicted)
+                except ValueError as error:
+                    parts.append(failed_rows(batch, k, settings, error, latent_metric=latent))
+                    continue
+                scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
+                parts.append(score_rows(batch, k, "mean", settings, scores,
+                                        latent_metric=latent, per_frame=False))  # fmt: skip
+    return typed(pd.concat(parts, ignore_index=True))
+
+
+def prediction_table(
+    space: Space,
+    trajectories: pd.DataFrame,
+    split: pd.DataFrame,
+    promp: Mapping[str, Any],
+    prediction: Mapping[str, Any],
+    *,
+    sweep: bool = False,
+    experiment: str | None = None,
+    run: Mapping[str, Any] | None = None,
+    epochs: int | None = None,
+) -> pd.DataFrame:
+    """The per-trajectory rows of one space (``aepromp predict``): the protocol with the
+    ``promp`` and ``prediction`` config sections, or with ``sweep`` the basis sweep of
+    ``prediction.sweep`` (experiment "basis_sweep"), keyed by :func:`with_keys`."""
+    ids, tensor = trajectory_tensor(trajectories)
+    cases = encode_cases(space, ids, tensor, split, prediction["observed"])
+    settings = PrompSettings(**promp)
+    divergence_m = prediction["divergence_m"]
+    if sweep:
+        grid = sweep_settings(settings, prediction["sweep"])
+        rows = sweep_promp(
+            space,
+            cases,
+            grid,
+            divergence_m=divergence_m,
+            progress=lambda g: tqdm(g, desc=f"sweep {space.name}", disable=None),
+        )
+        experiment = "basis_sweep"
+    else:
+        rows = evaluate_promp(space, cases, settings, n_samples=prediction["n_samples"],
+                              seed=prediction["seed"], divergence_m=divergence_m)  # fmt: skip
+    return with_keys(rows, experiment=experiment, space=space.name, method="promp", run=run,
+                     epochs=epochs)  # fmt: skip
+
+
+def baseline_table(
+    space: Space,
+    trajectories: pd.DataFrame,
+    split: pd.DataFrame,
+    prediction: Mapping[str, Any],
+    learned: Mapping[str, Any],
+    *,
+    run: Mapping[str, Any] | None = None,
+    epochs: int | None = None,
+) -> pd.DataFrame:
+    """The baselines' rows of one space (``aepromp predict-baselines``, experiment "main"):
+    the velocity baselines and the ``learned`` ones (method -> trained model), keyed by
+    :func:`with_keys`."""
+    ids, tensor = trajectory_tensor(trajectories)
+    cases = encode_cases(space, ids, tensor, split, prediction["observed"])
+    predictors = {**VELOCITY_BASELINES}
+    predictors.update(
+        {method: partial(learned_predictor, model) for method, model in learned.items()}
+    )
+    parts = [
+        with_keys(
+            evaluate_predictor(space, cases, predictor, divergence_m=prediction["divergence_m"]),
+            experiment="main", space=space.name, method=method, run=run, epochs=epochs,
+        )
+        for method, predictor in predictors.items()
+    ]  # fmt: skip
+    return pd.concat(parts, ignore_index=True)

@@ -1,0 +1,89 @@
+"""Predictors of movement prediction (thesis section 4.4): ``(B, k, D)`` observed latent
+frames -> ``(B, T - k, D)`` predicted ones.
+
+The ProMP's posterior mean (thesis eq. 2.14) and posterior samples (eq. 2.15), and the
+baselines: zero and constant velocity (Martinez et al. 2017) and the learned next-frame
+predictors of :mod:`aepromp.models.baselines` rolled out from the observation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import torch
+
+from ..promp import ProMP
+
+#: ``(B, k, D)`` observed latent frames -> ``(B, T - k, D)`` predicted latent frames.
+Predictor = Callable[[np.ndarray], np.ndarray]
+
+
+def promp_predictor(promp: ProMP, k: int, n_frames: int, noise: float) -> Predictor:
+    """The ProMP's posterior mean given the first ``k`` frames (thesis eq. 2.14).
+
+    The map from the observations to the posterior mean is computed once
+    (:meth:`aepromp.promp.ProMP.mean_predictor`); each call is then a matrix product.
+    """
+    mean = promp.mean_predictor(k, noise=noise, T=n_frames)
+
+    def predict_mean(observed: np.ndarray) -> np.ndarray:
+        return mean(observed).numpy()[:, k:]
+
+    return predict_mean
+
+
+def promp_samples(
+    promp: ProMP,
+    observed: np.ndarray,
+    n_frames: int,
+    noise: float,
+    n_samples: int,
+    generator: torch.Generator,
+) -> np.ndarray:
+    """``n_samples`` draws from the posterior given observed frames ``(B, k, D)`` (eq.
+    2.15): the predicted frames ``(B, n_samples, T - k, D)``."""
+    k = observed.shape[1]
+    posterior = promp.condition(observed, noise=noise, T=n_frames)
+    return posterior.sample(n_samples, n_frames, generator=generator).numpy()[:, :, k:]
+
+
+def zero_velocity(n_frames: int) -> Predictor:
+    """Repeat the last observed frame (the baseline of Martinez et al. 2017)."""
+
+    def predict_still(observed: np.ndarray) -> np.ndarray:
+        k = observed.shape[1]
+        return np.repeat(observed[:, -1:], n_frames - k, axis=1)
+
+    return predict_still
+
+
+def constant_velocity(n_frames: int) -> Predictor:
+    """Extrapolate the last observed difference (zero velocity from a single frame)."""
+
+    def predict_straight(observed: np.ndarray) -> np.ndarray:
+        k = observed.shape[1]
+        velocity = observed[:, -1:] - observed[:, -2:-1] if k > 1 else 0.0 * observed[:, -1:]
+        steps = np.arange(1, n_frames - k + 1)[None, :, None]
+        return observed[:, -1:] + steps * velocity
+
+    return predict_straight
+
+
+def learned_predictor(model: Any, n_frames: int) -> Predictor:
+    """A learned baseline (:class:`aepromp.models.baselines.NextFramePredictor`) rolled out
+    from the observed frames by feeding back its own predictions."""
+
+    def predict_rollout(observed: np.ndarray) -> np.ndarray:
+        frames = torch.as_tensor(observed, dtype=torch.float32)
+        return model.predict(frames, n_frames - observed.shape[1]).numpy().astype(np.float64)
+
+    return predict_rollout
+
+
+#: The velocity baselines: method name -> predictor of a trajectory length.
+VELOCITY_BASELINES: dict[str, Callable[[int], Predictor]] = {
+    "zero_velocity": zero_velocity,
+    "constant_velocity": constant_velocity,
+}

@@ -1,0 +1,134 @@
+"""One prediction, scored: encode the observed frames, continue them with a predictor, decode
+observed + predicted frames as one sequence and score only the predicted frames (thesis
+section 4.4).
+
+Any predictor ``(B, k, D) -> (B, T - k, D)`` (:mod:`aepromp.prediction.predictors`) runs
+through the same :func:`predict` and :func:`score`. A prediction with NaN/Inf, or with a
+decoded joint farther than ``divergence_m`` from the origin of the aligned skeleton, is not
+scored: its ``status`` says why (:func:`prediction_status`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..spaces import Space
+from .predictors import Predictor
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """Observed + predicted frames of a batch: ``latent`` ``(B, T, D)`` (the encoded
+    observed frames, then the predicted ones) and its decoding ``joints`` ``(B, T, 75)``."""
+
+    latent: np.ndarray
+    joints: np.ndarray
+
+
+def complete(space: Space, observed: np.ndarray, predicted: np.ndarray) -> Prediction:
+    """Decode observed latent frames ``(B, k, D)`` followed by predicted ``(B, T - k, D)``
+    as one sequence, so that a recurrent decoder is warmed up on the observation."""
+    latent = np.concatenate([observed, predicted], axis=1)
+    return Prediction(latent, space.decode(latent))
+
+
+def predict(space: Space, predictor: Predictor, trajectories: np.ndarray, k: int) -> Prediction:
+    """Encode the first ``k`` frames of ``trajectories`` ``(B, T, 75)``, continue them
+    with ``predictor`` and decode observed + predicted frames (:func:`complete`).
+
+    Only the observed frames are encoded: the predictor sees nothing of the future.
+    """
+    observed = space.encode(trajectories[:, :k])
+    return complete(space, observed, predictor(observed))
+
+
+def prediction_status(joints: np.ndarray, divergence_m: float) -> np.ndarray:
+    """Per trajectory of ``joints`` ``(B, T, 75)``: "nan" if any value is NaN/Inf,
+    "diverged" if a joint lies farther than ``divergence_m`` (m) from the origin of the
+    aligned skeleton, else "ok"."""
+    joints = np.asarray(joints, dtype=np.float64)
+    finite = np.isfinite(joints).all(axis=(1, 2))
+    valid = np.where(np.isfinite(joints), joints, 0.0)
+    distance = np.linalg.norm(valid.reshape(len(joints), -1, 3), axis=-1)
+    diverged = distance.max(axis=1, initial=0.0) > divergence_m
+    return np.where(~finite, "nan", np.where(diverged, "diverged", "ok"))
+
+
+def frame_errors(predicted: np.ndarray, truth: np.ndarray, k: int) -> np.ndarray:
+    """Squared error per predicted frame, averaged over the coordinates: ``(B, T - k)``."""
+    return np.mean((np.asarray(predicted)[:, k:] - np.asarray(truth)[:, k:]) ** 2, axis=-1)
+
+
+@dataclass(frozen=True)
+class Scores:
+    """The errors of a batch of predictions (NaN where ``status`` is not "ok"):
+    ``mse`` and ``mse_latent`` ``(B,)`` over the predicted frames, ``mse_frame``
+    ``(B, T - k)`` per predicted frame (joint space), ``status`` ``(B,)``."""
+
+    mse: np.ndarray
+    mse_latent: np.ndarray
+    mse_frame: np.ndarray
+    status: np.ndarray
+
+
+def score(
+    prediction: Prediction,
+    trajectories: np.ndarray,
+    latent_truth: np.ndarray,
+    k: int,
+    divergence_m: float,
+) -> Scores:
+    """Score the predicted frames ``k..T-1`` of ``prediction`` against the true
+    ``trajectories`` and their encoding ``latent_truth``."""
+    status = prediction_status(prediction.joints, divergence_m)
+    bad = status != "ok"
+    with np.errstate(invalid="ignore", over="ignore"):
+        per_frame = frame_errors(prediction.joints, trajectories, k)
+        latent = frame_errors(prediction.latent, latent_truth, k).mean(axis=1)
+    per_frame[bad] = np.nan
+    latent[bad] = np.nan
+    return Scores(per_frame.mean(axis=1), latent, per_frame, status)
+
+
+def sample_scores(
+    space: Space,
+    observed: np.ndarray,
+    samples: np.ndarray,
+    trajectories: np.ndarray,
+    latent_truth: np.ndarray,
+    divergence_m: float,
+) -> tuple[Scores, np.ndarray]:
+    """The mean errors of posterior samples ``(B, S, T - k, D)`` continuing ``observed``
+    ``(B, k, D)``: each sample is decoded and scored like a prediction, then the errors
+    are averaged over the samples; a trajectory is only "ok" if all its samples are.
+    Also returns the decoded samples ``(B, S, T, 75)``."""
+    n, n_samples = samples.shape[:2]
+    k = observed.shape[1]
+    repeated = np.repeat(observed, n_samples, axis=0)
+    flat = samples.reshape(n * n_samples, *samples.shape[2:])
+    decoded = complete(space, repeated, flat)
+    scores = score(
+        decoded,
+        np.repeat(trajectories, n_samples, axis=0),
+        np.repeat(latent_truth, n_samples, axis=0),
+        k,
+        divergence_m,
+    )
+    status = _first_problem(scores.status.reshape(n, n_samples))
+    # a sample that is not ok has NaN errors, so its trajectory's means are NaN too
+    means = Scores(
+        scores.mse.reshape(n, n_samples).mean(axis=1),
+        scores.mse_latent.reshape(n, n_samples).mean(axis=1),
+        scores.mse_frame.reshape(n, n_samples, -1).mean(axis=1),
+        status,
+    )
+    return means, decoded.joints.reshape(n, n_samples, *decoded.joints.shape[1:])
+
+
+def _first_problem(status: np.ndarray) -> np.ndarray:
+    """Per row of ``status`` ``(B, S)``: its first entry that is not "ok", else "ok"."""
+    bad = status != "ok"
+    first = status[np.arange(len(status)), bad.argmax(axis=1)]
+    return np.where(bad.any(axis=1), first, "ok")

@@ -1,0 +1,147 @@
+"""The rows of the prediction table (:data:`aepromp.tables.PREDICTION`): one per test
+trajectory x number of observed frames x estimate x metric (and predicted frame), keyed by
+the experiment, the space, the method and the autoencoder run."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..actions import action_name
+from ..grid import RUN_PARAMS, experiment_rows
+from ..spaces import PrompSettings
+from ..tables import PREDICTION
+from .cases import Batch
+from .protocol import Scores
+
+#: The key columns of the prediction table: the experiment, the space and method, and the
+#: autoencoder run (null for the joint space). The rows of a batch (:func:`score_rows`) have
+#: the other columns.
+KEY_COLUMNS: tuple[str, ...] = ("experiment", "space", "method", *RUN_PARAMS, "epochs")
+
+
+def score_rows(
+    batch: Batch,
+    k: int,
+    estimate: str,
+    settings: PrompSettings | None,
+    scores: Scores,
+    *,
+    latent_metric: bool = True,
+    per_frame: bool = True,
+) -> pd.DataFrame:
+    """Tidy rows of one batch (the prediction table's columns but :data:`KEY_COLUMNS`): per
+    trajectory ``mse`` (and ``mse_latent`` when ``latent_metric``) and, when ``per_frame``,
+    one ``mse_frame`` row per predicted frame with its frame index. ``settings`` None: not a
+    ProMP (null ``promp_basis``, ``n_basis``, ``width``)."""
+    metrics = {"mse": scores.mse, **({"mse_latent": scores.mse_latent} if latent_metric else {})}
+    parts = [metric_rows(batch, k, estimate, settings, metrics, scores.status)]
+    if per_frame:
+        frames = np.arange(k, batch.trajectories.shape[1])
+        parts.append(_rows(batch, k, estimate, settings, "mse_frame", scores.mse_frame, frames,
+                           scores.status))  # fmt: skip
+    return pd.concat(parts, ignore_index=True)
+
+
+def metric_rows(
+    batch: Batch,
+    k: int,
+    estimate: str,
+    settings: PrompSettings | None,
+    metrics: Mapping[str, np.ndarray],
+    status: np.ndarray,
+) -> pd.DataFrame:
+    """One row per trajectory and metric of ``metrics`` (name -> ``(B,)`` values)."""
+    return pd.concat(
+        [_rows(batch, k, estimate, settings, metric, np.asarray(values, dtype=np.float64)[:, None],
+               None, status) for metric, values in metrics.items()],
+        ignore_index=True,
+    )  # fmt: skip
+
+
+def _rows(
+    batch: Batch,
+    k: int,
+    estimate: str,
+    settings: PrompSettings | None,
+    metric: str,
+    values: np.ndarray,
+    frames: np.ndarray | None,
+    status: np.ndarray,
+) -> pd.DataFrame:
+    """Rows of one metric: ``values`` ``(B, F)`` for ``F`` frames (or one value, F = 1)."""
+    n, width = values.shape
+    n_frames = batch.trajectories.shape[1]
+    frame = pd.array(np.tile(frames, n) if frames is not None else [None] * n, dtype="Int64")
+    basis = (None, None, None) if settings is None else (
+        settings.basis, settings.n_basis, settings.width
+    )  # fmt: skip
+    return pd.DataFrame({
+        "action": batch.action, "action_name": action_name(batch.action),
+        "sample_id": np.repeat(batch.sample_ids, width), "observed": k,
+        "observed_fraction": k / n_frames, "estimate": estimate, "promp_basis": basis[0],
+        "n_basis": basis[1], "width": basis[2], "metric": metric, "frame": frame,
+        "value": values.ravel(), "status": np.repeat(status, width),
+    })  # fmt: skip
+
+
+def failed_rows(
+    batch: Batch, k: int, settings: PrompSettings, error: Exception, *, latent_metric: bool
+) -> pd.DataFrame:
+    """Rows of a batch whose ProMP could not be fitted or conditioned (status "failed")."""
+    n = len(batch.sample_ids)
+    status = np.full(n, f"failed: {error}")
+    nan = np.full(n, np.nan)
+    scores = Scores(nan, nan, nan[:, None], status)
+    return score_rows(batch, k, "mean", settings, scores, latent_metric=latent_metric,
+                      per_frame=False)  # fmt: skip
+
+
+def typed(rows: pd.DataFrame) -> pd.DataFrame:
+    """``rows`` with the column types of the prediction table
+    (:data:`aepromp.tables.PREDICTION`)."""
+    return rows.astype({column: PREDICTION.columns[column] for column in rows.columns})
+
+
+def with_keys(
+    rows: pd.DataFrame,
+    *,
+    experiment: str | None,
+    space: str,
+    method: str,
+    run: Mapping[str, Any] | None = None,
+    epochs: int | None = None,
+) -> pd.DataFrame:
+    """``rows`` with the :data:`KEY_COLUMNS` in front (the prediction table,
+    :data:`aepromp.tables.PREDICTION`); ``run`` holds the autoencoder
+    run parameters (None for the joint space) and ``experiment`` may be left null for the
+    gather step to fill in (:func:`label_experiments`)."""
+    keys = dict.fromkeys(KEY_COLUMNS)
+    keys.update(run or {})
+    keys.update(experiment=experiment, space=space, method=method, epochs=epochs if run else None)
+    front = pd.DataFrame({name: [value] * len(rows) for name, value in keys.items()})
+    return PREDICTION.conform(pd.concat([front, rows.reset_index(drop=True)], axis=1))
+
+
+def label_experiments(
+    rows: pd.DataFrame, runs: pd.DataFrame, experiments: Sequence[str]
+) -> pd.DataFrame:
+    """Rows whose ``experiment`` is null, once per experiment of ``experiments`` that uses
+    their autoencoder run (``runs``: ``ae_runs.parquet``), with ``experiment`` set; rows
+    with an experiment pass unchanged."""
+    labelled, unlabelled = rows[rows["experiment"].notna()], rows[rows["experiment"].isna()]
+    parts = [labelled]
+    for experiment in experiments:
+        used = runs[runs["experiment"] == experiment]
+        if used.empty or unlabelled.empty:
+            continue
+        chosen = experiment_rows(unlabelled.drop(columns="experiment"), used, experiment)
+        parts.append(chosen.assign(experiment=experiment)[list(rows.columns)])
+    nowhere = unlabelled.merge(runs[list(RUN_PARAMS)].drop_duplicates(), how="left",
+                               on=list(RUN_PARAMS), indicator=True)  # fmt: skip
+    if (nowhere["_merge"] == "left_only").any():
+        raise ValueError("prediction rows of autoencoder runs that no experiment uses")
+    return PREDICTION.conform(pd.concat(parts, ignore_index=True))

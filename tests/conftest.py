@@ -1,0 +1,280 @@
+"""Shared test helpers: test skeletons built from bone offsets, and the command-line chain on
+tiny files (without Snakemake).
+
+The fixtures below call every ``aepromp`` command in-process, each on the outputs of the one
+before, as the pipeline's rules do: a tiny synthetic data set (two actions, three performers),
+one recurrent and one latent-2 autoencoder trained for an epoch, the prediction protocol and
+its baselines, the classifier and generation. The test modules of :mod:`aepromp.cli`
+(``test_cli_*.py``) check what each command wrote.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from aepromp import arguments, cli
+from aepromp.arguments import SpaceFiles, Strip
+from aepromp.skeleton import BONES, JOINT_NAMES, N_JOINTS
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# ---------------------------------------------------------------- test skeletons
+
+#: Child -> offset from its parent (m) of a standing performer, arms hanging (x to the
+#: performer's left, y up, z forward).
+STANDING = {
+    "spine_mid": (0.0, 0.25, 0.0),
+    "spine_shoulder": (0.0, 0.2, 0.0),
+    "neck": (0.0, 0.07, 0.0),
+    "head": (0.0, 0.1, 0.0),
+    "shoulder_left": (0.15, 0.0, 0.0),
+    "elbow_left": (0.0, -0.25, 0.0),
+    "wrist_left": (0.0, -0.22, 0.0),
+    "hand_left": (0.0, -0.07, 0.0),
+    "hand_tip_left": (0.0, -0.06, 0.0),
+    "thumb_left": (0.0, -0.04, 0.03),
+    "hip_left": (0.08, -0.05, 0.0),
+    "knee_left": (0.0, -0.4, 0.0),
+    "ankle_left": (0.0, -0.38, 0.0),
+    "foot_left": (0.0, -0.04, 0.1),
+}
+STANDING |= {
+    k.replace("_left", "_right"): (-x, y, z) for k, (x, y, z) in STANDING.items() if "left" in k
+}
+#: Seated: thighs horizontal, pointing forward.
+SEATED = STANDING | {"knee_left": (0.0, 0.0, 0.4), "knee_right": (0.0, 0.0, 0.4)}
+
+
+def pose(
+    offsets: dict[str, tuple[float, float, float]] = STANDING,
+    root: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> np.ndarray:
+    """(25, 3) joints from child ``offsets``, spine_base at ``root`` (BONES is root-first)."""
+    joints = np.zeros((N_JOINTS, 3))
+    joints[0] = root
+    for parent, child in BONES:
+        joints[child] = joints[parent] + np.array(offsets[JOINT_NAMES[child]])
+    return joints
+
+
+# ---------------------------------------------------------------- the command-line chain
+
+ACTIONS = ["A007", "A038"]
+SYNTHETIC = {"seed": 11, "n_performers": 3, "n_replications": 1, "cameras": [1, 2],
+             "keep_fraction": 1.0, "fault_rate": 0.0}  # fmt: skip
+SPLIT = {"train_performers": [1, 2], "n_promp_demos": 2, "seed": 0}
+RUN = {"model": "lstm", "latent": 4, "hidden": 8, "batch_size": 10, "seq_len": 50,
+       "kl_factor": 1e-6, "init_state": "zeros", "seed": 0}  # fmt: skip
+LATENT2D_RUN = {**RUN, "model": "linear", "latent": 2}
+PREDICTION = {
+    "observed": [0.08, 0.6], "n_samples": 2, "seed": 0, "divergence_m": 5.0, "threads": 1,
+    "sweep": {"seed": 0, "basis": ["gaussian"], "n_basis": [5, 25], "width": [1e-3]},
+    "timing": {"seed": 0, "warmup": 1, "repeats": 2, "reference_repeats": 0},
+    "pictures": {"seed": 0, "observed": 0.08, "sample_seed": 0, "kl_factors": [0],
+                 "repeats": 1},
+}  # fmt: skip
+BASELINES = {"models": ["lstm"], "lstm3lr": {"hidden": 4, "layers": 1},
+             "gru": {"hidden": 4, "layers": 1}, "epochs": 1, "lr": 0.01, "batch_size": 8,
+             "threads": 1}  # fmt: skip
+
+
+def shipped(name: str = "config.yaml") -> dict:
+    """A shipped config file as written (no defaults filled)."""
+    return yaml.safe_load((ROOT / "config" / name).read_text(encoding="utf-8"))
+
+
+def run(*argv: object) -> None:
+    """``aepromp ARGV`` in-process; fails the test with the exit code if it fails."""
+    code = cli.main([str(arg) for arg in argv])
+    assert code == 0, f"aepromp {' '.join(map(str, argv))} exited with {code}"
+
+
+def as_json(value: object) -> str:
+    return json.dumps(value, sort_keys=True)
+
+
+@dataclass
+class Files:
+    """The files the command-line chain wrote, by name."""
+
+    root: Path
+    paths: dict[str, Path] = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> Path:
+        return self.paths[name]
+
+    def add(self, name: str, relative: str) -> Path:
+        self.paths[name] = self.root / relative
+        return self.paths[name]
+
+
+@pytest.fixture(scope="session")
+def cli_data(tmp_path_factory: pytest.TempPathFactory) -> Files:
+    """The data commands: synthesize, ingest, filter, align-trim, split, data-realism."""
+    files = Files(tmp_path_factory.mktemp("cli"))
+    config = shipped()
+    skeletons = files.add("skeletons", "skeletons")
+    run("synthesize", skeletons, "--settings", as_json(SYNTHETIC), "--actions", *ACTIONS,
+        "--missing-list", files.add("missing", "missing.txt"),
+        "--manifest", files.add("manifest", "manifest.parquet"))  # fmt: skip
+    run("ingest", skeletons, "--actions", *ACTIONS, "--source", "synthetic",
+        "--samples", files.add("samples", "samples.parquet"),
+        "--frames", files.add("frames", "frames.parquet"))  # fmt: skip
+    run("filter", "--samples", files["samples"], "--frames", files["frames"],
+        "--missing-list", files["missing"], "--exclusions", ROOT / "config/exclusions.tsv",
+        "--settings", as_json({**config["filter"], "reference_frames": 5}),
+        "--report", files.add("report", "filter_report.parquet"),
+        "--kept", files.add("kept", "kept.parquet"),
+        "--dropped-bodies", files.add("dropped", "dropped_bodies.parquet"),
+        "--summary", files.add("summary", "filter_summary.parquet"))  # fmt: skip
+    run("align-trim", "--kept", files["kept"], "--settings", as_json(config["align_trim"]),
+        "--trajectories", files.add("trajectories", "data/trajectories.parquet"),
+        "--trims", files.add("trims", "trims.parquet"))  # fmt: skip
+    run(
+        "split",
+        "--report",
+        files["report"],
+        "--trims",
+        files["trims"],
+        "--settings",
+        as_json(SPLIT),
+        "--out",
+        files.add("split", "data/split.parquet"),
+    )
+    run("data-realism", "--kept", files["kept"], "--report", files["report"],
+        "--reference", as_json(config["realism"]["reference"]), "--fps", 30,
+        "--out", files.add("realism", "data_realism.parquet"))  # fmt: skip
+    return files
+
+
+def data_arguments(files: Files) -> list[object]:
+    return ["--trajectories", files["trajectories"], "--split", files["split"]]
+
+
+@pytest.fixture(scope="session")
+def cli_ae(cli_data: Files) -> Files:
+    """The autoencoder commands: train-ae (a recurrent and a latent-2 run), gather-ae,
+    encode-latent2d."""
+    files = cli_data
+    for name, params in (("ae", RUN), ("ae2d", LATENT2D_RUN)):
+        run("train-ae", *data_arguments(files), "--run", as_json(params),
+            "--settings", as_json({"epochs": 1, "lr": 0.01}),
+            "--model", files.add(f"{name}_model", f"{name}/model.pt"),
+            "--metrics", files.add(f"{name}_metrics", f"{name}/metrics.parquet"),
+            "--history", files.add(f"{name}_history", f"{name}/history.parquet"))  # fmt: skip
+    run("gather-ae", files["ae_metrics"], files["ae2d_metrics"],
+        "--settings", as_json(shipped("test.yaml")["autoencoders"]),
+        "--grid", files.add("ae_grid", "ae_grid.parquet"),
+        "--runs", files.add("ae_runs", "ae_runs.parquet"))  # fmt: skip
+    run(
+        "encode-latent2d",
+        files["ae2d_model"],
+        *data_arguments(files),
+        "--actions",
+        "A038",
+        "--n-trajectories",
+        2,
+        "--out",
+        files.add("latent2d", "ae_latent2d.parquet"),
+    )
+    return files
+
+
+@pytest.fixture(scope="session")
+def cli_prediction(cli_ae: Files) -> Files:
+    """The prediction commands: predict (AE, sweep, joint), train-baseline, predict-baselines,
+    gather-prediction, predict-pictures, time-prediction."""
+    files = cli_ae
+    promp = as_json(shipped()["promp"])
+    run_json = as_json({k: str(v) for k, v in RUN.items()})
+    common = [*data_arguments(files), "--promp", promp, "--prediction", as_json(PREDICTION)]
+    run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
+        "--out", files.add("promp", "prediction/ae/promp.parquet"))  # fmt: skip
+    run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
+        "--sweep", "--out", files.add("sweep", "prediction/ae/sweep.parquet"))  # fmt: skip
+    run("predict", *common, "--experiment", "main",
+        "--out", files.add("joint", "prediction/joint/promp.parquet"))  # fmt: skip
+    baselines = {}
+    for method in ("lstm3lr", "gru"):
+        baselines[method] = str(files.add(method, f"baselines/{method}/model.pt"))
+        run("train-baseline", "--method", method, "--model", files["ae_model"], "--run",
+            run_json, *data_arguments(files), "--settings", as_json(BASELINES),
+            "--out", files[method], "--history",
+            files.add(f"{method}_history", f"baselines/{method}/history.parquet"))  # fmt: skip
+    space = SpaceFiles(str(files["ae_model"]), baselines)
+    run("predict-baselines", "--space", arguments.dump_record(space), "--run", run_json,
+        "--epochs", 1, *data_arguments(files), "--prediction", as_json(PREDICTION),
+        "--out", files.add("baselines", "prediction/ae/baselines.parquet"))  # fmt: skip
+    run(
+        "gather-prediction",
+        files["promp"],
+        files["sweep"],
+        files["joint"],
+        files["baselines"],
+        "--runs",
+        files["ae_runs"],
+        "--out",
+        files.add("prediction", "prediction.parquet"),
+    )
+    strips = [Strip("fig4_16", "A007", "joint-space ProMP", None),
+              Strip("fig4_16", "A007", "LSTM AE", str(files["ae_model"]))]  # fmt: skip
+    run("predict-pictures", "--strips", arguments.dump(strips), *data_arguments(files),
+        "--promp", promp, "--pictures", as_json(PREDICTION["pictures"]),
+        "--out", files.add("pictures", "prediction_pictures.parquet"))  # fmt: skip
+    run("time-prediction", "--spaces", arguments.dump([SpaceFiles(None, {}), space]), *common,
+        "--out", files.add("prediction_timing", "prediction_timing.parquet"))  # fmt: skip
+    return files
+
+
+@pytest.fixture(scope="session")
+def cli_generation(cli_prediction: Files) -> Files:
+    """The generation commands: train-classifier, evaluate-generation (an AE space with its
+    LSTM-3LR, the joint space, real motion), gather-generation, time-generation."""
+    files = cli_prediction
+    config = shipped()
+    generation = {**config["generation"], "n_samples": 4, "seeds": [0, 1],
+                  "timing": {"seed": 0, "warmup": 1, "repeats": 2}}  # fmt: skip
+    classifier = {**config["generation"]["classifier"], "hidden": 8, "layers": 1, "epochs": 2}
+    run("train-classifier", *data_arguments(files), "--settings", as_json(classifier),
+        "--out", files.add("classifier", "classifier/model.pt"),
+        "--history", files.add("classifier_history", "classifier/history.parquet"))  # fmt: skip
+    sections = ["--promp", as_json(config["promp"]), "--generation", as_json(generation)]
+    common = ["--classifier", files["classifier"], *data_arguments(files), *sections]
+    space = SpaceFiles(str(files["ae_model"]), {"lstm3lr": str(files["lstm3lr"])})
+    jobs = {
+        "ae": ["--space", arguments.dump_record(space), "--run", as_json(RUN)],
+        "joint": ["--space", arguments.dump_record(SpaceFiles(None, {}))],
+        "real": ["--real"],
+    }
+    for name, source in jobs.items():
+        run("evaluate-generation", *source, *common,
+            "--quality", files.add(f"{name}_quality", f"generation/{name}/quality.parquet"),
+            "--examples",
+            files.add(f"{name}_examples", f"generation/{name}/examples.parquet"))  # fmt: skip
+    run("gather-generation", "--quality", *(files[f"{n}_quality"] for n in jobs),
+        "--examples", *(files[f"{n}_examples"] for n in jobs),
+        "--out", files.add("generation", "generation.parquet"), "--out-examples",
+        files.add("generation_examples", "generation_examples.parquet"))  # fmt: skip
+    run("time-generation", "--spaces", arguments.dump([SpaceFiles(None, {}), space]),
+        *data_arguments(files), *sections,
+        "--out", files.add("generation_timing", "generation_timing.parquet"))  # fmt: skip
+    return files
+
+
+# ---------------------------------------------------------------- figures
+
+
+@pytest.fixture
+def close_figures():
+    """Close every matplotlib figure after the test (the plot and figure tests use it with
+    ``pytestmark = pytest.mark.usefixtures("close_figures")``)."""
+    import matplotlib.pyplot as plt
+
+    yield
+    plt.close("all")

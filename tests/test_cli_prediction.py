@@ -1,0 +1,64 @@
+"""The prediction commands of :mod:`aepromp.cli.prediction` (the ``cli_prediction``
+fixture)."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+from aepromp import cli
+from aepromp.models.baselines import load_baseline
+from aepromp.tables import BASELINE_HISTORY, PREDICTION, PREDICTION_PICTURES, PREDICTION_TIMING
+from conftest import RUN, Files
+
+
+def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_prediction: Files):
+    promp = pd.read_parquet(cli_prediction["promp"])
+    assert list(promp.columns) == list(PREDICTION.columns)
+    assert set(promp["space"]) == {"lstm"} and promp["experiment"].isna().all()
+    assert (promp["seed"] == RUN["seed"]).all() and set(promp["estimate"]) == {
+        "mean", "sample", "predictive"}  # fmt: skip
+    sweep = pd.read_parquet(cli_prediction["sweep"])
+    assert set(sweep["experiment"]) == {"basis_sweep"} and set(sweep["n_basis"]) == {5, 25}
+    joint = pd.read_parquet(cli_prediction["joint"])
+    assert set(joint["space"]) == {"joint"} and set(joint["experiment"]) == {"main"}
+    assert joint["model"].isna().all()
+
+
+def test_baselines_are_trained_and_predicted_in_the_space(cli_prediction: Files):
+    for method in ("lstm3lr", "gru"):
+        assert load_baseline(cli_prediction[method]).config.method == method
+        history = pd.read_parquet(cli_prediction[f"{method}_history"])
+        assert list(history.columns) == list(BASELINE_HISTORY.columns)
+        assert set(history["method"]) == {method}
+    rows = pd.read_parquet(cli_prediction["baselines"])
+    assert set(rows["method"]) == {"lstm3lr", "gru", "zero_velocity", "constant_velocity"}
+
+
+def test_gather_prediction_labels_every_row_with_its_experiment(cli_prediction: Files):
+    rows = pd.read_parquet(cli_prediction["prediction"])
+    assert list(rows.columns) == list(PREDICTION.columns)
+    assert rows["experiment"].notna().all()
+    assert set(rows["experiment"]) == {"main", "basis_sweep"}
+
+
+def test_pictures_and_timing(cli_prediction: Files):
+    pictures = pd.read_parquet(cli_prediction["pictures"])
+    assert list(pictures.columns) == list(PREDICTION_PICTURES.columns)
+    labels = pictures.drop_duplicates("label").sort_values("order")["label"].tolist()
+    assert labels == ["ground truth", "joint-space ProMP", "LSTM AE"]
+    timing = pd.read_parquet(cli_prediction["prediction_timing"])
+    assert list(timing.columns) == list(PREDICTION_TIMING.columns)
+    lstm = set(timing.loc[timing["space"] == "lstm", "method"])
+    assert lstm == {"promp", "zero_velocity", "constant_velocity", "lstm3lr", "gru"}
+    assert set(timing.loc[timing["space"] == "joint", "method"]) == lstm - {"lstm3lr", "gru"}
+
+
+def test_a_structured_argument_that_does_not_fit_names_the_fields(capsys) -> None:
+    argv = ["time-prediction", "--spaces", '[{"model": null}]', "--trajectories", "t",
+            "--split", "s", "--promp", "{}", "--prediction", "{}", "--out", "o"]  # fmt: skip
+    with pytest.raises(SystemExit):
+        cli.main(argv)
+    assert "SpaceFiles record 0: expected an object with the fields ['model', 'baselines']" in (
+        capsys.readouterr().err
+    )

@@ -1,0 +1,169 @@
+"""The movement-prediction section of the figures layer: the rows
+:func:`aepromp.figures.select.prediction_rows` selects and the draw functions of
+:mod:`aepromp.figures.prediction`, which hand them to the plots."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from matplotlib.collections import LineCollection
+from matplotlib.colors import to_rgba
+
+from aepromp.figures import prediction as fp
+from aepromp.figures.draw import FigureInputs
+from aepromp.figures.select import action_half, prediction_rows
+from aepromp.plots.skeleton import SPACING
+from aepromp.plots.style import OBSERVED_COLOR
+from aepromp.skeleton import BONES
+from aepromp.tables import COORD_COLUMNS
+from figure_checks import panels
+from prediction_tables import METHODS, N_FRAMES, picture_table, prediction_table, prediction_timing
+
+pytestmark = pytest.mark.usefixtures("close_figures")
+
+
+def inputs(figure: str, **tables: pd.DataFrame) -> FigureInputs:
+    return FigureInputs(figure, tables)
+
+
+def _diamond_values(fig) -> list[np.ndarray]:
+    return [ln.get_ydata() for ax in panels(fig) for ln in ax.lines if ln.get_marker() == "D"]
+
+
+# ---------------------------------------------------------------- prediction_rows
+
+
+def test_prediction_rows_adds_ok_and_keeps_only_the_conditions():
+    table = prediction_table(methods=("promp", "gru"))
+    table.loc[table.index[:2], "status"] = "diverged"
+    table.loc[table.index[2], "value"] = np.nan  # status ok, but no value
+    rows = prediction_rows(table, "fig", experiment="main", method="promp")
+    assert set(rows["method"]) == {"promp"}
+    assert len(rows) == (table["method"] == "promp").sum()
+    assert rows["value"].dtype == float
+    assert rows["ok"].tolist()[:4] == [False, False, False, True]
+    assert rows["ok"].sum() == len(rows) - 3
+
+
+def test_prediction_rows_name_what_is_missing():
+    main = prediction_table()
+    with pytest.raises(ValueError, match="fig4_7: no prediction rows with experiment 'basis"):
+        prediction_rows(main, "fig4_7", experiment="basis_sweep")
+    with pytest.raises(ValueError, match=r"metric 'mse_frame' among the rows with experiment"):
+        prediction_rows(main, "horizon", experiment="main", metric="mse_frame")
+    with pytest.raises(ValueError, match="estimate 'sample'"):
+        prediction_rows(main, "fig4_9", experiment="main", estimate="sample")
+    kl = prediction_table("kl", spaces=("lstm_vae",))
+    with pytest.raises(ValueError, match=r"space 'lstm_vae_linear'.*present: \['lstm_vae'\]"):
+        prediction_rows(kl, "fig4_13", experiment="kl", space="lstm_vae_linear")
+    with pytest.raises(ValueError, match="lacks column"):
+        prediction_rows(main.drop(columns="status"), "fig4_9")
+
+
+# ---------------------------------------------------------------- draw functions
+
+
+def test_the_draw_functions_select_their_experiment():
+    table = pd.concat([prediction_table(), prediction_table("kl", spaces=("lstm_vae",)),
+                       prediction_table("basis_sweep", spaces=("joint",), seeds=(0,))])  # fmt: skip
+    assert len(panels(fp.basis_sweep(inputs("fig4_7", prediction=table)).figure)) == 1
+    per_action = fp.per_action(inputs("fig4_9", prediction=table))
+    assert per_action.facts["spaces"] == "joint space, Linear AE, LSTM VAE"
+    drawn = fp.kl(inputs("fig4_12", prediction=table), "lstm_vae")
+    assert drawn.facts["spaces"] == "LSTM VAE"
+    with pytest.raises(ValueError, match=r"space 'lstm_vae_linear'.*present: \['lstm_vae'\]"):
+        fp.kl(inputs("fig4_13", prediction=table), "lstm_vae_linear")
+    with pytest.raises(ValueError, match="metric 'mse_frame' among the rows with experiment"):
+        fp.horizon(inputs("fig_prediction_horizon", prediction=table))
+    with pytest.raises(ValueError, match="fig4_7: no prediction rows with experiment 'basis"):
+        fp.basis_sweep(inputs("fig4_7", prediction=prediction_table()))
+
+
+def test_per_action_draws_the_promp_means_only():
+    table = prediction_table(methods=("promp", "gru"))
+    promp = table[table["method"] == "promp"]
+    drawn = _diamond_values(fp.per_action(inputs("fig4_9", prediction=table)).figure)
+    alone = _diamond_values(fp.per_action(inputs("fig4_9", prediction=promp)).figure)
+    np.testing.assert_allclose(drawn, alone)
+    sample = pd.concat([table, table.assign(estimate="sample", value=table["value"] * 10)])
+    np.testing.assert_allclose(
+        _diamond_values(fp.per_action(inputs("fig4_9", prediction=sample)).figure), alone
+    )
+
+
+def test_comparison_draws_its_spaces_and_half_of_the_actions():
+    actions = ("A001", "A007", "A023")
+    table = prediction_table(spaces=("lstm", "lstm_vae", "linear"), methods=METHODS,
+                             actions=actions)  # fmt: skip
+    drawn = fp.comparison(inputs("fig4_10", prediction=table), ["lstm", "lstm_vae"], False, None)
+    ticks = [t.get_text() for t in panels(drawn.figure)[0].get_xticklabels()]
+    assert ticks == ["LSTM AE", "LSTM VAE"]
+    assert drawn.facts["methods"] == "ProMP, LSTM-3LR, GRU, zero velocity, constant velocity"
+    first = fp.comparison(inputs("figA_4", prediction=table), ["lstm", "lstm_vae"], True, 0)
+    second = fp.comparison(inputs("figA_5", prediction=table), ["lstm", "lstm_vae"], True, 1)
+    assert first.facts["actions"] == "A001 drink water, A007 throw"
+    assert second.facts["actions"] == "A023 hand waving"
+    assert len(panels(first.figure)) == 4  # 2 spaces x 2 observed fractions
+    ticks = [t.get_text() for t in panels(second.figure)[-1].get_xticklabels()]
+    assert ticks == ["A023\nhand waving"]
+    assert sorted(action_half(table, None)["action"].unique()) == list(actions)
+    with pytest.raises(ValueError, match="no main mse rows of the spaces"):
+        fp.comparison(inputs("fig4_11", prediction=table), ["rnn"], False, None)
+
+
+def test_calibration_draws_the_promp_and_names_the_deterministic_methods():
+    metrics = ("coverage_50", "coverage_95", "nll")
+    table = pd.concat(
+        [prediction_table(spaces=("joint", "lstm"), metric=m, estimate="predictive",
+                          methods=("promp", "zero_velocity")) for m in metrics]
+        + [prediction_table(spaces=("joint", "lstm"))], ignore_index=True,
+    )  # fmt: skip
+    baseline = table["method"] == "zero_velocity"
+    table.loc[baseline, "status"] = "deterministic"
+    table.loc[baseline, "value"] = np.nan
+    drawn = fp.calibration(inputs("fig_calibration", prediction=table))
+    assert drawn.facts["deterministic"] == "zero_velocity"
+    axes = panels(drawn.figure)
+    assert len(axes) == 3
+    promp = table[(table["metric"] == "nll") & ~baseline]
+    per_seed = promp.groupby(["space", "observed", "seed"], dropna=False)["value"].mean()
+    expected = per_seed.groupby(["space", "observed"], dropna=False).mean()
+    means = np.concatenate([ln.get_xdata() for ln in axes[2].lines if ln.get_marker() == "D"])
+    np.testing.assert_allclose(np.sort(means), np.sort(expected.to_numpy()))
+
+
+def test_timing_draws_the_thesis_references():
+    drawn = fp.timing(inputs("fig4_8", prediction_timing=prediction_timing()))
+    for ax in panels(drawn.figure):
+        levels = {ln.get_ydata()[0] for ln in ax.lines if ln.get_ls() != "-"}
+        assert levels == set(fp.THESIS_PREDICTION_SECONDS.values())
+    assert drawn.facts["k"] == 4
+
+
+def test_pictures_draw_the_strips_of_the_figure():
+    rows = pd.concat([picture_table("fig4_16", observed=4), picture_table("fig4_17")])
+    drawn = fp.pictures(inputs("fig4_16", prediction_pictures=rows), ["joint", "linear"])
+    fig = drawn.figure
+    assert "A007 throw" in fig.get_suptitle() and "4 of 50" in fig.get_suptitle()
+    axes = fig.axes
+    assert [ax.get_title(loc="left") for ax in axes] == [
+        "ground truth", "joint-space ProMP: MSE 0.0123 m², 5.2 s",
+        "Linear AE: MSE 0.0456 m², 104 ms",
+    ]  # fmt: skip
+    frames = [0, 3, 4, 7, 14, 21, 28, 35, 42, 49]  # 8 poses, the last observed, the first not
+    grey = to_rgba(OBSERVED_COLOR)
+    for ax in axes:
+        poses = [c for c in ax.collections if isinstance(c, LineCollection)]
+        assert len(poses) == len(frames)
+        assert [tuple(c.get_colors()[0]) == grey for c in poses] == [t < 4 for t in frames]
+        (start,) = [ln for ln in ax.lines if ln.get_ls() == "--"]
+        assert start.get_xdata()[0] == pytest.approx(1.5 * SPACING)  # between t=3 and t=4
+    # the first pose of the ground truth is its frame-0 skeleton, front view (x, y)
+    first = rows[(rows["figure"] == "fig4_16") & (rows["order"] == 0) & (rows["frame"] == 0)]
+    pose = first[COORD_COLUMNS].to_numpy().reshape(25, 3)[:, :2]
+    segments = next(c for c in axes[0].collections if isinstance(c, LineCollection))
+    np.testing.assert_allclose(segments.get_segments(), [pose[[a, b]] for a, b in BONES])
+    assert drawn.facts["n_frames"] == N_FRAMES
+    with pytest.raises(ValueError, match="no rows of figure fig4_15"):
+        fp.pictures(inputs("fig4_15", prediction_pictures=rows), ["lstm_vae@kl"])

@@ -1,0 +1,52 @@
+"""Where a ProMP lives and the seeds of its random streams (:mod:`aepromp.spaces`)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from aepromp.models.autoencoders import AEConfig, build_autoencoder, save_model
+from aepromp.spaces import JointSpace, LatentSpace, decode, encode, load_space, stream_seed
+
+
+def test_every_generator_and_action_has_a_stream_of_its_own() -> None:
+    # names with the same letters (A023, A032) or one split differently never share a stream
+    seeds = {stream_seed(0, m, a) for m in ("lstm", "lstm_vae", "ls") for a in ("A023", "A032")}
+    seeds |= {stream_seed(0, "tmA023"), stream_seed(0, "lstm", "tm")}
+    assert len(seeds) == 8
+    assert stream_seed(3, 23, 4) == np.random.SeedSequence([3, 23, 4]).generate_state(1)[0]
+
+
+def test_stream_seeds_are_fixed_integers_that_every_key_changes() -> None:
+    seed = stream_seed(0, "lstm", "A007", 4)
+    assert isinstance(seed, int) and 0 <= seed < 2**32
+    assert seed == stream_seed(0, "lstm", "A007", 4)
+    others = {stream_seed(1, "lstm", "A007", 4), stream_seed(0, "rnn", "A007", 4),
+              stream_seed(0, "lstm", "A038", 4), stream_seed(0, "lstm", "A007", 30)}  # fmt: skip
+    assert seed not in others and len(others) == 4
+
+
+def test_no_model_is_the_joint_space() -> None:
+    space = load_space(None)
+    assert isinstance(space, JointSpace) and space.name == "joint"
+    x = np.random.default_rng(0).normal(size=(2, 5, 75)).astype(np.float32)
+    assert space.encode(x).dtype == np.float64 and space.decode(x).dtype == np.float64
+    np.testing.assert_array_equal(space.decode(space.encode(x)), x)
+
+
+def test_the_latent_space_of_a_saved_autoencoder(tmp_path: Path) -> None:
+    torch.manual_seed(0)
+    model = build_autoencoder(AEConfig("lstm", latent=3, hidden=8)).eval()
+    save_model(model, tmp_path / "ae" / "model.pt")
+    space = load_space(tmp_path / "ae" / "model.pt")
+    assert isinstance(space, LatentSpace) and space.name == "lstm"
+    x = np.random.default_rng(1).normal(scale=0.1, size=(4, 10, 75))
+    latent = space.encode(x)
+    assert latent.shape == (4, 10, 3) and latent.dtype == np.float64
+    joints = space.decode(latent)
+    assert joints.shape == (4, 10, 75) and joints.dtype == np.float64
+    np.testing.assert_allclose(latent, encode(model, x), rtol=1e-6)
+    np.testing.assert_allclose(joints, decode(model, latent), rtol=1e-6)
+    assert encode(model, x).dtype == np.float32
