@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import seaborn as sns  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 
 from .style import MIN_FONT_PT  # noqa: E402
 
@@ -39,19 +40,27 @@ MAX_ASPECT = 4.0
 LEGIBILITY_KEY = "aepromp:legibility"
 
 
-def legibility(fig: Figure, dpi: float = REFERENCE_DPI) -> dict[str, float]:
-    """The size of ``fig`` as saved at ``dpi`` (``width_in``, ``height_in``: inches of the
-    tight bounding box) and its smallest visible text (``min_font_pt``)."""
+def saved_box(fig: Figure, dpi: float) -> Bbox:
+    """The region (inches) that ``savefig(bbox_inches="tight")`` saves of ``fig`` at ``dpi``:
+    its tight bounding box with the pad. Drawing ``fig`` once computes it; saving with this
+    box then draws it once more, where ``"tight"`` would draw twice."""
     fig.set_dpi(dpi)
     fig.canvas.draw()
     box = fig.get_tightbbox(fig.canvas.get_renderer())
-    pad = 2 * float(plt.rcParams["savefig.pad_inches"])
+    return box.padded(float(plt.rcParams["savefig.pad_inches"]))
+
+
+def legibility(fig: Figure, dpi: float = REFERENCE_DPI, box: Bbox | None = None) -> dict:
+    """The size of ``fig`` as saved at ``dpi`` (``width_in``, ``height_in``: inches of the
+    :func:`saved_box`, or of ``box`` if given) and its smallest visible text
+    (``min_font_pt``)."""
+    box = saved_box(fig, dpi) if box is None else box
     sizes = [
         text.get_fontsize()
         for text in fig.findobj(Text)
         if text.get_visible() and text.get_text().strip() and text.figure is not None
     ]
-    return {"width_in": round(box.width + pad, 3), "height_in": round(box.height + pad, 3),
+    return {"width_in": round(box.width, 3), "height_in": round(box.height, 3),
             "min_font_pt": float(min(sizes, default=MIN_FONT_PT))}  # fmt: skip
 
 
@@ -75,11 +84,12 @@ def save_figure(fig: Figure, path: str | Path, dpi: int = 150) -> None:
     illegible), then close it."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    metadata = {}
+    metadata, box = {}, "tight"
     if path.suffix == ".png":
-        measured = legibility(fig, dpi)
+        box = saved_box(fig, dpi)
+        measured = legibility(fig, dpi, box)
         for problem in legibility_problems(measured):
             log.warning("%s: %s", path, problem)
         metadata = {"Software": None, LEGIBILITY_KEY: json.dumps(measured, sort_keys=True)}
-    fig.savefig(path, dpi=dpi, bbox_inches="tight", metadata=metadata)
+    fig.savefig(path, dpi=dpi, bbox_inches=box, metadata=metadata)
     plt.close(fig)

@@ -216,7 +216,7 @@ def panel_grid(
     return fig, axes.flat[:n_panels]
 
 
-# ---------------------------------------------------------------- rows (appended: timing figures)
+# ---------------------------------------------------------------- rows of a figure
 
 
 def check_unique(rows: pd.DataFrame, keys: Iterable[str], what: str) -> None:
