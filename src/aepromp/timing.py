@@ -162,5 +162,6 @@ def generation_timing_table(
     for space, learned in spaces:
         named = generators(space, trajectories, split, promp, generation, learned.get("lstm3lr"))
         rows += generation_timing_rows(named, space.name, n_batch=generation["n_samples"],
-                            warmup=timing["warmup"], repeats=timing["repeats"])  # fmt: skip
+                                       warmup=timing["warmup"],
+                                       repeats=timing["repeats"])  # fmt: skip
     return GENERATION_TIMING.conform(pd.DataFrame(rows).assign(threads=threads))
