@@ -10,7 +10,7 @@ config's grid and divides by the number of parallel jobs::
 Steps per epoch need the training-set size, taken from ``results/data/split.parquet``. The
 fixed cost of a job (starting Python and torch, reading the data, evaluating, writing) is the
 median difference between the Snakemake benchmark of each ``train_ae`` job
-(``results/benchmarks/train_ae/``) and its training time.
+(``results/benchmarks/train_ae/``) and the training time of its runs.
 """
 
 from __future__ import annotations
@@ -20,11 +20,10 @@ import math
 from pathlib import Path
 
 import pandas as pd
-import yaml
 
 from aepromp import layout
-from aepromp.config import load_schema, validate_config
-from aepromp.grid import RUN_PARAMS, unique_runs
+from aepromp.config import load_config
+from aepromp.grid import RUN_PARAMS, run_batches, unique_runs
 
 
 def steps(runs: pd.DataFrame, n_train: int, epochs: int) -> pd.Series:
@@ -33,17 +32,22 @@ def steps(runs: pd.DataFrame, n_train: int, epochs: int) -> pd.Series:
     return per_epoch * epochs * runs["seq_len"] / 50
 
 
-def job_overhead(benchmarks: Path, measured: pd.DataFrame) -> float:
-    """Median seconds of a ``train_ae`` job spent outside its training loop."""
-    rows = []
-    for path in benchmarks.rglob("*.tsv"):
-        parts = dict(part.split("~", 1) for part in path.relative_to(benchmarks).parts)
-        parts["seed"] = parts["seed"].removesuffix(".tsv")
-        rows.append({**parts, "job_seconds": float(pd.read_csv(path, sep="\t")["s"].iloc[0])})
-    jobs = pd.DataFrame(rows).astype({"latent": int, "hidden": int, "batch_size": int,
-                                      "seq_len": int, "kl_factor": float, "seed": int})  # fmt: skip
-    both = jobs.merge(measured.astype({"model": str, "init_state": str}), on=list(RUN_PARAMS))
-    return float((both["job_seconds"] - both["value"]).median())
+def job_overhead(benchmarks: Path, measured: pd.DataFrame, measured_cfg: dict) -> float:
+    """Median seconds of a ``train_ae`` job spent outside its training loops: its Snakemake
+    benchmark minus the training time of its runs (the runs of job ``i`` are
+    ``run_batches(measured_cfg)[i]`` of the measured grid's unique runs)."""
+    runs = unique_runs(measured_cfg).astype({"model": str, "init_state": str})
+    seconds = runs.merge(measured.astype({"model": str, "init_state": str}), how="left",
+                         on=list(RUN_PARAMS))["value"]  # fmt: skip
+    overheads = []
+    for job, batch in enumerate(run_batches(measured_cfg)):
+        path = benchmarks / f"job{job:03d}.tsv"
+        if path.is_file():
+            job_seconds = float(pd.read_csv(path, sep="\t")["s"].iloc[0])
+            overheads.append(job_seconds - seconds.iloc[batch].sum())
+    if not overheads:
+        raise SystemExit(f"no train_ae job benchmarks in {benchmarks}")
+    return float(pd.Series(overheads).median())
 
 
 def main() -> None:
@@ -52,6 +56,8 @@ def main() -> None:
     parser.add_argument("--split", default=layout.data_table("split"))
     parser.add_argument("--benchmarks", default=layout.benchmark_dir("train_ae"))
     parser.add_argument("--config", default="config/paper.yaml")
+    parser.add_argument("--measured-config", default=layout.CONFIG,
+                        help="the config the measured grid was trained with")  # fmt: skip
     parser.add_argument("--jobs", type=int, default=2, help="jobs running side by side")
     args = parser.parse_args()
 
@@ -61,19 +67,22 @@ def main() -> None:
     measured = measured.assign(steps=steps(measured, n_train, measured["epochs"]))
     per_step = (measured["value"] / measured["steps"]).groupby(measured["model"]).median()
 
-    schema = load_schema(layout.CONFIG_SCHEMA)
-    config = validate_config(yaml.safe_load(Path(args.config).read_text()), schema)
+    def merged(path: str) -> dict:  # the file merged over config/config.yaml, as Snakemake does
+        return load_config(layout.CONFIG, [path], layout.CONFIG_SCHEMA)
+
+    config, measured_cfg = merged(args.config), merged(args.measured_config)
     runs = unique_runs(config["autoencoders"])
     predicted = steps(runs, n_train, config["autoencoders"]["epochs"]) * runs["model"].map(per_step)
 
-    overhead = job_overhead(Path(args.benchmarks), measured)
+    overhead = job_overhead(Path(args.benchmarks), measured, measured_cfg["autoencoders"])
+    n_jobs = len(run_batches(config["autoencoders"]))
     print(f"measured: {len(measured)} runs, {measured['value'].sum() / 3600:.2f} h of training,"
           f" {overhead:.1f} s fixed cost per job")  # fmt: skip
     print("median seconds per step (50-frame crops):")
     for model, value in per_step.items():
         print(f"  {model:16s} {1000 * value:6.2f} ms")
-    hours = (predicted.sum() + overhead * len(runs)) / 3600
-    print(f"{args.config}: {len(runs)} runs, {hours:.1f} h of job time,")
+    hours = (predicted.sum() + overhead * n_jobs) / 3600
+    print(f"{args.config}: {len(runs)} runs in {n_jobs} jobs, {hours:.1f} h of job time,")
     print(f"  about {hours / args.jobs:.1f} h wall time with {args.jobs} parallel jobs")
 
 

@@ -19,7 +19,7 @@ import pytest
 import yaml
 
 from aepromp import arguments, cli
-from aepromp.arguments import SpaceFiles, Strip
+from aepromp.arguments import SpaceFiles, Strip, TrainingRun
 from aepromp.skeleton import BONES, JOINT_NAMES, N_JOINTS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -159,15 +159,18 @@ def data_arguments(files: Files) -> list[object]:
 
 @pytest.fixture(scope="session")
 def cli_ae(cli_data: Files) -> Files:
-    """The autoencoder commands: train-ae (a recurrent and a latent-2 run), gather-ae,
-    encode-latent2d."""
+    """The autoencoder commands: train-ae (one job of a recurrent and a latent-2 run),
+    gather-ae, encode-latent2d."""
     files = cli_data
-    for name, params in (("ae", RUN), ("ae2d", LATENT2D_RUN)):
-        run("train-ae", *data_arguments(files), "--run", as_json(params),
-            "--settings", as_json({"epochs": 1, "lr": 0.01}),
-            "--model", files.add(f"{name}_model", f"{name}/model.pt"),
-            "--metrics", files.add(f"{name}_metrics", f"{name}/metrics.parquet"),
-            "--history", files.add(f"{name}_history", f"{name}/history.parquet"))  # fmt: skip
+    runs = [
+        TrainingRun({k: str(v) for k, v in params.items()},
+                    str(files.add(f"{name}_model", f"{name}/model.pt")),
+                    str(files.add(f"{name}_metrics", f"{name}/metrics.parquet")),
+                    str(files.add(f"{name}_history", f"{name}/history.parquet")))
+        for name, params in (("ae", RUN), ("ae2d", LATENT2D_RUN))
+    ]  # fmt: skip
+    run("train-ae", *data_arguments(files), "--runs", arguments.dump(runs),
+        "--settings", as_json({"epochs": 1, "lr": 0.01}))  # fmt: skip
     run("gather-ae", files["ae_metrics"], files["ae2d_metrics"],
         "--settings", as_json(shipped("test.yaml")["autoencoders"]),
         "--grid", files.add("ae_grid", "ae_grid.parquet"),

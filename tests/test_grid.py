@@ -17,6 +17,7 @@ from aepromp.grid import (
     experiment_runs,
     generator_keys,
     picture_runs,
+    run_batches,
     typed_run,
     unique_runs,
 )
@@ -71,12 +72,21 @@ def test_shared_runs_are_trained_once() -> None:
     assert {"main", "latent_hidden", "kl"} <= set(users)
 
 
-def test_snakemake_schedules_one_job_per_run(tmp_path: Path) -> None:
+def test_snakemake_trains_runs_per_job_every_run_once(tmp_path: Path) -> None:
     workdir = copy_workflow(tmp_path)
     result = run_ok(workdir, "--configfile=config/test.yaml", "-n", "--quiet", "rules")
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
-    assert int(counts["train_ae"]) == len(unique_runs(autoencoders("test.yaml")))
-    assert int(counts["gather_ae"]) == 1
+    cfg = autoencoders("test.yaml")
+    jobs = {name for name in counts if name.startswith("train_ae_")}
+    assert len(jobs) == -(-len(unique_runs(cfg)) // cfg["runs_per_job"])
+    assert all(counts[name] == "1" for name in jobs) and int(counts["gather_ae"]) == 1
+
+
+def test_the_training_jobs_hold_every_run_once_in_order() -> None:
+    cfg = {**autoencoders("test.yaml"), "runs_per_job": 4}
+    batches = run_batches(cfg)
+    assert [i for batch in batches for i in batch] == list(range(len(unique_runs(cfg))))
+    assert all(len(batch) == 4 for batch in batches[:-1]) and 1 <= len(batches[-1]) <= 4
 
 
 def test_typed_run_gives_the_wildcard_strings_their_types() -> None:

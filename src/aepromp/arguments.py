@@ -28,6 +28,18 @@ class SpaceFiles:
 
 
 @dataclass(frozen=True)
+class TrainingRun:
+    """One autoencoder run of a training job: its parameters ``run`` (as in the run's
+    directory name, :data:`aepromp.grid.RUN_PARAMS`) and the files it writes: ``model``
+    (its ``model.pt``, ``model.json`` beside it), ``metrics`` and ``history``."""
+
+    run: dict[str, str]
+    model: str
+    metrics: str
+    history: str
+
+
+@dataclass(frozen=True)
 class Strip:
     """One strip of a prediction picture (thesis figures 4.14-4.17): the ``figure`` id and
     ``action`` it belongs to, its ``label`` and the ``model.pt`` of its autoencoder (None:

@@ -62,6 +62,13 @@ def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
     return runs_of(cfg)
 
 
+def run_batches(cfg: Mapping[str, Any]) -> list[list[int]]:
+    """The positions in :func:`unique_runs` of the runs of each training job: consecutive
+    runs (same model next to each other), ``cfg["runs_per_job"]`` at a time."""
+    n, size = len(unique_runs(cfg)), int(cfg["runs_per_job"])
+    return [list(range(start, min(start + size, n))) for start in range(0, n, size)]
+
+
 def runs_of(
     cfg: Mapping[str, Any], experiments: Sequence[str] | None = None, **where: Any
 ) -> pd.DataFrame:

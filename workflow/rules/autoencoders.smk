@@ -1,38 +1,37 @@
-# The autoencoder grid (thesis section 4.3): one training job per unique run of the config's
-# experiments (aepromp.grid), gathered into ae_grid; the 2D latent trajectories of 4.6, A.2, A.3.
+# The autoencoder grid (thesis section 4.3): the unique runs of the config's experiments
+# (aepromp.grid), autoencoders.runs_per_job to a training job, gathered into ae_grid; the 2D
+# latent trajectories of 4.6, A.2, A.3.
 
 
-rule train_ae:
-    input:
-        trajectories=rules.align_trim.output.trajectories,
-        split=rules.split.output[0],
-    output:
-        model=layout.ae_file(AE_RUN, "model.pt"),
-        config=layout.ae_file(AE_RUN, "model.json"),
-        metrics=layout.ae_file(AE_RUN, "metrics.parquet"),
-        history=layout.ae_file(AE_RUN, "history.parquet"),
-    log:
-        layout.log("train_ae", AE_RUN),
-    benchmark:
-        layout.benchmark("train_ae", AE_RUN)
-    threads: _AE_CFG["threads"]
-    resources:
-        **RESOURCES["train"],
-    params:
-        run=get_run,
-        settings=train_settings(),
-    shell:
-        "aepromp train-ae --trajectories {input.trajectories} --split {input.split}"
-        " --run {params.run:q} --settings {params.settings:q} --threads {threads}"
-        " --model {output.model} --metrics {output.metrics} --history {output.history}"
-        " 2> {log}"
+for job, batch in enumerate(AE_BATCHES):
+
+    rule:
+        name:
+            f"train_ae_{job:03d}"
+        input:
+            trajectories=rules.align_trim.output.trajectories,
+            split=rules.split.output[0],
+        output:
+            [layout.ae_file(AE_RUN_DIRS[i], name) for i in batch for name in AE_FILES],
+        log:
+            layout.log("train_ae", f"job{job:03d}"),
+        benchmark:
+            layout.benchmark("train_ae", f"job{job:03d}")
+        threads: _AE_CFG["threads"]
+        resources:
+            **RESOURCES["train"],
+        params:
+            runs=training_runs(batch),
+            settings=train_settings(),
+        shell:
+            "aepromp train-ae --trajectories {input.trajectories} --split {input.split}"
+            " --runs {params.runs:q} --settings {params.settings:q} --threads {threads}"
+            " 2> {log}"
 
 
 rule gather_ae:
     input:
-        expand(
-            layout.ae_file("{run}", "metrics.parquet"), run=AE_RUNS.instance_patterns
-        ),
+        expand(layout.ae_file("{run}", "metrics.parquet"), run=AE_RUN_DIRS),
     output:
         grid=layout.result_table("ae_grid"),
         runs=layout.result_table("ae_runs"),

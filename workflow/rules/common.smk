@@ -10,7 +10,7 @@ import pandas as pd
 from snakemake.utils import Paramspace
 
 from aepromp import arguments, layout
-from aepromp.arguments import SpaceFiles, Strip
+from aepromp.arguments import SpaceFiles, Strip, TrainingRun
 from aepromp.actions import action_slug
 from aepromp.config import load_schema, validate_config
 from aepromp.figures.registry import (
@@ -21,7 +21,14 @@ from aepromp.figures.registry import (
     figure_settings,
     wanted_figures,
 )
-from aepromp.grid import RUN_PARAMS, generator_keys, picture_runs, runs_of, unique_runs
+from aepromp.grid import (
+    RUN_PARAMS,
+    generator_keys,
+    picture_runs,
+    run_batches,
+    runs_of,
+    unique_runs,
+)
 from aepromp.models.registry import BASELINES
 
 validate_config(
@@ -39,8 +46,13 @@ RESOURCES = {
 }
 
 _AE_CFG = config["autoencoders"]
-#: Every autoencoder run the grid trains (one job each).
+#: Every autoencoder run the grid trains, and the runs (their directory parts) of each
+#: training job.
 AE_RUNS = Paramspace(unique_runs(_AE_CFG))
+AE_RUN_DIRS = list(AE_RUNS.instance_patterns)
+AE_BATCHES = run_batches(_AE_CFG)
+#: The files of one trained autoencoder run.
+AE_FILES = ("model.pt", "model.json", "metrics.parquet", "history.parquet")
 #: The main runs: the baselines are trained and predicted, and generation runs, in their spaces.
 MAIN_RUNS = Paramspace(runs_of(_AE_CFG, ["main"]))
 #: Autoencoder runs whose spaces the prediction protocol runs in: the main models and the KL grid.
@@ -59,7 +71,6 @@ GENERATION_TIMING_RUNS = Paramspace(
 GIF_GENERATORS = generator_keys(_AE_CFG["models"], config["baselines"]["models"])
 
 #: The Paramspace patterns of the per-run files.
-AE_RUN = AE_RUNS.wildcard_pattern
 MAIN_RUN = MAIN_RUNS.wildcard_pattern
 PREDICTION_RUN = PREDICTION_RUNS.wildcard_pattern
 
@@ -131,6 +142,19 @@ def get_run(wildcards):
     return json.dumps({name: wildcards[name] for name in RUN_PARAMS})
 
 
+def training_runs(batch):
+    """The TrainingRun records of the runs (positions in AE_RUNS) of one training job."""
+    runs = AE_RUNS.dataframe.reset_index(drop=True)
+    records = []
+    for i in batch:
+        params = {name: str(value) for name, value in runs.iloc[i].items()}
+        model, _, metrics, history = (
+            layout.ae_file(AE_RUN_DIRS[i], f) for f in AE_FILES
+        )
+        records.append(TrainingRun(params, model, metrics, history))
+    return arguments.dump(records)
+
+
 def train_settings():
     return json.dumps({k: _AE_CFG[k] for k in ("epochs", "lr")})
 
@@ -141,9 +165,7 @@ def get_run_model(run):
     hit = (runs[list(run)] == pd.Series(run)).all(axis=1)
     if not hit.any():
         raise ValueError(f"the autoencoder run {run} is not trained by the grid")
-    return layout.ae_file(
-        list(AE_RUNS.instance_patterns)[int(hit.idxmax())], "model.pt"
-    )
+    return layout.ae_file(AE_RUN_DIRS[int(hit.idxmax())], "model.pt")
 
 
 # ---------------------------------------------------------------- movement prediction (prediction.smk)

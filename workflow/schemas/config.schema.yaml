@@ -174,6 +174,14 @@ properties:
       epochs: {type: integer, minimum: 1, default: 30}
       lr: {type: number, exclusiveMinimum: 0, default: 0.001}
       threads: {description: torch threads per training job, type: integer, minimum: 1, default: 1}
+      runs_per_job:
+        description: >-
+          Training runs of one train_ae job (one process trains them one after the other, each
+          seeded on its own: the results do not depend on it); fewer jobs start Python and torch
+          fewer times
+        type: integer
+        minimum: 1
+        default: 5
       grid_seed: {$ref: "#/$defs/seed", default: 0}
       models: {$ref: "#/$defs/model_list"}
       seeds:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import logging
 
+from ..arguments import TrainingRun
 from ..grid import experiment_runs, typed_run
 from ..latent import latent2d_table
 from ..models.autoencoders import load_model, save_model
@@ -22,7 +23,7 @@ from ..tables import (
     write_table,
 )
 from ..train import train_ae_run
-from .options import Command, add_data, add_threads, command, json_object
+from .options import Command, add_data, add_threads, command, json_object, records
 
 log = logging.getLogger("aepromp")
 COMMANDS: dict[str, Command] = {}
@@ -30,25 +31,25 @@ COMMANDS: dict[str, Command] = {}
 
 def _train_ae_arguments(p: argparse.ArgumentParser) -> None:
     add_data(p)
-    p.add_argument("--run", type=json_object, required=True, help="JSON: the run's parameters")
+    p.add_argument("--runs", type=records(TrainingRun), required=True,
+                   help="JSON: the runs of this job (parameters and output files)")  # fmt: skip
     p.add_argument("--settings", type=json_object, required=True, help="JSON: epochs, lr")
     add_threads(p)
-    p.add_argument("--model", required=True, help="output: model.pt (model.json beside it)")
-    p.add_argument("--metrics", required=True, help="output: metrics.parquet")
-    p.add_argument("--history", required=True, help="output: history.parquet")
 
 
-@command(COMMANDS, "train-ae", "train and evaluate one autoencoder run", _train_ae_arguments)
+@command(COMMANDS, "train-ae", "train and evaluate autoencoder runs, one after the other",
+         _train_ae_arguments)  # fmt: skip
 def train_ae(args: argparse.Namespace) -> None:
-    run = typed_run(args.run)
     train, test = split_tensors(read_table(args.trajectories, TRAJECTORIES),
                                 read_table(args.split, SPLIT))  # fmt: skip
-    result = train_ae_run(run, args.settings, train, test, args.threads)
-    save_model(result.model, args.model)
-    meta = {"step": "train_ae", "run": run, "settings": args.settings}
-    write_table(result.metrics, args.metrics, AE_METRICS, **meta)
-    write_table(result.history, args.history, AE_HISTORY, **meta)
-    log.info("done in %.1f s", result.seconds)
+    for record in args.runs:
+        run = typed_run(record.run)
+        result = train_ae_run(run, args.settings, train, test, args.threads)
+        save_model(result.model, record.model)
+        meta = {"step": "train_ae", "run": run, "settings": args.settings}
+        write_table(result.metrics, record.metrics, AE_METRICS, **meta)
+        write_table(result.history, record.history, AE_HISTORY, **meta)
+        log.info("%s done in %.1f s", record.model, result.seconds)
 
 
 def _gather_ae_arguments(p: argparse.ArgumentParser) -> None:
