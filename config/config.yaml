@@ -22,31 +22,44 @@ filter:
   max_flatness: 2.0
   min_body_motion: 0.01
   # Per-action checks of the motion (aepromp.preprocess.ActionRule); other actions: none.
-  # The thesis keeps only right-handed overhead throws (section 4.1).
+  # The thesis keeps only right-handed overhead throws (section 4.2, by hand; ours by rule).
   action_rules:
     A007: {hand: right, overhead: true}
   fps: 30
 
 align_trim:
-  seq_len: 50 # thesis section 4.1
+  seq_len: 50 # thesis section 4.2
   speed_threshold: 0.1 # m/s, mean joint speed that marks the end of the idle lead-in
   smooth_frames: 7 # positions averaged before the idle-trim speed (Kinect noise)
   fps: 30
 
 split:
-  # NTU RGB-D cross-subject training performers (Shahroudy et al. 2016)
+  # NTU RGB-D cross-subject training performers (Shahroudy et al. 2016; the thesis states no split)
   train_performers: [1, 2, 4, 5, 8, 9, 13, 14, 15, 16, 17, 18, 19, 25, 27, 28, 31, 34, 35, 38]
-  n_promp_demos: 25 # per action (thesis section 4.4)
+  # held out of the learned baselines' training for their early stopping (not in the thesis;
+  # they stay training performers: the autoencoders train on them, ProMP demos may be theirs)
+  validation_performers: [34, 35, 38]
+  n_promp_demos: 25 # per action (thesis 3, 4.4.1); one view each of distinct recordings (ours)
   seed: 2020
 
 baselines:
   # Learned prediction baselines (thesis section 4.4.4) in the latent spaces of these main-setting
-  # autoencoders, every seed; trained on the training split, all actions pooled, AE frozen.
+  # autoencoders, every seed; AE frozen, all actions pooled. They train on the training split
+  # without split.validation_performers and stop early on their next-frame MSE (the thesis
+  # gives no budget; ours: trained to convergence, the best epoch's weights kept).
   models: [lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
-  lstm3lr: {hidden: 128, layers: 3} # Fragkiadaki et al. 2015 use 3 x 1000: far beyond the budget
-  gru: {hidden: 128, layers: 1} # Martinez et al. 2017 use one layer of 1024
-  epochs: 20 # with lr 0.002: 12 s a LSTM-3LR, 6 s a GRU (40 at 0.001: 2x the time, -40 % MSE)
-  lr: 0.002
+  # Sizes chosen on validation; rerun on a default run's results/ (6 min): python
+  # benchmarks/baseline_size.py --sizes 64 128 256 (AE lstm seed 0, these settings). Best
+  # validation MSE x 1e-4 (epochs run, training s): LSTM-3LR 64: 2.50 (86, 19), 128: 4.23
+  # (33, 19; stopped on a noisy stretch), 256: 3.14 (86, 172); GRU 64: 1.57 (126, 33), 128:
+  # 1.53 (75, 31), 256: 1.48 (69, 55). The smallest within the noise (about 5 % between
+  # epochs), so the 24 jobs take ~1.3x the old 20-epoch ones (at most 2x, at the cap); the
+  # published sizes are config/paper.yaml's.
+  lstm3lr: {hidden: 64, layers: 3} # Fragkiadaki et al. 2015: 3 x 1000
+  gru: {hidden: 64, layers: 1} # Martinez et al. 2017: 1 x 1024
+  max_epochs: 150 # a cap: the runs stop at 65-126 epochs, 13-33 s of training a job
+  patience: 10 # epochs without a lower validation MSE before stopping
+  lr: 0.005 # reaches in ~80 epochs the validation MSE that 0.002 reaches in ~140 (size 64)
   batch_size: 16
   threads: 1 # torch threads per training job
 
@@ -68,6 +81,8 @@ promp:
   basis: gaussian
   n_basis: 25
   width: 0.001
+  # noise, shrinkage, ridge: not in the thesis; small enough not to bias the fit, large enough
+  # to keep 25 demonstrations of up to 50 x 75 weights well conditioned (its 4.4.1 instabilities)
   noise: 1.0e-6 # observation noise variance of the conditioning
   shrinkage: 1.0e-3 # of the weight covariance towards a scaled identity
   ridge: 1.0e-6 # of the per-demonstration weight regression
@@ -75,19 +90,26 @@ promp:
 prediction:
   # Thesis section 4.4; models and seeds are those of the autoencoders' main setting and KL grid.
   observed: [0.08, 0.6] # fractions of align_trim.seq_len observed (4 and 30 of 50 frames)
-  n_samples: 10 # posterior samples per test trajectory (estimate "sample")
+  n_samples: 10 # posterior samples per test trajectory (estimate "sample"; the count is not in the thesis)
   seed: 0 # of the posterior samples
   divergence_m: 5.0 # a decoded joint farther from the origin (m) makes a prediction "diverged"
   threads: 1 # torch threads per prediction job
   sweep: # figure 4.7: the ProMPs of every main model of this seed, and the joint-space ProMP
     seed: 0
+    # posterior samples per test trajectory (estimate "sample", the thesis' prediction; 0: the
+    # posterior mean only). Fewer than n_samples: drawing needs the posterior covariance's
+    # Cholesky factor per setting (most of the joint-space sweep's time), and a cell already
+    # averages over the ~1,800 predictions of its actions and fractions. Not in the thesis.
+    n_samples: 1
     basis: [gaussian, vonmises]
     n_basis: [3, 5, 7, 10, 15, 25, 35, 50]
     width: [1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2, 5.0e-2, 0.1]
   timing: # figure 4.8: medians of single (and batched) predictions, one thread
     seed: 0 # AE seed of the timed models
     warmup: 50
-    repeats: 300
+    # medians of 100 calls (300 before the ProMP's full path, conditioning and sampling on
+    # every call, was timed beside the cached map: the job's time stays about the same)
+    repeats: 100
     reference_repeats: 3 # movement_primitives' frame-by-frame conditioning takes seconds
   pictures: # figures 4.14-4.17: one test sample of the action in figures.actions
     seed: 0 # AE seed of the main-setting models shown (the KL models: autoencoders.grid_seed)
@@ -143,13 +165,15 @@ threads:
 
 autoencoders:
   # Sized for a 2-core machine (see README); config/paper.yaml has the thesis-scale grid.
-  epochs: 30
+  epochs: 30 # Adam; epochs and learning rate are not in the thesis (paper.yaml: 100)
   lr: 0.001
   threads: 1 # torch threads per job: `--cores 2` trains two models side by side
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1, 2] # main models and init-state comparison: the spread over initialisations
-  main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: zeros}
+  # main: thesis 4.3.5; init_state random: the recurrent decoders draw a new N(0, I) initial state
+  # on every decode (thesis 4.3.2, 4.4.8; N(0, I) is not in the thesis); linear decoders: zeros
+  main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden: # figure 4.2
     models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
     latent: [2, 8, 16, 20]
@@ -158,11 +182,12 @@ autoencoders:
     models: [rnn, lstm, linear]
     batch_size: [5, 10, 40]
     seq_len: [10, 30, 50]
-  kl: # figures 4.4 and 4.5
+  kl: # figures 4.4 and 4.5, every seed. Loss = MSE (mean over coordinates) + factor x KL (sum
+    # over latent dimensions, mean over frames and batch): the normalisation is not in the thesis
     models: [lstm_vae, lstm_vae_linear]
     kl_factor: [0, 1.0e-6, 1.0e-4, 1.0e-2, 1]
   latent2d: # figures 4.6, A.2, A.3
     models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
     n_trajectories: 30
-  init_state: # decoder initial state: zeros (thesis) vs learned from the first latent frame
+  init_state: # the recurrent decoders from a random state (main, thesis 4.3.2), zeros and learned
     models: [rnn, lstm, lstm_vae]

@@ -25,7 +25,7 @@ filter:
   fps: 30
 
 align_trim:
-  seq_len: 50 # thesis section 4.1
+  seq_len: 50 # thesis section 4.2
   speed_threshold: 0.1 # m/s, mean joint speed that marks the end of the idle lead-in
   smooth_frames: 7
   fps: 30
@@ -33,8 +33,15 @@ align_trim:
 split:
   # NTU RGB-D cross-subject training performers (Shahroudy et al. 2016)
   train_performers: [1, 2, 4, 5, 8, 9, 13, 14, 15, 16, 17, 18, 19, 25, 27, 28, 31, 34, 35, 38]
-  n_promp_demos: 25 # per action (thesis section 4.4)
+  validation_performers: [34, 35, 38] # the baselines' early stopping (config.yaml)
+  n_promp_demos: 25 # per action (thesis 3, 4.4.1); one view each of distinct recordings (ours)
   seed: 2020
+
+baselines:
+  # the published sizes: LSTM-3LR 3 x 1000 (Fragkiadaki et al. 2015), GRU 1 x 1024 (Martinez
+  # et al. 2017); the rest as config.yaml
+  lstm3lr: {hidden: 1000, layers: 3}
+  gru: {hidden: 1024, layers: 1}
 
 figures:
   dpi: 150
@@ -51,7 +58,7 @@ autoencoders:
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1, 2, 3, 4]
-  main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: zeros}
+  main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden: # figure 4.2: latent 2..20, hidden 30..90
     models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
     latent: [2, 4, 6, 8, 10, 12, 14, 16, 18, 20]

@@ -30,6 +30,7 @@ align_trim:
 
 split:
   train_performers: [1, 2, 4, 5]
+  validation_performers: [5]
   n_promp_demos: 3
   seed: 7
 
@@ -37,7 +38,8 @@ baselines:
   models: [lstm, lstm_ae_linear]
   lstm3lr: {hidden: 8, layers: 3}
   gru: {hidden: 8, layers: 1}
-  epochs: 2
+  max_epochs: 3
+  patience: 2
 
 prediction:
   n_samples: 3
@@ -79,7 +81,7 @@ autoencoders:
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1]
-  main: {latent: 4, hidden: 8, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: zeros}
+  main: {latent: 4, hidden: 8, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden:
     models: [linear, lstm]
     latent: [2, 4]

@@ -68,20 +68,21 @@ def pose(
 ACTIONS = ["A007", "A038"]
 SYNTHETIC = {"seed": 11, "n_performers": 3, "n_replications": 1, "cameras": [1, 2],
              "keep_fraction": 1.0, "fault_rate": 0.0}  # fmt: skip
-SPLIT = {"train_performers": [1, 2], "n_promp_demos": 2, "seed": 0}
+SPLIT = {"train_performers": [1, 2], "validation_performers": [2], "n_promp_demos": 2, "seed": 0}
 RUN = {"model": "lstm", "latent": 4, "hidden": 8, "batch_size": 10, "seq_len": 50,
-       "kl_factor": 1e-6, "init_state": "zeros", "seed": 0}  # fmt: skip
-LATENT2D_RUN = {**RUN, "model": "linear", "latent": 2}
+       "kl_factor": 1e-6, "init_state": "random", "seed": 0}  # fmt: skip
+LATENT2D_RUN = {**RUN, "model": "linear", "latent": 2, "init_state": "zeros"}
 PREDICTION = {
     "observed": [0.08, 0.6], "n_samples": 2, "seed": 0, "divergence_m": 5.0, "threads": 1,
-    "sweep": {"seed": 0, "basis": ["gaussian"], "n_basis": [5, 25], "width": [1e-3]},
+    "sweep": {"seed": 0, "n_samples": 1, "basis": ["gaussian"], "n_basis": [5, 25],
+              "width": [1e-3]},
     "timing": {"seed": 0, "warmup": 1, "repeats": 2, "reference_repeats": 0},
     "pictures": {"seed": 0, "observed": 0.08, "sample_seed": 0, "kl_factors": [0],
                  "repeats": 1},
 }  # fmt: skip
 BASELINES = {"models": ["lstm"], "lstm3lr": {"hidden": 4, "layers": 1},
-             "gru": {"hidden": 4, "layers": 1}, "epochs": 1, "lr": 0.01, "batch_size": 8,
-             "threads": 1}  # fmt: skip
+             "gru": {"hidden": 4, "layers": 1}, "max_epochs": 2, "patience": 1, "lr": 0.01,
+             "batch_size": 8, "threads": 1}  # fmt: skip
 
 
 def shipped(name: str = "config.yaml") -> dict:

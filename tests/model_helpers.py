@@ -6,15 +6,18 @@ import numpy as np
 import torch
 
 from aepromp.models.autoencoders import AEConfig, Autoencoder, build_autoencoder
-from aepromp.models.registry import AUTOENCODERS
+from aepromp.models.registry import AUTOENCODERS, RECURRENT_DECODERS
 
 # ---------------------------------------------------------------- the autoencoders
 
 B, T, LATENT, HIDDEN = 3, 20, 4, 8
-RECURRENT_DECODERS = ("rnn", "lstm", "lstm_vae")
 
+#: Every model at its thesis setting (recurrent decoders: the random state) and the
+#: recurrent decoders from the zeros and the learned state.
 CONFIGS = [AEConfig(m, latent=LATENT, hidden=HIDDEN) for m in AUTOENCODERS] + [
-    AEConfig(m, latent=LATENT, hidden=HIDDEN, init_state="learned") for m in RECURRENT_DECODERS
+    AEConfig(m, latent=LATENT, hidden=HIDDEN, init_state=state)
+    for state in ("zeros", "learned")
+    for m in RECURRENT_DECODERS
 ]
 
 
@@ -28,6 +31,10 @@ def smooth_trajectories() -> torch.Tensor:
     t = np.linspace(0.0, 1.0, T)[None, :, None]
     phase = rng.uniform(0.0, 2.0 * np.pi, size=(B, 1, 75))
     return torch.as_tensor(0.3 * np.sin(2.0 * np.pi * t + phase), dtype=torch.float32)
+
+
+def generator(seed: int) -> torch.Generator:
+    return torch.Generator().manual_seed(seed)
 
 
 def build(cfg: AEConfig, seed: int = 0) -> Autoencoder:

@@ -105,13 +105,19 @@ def prediction_timing(
     methods=(("promp", "linear", 0.02), ("promp", "joint", 0.5), ("promp", "lstm", 0.03),
              ("movement_primitives", "joint", 4.0)),
     observed=OBSERVED,
+    cached=True,
 ) -> pd.DataFrame:  # fmt: skip
     """A ``prediction_timing`` table: per (method, space, seconds) of ``methods``, mode and
-    observed count a row (batched: a tenth of the time)."""
+    observed count a row of path "full" (batched: a tenth of the time) and, if ``cached``,
+    one of the ProMP's path "cached" at a fifth of its full time."""
+    paths = [(m, s, t, "full") for m, s, t in methods]
+    if cached:
+        paths += [(m, s, t / 5, "cached") for m, s, t in methods if m == "promp"]
     records = [
-        {"method": method, "space": space, "action": "A001", "mode": mode, "observed": k,
-         "seconds": seconds * (1 if mode == "single" else 0.1) * (1 + k / 100),
+        {"method": method, "space": space, "action": "A001", "path": path, "mode": mode,
+         "observed": k, "seconds": seconds * (1 if mode == "single" else 0.1) * (1 + k / 100),
          "repeats": 5, "n_trajectories": 1 if mode == "single" else 40, "threads": 1}
-        for (method, space, seconds), mode, k in itertools.product(methods, tm.MODES, observed)
+        for (method, space, seconds, path), mode, k in itertools.product(paths, tm.MODES,
+                                                                         observed)
     ]  # fmt: skip
     return PREDICTION_TIMING.conform(pd.DataFrame(records))

@@ -19,6 +19,10 @@ def test_train_ae_writes_the_model_beside_its_config_and_tables_of_its_run(cli_a
     AE_METRICS.require(metrics)
     assert (metrics[list(RUN)] == pd.Series(RUN)).all(axis=None)
     assert set(metrics["metric"]) >= {"mse", "mse_first", "mse_frame", "rmse_mm"}
+    # the LSTM decoder starts from a random state, the linear one has none (thesis 4.4.7)
+    spreads = [pd.read_parquet(cli_ae[f"{name}_metrics"]).set_index("metric").loc[
+        "decode_spread", "value"] for name in ("ae", "ae2d")]  # fmt: skip
+    assert spreads[0] > 0 and spreads[1] == 0
     history = pd.read_parquet(cli_ae["ae_history"])
     AE_HISTORY.require(history)
     assert history["epoch"].tolist() == [1]

@@ -57,6 +57,8 @@ def test_align_trim_and_split_give_every_aligned_sample_a_split(cli_data: Files)
         split.loc[~train, "split"] == "test"
     ).all()
     assert split.groupby("action")["promp_demo"].sum().tolist() == [2] * len(ACTIONS)
+    held_out = split["performer"].isin(SPLIT_SETTINGS["validation_performers"])
+    assert (split["validation"] == held_out).all() and held_out.any()
 
 
 def test_data_realism_has_a_row_per_sample_and_statistic(cli_data: Files):

@@ -9,7 +9,7 @@ import pytest
 from aepromp import cli
 from aepromp.models.baselines import load_baseline
 from aepromp.tables import BASELINE_HISTORY, PREDICTION, PREDICTION_PICTURES, PREDICTION_TIMING
-from conftest import RUN, Files
+from conftest import BASELINES, RUN, Files
 
 
 def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_prediction: Files):
@@ -31,6 +31,8 @@ def test_baselines_are_trained_and_predicted_in_the_space(cli_prediction: Files)
         history = pd.read_parquet(cli_prediction[f"{method}_history"])
         assert list(history.columns) == list(BASELINE_HISTORY.columns)
         assert set(history["method"]) == {method}
+        assert history["val_mse"].notna().all() and history["best_epoch"].nunique() == 1
+        assert 1 <= history["best_epoch"].iloc[0] <= len(history) <= BASELINES["max_epochs"]
     rows = pd.read_parquet(cli_prediction["baselines"])
     assert set(rows["method"]) == {"lstm3lr", "gru", "zero_velocity", "constant_velocity"}
 

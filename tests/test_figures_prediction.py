@@ -18,7 +18,14 @@ from aepromp.plots.style import OBSERVED_COLOR
 from aepromp.skeleton import BONES
 from aepromp.tables import COORD_COLUMNS
 from figure_checks import panels
-from prediction_tables import METHODS, N_FRAMES, picture_table, prediction_table, prediction_timing
+from prediction_tables import (
+    METHODS,
+    N_FRAMES,
+    picture_table,
+    prediction_table,
+    prediction_timing,
+    spoil,
+)
 
 pytestmark = pytest.mark.usefixtures("close_figures")
 
@@ -80,16 +87,37 @@ def test_the_draw_functions_select_their_experiment():
         fp.basis_sweep(inputs("fig4_7", prediction=prediction_table()))
 
 
-def test_per_action_draws_the_promp_means_only():
+def test_per_action_draws_the_promp_estimates_only():
     table = prediction_table(methods=("promp", "gru"))
     promp = table[table["method"] == "promp"]
     drawn = _diamond_values(fp.per_action(inputs("fig4_9", prediction=table)).figure)
     alone = _diamond_values(fp.per_action(inputs("fig4_9", prediction=promp)).figure)
     np.testing.assert_allclose(drawn, alone)
-    sample = pd.concat([table, table.assign(estimate="sample", value=table["value"] * 10)])
-    np.testing.assert_allclose(
-        _diamond_values(fp.per_action(inputs("fig4_9", prediction=sample)).figure), alone
-    )
+    predictive = table.assign(estimate="predictive", value=table["value"] * 100)
+    sample = pd.concat([table, table.assign(estimate="sample", value=table["value"] * 10),
+                        predictive])  # fmt: skip
+    both = fp.per_action(inputs("fig4_9", prediction=sample))
+    # per fraction a panel of the sampled estimate, then one of the posterior mean, a line of
+    # diamonds per space in each; the predictive rows are not drawn
+    values = np.reshape(_diamond_values(both.figure), (2, 2, 3, -1))
+    alone = np.reshape(alone, (2, 3, -1))
+    np.testing.assert_allclose(values[:, 0], alone * 10)
+    np.testing.assert_allclose(values[:, 1], alone)
+    assert both.facts["failure_rates"] == "none"
+    assert both.facts["common"] == "12 of 12"
+
+
+def test_comparison_facts_count_the_common_trajectories_and_name_the_failures():
+    table = prediction_table(spaces=("lstm", "lstm_vae"), methods=("promp", "gru"), seeds=(0,))
+    gru = table.index[(table["method"] == "gru") & (table["space"] == "lstm")][:3]
+    table = spoil(table, gru, "diverged")
+    drawn = fp.comparison(inputs("fig4_10", prediction=table), ["lstm", "lstm_vae"], False, None)
+    assert drawn.facts["common"] == "LSTM AE 9 of 12, LSTM VAE 12 of 12"  # per space, seed
+    assert drawn.facts["failure_rates"] == "GRU 12 % (the others none)"  # 3 of 24
+    kl = prediction_table("kl", spaces=("lstm_vae",), kl_factors=(0.0, 1e-6), seeds=(0,))
+    kl = spoil(kl, kl.index[:1], "nan")
+    facts = fp.kl(inputs("fig4_12", prediction=kl), "lstm_vae").facts
+    assert facts["failure_rates"] == "KL factor 0 posterior mean 8.3 % (the others none)"
 
 
 def test_comparison_draws_its_spaces_and_half_of_the_actions():
@@ -139,6 +167,9 @@ def test_timing_draws_the_thesis_references():
         levels = {ln.get_ydata()[0] for ln in ax.lines if ln.get_ls() != "-"}
         assert levels == set(fp.THESIS_PREDICTION_SECONDS.values())
     assert drawn.facts["k"] == 4
+    # the full path (the thesis') and the cached map (ours) of the fewest observed frames
+    assert drawn.facts["medians"] == "Linear AE 20.8 ms, joint space 520 ms, LSTM AE 31.2 ms"
+    assert drawn.facts["cached"] == "Linear AE 4.16 ms, joint space 104 ms, LSTM AE 6.24 ms"
 
 
 def test_pictures_draw_the_strips_of_the_figure():

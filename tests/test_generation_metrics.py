@@ -344,6 +344,33 @@ def test_mean_jerk_rejects_bad_input() -> None:
         metrics.mean_jerk(np.zeros((2, 5, 25, 3)), 0.0)
 
 
+# --- mean speed ---------------------------------------------------------------------------------
+
+
+def test_mean_speed_of_motion_at_constant_velocity() -> None:
+    velocity = np.array([0.3, 0.4, 0.0])  # m/s: speed 0.5
+    t = (np.arange(10) / FPS)[:, None, None]
+    walking = pose()[None] + t * velocity
+    still = np.repeat(pose()[None], 10, axis=0)
+    assert metrics.mean_speed(walking, FPS) == pytest.approx(0.5)
+    assert metrics.mean_speed(np.stack([walking, still]), FPS) == pytest.approx(0.25)
+    assert metrics.mean_speed(still, FPS) == 0.0
+    assert metrics.mean_speed(walking[::2], FPS / 2) == pytest.approx(0.5)
+
+
+def test_mean_speed_averages_the_joints_and_frames() -> None:
+    joints = np.zeros((3, N_JOINTS, 3))
+    joints[1, JOINT["hand_right"]] = [0.0, 0.1, 0.0]  # one joint moves 0.1 m and back
+    assert metrics.mean_speed(joints, FPS) == pytest.approx(0.1 * FPS / N_JOINTS)
+
+
+def test_mean_speed_rejects_bad_input() -> None:
+    with pytest.raises(ValueError, match=r"joints needs at least 2 frames, got 1"):
+        metrics.mean_speed(np.zeros((2, 1, 25, 3)), FPS)
+    with pytest.raises(ValueError, match=r"fps must be a finite number > 0, got -1.0"):
+        metrics.mean_speed(np.zeros((2, 5, 25, 3)), -1.0)
+
+
 # --- pelvis height and seated share -------------------------------------------------------------
 
 

@@ -33,6 +33,7 @@ def test_real_motion_against_its_own_features_has_no_fid_and_every_metric_has_a_
     assert values[("A001", "fid")] < 1e-8 and values[(ALL, "fid")] < 1e-8
     assert values[("A001", "bone_length_deviation")] < 1e-8  # a translated rigid pose
     assert values[(ALL, "seated_share")] == 0.0  # the pose stands
+    assert values[("A007", "mean_speed")] > values[("A001", "mean_speed")] > 0  # waves faster
     shares = values[[(a, "accuracy") for a in motion]]
     assert ((shares >= 0) & (shares <= 1)).all()
     assert (rows.loc[rows["metric"] == "multimodality", "n"] > 0).all()

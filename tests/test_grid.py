@@ -21,6 +21,7 @@ from aepromp.grid import (
     typed_run,
     unique_runs,
 )
+from aepromp.models.registry import INIT_STATES, RECURRENT_DECODERS, STATELESS
 from shipped import shipped_config
 from workflow_runs import copy_workflow, run_ok
 
@@ -47,9 +48,9 @@ def test_experiments_have_the_configured_sizes(name: str) -> None:
         "main": len(cfg["models"]) * len(cfg["seeds"]),
         "latent_hidden": len(lh["models"]) * len(lh["latent"]) * len(lh["hidden"]),
         "batch_seq": len(bs["models"]) * len(bs["batch_size"]) * len(bs["seq_len"]),
-        "kl": len(kl["models"]) * len(kl["kl_factor"]),
+        "kl": len(kl["models"]) * len(kl["kl_factor"]) * len(cfg["seeds"]),
         "latent2d": len(cfg["latent2d"]["models"]),
-        "init_state": len(cfg["init_state"]["models"]) * 2 * len(cfg["seeds"]),
+        "init_state": len(cfg["init_state"]["models"]) * len(INIT_STATES) * len(cfg["seeds"]),
     }
     main = cfg["main"]
     kl_runs = runs[runs["experiment"] == "kl"]
@@ -57,7 +58,18 @@ def test_experiments_have_the_configured_sizes(name: str) -> None:
         kl_runs["hidden"] == main["hidden"]
     ).all()
     assert set(kl_runs["kl_factor"]) == {float(f) for f in kl["kl_factor"]}
+    assert (kl_runs.groupby(["model", "kl_factor"])["seed"].agg(set) == set(cfg["seeds"])).all()
     assert (runs.loc[runs["experiment"] == "latent2d", "latent"] == 2).all()
+    # the recurrent decoders start from the main setting's state, the linear ones have none
+    assert main["init_state"] == "random"
+    recurrent = runs["model"].isin(RECURRENT_DECODERS)
+    assert (runs.loc[~recurrent, "init_state"] == STATELESS).all()
+    others = runs[recurrent & (runs["experiment"] != "init_state")]
+    assert (others["init_state"] == "random").all()
+    init = runs[runs["experiment"] == "init_state"]
+    states = init.groupby(["model", "seed"])["init_state"].agg(list)
+    assert set(states.index) == {(m, s) for m in cfg["init_state"]["models"] for s in cfg["seeds"]}
+    assert all(sorted(v) == sorted(INIT_STATES) for v in states)
 
 
 def test_shared_runs_are_trained_once() -> None:
@@ -107,20 +119,23 @@ def test_typed_run_gives_the_wildcard_strings_their_types() -> None:
 
 def test_picture_runs_of_the_joint_space_a_model_and_its_kl_factors() -> None:
     main = {"latent": 16, "hidden": 60, "batch_size": 10, "seq_len": 50, "kl_factor": 1e-6,
-            "init_state": "zeros"}  # fmt: skip
+            "init_state": "random"}  # fmt: skip
     config = {"autoencoders": {"main": main, "grid_seed": 7},
               "prediction": {"pictures": {"seed": 2, "kl_factors": [0, 1e-4, 1]}}}  # fmt: skip
-    strips = picture_runs(["joint", "lstm", "lstm_vae@kl"], config)
+    strips = picture_runs(["joint", "lstm", "lstm_vae@kl", "lstm_ae_linear"], config)
     assert [label for label, _ in strips] == [
         "joint-space ProMP", "LSTM AE", "LSTM VAE, KL 0", "LSTM VAE, KL 0.0001", "LSTM VAE, KL 1",
+        "LSTM AE Linear",
     ]  # fmt: skip
     runs = [run for _, run in strips]
     assert runs[0] is None
     assert runs[1] == {**main, "model": "lstm", "seed": 2}  # the main setting, the pictures' seed
     # the KL runs: the grid seed's
-    assert runs[2:] == [{**main, "model": "lstm_vae", "kl_factor": f, "seed": 7}
-                        for f in (0.0, 1e-4, 1.0)]  # fmt: skip
-    assert all(isinstance(run["kl_factor"], float) for run in runs[2:])
+    assert runs[2:5] == [{**main, "model": "lstm_vae", "kl_factor": f, "seed": 7}
+                         for f in (0.0, 1e-4, 1.0)]  # fmt: skip
+    assert all(isinstance(run["kl_factor"], float) for run in runs[2:5])
+    # a linear decoder has no initial state
+    assert runs[5] == {**main, "model": "lstm_ae_linear", "seed": 2, "init_state": "zeros"}
     assert picture_runs([], config) == []
 
 

@@ -13,15 +13,16 @@ from aepromp.models.autoencoders import (
     AEConfig,
     build_autoencoder,
 )
+from aepromp.models.registry import AUTOENCODERS, RECURRENT_DECODERS
 from model_helpers import (
     CONFIGS,
     HIDDEN,
     LATENT,
-    RECURRENT_DECODERS,
     B,
     T,
     build,
     config_id,
+    generator,
     smooth_trajectories,
 )
 
@@ -63,9 +64,58 @@ def test_deterministic(cfg: AEConfig, x: torch.Tensor) -> None:
     z = model.encode(x)
     assert torch.equal(z, model.encode(x))
     assert torch.equal(z, twin.encode(x))
-    assert torch.equal(model.decode(z), model.decode(z))
+    assert torch.equal(model.decode(z, generator(3)), twin.decode(z, generator(3)))
     assert torch.equal(model.encode(x.numpy()), z)
     assert not torch.equal(build(cfg, seed=1).encode(x), z)
+
+
+@pytest.mark.parametrize("model_name", RECURRENT_DECODERS)
+def test_random_state_is_a_new_normal_draw_on_every_decode(model_name: str) -> None:
+    model = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN))
+    assert model.config.init_state == "random"  # the thesis setting is the default
+    x, z = smooth_trajectories(), torch.randn(B, T, LATENT, generator=generator(0))
+    state = model.decoder.initial_state(z, generator(5))
+    draws = generator(5)  # h_0, then (LSTM) c_0, from N(0, I)
+    expected = [torch.randn((1, B, HIDDEN), generator=draws) for _ in state]
+    assert len(state) == (2 if "lstm" in model_name else 1)
+    assert all(torch.equal(a, b) for a, b in zip(state, expected, strict=True))
+    one, same, other = (model.decode(z, generator(s)) for s in (1, 1, 2))
+    assert torch.equal(one, same)
+    assert not torch.allclose(one, other)
+    reconstructed = model.decode(model.encode(x), generator(1))
+    assert torch.equal(model.reconstruct(x, generator(1)), reconstructed)
+    # without a generator: torch's global RNG, a new state on every call (as in training)
+    torch.manual_seed(4)
+    first, second = model.decode(z), model.decode(z)
+    assert not torch.allclose(first, second)
+    torch.manual_seed(4)
+    assert torch.equal(model.decode(z), first)
+    torch.manual_seed(4)
+    trained = model.train()(x).recon
+    torch.manual_seed(4)
+    assert torch.equal(model(x).recon, trained)
+    assert not torch.allclose(model(x).recon, trained)
+
+
+@pytest.mark.parametrize(
+    "cfg",
+    [AEConfig(m, latent=LATENT, hidden=HIDDEN, init_state=s)
+     for m in RECURRENT_DECODERS for s in ("zeros", "learned")]
+    + [AEConfig(m, latent=LATENT, hidden=HIDDEN) for m in AUTOENCODERS
+       if m not in RECURRENT_DECODERS],
+    ids=config_id,
+)  # fmt: skip
+def test_a_decoder_without_random_state_decodes_the_same_every_time(cfg: AEConfig) -> None:
+    model = build(cfg)
+    z = torch.randn(B, T, LATENT, generator=generator(0))
+    decoded = model.decode(z, generator(1))
+    assert torch.equal(decoded, model.decode(z, generator(2)))
+    assert torch.equal(decoded, model.decode(z))
+
+
+def test_the_default_state_is_the_thesis_one() -> None:
+    states = {m: AEConfig(m).init_state for m in AUTOENCODERS}
+    assert states == {m: "random" if m in RECURRENT_DECODERS else "zeros" for m in AUTOENCODERS}
 
 
 @pytest.mark.parametrize("model_name", VARIATIONAL)
@@ -113,7 +163,7 @@ def test_learned_init_state_depends_on_first_latent_frame(model_name: str) -> No
     first = z.clone()
     first[:, 0] += 1.0
     learned = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN, init_state="learned"))
-    zeros = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN))
+    zeros = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN, init_state="zeros"))
     n_states = 2 if "lstm" in model_name else 1
     state = learned.decoder.initial_state(z)
     assert len(state) == n_states
@@ -136,8 +186,10 @@ def test_learned_init_state_depends_on_first_latent_frame(model_name: str) -> No
         ({"model": "lstm", "hidden": 2.5}, "hidden"),
         ({"model": "lstm", "n_input": 0}, "n_input"),
         ({"model": "lstm_vae", "vae_samples": 0}, "vae_samples"),
-        ({"model": "lstm", "init_state": "random"}, "init_state"),
+        ({"model": "lstm", "init_state": "ones"}, "init_state"),
         ({"model": "linear", "init_state": "learned"}, "init_state"),
+        ({"model": "linear", "init_state": "random"}, "init_state"),
+        ({"model": "lstm_ae_linear", "init_state": "random"}, "init_state"),
         ({"model": "lstm_vae_linear", "init_state": "learned"}, "init_state"),
     ],
 )

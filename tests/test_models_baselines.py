@@ -4,6 +4,7 @@ residual GRU."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 
 from aepromp.models.baselines import BaselineConfig, build_baseline, rollout
@@ -30,3 +31,15 @@ def test_the_residual_gru_is_zero_velocity_at_zero_weights() -> None:
     still = zero_velocity(10)(observed)
     np.testing.assert_allclose(predicted, still, atol=1e-6)
     assert predicted.shape == (2, 6, 3)
+
+
+def test_the_next_frame_loss_is_the_teacher_forced_mse() -> None:
+    # the zero-weight residual GRU predicts each frame as the one before it
+    model = build_baseline(BaselineConfig("gru", latent=2, hidden=3, layers=1))
+    torch.nn.init.zeros_(model.head.weight)
+    torch.nn.init.zeros_(model.head.bias)
+    frames = torch.as_tensor(np.random.default_rng(5).normal(size=(3, 6, 2)), dtype=torch.float32)
+    expected = torch.mean((frames[:, 1:] - frames[:, :-1]) ** 2)
+    assert torch.allclose(model.next_frame_loss(frames), expected)
+    assert model.next_frame_mse(frames) == pytest.approx(float(expected))
+    assert not model.training

@@ -13,7 +13,7 @@ import torch
 from aepromp.models.autoencoders import AEConfig, build_autoencoder, load_model, save_model
 from aepromp.models.baselines import BaselineConfig, build_baseline
 from aepromp.models.store import config_path, load_module, save_module
-from model_helpers import CONFIGS, build, config_id, smooth_trajectories
+from model_helpers import CONFIGS, build, config_id, generator, smooth_trajectories
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +31,8 @@ def test_save_load_round_trip(cfg: AEConfig, x: torch.Tensor, tmp_path) -> None:
     assert loaded.config == cfg
     assert not loaded.training
     assert torch.equal(loaded.encode(x), model.encode(x))
-    assert torch.equal(loaded.decode(model.encode(x)), model.decode(model.encode(x)))
+    z = model.encode(x)
+    assert torch.equal(loaded.decode(z, generator(0)), model.decode(z, generator(0)))
 
 
 def test_save_writes_the_config_beside_the_state_dict(tmp_path: Path) -> None:

@@ -18,7 +18,7 @@ from snakemake.utils import Paramspace, update_config
 
 from aepromp import layout, ntu, synthetic
 from aepromp.figures.registry import FIGURES, figure_file, wanted_figures
-from aepromp.grid import RUN_PARAMS, unique_runs
+from aepromp.grid import RUN_PARAMS, unique_runs, with_decoder_state
 from aepromp.plots import LEGIBILITY_KEY, REFERENCE_DPI, legibility_problems
 from aepromp.tables import COORD_COLUMNS, read_provenance, table_differences
 from shipped import shipped_config
@@ -94,7 +94,8 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     sweep = rows[(rows["experiment"] == "basis_sweep") & (rows["metric"] == "mse")]
     grid = config["prediction"]["sweep"]
     cells = len(grid["basis"]) * len(grid["n_basis"]) * len(grid["width"])
-    assert len(sweep) == (len(ae["models"]) + 1) * cells * len(tests) * 2
+    estimates = 2 if grid["n_samples"] else 1  # the posterior mean and the samples
+    assert len(sweep) == (len(ae["models"]) + 1) * cells * len(tests) * 2 * estimates
     assert set(rows["status"]) <= {"ok", "nan", "diverged", "deterministic"} | set(
         rows.loc[rows["status"].str.startswith("failed"), "status"]
     )
@@ -225,7 +226,8 @@ def test_same_seed_gives_identical_tables(pipeline_run: Path, tmp_path: Path) ->
     generation, with the classifier) rebuilt in a fresh tree gives the same tables; the
     gathered tables only concatenate such per-run tables."""
     again = copy_workflow(tmp_path / "again")
-    run = next((pipeline_run / "results/ae").glob("model~lstm/*/*/*/*/*/*/seed~0"))
+    main_lstm = "model~lstm/*/*/*/*/*/init_state~random/seed~0"  # not an init-state variant
+    run = next((pipeline_run / "results/ae").glob(main_lstm))
     run = run.relative_to(pipeline_run / "results/ae")
     same = [
         *DATA_TABLES,
@@ -296,14 +298,14 @@ def test_real_data_of_other_actions_runs_through_the_pipeline(tmp_path: Path) ->
     assert b"\r\n" in raw and str(BODY_IDS[1]).encode() in raw
     config = yaml.safe_load((workdir / "config/test.yaml").read_text())
     config["data"].update(source="ntu", ntu_dir=str(tmp_path / "ntu"), actions=list(OTHER_ACTIONS))
-    config["split"].update(train_performers=[1, 2, 3], n_promp_demos=2)
+    config["split"].update(train_performers=[1, 2, 3], validation_performers=[3], n_promp_demos=2)
     config["autoencoders"].update(epochs=1, models=["linear"], seeds=[0])
     config["baselines"]["models"] = []
     (workdir / "config/ntu.yaml").write_text(yaml.safe_dump(config))
     merged = shipped_config("test.yaml")
     update_config(merged, config)
     runs = unique_runs(merged["autoencoders"])
-    main = {**config["autoencoders"]["main"], "model": "linear", "seed": 0}
+    main = with_decoder_state({**config["autoencoders"]["main"], "model": "linear", "seed": 0})
     row = int(runs.index[(runs[list(main)] == pd.Series(main)).all(axis=1)][0])
     model = layout.ae_file(list(Paramspace(runs).instance_patterns)[row], "model.pt")
     placeholder = layout.figure(figure_file(FIGURES["fig4_6"], merged))

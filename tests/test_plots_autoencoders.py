@@ -13,6 +13,7 @@ from matplotlib.figure import Figure
 
 from aepromp import plots
 from aepromp.grid import RUN_PARAMS
+from aepromp.models.registry import RECURRENT_DECODERS
 from aepromp.names import MODEL_NAMES, model_label, ordered
 from aepromp.plots import autoencoders as ae
 from aepromp.plots.style import MIN_FONT_PT
@@ -36,7 +37,7 @@ def _rows(runs: list[dict], rng: np.random.Generator, n_frames: int = 6) -> pd.D
             records.append({**base, "metric": "rmse_mm", "frame": None, "joint": joint,
                             "value": 40.0})  # fmt: skip
         records.append({**base, "metric": "rmse_mm", "frame": None, "joint": None, "value": 35.0})
-        boost = 10.0 if base["init_state"] == "zeros" else 2.0
+        boost = {"random": 30.0, "zeros": 10.0}.get(base["init_state"], 2.0)
         for frame in range(n_frames):
             value = mse * (1 + boost * np.exp(-frame)) * rng.uniform(0.9, 1.1)
             records.append({**base, "metric": "mse_frame", "frame": frame, "joint": None,
@@ -87,8 +88,8 @@ def grid_kl(rng) -> pd.DataFrame:
 
 @pytest.fixture
 def grid_init(rng) -> pd.DataFrame:
-    return _rows(_runs(["rnn", "lstm", "lstm_vae", "linear"], init_state=["zeros", "learned"]),
-                 rng)  # fmt: skip
+    return _rows(_runs(["rnn", "lstm", "lstm_vae", "linear"],
+                       init_state=["learned", "random", "zeros"]), rng)  # fmt: skip
 
 
 @pytest.fixture
@@ -170,6 +171,31 @@ def test_kl_figures_show_mean_per_factor_including_zero(model, grid_kl, tmp_path
     assert path.exists() and path.stat().st_size > 0
 
 
+def test_kl_figures_draw_the_interval_over_every_seed(rng):
+    """The KL runs exist for every seed of autoencoders.seeds: dots per seed, the mean with
+    a min-max range below three seeds and a bootstrap interval from three on."""
+    for seeds, interval in [((0, 1), "min-max"), ((0, 1, 2, 3), "95 % bootstrap CI")]:
+        grid = _rows(_runs(["lstm_vae"], seeds=seeds, kl_factor=[0.0, 1e-6, 1e-2]), rng)
+        rows = metric(grid, "mse", ["lstm_vae"])
+        fig = ae.fig_kl(rows, "lstm_vae")
+        (ax,) = [a for a in fig.axes if a.lines]
+        dots = np.concatenate([c.get_offsets()[:, 1] for c in ax.collections
+                               if not isinstance(c, LineCollection)])  # fmt: skip
+        np.testing.assert_allclose(np.sort(dots), np.sort(rows["value"].to_numpy()))
+        bars = {seg[0, 0]: sorted(seg[:, 1]) for c in ax.collections
+                if isinstance(c, LineCollection) for seg in c.get_segments()}  # fmt: skip
+        per_factor = rows.groupby("kl_factor")["value"]
+        assert sorted(bars) == sorted(per_factor.groups)  # an error bar at every factor
+        for factor, values in per_factor:
+            low, high = bars[factor]
+            assert values.min() - 1e-12 <= low < high <= values.max() + 1e-12
+            if len(seeds) < 3:
+                assert (low, high) == pytest.approx((values.min(), values.max()))
+        labels = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert f"mean over seeds, {interval}" in labels
+        assert f"{len(seeds)} seeds" in ax.get_title()
+
+
 def test_latent2d_draws_every_trajectory_with_rising_alpha(latent, tmp_path):
     salute = latent[latent["action"] == "A038"].sort_values(["model", "sample_id", "frame"])
     fig = ae.fig_latent2d(salute)
@@ -192,24 +218,29 @@ def test_latent2d_draws_every_trajectory_with_rising_alpha(latent, tmp_path):
 
 
 def test_init_state_per_frame_lines(grid_init, tmp_path):
-    models = ae.RECURRENT_DECODERS
+    models = RECURRENT_DECODERS
     fig = ae.fig_init_state(metric(grid_init, "mse_frame", models),
                             metric(grid_init, "mse_first", models))  # fmt: skip
     axes = [a for a in fig.axes if a.lines]
     assert [a.get_title().split("\n")[0] for a in axes] == ["RNN AE", "LSTM AE", "LSTM VAE"]
     frames = grid_init[(grid_init["metric"] == "mse_frame") & (grid_init["model"] == "rnn")]
-    for state, line in zip(("zeros", "learned"), axes[0].lines[:2], strict=True):
+    # random (the thesis' state, the main setting) first, then zeros and learned
+    for state, line in zip(("random", "zeros", "learned"), axes[0].lines[:3], strict=True):
         expected = frames[frames["init_state"] == state].groupby("frame")["value"].mean()
         np.testing.assert_allclose(line.get_ydata(), expected.to_numpy())
     assert all(a.get_yscale() == "log" for a in axes)
-    assert "zeros" in axes[0].get_title() and "learned" in axes[0].get_title()
+    first = grid_init[(grid_init["metric"] == "mse_first") & (grid_init["model"] == "rnn")]
+    means = first.groupby("init_state")["value"].mean()
+    gap = ", ".join(f"{s} {means[s]:.2g}" for s in ("random", "zeros", "learned"))
+    assert axes[0].get_title().endswith("\n" + gap)
     assert "(mse_first)" in axes[0].get_title()
-    # without mse_first rows of both states the gap is that of the first frames
-    fig = ae.fig_init_state(metric(grid_init, "mse_frame", models),
-                            metric(grid_init, "mse_first", models).iloc[:0])  # fmt: skip
-    assert f"frames 0-{ae.FIRST_FRAMES - 1}" in fig.axes[0].get_title()
     labels = [t.get_text() for t in axes[0].get_legend().get_texts()]
-    assert labels == ["zeros", "learned"]
+    assert labels == ["random", "zeros", "learned"]
+    # without mse_first rows of every state the gap is that of the first frames
+    no_random = metric(grid_init, "mse_first", models)
+    fig = ae.fig_init_state(metric(grid_init, "mse_frame", models),
+                            no_random[no_random["init_state"] != "random"])  # fmt: skip
+    assert f"frames 0-{ae.FIRST_FRAMES - 1}" in fig.axes[0].get_title()
     path = tmp_path / "fig_init_state.png"
     plots.save_figure(fig, path)
     assert path.exists() and path.stat().st_size > 0

@@ -6,13 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-from matplotlib.collections import PathCollection
-from matplotlib.colors import to_rgba
+from matplotlib.collections import LineCollection, PathCollection
 
 from aepromp.names import space_label
 from aepromp.plots import prediction as pr
-from aepromp.plots.style import GROUND_TRUTH_COLOR, seed_interval
-from aepromp.tables import COORD_COLUMNS
+from aepromp.plots.style import seed_interval
 from figure_checks import legible, panels, saves
 from prediction_tables import (
     ACTIONS,
@@ -21,7 +19,6 @@ from prediction_tables import (
     OBSERVED,
     SPACES,
     ok_mean,
-    picture_table,
     prediction_table,
     selected,
     spoil,
@@ -40,6 +37,19 @@ def _diamond_values(ax) -> np.ndarray:
     return np.concatenate(ys) if ys else np.array([])
 
 
+def _one_line(text: str) -> str:
+    """``text`` with its line breaks (of wrapped titles) as spaces."""
+    return " ".join(text.split())
+
+
+def _common(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows of the trajectories without a row that is not ok: an independent version of
+    the figures' common trajectories (every group of the table scores every trajectory)."""
+    bad = table.loc[table["status"] != "ok", ["sample_id", "observed"]].drop_duplicates()
+    keys = pd.MultiIndex.from_frame(table[["sample_id", "observed"]])
+    return table[~keys.isin(pd.MultiIndex.from_frame(bad))]
+
+
 def _vertical_segments(ax) -> set[tuple[float, float]]:
     return {
         tuple(np.round(line.get_ydata(), 12))
@@ -51,18 +61,22 @@ def _vertical_segments(ax) -> set[tuple[float, float]]:
 # ---------------------------------------------------------------- figure 4.9
 
 
-def test_prediction_per_action_two_stage_mean(tmp_path):
+def test_prediction_per_action_two_stage_mean_over_the_common_trajectories(tmp_path):
     table = prediction_table(seeds=(0, 1))
-    # all joint-space predictions of A001 from 4 frames are not ok: no diamond there
-    table = spoil(table, table.index[:3], "nan")
+    # one joint-space prediction of A001 from 4 frames failed: that trajectory leaves every
+    # space's mean
+    table = spoil(table, table.index[:1], "nan")
     fig = pr.fig4_9_prediction(selected(table))
     axes = panels(fig)
-    assert [ax.get_title().split("\n")[0] for ax in axes] == [
-        "8 % observed (4 frames)", "60 % observed (30 frames)"
+    assert [ax.get_title().split("\n")[:2] for ax in axes] == [
+        ["posterior mean (ours)", "8 % observed (4 frames)"],
+        ["posterior mean (ours)", "60 % observed (30 frames)"],
     ]  # fmt: skip
-    assert "3 of" in axes[0].get_title() and "not ok" in axes[0].get_title()
-    ok = table[table["status"] == "ok"]
-    per_seed = ok.groupby(["observed", "space", "action", "seed"], dropna=False)["value"].mean()
+    assert axes[0].get_title().endswith("failed: Joint space 17 %")  # 1 of 6 predictions
+    assert axes[1].get_title().endswith("no failed predictions")
+    assert "the 11 of 12 trajectories that every space and estimate scored" in fig.get_suptitle()
+    common = _common(table)
+    per_seed = common.groupby(["observed", "space", "action", "seed"], dropna=False)["value"].mean()
     for ax, k in zip(axes, OBSERVED, strict=True):
         diamonds = _diamonds(ax)
         assert len(diamonds) == 3  # one per space, joint first
@@ -74,13 +88,32 @@ def test_prediction_per_action_two_stage_mean(tmp_path):
         linear = per_seed[k]["linear"]["A001"]
         assert (round(linear.min(), 12), round(linear.max(), 12)) in _vertical_segments(ax)
         dots = sum(len(c.get_offsets()) for c in ax.collections if isinstance(c, PathCollection))
-        assert dots == len(per_seed[k])  # one per space, action and seed with an ok prediction
+        assert dots == len(per_seed[k])  # one per space, action and seed
         assert [t.get_text() for t in ax.get_xticklabels()] == ["A001\ndrink water",
                                                                 "A007\nthrow"]  # fmt: skip
     # the fractions are stacked: one column
     assert axes[0].get_position().x0 == pytest.approx(axes[1].get_position().x0)
     assert axes[0].get_position().y0 > axes[1].get_position().y0
     saves(fig, tmp_path, "fig4_9")
+
+
+def test_prediction_per_action_shows_the_sampled_estimate_beside_the_posterior_mean():
+    mean = prediction_table(seeds=(0,), spaces=("linear", "lstm_vae"))
+    sample = mean.assign(estimate="sample", value=mean["value"] * 3)
+    # a sample that diverged takes its trajectory out of both estimates' means
+    sample = spoil(sample, sample.index[:1], "diverged")
+    table = pd.concat([mean, sample], ignore_index=True)
+    axes = panels(pr.fig4_9_prediction(selected(table)))
+    assert [ax.get_title().split("\n")[0] for ax in axes] == [
+        "sampled estimate (thesis)", "posterior mean (ours)"] * 2  # fmt: skip
+    assert "failed: Linear AE 17 %" in axes[0].get_title()  # 1 of 6 sampled predictions
+    assert "no failed predictions" in axes[1].get_title()
+    common = _common(table)
+    for ax, estimate, k in zip(axes, ["sample", "mean"] * 2, [4, 4, 30, 30], strict=True):
+        part = common[(common["estimate"] == estimate) & (common["observed"] == k)]
+        expected = part.groupby(["space", "action"])["value"].mean()
+        drawn = np.concatenate([line.get_ydata() for line in _diamonds(ax)])
+        np.testing.assert_allclose(drawn, expected.to_numpy())  # spaces, then actions
 
 
 def test_prediction_per_action_bootstrap_from_three_seeds_is_deterministic():
@@ -132,6 +165,63 @@ def test_method_comparison_over_the_actions_and_per_action(tmp_path):
     saves(per_action, tmp_path, "figA_4")
 
 
+def test_method_comparison_on_the_trajectories_every_method_scored_with_both_estimates():
+    promp = prediction_table(spaces=("lstm_vae_linear",), seeds=(0,), observed=(30,))
+    sample = promp.assign(estimate="sample", value=promp["value"] * 2)
+    gru = prediction_table(spaces=("lstm_vae_linear",), seeds=(0,), observed=(30,),
+                           methods=("gru",), seed=1)  # fmt: skip
+    gru = spoil(gru, gru.index[:2], "diverged")  # GRU diverges on two of six trajectories
+    table = pd.concat([promp, sample, gru], ignore_index=True)
+    fig = pr.fig_method_comparison(selected(table), ["lstm_vae_linear"])
+    sampled, posterior = panels(fig)
+    assert sampled.get_title().startswith("sampled estimate (thesis)")
+    assert posterior.get_title().startswith("posterior mean (ours)")
+    assert sampled.get_title().endswith("failed: GRU 33 %")
+    assert posterior.get_title().endswith("failed: GRU 33 %")  # the baseline in both panels
+    assert _one_line(fig.get_suptitle()).endswith("the trajectories that every method and estimate "
+                                       "scored with the same space and seed: LSTM VAE Linear "
+                                       "4 of 6")  # fmt: skip
+    common = _common(table)
+    for ax, estimate in [(sampled, "sample"), (posterior, "mean")]:
+        promp_mean = common[(common["method"] == "promp") & (common["estimate"] == estimate)]
+        gru_mean = common[common["method"] == "gru"]
+        expected = [promp_mean["value"].mean(), gru_mean["value"].mean()]
+        np.testing.assert_allclose(_diamond_values(ax), expected)  # ProMP, then GRU
+    # the ProMP's mean leaves out the trajectories GRU failed on (4 of 6, not 6)
+    assert not np.isclose(_diamond_values(posterior)[0], promp["value"].mean())
+
+
+def test_method_comparison_compares_the_methods_within_one_autoencoder():
+    """A method that fails on every trajectory of one space and seed leaves that space and
+    seed without points; the other seed and space keep their trajectories."""
+    table = prediction_table(spaces=("lstm", "lstm_vae"), methods=("promp", "gru"),
+                             observed=(30,))  # fmt: skip
+    lstm_0 = (table["space"] == "lstm") & (table["seed"] == 0)
+    table = spoil(table, (table["method"] == "gru") & lstm_0, "diverged")
+    fig = pr.fig_method_comparison(selected(table), ["lstm", "lstm_vae"])
+    (ax,) = panels(fig)
+    assert "failed: GRU 25 %" in ax.get_title()  # LSTM AE seed 0 of 2 spaces x 2 seeds
+    assert _one_line(fig.get_suptitle()).endswith(
+        "space and seed: LSTM AE 6 of 12, LSTM VAE 12 of 12"
+    )
+    kept = table[~lstm_0]  # per space and method the mean of the seeds left
+    expected = kept.groupby(["space", "method", "seed"])["value"].mean().groupby(
+        ["space", "method"]).mean()  # fmt: skip
+    np.testing.assert_allclose(np.sort(_diamond_values(ax)), np.sort(expected.to_numpy()))
+    per_action = panels(pr.fig_method_comparison(selected(table), ["lstm", "lstm_vae"], True))
+    lstm = [ax for ax in per_action if ax.get_title().startswith("LSTM AE:")]
+    assert [t.get_text() for ax in lstm for t in ax.texts] == []  # seed 1 is left
+    gone = spoil(table, (table["method"] == "gru") & (table["space"] == "lstm"), "nan")
+    (lstm, vae) = panels(pr.fig_method_comparison(selected(gone), ["lstm", "lstm_vae"], True))
+    assert [t.get_text() for t in lstm.texts] == ["no trajectory that every\nmethod and "
+                                                  "estimate scored"]  # fmt: skip
+    assert len(vae.texts) == 0 and _diamond_values(vae).size == 4  # ProMP, GRU x 2 actions
+    everywhere = spoil(table, table["method"] == "gru", "nan")
+    with pytest.raises(ValueError, match="no test trajectory that every method x Estimate "
+                                         "scored with the same space and seed"):  # fmt: skip
+        pr.fig_method_comparison(selected(everywhere), ["lstm", "lstm_vae"])
+
+
 def test_method_comparison_refuses_rows_of_other_spaces():
     rows = selected(prediction_table(spaces=("lstm", "linear"), methods=METHODS[:2]))
     with pytest.raises(ValueError, match=r"rows of the spaces \['linear'\], not among"):
@@ -170,8 +260,43 @@ def test_kl_prediction_one_line_per_action(model, tmp_path):
         assert len(dashed) == 1 and np.allclose(dashed[0].get_xdata(), 1e-6)
     assert space_label(model) in fig.get_suptitle()
     legend = [t.get_text() for t in fig.legends[0].get_texts()]
-    assert legend == ["A001 drink water", "A007 throw", "thesis choice $10^{-6}$"]
+    assert legend == ["A001 drink water", "A007 throw", "one seed", "thesis choice $10^{-6}$"]
+    # a dot per seed, action and factor with its mean over the test trajectories
+    dots = np.concatenate([c.get_offsets()[:, 1] for c in axes[1].collections
+                           if isinstance(c, PathCollection)])  # fmt: skip
+    np.testing.assert_allclose(np.sort(dots), np.sort(per_seed[30].to_numpy()))
     saves(fig, tmp_path, f"kl_{model}")
+
+
+def test_kl_prediction_means_over_seeds_on_the_trajectories_every_factor_scored():
+    factors = (0.0, 1e-6, 1.0)
+    mean = prediction_table("kl", spaces=("lstm_vae",), kl_factors=factors, seeds=(0, 1, 2),
+                            actions=("A007",), observed=(4,))  # fmt: skip
+    table = pd.concat([mean, mean.assign(estimate="sample", value=mean["value"] * 2)])
+    table = spoil(table.reset_index(drop=True), [0], "diverged")  # KL 0, seed 0, sample 0
+    fig = pr.fig_kl_prediction(selected(table), "lstm_vae")
+    sampled, posterior = panels(fig)
+    assert "failed: KL 0 11 %" in posterior.get_title()  # 1 of 3 seeds x 3 trajectories
+    assert "failed: KL 0" not in sampled.get_title()
+    common = _common(table)
+    for ax, estimate in [(sampled, "sample"), (posterior, "mean")]:
+        part = common[common["estimate"] == estimate]
+        expected = part.groupby(["kl_factor", "seed"])["value"].mean().groupby("kl_factor")
+        (line,) = [ln for ln in ax.lines if ln.get_marker() == "o"]
+        np.testing.assert_allclose(line.get_ydata(), expected.mean().to_numpy())
+        # three seeds: a bootstrap interval per factor, inside the range of its seeds
+        for x in line.get_xdata():
+            seeds = expected.get_group(x)
+            bars = [
+                segment[:, 1]
+                for c in ax.collections
+                if isinstance(c, LineCollection)
+                for segment in c.get_segments()
+                if np.isclose(segment[0, 0], x)
+            ]
+            ((low, high),) = bars  # seaborn's error bar at this factor
+            assert seeds.min() - 1e-12 <= low < high <= seeds.max() + 1e-12
+    assert "mean over 3 seed(s), 95 % bootstrap CI" in fig.get_suptitle()
 
 
 def test_kl_prediction_single_seed_factor_and_fraction():
@@ -277,37 +402,6 @@ def test_calibration_is_legible_for_every_space():
     legible(pr.fig_calibration(selected(_calibration_table(SPACES, samples=1))))
 
 
-# ---------------------------------------------------------------- figures 4.14-4.17
-
-
-def test_picture_strips():
-    rows = picture_table(observed=4)
-    strips = pr.picture_strips(rows.sample(frac=1, random_state=0))  # any row order
-    assert [s.title for s in strips] == [
-        "ground truth", "joint-space ProMP: MSE 0.0123 m², 5.2 s",
-        "Linear AE: MSE 0.0456 m², 104 ms",
-    ]  # fmt: skip
-    assert [s.observed for s in strips] == [4, 4, 4]
-    assert to_rgba(strips[0].color) == to_rgba(GROUND_TRUTH_COLOR)
-    colours = {to_rgba(s.color) for s in strips[1:]}
-    assert len(colours) == 2 and to_rgba(GROUND_TRUTH_COLOR) not in colours
-    truth = rows[rows["order"] == 0].sort_values("frame")[COORD_COLUMNS].to_numpy()
-    np.testing.assert_allclose(strips[0].joints, truth.reshape(N_FRAMES, 25, 3))
-    assert pr.PICTURE_POSES == 8
-
-
-def test_picture_strips_reject_bad_rows():
-    rows = picture_table()
-    with pytest.raises(ValueError, match="one figure"):
-        pr.picture_strips(pd.concat([rows, picture_table("fig4_17")]))
-    with pytest.raises(ValueError, match="frames 0..T-1"):
-        pr.picture_strips(rows[rows["frame"] != 10])
-    with pytest.raises(ValueError, match="several observed counts"):
-        pr.picture_strips(rows.assign(observed=np.where(rows["frame"] == 0, 5, 4)))
-    with pytest.raises(ValueError, match="lacks column"):
-        pr.picture_strips(rows.drop(columns="mse"))
-
-
 # ---------------------------------------------------------------- errors and robustness
 
 
@@ -321,10 +415,10 @@ def test_the_rows_are_checked():
     with pytest.raises(ValueError, match="no prediction rows to draw"):
         pr.fig4_9_prediction(rows.iloc[:0])
     broken = selected(main.assign(status="failed: LinAlgError", value=np.nan))
-    with pytest.raises(ValueError, match="none of the selected predictions is ok"):
+    with pytest.raises(ValueError, match="no test trajectory that every space x Estimate"):
         pr.fig4_9_prediction(broken)
     # a row with status ok but no value is not ok either
-    with pytest.raises(ValueError, match="none of the selected predictions is ok"):
+    with pytest.raises(ValueError, match="no test trajectory that every"):
         pr.fig4_9_prediction(selected(main.assign(value=np.inf)))
 
 
@@ -332,9 +426,12 @@ def test_rows_of_several_selections_are_refused():
     mixed = selected(prediction_table(methods=("promp", "gru")))
     with pytest.raises(ValueError, match=r"several values of 'method' \(\['gru', 'promp'\]\)"):
         pr.fig4_9_prediction(mixed)
-    both = selected(pd.concat([prediction_table(), prediction_table(estimate="sample")]))
-    with pytest.raises(ValueError, match="several values of 'estimate'"):
-        pr.fig_method_comparison(both, ["joint", "linear", "lstm_vae"])
+    other = selected(pd.concat([prediction_table(), prediction_table(estimate="predictive")]))
+    with pytest.raises(ValueError, match=r"estimates \['predictive'\], expected some of"):
+        pr.fig_method_comparison(other, ["joint", "linear", "lstm_vae"])
+    sampled_gru = selected(prediction_table(methods=("gru",), estimate="sample"))
+    with pytest.raises(ValueError, match="deterministic method with an estimate other than"):
+        pr.fig_method_comparison(sampled_gru, ["joint", "linear", "lstm_vae"])
 
 
 def test_mixed_settings_raise():

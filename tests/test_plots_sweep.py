@@ -47,8 +47,9 @@ def test_basis_sweep_cells_are_ok_means_with_marked_unstable_cells(table, tmp_pa
     fig = sweep.fig4_7_basis_sweep(selected(table))
     axes = panels(fig)
     assert [ax.get_title() for ax in axes] == [
-        "Joint space, Gaussian", "Joint space, Von Mises", "LSTM AE, Gaussian",
-        "LSTM AE, Von Mises",
+        f"{title}\nposterior mean (ours)" for title in ("Joint space, Gaussian",
+                                                        "Joint space, Von Mises",
+                                                        "LSTM AE, Gaussian", "LSTM AE, Von Mises")
     ]  # fmt: skip
     expected = ok_mean(table, ["space", "promp_basis", "n_basis", "width"])
     for ax, (space, basis) in zip(
@@ -68,13 +69,13 @@ def test_basis_sweep_cells_are_ok_means_with_marked_unstable_cells(table, tmp_pa
     assert [p.get_xy() for p in hatched] == [(2, 0)]
     assert [p.get_xy() for p in no_ok] == [(1, 0)]
     texts = [t.get_text() for t in joint.texts]
-    assert any(t.endswith("\n×2") for t in texts)
-    assert "×8" in texts  # 2 actions x 2 observed fractions x 2 samples, all not ok
+    assert any(t.endswith("\n25%") for t in texts)  # 2 of 8 predictions failed
+    assert "100%" in texts  # 2 actions x 2 observed fractions x 2 samples, all failed
     assert all(t.get_fontsize() >= 7 for t in joint.texts)
     assert not any(p.get_hatch() for ax in axes[1:] for p in ax.patches)
     outlines = [p for p in joint.patches if p.get_label().startswith("thesis")]
     assert sorted(p.get_xy() for p in outlines) == [(1, 1), (2, 2)]  # (25, 1e-3), (7, 0.05)
-    assert "10 of 288 predictions not ok" in fig.get_suptitle()
+    assert fig.get_suptitle().endswith("failed: posterior mean (ours) 3.5 %")  # 10 of 288
     saves(fig, tmp_path, "fig4_7")
 
 
@@ -84,6 +85,29 @@ def test_basis_sweep_ignores_values_of_rows_that_are_not_ok(table):
     values = [_mesh_values(ax) for ax in panels(sweep.fig4_7_basis_sweep(bogus))]
     reference = [_mesh_values(ax) for ax in panels(sweep.fig4_7_basis_sweep(selected(table)))]
     np.testing.assert_allclose(values, reference)
+
+
+def test_basis_sweep_shows_both_estimates_on_the_trajectories_both_scored_per_setting():
+    bases = [("gaussian", n, 1e-3) for n in (7, 25)]
+    mean = prediction_table("basis_sweep", spaces=("joint",), seeds=(0,), bases=bases,
+                            actions=("A001",), observed=(4,))  # fmt: skip
+    sample = mean.assign(estimate="sample", value=mean["value"] * 2)
+    # one sample of the 25-basis setting diverged: its trajectory leaves that setting's cells
+    first = sample.index[sample["n_basis"] == 25][0]
+    table = pd.concat([mean, spoil(sample, [first], "diverged")], ignore_index=True)
+    axes = panels(sweep.fig4_7_basis_sweep(selected(table)))
+    assert [ax.get_title().split("\n")[1] for ax in axes] == [
+        "sampled estimate (thesis)", "posterior mean (ours)"]  # fmt: skip
+    dropped = sample.loc[first, "sample_id"]
+    for ax, part in zip(axes, [sample, mean], strict=True):
+        expected = [part.loc[(part["n_basis"] == 25) & (part["sample_id"] != dropped),
+                             "value"].mean(),
+                    part.loc[part["n_basis"] == 7, "value"].mean()]  # fmt: skip
+        np.testing.assert_allclose(_mesh_values(ax, (2, 1))[:, 0], expected)
+    hatched = [[p.get_xy() for p in ax.patches if p.get_hatch() == sweep.UNSTABLE_HATCH]
+               for ax in axes]  # fmt: skip
+    assert hatched == [[(0, 0)], []]  # the sampled estimate's 25-basis cell: 1 of 3 failed
+    assert "\n33%" in [t.get_text() for t in axes[0].texts][0]
 
 
 def test_basis_sweep_single_cell_and_space():
@@ -111,8 +135,8 @@ def test_basis_sweep_wraps_two_spaces_a_row_with_outer_labels():
 def test_basis_sweep_checks_its_rows(table):
     with pytest.raises(ValueError, match="lack the column 'ok'"):
         sweep.fig4_7_basis_sweep(table)
-    with pytest.raises(ValueError, match="several values of 'estimate'"):
-        sweep.fig4_7_basis_sweep(selected(pd.concat([table, table.assign(estimate="sample")])))
+    with pytest.raises(ValueError, match=r"estimates \['predictive'\]"):
+        sweep.fig4_7_basis_sweep(selected(pd.concat([table, table.assign(estimate="predictive")])))
     mixed = selected(pd.concat([table, table.assign(latent=8)]))
     with pytest.raises(ValueError, match=r"\['latent'\]"):
         sweep.fig4_7_basis_sweep(mixed)
@@ -125,8 +149,9 @@ def test_basis_sweep_is_legible_for_the_default_grid():
     table = prediction_table("basis_sweep", spaces=SPACES, seeds=(0,), bases=bases, samples=1,
                              actions=("A001",), observed=(4,))  # fmt: skip
     table = spoil(table, table.index[(table["n_basis"] == 50) & (table["width"] == 0.1)], "nan")
+    table = pd.concat([table, table.assign(estimate="sample")])
     fig = sweep.fig4_7_basis_sweep(selected(table.assign(value=table["value"] * 1234.5)))
-    assert len(panels(fig)) == 14
+    assert len(panels(fig)) == 28  # and both estimates of each
     legible(fig)
 
 
@@ -134,3 +159,7 @@ def test_cell_numbers_are_short():
     assert [sweep._cell_number(v) for v in (0.0123, 0.00123, 1.23e-5, 123.0, 2.5e12)] == [
         "0.012", "0.0012", "1.2e-5", "1.2e2", "2.5e12"
     ]  # fmt: skip
+
+
+def test_cell_failure_rates_are_short():
+    assert [sweep._rate_text(r) for r in (0.001, 0.25, 1.0)] == ["<1%", "25%", "100%"]

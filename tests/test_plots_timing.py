@@ -44,20 +44,28 @@ def test_timing_bars_references_and_log_scale(tmp_path):
         assert levels == {5.0, 0.1}
         assert any(t.get_text().endswith(" ms") for t in ax.texts)
         assert all(t.get_fontsize() >= 7 for t in ax.texts)
-    # colour by method, hatching by mode: ProMP bars share a colour, batched ones are hatched
-    # (containers: ProMP single and batched, then the reference's)
+    # colour by method and path, hatching by mode (containers: the ProMP's full path single
+    # and batched, the reference's, then the ProMP's cached map)
     colours = [{to_rgba(b.get_facecolor()) for b in c} for c in axes[0].containers]
-    assert colours[0] == colours[1] != colours[2] == colours[3] and len(colours[0]) == 1
+    assert all(len(c) == 1 for c in colours)
+    assert colours[0] == colours[1] != colours[2] == colours[3]
+    assert colours[4] == colours[5] not in (colours[0], colours[2])
     hatched = [{bool(b.get_hatch()) for b in c} for c in axes[0].containers]
-    assert hatched == [{False}, {True}, {False}, {True}]
+    assert hatched == [{False}, {True}] * 3
     legend = [t.get_text() for t in fig.legends[0].get_texts()]
-    assert legend == ["ProMP", "movement_primitives (reference)", "single prediction",
+    assert legend == [tm.PROMP_PATH_LABELS["full"], "movement_primitives (reference)",
+                      tm.PROMP_PATH_LABELS["cached"], "single prediction",
                       "batched prediction", *REFERENCES]  # fmt: skip
+    # the cached bars are the ProMP's: a fifth of its full path's time
+    full, cached = (sorted(b.get_height() for c in axes[0].containers[i:i + 2] for b in c)
+                    for i in (0, 4))  # fmt: skip
+    np.testing.assert_allclose(cached, np.array(full) / 5)
     saves(fig, tmp_path, "fig4_8")
 
 
 def test_timing_without_references_and_one_mode():
     timing = prediction_timing()
+    timing = prediction_timing(cached=False)
     single = timing[(timing["mode"] == "single") & (timing["observed"] == 4)]
     (ax,) = panels(tm.fig4_8_timing(single))
     assert len(_bars(ax)) == 4  # three ProMP bars and the reference
@@ -68,6 +76,8 @@ def test_timing_rejects_bad_tables():
     timing = prediction_timing()
     with pytest.raises(ValueError, match="several rows for"):
         tm.fig4_8_timing(pd.concat([timing, timing.iloc[:1]]))
+    with pytest.raises(ValueError, match="lacks column.*'path'"):
+        tm.fig4_8_timing(timing.drop(columns="path"))
     with pytest.raises(ValueError, match="lacks column.*'threads'"):
         tm.fig4_8_timing(timing.drop(columns="threads"))
     with pytest.raises(ValueError, match="no prediction_timing rows with a finite time"):
@@ -86,7 +96,7 @@ def test_timing_is_legible_for_every_space_and_method():
 
 
 def test_timing_wraps_spaces_that_do_not_fit_into_one_panel(monkeypatch):
-    monkeypatch.setattr(tm, "PANEL_WIDTH", 8.0)
+    monkeypatch.setattr(tm, "PANEL_WIDTH", 9.0)
     fig = tm.fig4_8_timing(_every_timing(), REFERENCES)
     axes = panels(fig)
     ticks = [[t.get_text() for t in ax.get_xticklabels()] for ax in axes]

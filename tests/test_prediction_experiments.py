@@ -9,13 +9,23 @@ import pandas as pd
 from aepromp.prediction.calibration import CALIBRATION_METRICS
 from aepromp.prediction.cases import encode_cases
 from aepromp.prediction.experiments import (
+    Sampling,
     evaluate_predictor,
+    evaluate_promp,
     sweep_promp,
     sweep_settings,
 )
 from aepromp.prediction.predictors import zero_velocity
 from aepromp.spaces import JointSpace
-from prediction_cases import ROW_COLUMNS, SETTINGS, D, T, run_protocol, split_table
+from prediction_cases import (
+    ROW_COLUMNS,
+    SETTINGS,
+    D,
+    T,
+    run_protocol,
+    smooth_trajectory,
+    split_table,
+)
 
 
 def test_the_table_has_a_row_per_test_trajectory_fraction_estimate_and_metric() -> None:
@@ -61,17 +71,46 @@ def test_a_setting_that_cannot_be_fitted_is_recorded_as_failed_and_the_sweep_goe
     trajectories[0, 5, 0] = np.nan  # a demonstration with NaN: the ProMP cannot be fitted
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08])
     grid = sweep_settings(SETTINGS, {"basis": ["gaussian"], "n_basis": [5], "width": [0.01]})
-    rows = sweep_promp(JointSpace(), cases, grid, divergence_m=5.0)
+    rows = sweep_promp(JointSpace(), cases, grid, Sampling(0, 0, 5.0))
     assert rows["status"].str.startswith("failed: demos contain NaN").all()
     assert rows["value"].isna().all() and len(rows) == 2  # two test trajectories, one metric
+    rows = sweep_promp(JointSpace(), cases, grid, Sampling(2, 0, 5.0))
+    assert rows["status"].str.startswith("failed").all()
+    assert rows.groupby("estimate").size().to_dict() == {"mean": 2, "sample": 2}
     trajectories[0, 5, 0] = 0.0
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08])
     grid = sweep_settings(SETTINGS, {"basis": ["gaussian", "vonmises"], "n_basis": [3, 5],
                                      "width": [0.01]})  # fmt: skip
-    rows = sweep_promp(JointSpace(), cases, grid, divergence_m=5.0)
+    rows = sweep_promp(JointSpace(), cases, grid, Sampling(0, 0, 5.0))
     assert rows.groupby(["promp_basis", "n_basis"]).size().to_dict() == {
         ("gaussian", 3): 2, ("gaussian", 5): 2, ("vonmises", 3): 2, ("vonmises", 5): 2,
     }  # fmt: skip
+    assert set(rows["estimate"]) == {"mean"}
+
+
+def test_the_sweep_samples_like_the_protocol() -> None:
+    """The sweep's rows of a setting are the protocol's at that setting and seed."""
+    ids, split = split_table({"A007": (5, 3), "A058": (4, 2)})
+    rng = np.random.default_rng(2)
+    trajectories = smooth_trajectory(rng) + 0.01 * rng.standard_normal((len(ids), T, D))
+    cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08, 0.6])
+    protocol = evaluate_promp(JointSpace(), cases, SETTINGS, n_samples=4, seed=0,
+                              divergence_m=5.0)  # fmt: skip
+    grid = sweep_settings(SETTINGS, {"basis": [SETTINGS.basis], "n_basis": [SETTINGS.n_basis],
+                                     "width": [SETTINGS.width]})  # fmt: skip
+    swept = sweep_promp(JointSpace(), cases, grid, Sampling(4, 0, 5.0))
+    assert swept.groupby("estimate").size().to_dict() == {"mean": 10, "sample": 10}
+    assert set(swept["metric"]) == {"mse"} and swept["frame"].isna().all()
+    expected = protocol[
+        (protocol["metric"] == "mse") & protocol["estimate"].isin(["mean", "sample"])
+    ]
+    key = ["estimate", "sample_id", "observed"]
+    pd.testing.assert_frame_equal(
+        swept.sort_values(key).reset_index(drop=True),
+        expected.sort_values(key).reset_index(drop=True),
+    )
+    mse = swept.pivot_table(index=["sample_id", "observed"], columns="estimate", values="value")
+    assert (mse["sample"] >= mse["mean"]).mean() > 0.8
 
 
 def test_a_deterministic_baseline_says_it_has_no_predictive_distribution() -> None:

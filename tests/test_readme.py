@@ -1,5 +1,6 @@
 """The README's list of tables is the tables the pipeline declares (aepromp.tables, at their
-aepromp.layout paths), each row naming every column of its schema."""
+aepromp.layout paths), each row naming every column of its schema; its list of claims is the
+claims registry's (aepromp.claims), in its order."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import re
 from pathlib import Path
 
 from aepromp import layout
+from aepromp.claims import CLAIMS
 from aepromp.tables import COORD_COLUMNS, SCHEMAS, STATE_COLUMNS
 
 README = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
@@ -42,3 +44,16 @@ def test_every_row_names_every_column_of_its_table() -> None:
         for path, name in declared().items()
     }  # fmt: skip
     assert not {path: columns for path, columns in missing.items() if columns}
+
+
+def claim_rows() -> list[tuple[str, str, str]]:
+    """(id, section, statement) of the rows of the README's list of claims, in order."""
+    section = README.split("## Claims of the thesis", 1)[1].split("\n## ", 1)[0]
+    return [(m.group(1), m.group(2), m.group(3)) for line in section.splitlines()
+            if (m := re.match(r"\| `(\w+)` \| ([\d.]+) \| (.+?) \| .* \|$", line))]  # fmt: skip
+
+
+def test_the_readme_lists_the_claims_of_the_registry_in_its_order() -> None:
+    listed = claim_rows()
+    assert [row[0] for row in listed] == list(CLAIMS)
+    assert listed == [(c.id, c.section, c.claim) for c in CLAIMS.values()]

@@ -1,45 +1,101 @@
-"""The cross-subject split and the ProMP demonstrations per action (:mod:`aepromp.split`)."""
+"""The cross-subject split, the validation performers and the ProMP demonstrations per action
+(:mod:`aepromp.split`)."""
 
 from __future__ import annotations
 
 import logging
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from aepromp.split import split_aligned_samples, split_samples
+from aepromp.split import RECORDING, baseline_tensors, split_aligned_samples, split_samples
+from aepromp.tables import COORD_COLUMNS
 
 
-def samples_grid(performers: range, actions: list[str]) -> pd.DataFrame:
+def samples_grid(performers: range, actions: list[str], replications: int = 1) -> pd.DataFrame:
+    """Every performer x action x replication recorded by three cameras (three samples)."""
     rows = [
-        {"sample_id": f"S001C00{c}P{p:03d}R001{a}", "action": a, "performer": p}
-        for p in performers for a in actions for c in (1, 2, 3)
+        {"sample_id": f"S001C00{c}P{p:03d}R{r:03d}{a}", "setup": 1, "camera": c, "performer": p,
+         "replication": r, "action": a}
+        for p in performers for a in actions for r in range(1, replications + 1)
+        for c in (1, 2, 3)
     ]  # fmt: skip
     return pd.DataFrame(rows)
 
 
 def test_split_is_cross_subject_and_deterministic() -> None:
     samples = samples_grid(range(1, 11), ["A001", "A007"])
-    split = split_samples(samples, [1, 2, 4, 5], n_promp_demos=5, seed=3)
+    split = split_samples(samples, [1, 2, 4, 5, 6], [6], n_promp_demos=5, seed=3)
     assert len(split) == len(samples)
     train = split[split["split"] == "train"]
-    assert set(train["performer"]) == {1, 2, 4, 5}
-    assert set(split.loc[split["split"] == "test", "performer"]) == {3, 6, 7, 8, 9, 10}
+    assert set(train["performer"]) == {1, 2, 4, 5, 6}
+    assert set(split.loc[split["split"] == "test", "performer"]) == {3, 7, 8, 9, 10}
     demos = split[split["promp_demo"]]
     assert demos.groupby("action").size().to_dict() == {"A001": 5, "A007": 5}
     assert (demos["split"] == "train").all()
-    again = split_samples(samples.sample(frac=1, random_state=1), [1, 2, 4, 5], 5, 3)
+    again = split_samples(samples.sample(frac=1, random_state=1), [1, 2, 4, 5, 6], [6], 5, 3)
     pd.testing.assert_frame_equal(split, again)
-    other = split_samples(samples, [1, 2, 4, 5], 5, 4)
+    other = split_samples(samples, [1, 2, 4, 5, 6], [6], 5, 4)
     assert set(other.loc[other["promp_demo"], "sample_id"]) != set(demos["sample_id"])
 
 
-def test_split_says_when_demos_are_too_few() -> None:
+def test_demonstrations_are_one_view_of_distinct_recordings() -> None:
+    # 4 training performers x 2 replications = 8 recordings of 3 views each per action: all 8
+    # recordings are demonstrations, one view each, and the seed chooses which view.
+    samples = samples_grid(range(1, 7), ["A001", "A038"], replications=2)
+    views = []
+    for seed in range(4):
+        split = split_samples(samples, [1, 2, 3, 4], [4], n_promp_demos=8, seed=seed)
+        demos = samples.merge(split.loc[split["promp_demo"], ["sample_id"]], on="sample_id")
+        assert len(demos) == 16
+        assert not demos.duplicated(RECORDING).any()
+        views.append(tuple(demos["camera"]))
+    assert len(set(views)) > 1
+    # a near-complete draw (7 of 8) repeated over seeds never takes two views of one take
+    for seed in range(20):
+        split = split_samples(samples, [1, 2, 3, 4], [4], n_promp_demos=7, seed=seed)
+        demos = samples.merge(split.loc[split["promp_demo"], ["sample_id"]], on="sample_id")
+        assert demos.groupby("action").size().tolist() == [7, 7]
+        assert not demos.duplicated(RECORDING).any()
+
+
+def test_validation_marks_the_validation_performers_and_keeps_them_in_training() -> None:
+    samples = samples_grid(range(1, 6), ["A001"])
+    split = split_samples(samples, [1, 2, 3], [2, 3], n_promp_demos=2, seed=0)
+    assert split["validation"].dtype == bool
+    assert set(split.loc[split["validation"], "performer"]) == {2, 3}
+    assert (split.loc[split["validation"], "split"] == "train").all()
+    assert not split.loc[split["split"] == "test", "validation"].any()
+
+
+def test_split_says_when_demos_are_too_few_or_the_performers_do_not_fit() -> None:
     samples = samples_grid(range(1, 4), ["A001"])
-    with pytest.raises(ValueError, match=r"'split.n_promp_demos': 25 .* has only 6 samples"):
-        split_samples(samples, [1, 2], 25, 0)
+    # two training performers: 6 samples but only 2 recordings
+    with pytest.raises(ValueError, match=r"'split.n_promp_demos': 3 .* only 2 recordings"):
+        split_samples(samples, [1, 2], [2], 3, 0)
     with pytest.raises(ValueError, match=r"'split.train_performers': no training samples"):
-        split_samples(samples_grid(range(5, 7), ["A001"]), [1, 2], 2, 0)
+        split_samples(samples_grid(range(5, 7), ["A001"]), [1, 2], [2], 2, 0)
+    with pytest.raises(ValueError, match=r"'split.validation_performers': .*\[3\] are not"):
+        split_samples(samples, [1, 2], [2, 3], 2, 0)
+    with pytest.raises(ValueError, match=r"'split.validation_performers': holds every"):
+        split_samples(samples, [1, 2], [1, 2], 2, 0)
+
+
+def test_baseline_tensors_are_the_training_split_without_and_with_the_validation_part() -> None:
+    samples = samples_grid(range(1, 5), ["A001"])
+    split = split_samples(samples, [1, 2, 3], [3], n_promp_demos=2, seed=0)
+    # every sample's trajectory: 2 frames, all coordinates its performer's number
+    trajectories = pd.DataFrame(
+        [{"sample_id": s, "frame": f, **dict.fromkeys(COORD_COLUMNS, float(p))}
+         for s, p in zip(samples["sample_id"], samples["performer"], strict=True)
+         for f in (0, 1)]
+    )  # fmt: skip
+    fit, validation = baseline_tensors(trajectories, split)
+    assert fit.shape == (6, 2, 75) and validation.shape == (3, 2, 75)
+    assert set(np.unique(fit)) == {1.0, 2.0} and set(np.unique(validation)) == {3.0}
+    with pytest.raises(ValueError, match="'split.validation_performers': no trajectories"):
+        baseline_tensors(trajectories[trajectories["sample_id"].str.contains("P00[12]")], split)
 
 
 def test_split_aligned_samples_leaves_out_the_unaligned_ones_and_says_so(caplog) -> None:
@@ -55,11 +111,11 @@ def test_split_aligned_samples_leaves_out_the_unaligned_ones_and_says_so(caplog)
         "detail": [unaligned.get(s, "") for s in samples["sample_id"]],
     })  # fmt: skip
     with caplog.at_level(logging.WARNING, logger="aepromp.split"):
-        split = split_aligned_samples(report, trims, [1, 2], n_promp_demos=2, seed=0)
+        split = split_aligned_samples(report, trims, [1, 2], [2], n_promp_demos=2, seed=0)
     left_out = {report["sample_id"][0], *unaligned}
     assert set(split["sample_id"]) == set(samples["sample_id"]) - left_out
     pd.testing.assert_frame_equal(
-        split, split_samples(report[~report["sample_id"].isin(left_out)], [1, 2], 2, 0)
+        split, split_samples(report[~report["sample_id"].isin(left_out)], [1, 2], [2], 2, 0)
     )
     warnings = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
     assert len(warnings) == len(unaligned)

@@ -21,6 +21,7 @@ from aepromp.models.autoencoders import (
 from aepromp.models.baselines import BaselineConfig
 from aepromp.models.classifier import ClassifierConfig, predicted_labels
 from aepromp.skeleton import JOINT_NAMES
+from aepromp.spaces import decode_generator
 from aepromp.train import (
     HISTORY_COLUMNS,
     TrainConfig,
@@ -68,9 +69,11 @@ def test_training_lowers_the_loss(model: str, data) -> None:
     assert not result.model.training
 
 
-def test_same_seed_same_result_different_seed_different(data) -> None:
+@pytest.mark.parametrize("model", ["lstm_vae", "rnn"])  # both from the random state
+def test_same_seed_same_result_different_seed_different(model: str, data) -> None:
     train, test = data
-    model_cfg = AEConfig("lstm_vae", **SMALL)
+    model_cfg = AEConfig(model, **SMALL)
+    assert model_cfg.init_state == "random"
     runs = [
         train_autoencoder(
             model_cfg, TrainConfig(epochs=2, batch_size=4, seq_len=8, seed=s), train, test
@@ -125,7 +128,7 @@ def test_evaluate_metric_definitions(data, monkeypatch) -> None:
     noise = np.random.default_rng(7).normal(scale=0.01, size=test.shape)
     noise *= np.linspace(2.0, 1.0, T)[None, :, None]
     recon = (test + noise).astype(np.float32)
-    monkeypatch.setattr(model, "reconstruct", lambda x: torch.as_tensor(recon))
+    monkeypatch.setattr(model, "reconstruct", lambda x, generator: torch.as_tensor(recon))
     table = evaluate(model, test, n_first=3)
     err = (recon.astype(np.float64) - test) ** 2
 
@@ -153,18 +156,39 @@ def test_evaluate_metric_definitions(data, monkeypatch) -> None:
     assert frames["frame"].tolist() == list(range(T))
     assert frames["joint"].isna().all()
     np.testing.assert_allclose(frames["value"], err.mean(axis=(0, 2)), rtol=1e-12)
+    assert scalar("decode_spread") == 0.0  # a linear decoder draws nothing
 
 
-def test_evaluate_uses_deterministic_reconstruction(data) -> None:
+@pytest.mark.parametrize("seed", [0, 3])
+def test_evaluate_uses_deterministic_reconstruction(data, seed: int) -> None:
     _, test = data
     torch.manual_seed(0)
     model = build_autoencoder(AEConfig("lstm_vae", **SMALL))
-    with torch.no_grad():
-        recon = model.decode(model.encode(test)).numpy()
-    table = evaluate(model, test)
+    with torch.no_grad():  # the random state of the space's decoding of the run's seed
+        recon = model.decode(model.encode(test), decode_generator(seed, "lstm_vae")).numpy()
+    table = evaluate(model, test, seed=seed)
     mse = table.loc[table["metric"] == "mse", "value"].item()
     np.testing.assert_allclose(mse, ((recon.astype(np.float64) - test) ** 2).mean(), rtol=1e-6)
-    pd.testing.assert_frame_equal(table, evaluate(model, test))
+    pd.testing.assert_frame_equal(table, evaluate(model, test, seed=seed))
+    assert not table["value"].equals(evaluate(model, test, seed=seed + 1)["value"])
+
+
+@pytest.mark.parametrize(
+    ("model", "init_state"),
+    [("rnn", "random"), ("lstm", "random"), ("lstm_vae", "random"), ("rnn", "zeros"),
+     ("lstm", "learned"), ("linear", "zeros"), ("lstm_ae_linear", "zeros")],
+)  # fmt: skip
+def test_decode_spread_is_zero_without_a_random_state(data, model: str, init_state: str) -> None:
+    _, test = data
+    torch.manual_seed(0)
+    ae = build_autoencoder(AEConfig(model, init_state=init_state, **SMALL))
+    table = evaluate(ae, test).set_index("metric")
+    spread = table.loc["decode_spread"]
+    assert pd.isna(spread["frame"]) and pd.isna(spread["joint"])
+    if init_state == "random":  # thesis 4.4.7: two decodings differ (here by about 0.1 m)
+        assert spread["value"] > 1e-3
+    else:
+        assert spread["value"] == 0.0
 
 
 def test_result_metrics_and_logging(data, caplog) -> None:
@@ -232,25 +256,53 @@ def test_invalid_inputs_raise(which: str, field: str, data) -> None:
 # ---------------------------------------------------------------- the learned baselines
 
 
-def test_baseline_training_is_deterministic_for_a_seed_and_learns() -> None:
+def circles(n: int, seed: int) -> np.ndarray:
+    """``n`` latent trajectories (20 frames, 2-d) on the unit circle from random phases."""
     t = np.linspace(0, 2 * np.pi, 20)
-    phases = np.random.default_rng(7).uniform(0, 2 * np.pi, size=(24, 1))
-    latent = np.stack([np.sin(t + phases), np.cos(t + phases)], axis=-1).astype(np.float32)
+    phases = np.random.default_rng(seed).uniform(0, 2 * np.pi, size=(n, 1))
+    return np.stack([np.sin(t + phases), np.cos(t + phases)], axis=-1).astype(np.float32)
+
+
+def test_baseline_training_is_deterministic_for_a_seed_and_learns() -> None:
+    latent, validation = circles(24, 7), circles(8, 8)
     config = BaselineConfig("lstm3lr", latent=2, hidden=16, layers=3)
     settings = TrainConfig(epochs=30, lr=0.01, batch_size=8, seq_len=20, seed=3)
-    first, again = (train_baseline(config, settings, latent, progress=False) for _ in range(2))
+    first, again = (
+        train_baseline(config, settings, latent, validation, 5, progress=False) for _ in range(2)
+    )
     for a, b in zip(first.model.state_dict().values(), again.model.state_dict().values(),
                     strict=True):  # fmt: skip
         assert torch.equal(a, b)
     pd.testing.assert_frame_equal(first.history.drop(columns="seconds"),
                                   again.history.drop(columns="seconds"))  # fmt: skip
-    history = first.history["train_mse"]
-    assert history.iloc[-1] < 0.2 * history.iloc[0]
+    history = first.history
+    assert history["val_mse"].min() < 0.2 * history["val_mse"].iloc[0]
     other = train_baseline(
-        config, TrainConfig(epochs=1, seed=4, seq_len=20), latent, progress=False
+        config, TrainConfig(epochs=1, seed=4, seq_len=20), latent, validation, 1, progress=False
     )
     assert not torch.equal(next(iter(other.model.state_dict().values())),
                            next(iter(first.model.state_dict().values())))  # fmt: skip
+
+
+def test_baseline_training_stops_early_and_keeps_the_best_epoch() -> None:
+    # a GRU trained at a high learning rate: the validation error stops improving long before
+    # 200 epochs; the kept weights score the best epoch's validation MSE
+    latent, validation = circles(16, 1), circles(8, 2)
+    config = BaselineConfig("gru", latent=2, hidden=8, layers=1)
+    settings = TrainConfig(epochs=200, lr=0.05, batch_size=8, seq_len=20, seed=0)
+    result = train_baseline(config, settings, latent, validation, 3, progress=False)
+    history = result.history
+    best = int(history["best_epoch"].iloc[0])
+    assert (history["best_epoch"] == best).all() and 1 <= best
+    assert len(history) == best + 3 < 200
+    assert history["val_mse"].idxmin() == best - 1
+    assert history["val_mse"].iloc[best:].min() >= history["val_mse"].iloc[best - 1]
+    kept = result.model.next_frame_mse(torch.as_tensor(validation))
+    assert kept == pytest.approx(history["val_mse"].iloc[best - 1], rel=1e-6)
+    assert result.metrics.set_index("metric").loc["val_mse", "value"] == pytest.approx(kept)
+    capped = train_baseline(config, TrainConfig(epochs=2, lr=0.05, batch_size=8, seq_len=20),
+                            latent, validation, 3, progress=False)  # fmt: skip
+    assert len(capped.history) == 2
 
 
 # ---------------------------------------------------------------- the action classifier

@@ -16,6 +16,7 @@ from typing import Any
 
 import pandas as pd
 
+from .models.registry import INIT_STATES, RECURRENT_DECODERS, STATELESS
 from .names import model_label, number_text
 from .tables import AE_RUNS, RUN_COLUMNS
 
@@ -34,7 +35,8 @@ def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
     rows: list[dict[str, Any]] = []
 
     def add(experiment: str, **changes: Any) -> None:
-        rows.append({"experiment": experiment, **main, "seed": seed, **changes})
+        rows.append(with_decoder_state({"experiment": experiment, **main, "seed": seed,
+                                        **changes}))  # fmt: skip
 
     for model, run_seed in itertools.product(cfg["models"], cfg["seeds"]):
         add("main", model=model, seed=run_seed)
@@ -45,16 +47,23 @@ def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
     for model, batch, seq in itertools.product(grid["models"], grid["batch_size"], grid["seq_len"]):
         add("batch_seq", model=model, batch_size=batch, seq_len=seq)
     grid = cfg["kl"]
-    for model, factor in itertools.product(grid["models"], grid["kl_factor"]):
-        add("kl", model=model, kl_factor=float(factor))
+    for model, factor, run_seed in itertools.product(
+        grid["models"], grid["kl_factor"], cfg["seeds"]
+    ):
+        add("kl", model=model, kl_factor=float(factor), seed=run_seed)
     for model in cfg["latent2d"]["models"]:
         add("latent2d", model=model, latent=2)
     grid = cfg["init_state"]
-    for model, init, run_seed in itertools.product(
-        grid["models"], ("zeros", "learned"), cfg["seeds"]
-    ):
+    for model, init, run_seed in itertools.product(grid["models"], INIT_STATES, cfg["seeds"]):
         add("init_state", model=model, init_state=init, seed=run_seed)
     return AE_RUNS.conform(pd.DataFrame(rows, columns=list(AE_RUNS.columns)))
+
+
+def with_decoder_state(run: Mapping[str, Any]) -> dict[str, Any]:
+    """``run`` with an initial decoder state its model can have: a linear decoder has none
+    (:data:`aepromp.models.registry.STATELESS`), a recurrent one keeps ``run``'s."""
+    stateless = {} if run["model"] in RECURRENT_DECODERS else {"init_state": STATELESS}
+    return {**run, **stateless}
 
 
 def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
@@ -108,7 +117,8 @@ def picture_runs(
     """``(label, run)`` of every strip of a prediction picture (thesis figures 4.14-4.17)
     with ``variants``: ``"joint"`` (run None: the joint space), a model id (the main setting
     at ``prediction.pictures.seed``) or ``"<model>@kl"`` (that model at each of
-    ``prediction.pictures.kl_factors``; the KL runs are the grid seed's)."""
+    ``prediction.pictures.kl_factors``; the KL runs are the grid seed's); a linear decoder's
+    run has no initial state (:func:`with_decoder_state`)."""
     ae, pictures = config["autoencoders"], config["prediction"]["pictures"]
     strips: list[tuple[str, dict[str, Any] | None]] = []
     for variant in variants:
@@ -118,12 +128,13 @@ def picture_runs(
         elif kl:
             strips += [
                 (f"{model_label(model)}, KL {number_text(float(f))}",
-                 {**ae["main"], "model": model, "kl_factor": float(f), "seed": ae["grid_seed"]})
+                 with_decoder_state({**ae["main"], "model": model, "kl_factor": float(f),
+                                     "seed": ae["grid_seed"]}))
                 for f in pictures["kl_factors"]
             ]  # fmt: skip
         else:
-            strips.append((model_label(model), {**ae["main"], "model": model,
-                                                "seed": pictures["seed"]}))  # fmt: skip
+            strips.append((model_label(model), with_decoder_state(
+                {**ae["main"], "model": model, "seed": pictures["seed"]})))  # fmt: skip
     return strips
 
 

@@ -33,7 +33,7 @@ DATA_TABLES = ("samples", "frames", "filter_report", "dropped_bodies", "kept", "
                "trims", "split")  # fmt: skip
 RESULT_TABLES = ("filter_summary", "data_realism", "ae_grid", "ae_runs", "ae_latent2d",
                  "prediction", "prediction_timing", "prediction_pictures", "generation",
-                 "generation_timing", "generation_examples")  # fmt: skip
+                 "generation_timing", "generation_examples", "claims")  # fmt: skip
 
 
 def _table(folder: str, name: str, names: tuple[str, ...]) -> str:

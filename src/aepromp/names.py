@@ -47,6 +47,7 @@ METRIC_NAMES: dict[str, str] = {
     "multimodality": "multimodality",
     "bone_length_deviation": "bone length deviation",
     "jerk": "jerk",
+    "mean_speed": "mean joint speed",
     "seated_share": "share of seated poses",
 }
 METRIC_BETTER: dict[str, str] = {
@@ -56,6 +57,7 @@ METRIC_BETTER: dict[str, str] = {
     "multimodality": "closer to real is better",
     "bone_length_deviation": "lower is better",
     "jerk": "closer to real is better",
+    "mean_speed": "closer to real is better",
     "seated_share": "lower is better",
 }
 

@@ -5,6 +5,11 @@ timing (:mod:`aepromp.timing`) share.
 A :class:`Space` maps ``(N, T, 75)`` joint-space trajectories (metres, NTU joint order) to
 ``(N, T, D)`` and back: the joint space itself (``D = 75``, the thesis' "ProMP without AE")
 or the latent space of a trained autoencoder (``D`` = its latent size, thesis section 4.4).
+
+A latent space owns the random initial states of its recurrent decoder (``init_state``
+"random", thesis sections 4.4.7, 4.4.8): every decode draws them with a generator seeded by
+:func:`stream_seed` of the space's seed, ``"decode"`` and the model
+(:func:`decode_generator`), so every table that decodes is the same for the same config.
 """
 
 from __future__ import annotations
@@ -76,18 +81,49 @@ def encode(model: Any, trajectories: np.ndarray) -> np.ndarray:
         return model.encode(torch.as_tensor(trajectories, dtype=torch.float32)).numpy()
 
 
-def decode(model: Any, latent: np.ndarray) -> np.ndarray:
-    """Joint-space trajectories ``(N, T, 75)`` float32 of latent trajectories ``(N, T, latent)``."""
+def decode(model: Any, latent: np.ndarray, generator: torch.Generator | None) -> np.ndarray:
+    """Joint-space trajectories ``(N, T, 75)`` float32 of latent trajectories ``(N, T, latent)``
+    by an :class:`aepromp.models.Autoencoder`, a random decoder state drawn with
+    ``generator`` (None: torch's global RNG)."""
     with torch.no_grad():
-        return model.decode(torch.as_tensor(latent, dtype=torch.float32)).numpy()
+        return model.decode(torch.as_tensor(latent, dtype=torch.float32), generator).numpy()
+
+
+def decode_generator(seed: int, model: str) -> torch.Generator:
+    """A new generator of the random initial states of the decoder of autoencoder ``model``
+    (:mod:`aepromp.models.autoencoders`), seeded by ``stream_seed(seed, "decode", model)``."""
+    return torch.Generator().manual_seed(stream_seed(seed, "decode", model))
+
+
+def decode_spread(model: Any, trajectories: np.ndarray, seed: int) -> float:
+    """How far apart two decodings of the same latent trajectories are (m): ``trajectories``
+    ``(N, T, 75)`` encoded once and decoded twice by an
+    :class:`aepromp.models.Autoencoder`, with the two successive draws of one
+    :func:`decode_generator` of ``seed``; the RMS over trajectories, frames and joints of
+    the Euclidean distance between a joint's two positions. Thesis section 4.4.7: only the
+    linear decoders give the same sequence every time; exactly 0 for them and for the
+    ``zeros`` and ``learned`` initial states."""
+    latent, generator = encode(model, trajectories), decode_generator(seed, model.config.model)
+    first, second = (decode(model, latent, generator).astype(np.float64) for _ in range(2))
+    distance = np.linalg.norm((first - second).reshape(*first.shape[:2], -1, 3), axis=-1)
+    return float(np.sqrt(np.mean(distance**2)))
 
 
 @dataclass(frozen=True)
 class LatentSpace:
     """The latent space of a trained autoencoder (VAEs: the mean of the configured number
-    of posterior samples, :meth:`aepromp.models.Autoencoder.encode`)."""
+    of posterior samples, :meth:`aepromp.models.Autoencoder.encode`).
+
+    ``decode`` draws a random initial decoder state (the thesis' recurrent decoders) with a
+    new :func:`decode_generator` of ``seed`` on every call: a decoding depends neither on
+    the order nor on the number of the calls before it, and the ``i``-th trajectory of every
+    batch of the same size starts from the same state (so the methods and observed fractions
+    of a space are compared on the same draws). How much another draw would change a
+    decoding is :func:`decode_spread`.
+    """
 
     model: Any  # aepromp.models.Autoencoder
+    seed: int
 
     @property
     def name(self) -> str:
@@ -97,25 +133,30 @@ class LatentSpace:
         return encode(self.model, trajectories).astype(np.float64)
 
     def decode(self, latent: np.ndarray) -> np.ndarray:
-        return decode(self.model, latent).astype(np.float64)
+        generator = decode_generator(self.seed, self.name)
+        return decode(self.model, latent, generator).astype(np.float64)
 
 
-def load_space(model: str | Path | None) -> JointSpace | LatentSpace:
+def load_space(model: str | Path | None, seed: int) -> JointSpace | LatentSpace:
     """The joint space (``model`` None) or the latent space of the autoencoder saved at
-    ``model`` (its ``model.pt``)."""
+    ``model`` (its ``model.pt``) whose decoder draws its random states from ``seed`` (the
+    seed of the autoencoder's run)."""
     if model is None:
         return JointSpace()
     from .models.autoencoders import load_model
 
-    return LatentSpace(load_model(model))
+    return LatentSpace(load_model(model), seed)
 
 
-def load_space_files(files: SpaceFiles) -> tuple[JointSpace | LatentSpace, dict[str, Any]]:
-    """The space of ``files`` and its baselines (method -> trained model)."""
+def load_space_files(
+    files: SpaceFiles, seed: int
+) -> tuple[JointSpace | LatentSpace, dict[str, Any]]:
+    """The space of ``files`` (decoding with ``seed``, :func:`load_space`) and its baselines
+    (method -> trained model)."""
     from .models.baselines import load_baseline
 
     baselines = {method: load_baseline(path) for method, path in files.baselines.items()}
-    return load_space(files.model), baselines
+    return load_space(files.model, seed), baselines
 
 
 def stream_seed(seed: int, *keys: int | str) -> int:

@@ -1,7 +1,12 @@
-"""Cross-subject train/test split and the ProMP demonstrations per action.
+"""Cross-subject train/test split, the baselines' validation performers and the ProMP
+demonstrations per action.
 
 The NTU RGB-D cross-subject protocol (Shahroudy et al. 2016) trains on a fixed list
-of performers and tests on the rest; the thesis (section 4.4) gives every ProMP 25
+of performers and tests on the rest. A few training performers (``validation``) are held
+out for the early stopping of the learned baselines (not in the thesis: section 4.4.4 gives
+no training budget; the design's "equal effort" trains them to convergence on a validation
+set of training performers, never the test split); the autoencoders and the ProMP
+demonstrations use the whole training split. The thesis (section 4.4) gives every ProMP 25
 demonstrations of its action, drawn here from the training split with a fixed seed.
 """
 
@@ -18,17 +23,22 @@ from .tables import SPLIT
 
 log = logging.getLogger(__name__)
 
+#: The columns that name a recording (one performance, seen by every camera of its setup).
+RECORDING = ["setup", "performer", "replication", "action"]
+
 
 def split_aligned_samples(
     report: pd.DataFrame,
     trims: pd.DataFrame,
     train_performers: Iterable[int],
+    validation_performers: Iterable[int],
     n_promp_demos: int,
     seed: int,
 ) -> pd.DataFrame:
     """The split (:func:`split_samples`) of the samples that the filter kept (``report``:
-    ``filter_report.parquet``) and align_trim aligned (``trims``: ``trims.parquet``); every
-    kept sample that could not be aligned is left out with a logged warning that says why."""
+    ``filter_report.parquet``, with its ``setup`` and ``replication`` columns) and
+    align_trim aligned (``trims``: ``trims.parquet``); every kept sample that could not be
+    aligned is left out with a logged warning that says why."""
     unaligned = trims[trims["status"] != "aligned"]
     for sample_id, status, detail in unaligned[["sample_id", "status", "detail"]].itertuples(
         index=False
@@ -36,8 +46,9 @@ def split_aligned_samples(
         log.warning("split: %s left out, align_trim found it %s: %s", sample_id, status, detail)
     usable = set(trims.loc[trims["status"] == "aligned", "sample_id"])
     kept = report[(report["status"] == "kept") & report["sample_id"].isin(usable)]
-    split = split_samples(kept, train_performers, n_promp_demos, seed)
-    log.info("split: %s; %d ProMP demonstrations", split.groupby("split").size().to_dict(),
+    split = split_samples(kept, train_performers, validation_performers, n_promp_demos, seed)
+    log.info("split: %s; %d validation samples; %d ProMP demonstrations",
+             split.groupby("split").size().to_dict(), int(split["validation"].sum()),
              int(split["promp_demo"].sum()))  # fmt: skip
     return split
 
@@ -45,35 +56,68 @@ def split_aligned_samples(
 def split_samples(
     samples: pd.DataFrame,
     train_performers: Iterable[int],
+    validation_performers: Iterable[int],
     n_promp_demos: int,
     seed: int,
 ) -> pd.DataFrame:
-    """Assign ``split`` (train/test) and ``promp_demo`` to every sample.
+    """Assign ``split`` (train/test), ``validation`` and ``promp_demo`` to every sample.
 
-    ``samples`` needs ``sample_id``, ``action`` and ``performer``, one row per sample.
-    Per action, ``n_promp_demos`` training samples are drawn without replacement with
-    ``numpy.random.default_rng([seed, action number])``, independent of the other actions.
+    ``samples`` needs ``sample_id``, ``setup``, ``performer``, ``replication`` and
+    ``action``, one row per sample (a camera view of a recording, :data:`RECORDING`).
+    ``validation`` marks the training samples of ``validation_performers`` (a subset of the
+    training performers; their split stays ``train``). Per action, ``n_promp_demos``
+    training recordings are drawn without replacement with
+    ``numpy.random.default_rng([seed, action number])``, independent of the other actions,
+    and then one camera view of each: the thesis (4.4) says 25 demonstrations; that they
+    are distinct performances is our choice (not in the thesis: after alignment the views
+    of one recording are near copies, so two of them would add one performance twice).
     """
     train = set(int(p) for p in train_performers)
-    out = samples[["sample_id", "action", "performer"]].sort_values("sample_id").copy()
+    held_out = _validation_set(train, validation_performers)
+    out = samples[["sample_id", *RECORDING]].sort_values("sample_id").reset_index(drop=True)
     out["split"] = np.where(out["performer"].isin(train), "train", "test")
+    out["validation"] = out["performer"].isin(held_out)
     out["promp_demo"] = False
     for action, group in out[out["split"] == "train"].groupby("action", sort=True):
-        if len(group) < n_promp_demos:
-            raise ValueError(
-                f"config key 'split.n_promp_demos': {n_promp_demos} demonstrations requested"
-                f" for action {action}, but its training split has only {len(group)} samples"
-            )
-        rng = np.random.default_rng([seed, int(str(action).lstrip("A"))])
-        chosen = rng.choice(group.index.to_numpy(), size=n_promp_demos, replace=False)
-        out.loc[chosen, "promp_demo"] = True
+        out.loc[_demonstrations(group, n_promp_demos, seed, str(action)), "promp_demo"] = True
     missing = sorted(set(out["action"]) - set(out.loc[out["split"] == "train", "action"]))
     if missing:
         raise ValueError(
             f"config key 'split.train_performers': no training samples for action(s)"
             f" {', '.join(missing)}"
         )
-    return SPLIT.conform(out.reset_index(drop=True))
+    return SPLIT.conform(out[list(SPLIT.columns)])
+
+
+def _validation_set(train: set[int], validation_performers: Iterable[int]) -> set[int]:
+    """The validation performers, if they are training performers and leave some out."""
+    held_out = set(int(p) for p in validation_performers)
+    if not held_out <= train:
+        raise ValueError(
+            f"config key 'split.validation_performers': performer(s)"
+            f" {sorted(held_out - train)} are not training performers (split.train_performers)"
+        )
+    if held_out == train:
+        raise ValueError(
+            "config key 'split.validation_performers': holds every training performer, which"
+            " leaves the baselines nothing to train on"
+        )
+    return held_out
+
+
+def _demonstrations(group: pd.DataFrame, n: int, seed: int, action: str) -> np.ndarray:
+    """Index labels of ``n`` training samples of ``action`` (``group``, sorted by sample
+    id): ``n`` distinct recordings, then one view of each, all from one seeded stream."""
+    views = [rows.index.to_numpy() for _, rows in group.groupby(RECORDING, dropna=False)]
+    if len(views) < n:
+        raise ValueError(
+            f"config key 'split.n_promp_demos': {n} demonstrations requested for action"
+            f" {action}, but its training split has only {len(views)} recordings"
+            f" ({len(group)} samples; a demonstration is one view of a distinct recording)"
+        )
+    rng = np.random.default_rng([seed, int(action.lstrip("A"))])
+    chosen = rng.choice(len(views), size=n, replace=False)
+    return np.array([rng.choice(views[i]) for i in sorted(chosen)])
 
 
 def first_demonstrations(split: pd.DataFrame) -> dict[str, str]:
@@ -96,6 +140,20 @@ def split_tensors(trajectories: pd.DataFrame, split: pd.DataFrame) -> tuple[np.n
     ids, tensor = trajectory_tensor(trajectories)
     labels = split.set_index("sample_id")["split"].reindex(ids).to_numpy()
     return tensor[labels == "train"], tensor[labels == "test"]
+
+
+def baseline_tensors(
+    trajectories: pd.DataFrame, split: pd.DataFrame
+) -> tuple[np.ndarray, np.ndarray]:
+    """The (fit, validation) ``(N, T, 75)`` tensors of the learned baselines: the training
+    split without, and only, its ``validation`` samples (sample-id order)."""
+    ids, tensor = trajectory_tensor(trajectories)
+    rows = split.set_index("sample_id").reindex(ids)
+    train = (rows["split"] == "train").to_numpy()
+    held_out = rows["validation"].eq(True).to_numpy()
+    if not (train & held_out).any():
+        raise ValueError("config key 'split.validation_performers': no trajectories of them")
+    return tensor[train & ~held_out], tensor[train & held_out]
 
 
 def motions_by_action(

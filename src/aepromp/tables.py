@@ -98,7 +98,8 @@ TRIMS = Schema("trims", {
     "n_padded": "Int64", "speed_crossed": "boolean", "yaw_deg": "Float64",
 })  # fmt: skip
 SPLIT = Schema("split", {"sample_id": "string", "action": "string", "performer": "Int16",
-                         "split": "string", "promp_demo": "bool"})  # fmt: skip
+                         "split": "string", "validation": "bool",
+                         "promp_demo": "bool"})  # fmt: skip
 FILTER_SUMMARY = Schema("filter_summary", {"action": "string", "action_name": "str",
                                            "status": "str", "count": "int64"})  # fmt: skip
 DATA_REALISM = Schema("data_realism", {
@@ -134,8 +135,9 @@ PREDICTION = Schema("prediction", {
     "value": "float64", "status": "string",
 })  # fmt: skip
 PREDICTION_TIMING = Schema("prediction_timing", {
-    "method": "str", "space": "str", "action": "str", "mode": "str", "observed": "int64",
-    "seconds": "float64", "repeats": "int64", "n_trajectories": "int64", "threads": "int64",
+    "method": "str", "space": "str", "action": "str", "path": "str", "mode": "str",
+    "observed": "int64", "seconds": "float64", "repeats": "int64", "n_trajectories": "int64",
+    "threads": "int64",
 })  # fmt: skip
 PREDICTION_PICTURES = Schema("prediction_pictures", {
     "figure": "str", "label": "str", "order": "int64", "sample_id": "str", "action": "str",
@@ -143,8 +145,8 @@ PREDICTION_PICTURES = Schema("prediction_pictures", {
     **_coordinates(),
 })  # fmt: skip
 BASELINE_HISTORY = Schema("baseline_history", {
-    "epoch": "int64", "train_mse": "float64", "seconds": "float64", "method": "str",
-    **RUN_COLUMNS,
+    "epoch": "int64", "train_mse": "float64", "val_mse": "float64", "seconds": "float64",
+    "best_epoch": "int64", "method": "str", **RUN_COLUMNS,
 })  # fmt: skip
 CLASSIFIER_HISTORY = Schema("classifier_history", {
     "epoch": "int64", "train_loss": "float64", "train_accuracy": "float64", "seconds": "float64",
@@ -159,6 +161,12 @@ GENERATION_TIMING = Schema("generation_timing", {
     "model": "str", "space": "str", "mode": "str", "seconds": "float64", "repeats": "int64",
     "n_trajectories": "int64", "threads": "int64",
 })  # fmt: skip
+#: The thesis' claims checked against the result tables (:mod:`aepromp.claims`).
+CLAIMS = Schema("claims", {
+    "claim_id": "str", "claim": "str", "section": "str", "quantity": "str", "thesis": "str",
+    "measured": "float64", "low": "float64", "high": "float64", "verdict": "str",
+    "figure": "str",
+})  # fmt: skip
 GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
     "frame": "int64", **_coordinates(),
@@ -171,7 +179,7 @@ SCHEMAS: dict[str, Schema] = {
         MANIFEST, SAMPLES, FRAMES, KEPT, FILTER_REPORT, DROPPED_BODIES, TRAJECTORIES, TRIMS,
         SPLIT, FILTER_SUMMARY, DATA_REALISM, AE_METRICS, AE_GRID, AE_HISTORY, AE_RUNS,
         AE_LATENT2D, PREDICTION, PREDICTION_TIMING, PREDICTION_PICTURES, BASELINE_HISTORY,
-        CLASSIFIER_HISTORY, GENERATION, GENERATION_TIMING, GENERATION_EXAMPLES,
+        CLASSIFIER_HISTORY, GENERATION, GENERATION_TIMING, GENERATION_EXAMPLES, CLAIMS,
     )
 }  # fmt: skip
 
@@ -211,11 +219,17 @@ def write_table(df: pd.DataFrame, path: str | Path, schema: Schema, **metadata: 
 
 
 def read_table(
-    path: str | Path, schema: Schema | None = None, columns: Sequence[str] | None = None
+    path: str | Path,
+    schema: Schema | None = None,
+    columns: Sequence[str] | None = None,
+    where: Mapping[str, Sequence[object]] | None = None,
 ) -> pd.DataFrame:
-    """Read a Parquet table written by :func:`write_table` (only ``columns``, if given);
+    """Read a Parquet table written by :func:`write_table` (only ``columns``, if given, and
+    only the rows whose column ``c`` is one of ``where[c]``, for every ``c`` of ``where``);
     with its ``schema``, a table that lacks a declared column is refused, naming the file."""
-    table = pd.read_parquet(path, columns=list(columns) if columns is not None else None)
+    filters = [(column, "in", list(values)) for column, values in (where or {}).items()]
+    table = pd.read_parquet(path, columns=list(columns) if columns is not None else None,
+                            filters=filters or None)  # fmt: skip
     if schema is not None and columns is None:
         try:
             schema.require(table)
@@ -238,8 +252,11 @@ def read_provenance(path: str | Path) -> dict[str, object]:
     return json.loads(raw) if raw else {}
 
 
-#: Columns that may differ between two runs of the same config: file paths and wall times.
-RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds")
+#: Columns that may differ between two runs of the same config: file paths and wall times,
+#: and the claims' numbers and verdicts (``claims`` is computed from the other tables, which
+#: are compared, and from wall times, which are not).
+RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds", "measured", "low", "high",
+                                         "verdict")  # fmt: skip
 
 
 def deterministic_part(table: pd.DataFrame) -> pd.DataFrame:

@@ -1,5 +1,10 @@
 """Prediction and generation timing (thesis figures 4.8 and 4.18), timed with
 :mod:`aepromp.stopwatch`: medians of one-thread calls, one at a time and batched (per item).
+
+Prediction is timed like for like: every method encodes the observed frames, predicts and
+decodes. The ProMP's "full" path conditions on the observed frames and then samples (what
+the thesis timed, section 4.4), the baselines roll out; the ProMP's "cached" path is our
+precomputed affine map of the posterior mean.
 """
 
 from __future__ import annotations
@@ -9,6 +14,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import torch
 
 from . import reference
 from .frames import trajectory_tensor
@@ -19,10 +25,11 @@ from .prediction.predictors import (
     Predictor,
     learned_predictor,
     promp_predictor,
+    promp_sampler,
 )
 from .prediction.protocol import predict
 from .promp import ProMP
-from .spaces import PrompSettings, Space
+from .spaces import PrompSettings, Space, stream_seed
 from .stopwatch import time_calls
 from .tables import GENERATION_TIMING, PREDICTION_TIMING
 
@@ -61,6 +68,29 @@ def reference_predictor(promp: ProMP, n_frames: int, noise: float) -> Predictor 
     return lambda observed: mp.predict(observed[0], n_frames)[None]
 
 
+def timed_predictors(
+    promp: ProMP,
+    learned: Mapping[str, Any],
+    k: int,
+    n_frames: int,
+    noise: float,
+    generator: torch.Generator,
+) -> dict[tuple[str, str], Predictor]:
+    """The predictors of figure 4.8 given ``k`` frames, by (method, path): the ProMP's
+    "full" path (condition on the observed frames, then draw one posterior sample: the
+    thesis' prediction and its timing, section 4.4), its "cached" affine map of the
+    posterior mean (:func:`promp_predictor`, ours), and the "full" rollouts of the velocity
+    baselines and of the ``learned`` ones (method -> trained model)."""
+    predictors = {
+        ("promp", "full"): promp_sampler(promp, n_frames, noise, generator),
+        ("promp", "cached"): promp_predictor(promp, k, n_frames, noise),
+    }
+    predictors.update({(m, "full"): build(n_frames) for m, build in VELOCITY_BASELINES.items()})
+    predictors.update({(m, "full"): learned_predictor(model, n_frames)
+                       for m, model in learned.items()})  # fmt: skip
+    return predictors
+
+
 def prediction_timing_table(
     spaces: Sequence[tuple[Space, Mapping[str, Any]]],
     trajectories: pd.DataFrame,
@@ -70,15 +100,15 @@ def prediction_timing_table(
     threads: int,
 ) -> pd.DataFrame:
     """Thesis figure 4.8: per space and number of observed frames, the seconds to predict
-    one 50-frame trajectory (:func:`time_prediction`), for the test trajectories of the
-    first action, with the ProMP fitted on its demonstrations; the velocity baselines and
-    the learned baselines of each space (``spaces``: (space, method -> trained model)) the
-    same way; and the
-    movement_primitives reference (single predictions, ``timing.reference_repeats`` of them,
-    no warm-up).
+    one 50-frame trajectory (:func:`time_prediction`: encode the observed frames, predict,
+    decode), for the test trajectories of the first action, with the ProMP fitted on its
+    demonstrations: every predictor of :func:`timed_predictors` (``spaces``: (space, method
+    -> trained baseline)), and the movement_primitives reference (path "full", single
+    predictions, ``timing.reference_repeats`` of them, no warm-up). The ProMP's samples
+    come from a generator seeded by ``(prediction.seed, "timing", k)``.
 
-    Columns: ``method``, ``space``, ``action``, ``mode``, ``observed``, ``seconds``,
-    ``repeats``, ``n_trajectories``, ``threads``.
+    Columns: ``method``, ``space``, ``action``, ``path``, ``mode``, ``observed``,
+    ``seconds``, ``repeats``, ``n_trajectories``, ``threads``.
     """
     config = prediction["timing"]
     ids, tensor = trajectory_tensor(trajectories)
@@ -92,32 +122,20 @@ def prediction_timing_table(
         if config["reference_repeats"]:
             reference = reference_predictor(fitted, n_frames, settings.noise)
         for k in observed_frames(prediction["observed"], n_frames):
-            predictors = {"promp": promp_predictor(fitted, k, n_frames, settings.noise)}
-            predictors.update({m: build(n_frames) for m, build in VELOCITY_BASELINES.items()})
-            for method, model in learned.items():
-                predictors[method] = learned_predictor(model, n_frames)
-            for method, predictor in predictors.items():
-                timed = time_prediction(
-                    space,
-                    predictor,
-                    batch.trajectories,
-                    k,
-                    warmup=config["warmup"],
-                    repeats=config["repeats"],
-                )
-                rows += [{"method": method, "space": space.name, **row} for row in timed]
-            if reference is not None:
-                timed = time_prediction(
-                    space,
-                    reference,
-                    batch.trajectories,
-                    k,
-                    warmup=0,
-                    repeats=config["reference_repeats"],
-                    batched=False,
-                )
-                rows += [{"method": "movement_primitives", "space": space.name, **row}
+            generator = torch.Generator().manual_seed(stream_seed(prediction["seed"], "timing", k))
+            predictors = timed_predictors(fitted, learned, k, n_frames, settings.noise, generator)
+            for (method, path), predictor in predictors.items():
+                timed = time_prediction(space, predictor, batch.trajectories, k,
+                                        warmup=config["warmup"],
+                                        repeats=config["repeats"])  # fmt: skip
+                rows += [{"method": method, "space": space.name, "path": path, **row}
                          for row in timed]  # fmt: skip
+            if reference is not None:
+                timed = time_prediction(space, reference, batch.trajectories, k, warmup=0,
+                                        repeats=config["reference_repeats"],
+                                        batched=False)  # fmt: skip
+                rows += [{"method": "movement_primitives", "space": space.name, "path": "full",
+                          **row} for row in timed]  # fmt: skip
     return PREDICTION_TIMING.conform(
         pd.DataFrame(rows).assign(action=batch.action, threads=threads)
     )

@@ -111,7 +111,7 @@ def get_final_outputs():
         layout.data_table("trajectories"),
         layout.data_table("split"),
         *map(layout.result_table, ["filter_summary", "data_realism", "ae_grid"]),
-        *map(layout.result_table, ["prediction", "generation"]),
+        *map(layout.result_table, ["prediction", "generation", "claims"]),
         *generation_gifs(),
         *[layout.figure(name) for name in wanted_figures(config)],
     ]

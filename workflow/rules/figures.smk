@@ -16,6 +16,7 @@ FIGURE_TABLES = {
     "generation": rules.gather_generation.output.quality,
     "generation_timing": rules.time_generation.output[0],
     "generation_examples": rules.gather_generation.output.examples,
+    "claims": rules.check_claims.output[0],
 }
 
 

@@ -163,7 +163,23 @@ properties:
         minItems: 1
         uniqueItems: true
         default: [1, 2, 4, 5, 8, 9, 13, 14, 15, 16, 17, 18, 19, 25, 27, 28, 31, 34, 35, 38]
-      n_promp_demos: {type: integer, minimum: 2, default: 25}
+      validation_performers:
+        description: >-
+          Training performers held out from the learned baselines' training for their early
+          stopping (split column validation; their samples stay in the training split of the
+          autoencoders and may be ProMP demonstrations); a subset of train_performers
+        type: array
+        items: {type: integer, minimum: 1}
+        minItems: 1
+        uniqueItems: true
+        default: [34, 35, 38]
+      n_promp_demos:
+        description: >-
+          ProMP demonstrations per action: one camera view each of distinct training
+          recordings (setup, performer, replication)
+        type: integer
+        minimum: 2
+        default: 25
       seed: {$ref: "#/$defs/seed", default: 2020}
   autoencoders:
     description: Autoencoder training and the experiments of thesis section 4.3 (aepromp.grid)
@@ -200,7 +216,7 @@ properties:
           batch_size: {type: integer, minimum: 1, default: 10}
           seq_len: {type: integer, minimum: 2, default: 50}
           kl_factor: {type: number, minimum: 0, default: 1.0e-6}
-          init_state: {type: string, enum: [zeros, learned], default: zeros}
+          init_state: {type: string, enum: [random, zeros, learned], default: random, description: "initial state of the recurrent decoders (random: a new N(0, I) draw on every decode, thesis 4.3 and 4.4.8); linear decoders have none"}
       latent_hidden:
         type: object
         additionalProperties: false
@@ -272,7 +288,7 @@ properties:
     description: Learned prediction baselines (aepromp.models.baselines; thesis section 4.4.4)
     type: object
     additionalProperties: false
-    required: [models, lstm3lr, gru, epochs, lr, batch_size, threads]
+    required: [models, lstm3lr, gru, max_epochs, patience, lr, batch_size, threads]
     properties:
       models:
         description: Autoencoders (of autoencoders.models) in whose latent spaces the baselines run
@@ -281,7 +297,16 @@ properties:
         uniqueItems: true
       lstm3lr: {$ref: "#/$defs/recurrent"}
       gru: {$ref: "#/$defs/recurrent"}
-      epochs: {type: integer, minimum: 1}
+      max_epochs:
+        description: Most training epochs (early stopping on split.validation_performers)
+        type: integer
+        minimum: 1
+      patience:
+        description: >-
+          Stop when the validation next-frame MSE has not improved for this many epochs; the
+          weights of the best epoch are kept
+        type: integer
+        minimum: 1
       lr: {type: number, exclusiveMinimum: 0}
       batch_size: {type: integer, minimum: 1}
       threads: {type: integer, minimum: 1}
@@ -304,9 +329,10 @@ properties:
       sweep:
         type: object
         additionalProperties: false
-        required: [seed, basis, n_basis, width]
+        required: [seed, n_samples, basis, n_basis, width]
         properties:
           seed: {description: AE seed (one of autoencoders.seeds), $ref: "#/$defs/seed"}
+          n_samples: {description: Posterior samples per test trajectory and setting (0 - the posterior mean only), type: integer, minimum: 0}
           basis:
             type: array
             items: {$ref: "#/$defs/basis"}

@@ -24,7 +24,7 @@ SECTIONS: dict[str, tuple[str, ...]] = {
                    "predict-pictures", "time-prediction"),
     "generation": ("train-classifier", "evaluate-generation", "gather-generation",
                    "time-generation", "generate"),
-    "results": ("plot", "generation-gifs", "compare-runs"),
+    "results": ("plot", "generation-gifs", "claims", "compare-runs"),
 }  # fmt: skip
 
 

@@ -40,6 +40,7 @@ from .options import (
     command,
     json_object,
     require_files,
+    run_seed,
 )
 
 log = logging.getLogger("aepromp")
@@ -92,8 +93,8 @@ def evaluate_generation(args: argparse.Namespace) -> None:
     if args.real:
         quality, examples = real_tables(classifier, trajectories, split, args.generation)
     else:
-        space, learned = load_space_files(args.space)
-        seed = typed_run(args.run)["seed"] if args.run else 0
+        seed = run_seed(typed_run(args.run) if args.run else None)
+        space, learned = load_space_files(args.space, seed)
         quality, examples = space_tables(space, learned, seed, classifier, trajectories, split,
                                          args.promp, args.generation)  # fmt: skip
     meta = {"step": "evaluate_generation", "run": args.run, "generation": args.generation}
@@ -134,7 +135,7 @@ def _timing_arguments(p: argparse.ArgumentParser) -> None:
 def time_generation(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     table = generation_timing_table(
-        [load_space_files(files) for files in args.spaces],
+        [load_space_files(files, args.generation["timing"]["seed"]) for files in args.spaces],
         read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT), args.promp,
         args.generation, args.threads,
     )  # fmt: skip
@@ -149,7 +150,8 @@ def _generate_arguments(p: argparse.ArgumentParser) -> None:
                    help="the autoencoder run directory (results/ae/...), or joint")  # fmt: skip
     p.add_argument("--action", required=True, help="action id, e.g. A007")
     p.add_argument("--n", type=int, default=1, help="number of motions")
-    p.add_argument("--seed", type=int, default=0, help="sampling seed")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the samples and of the decoder's random states")  # fmt: skip
     p.add_argument("--out", required=True,
                    help="output: .gif (side by side) or .parquet (frames table)")  # fmt: skip
     p.add_argument("--configfile", nargs="*", default=[],
@@ -167,7 +169,7 @@ def generate(args: argparse.Namespace) -> None:
     model = None if args.run == "joint" else str(Path(args.run) / layout.MODEL_FILE)
     data = [layout.data_table(name, args.data) for name in ("trajectories", "split")]
     require_files([*([model] if model else []), *data])
-    space = load_space(model)
+    space = load_space(model, args.seed)
     motion = sample_action(
         space, read_table(data[0], TRAJECTORIES), read_table(data[1], SPLIT), config["promp"],
         config["generation"], args.action, args.n, args.seed,

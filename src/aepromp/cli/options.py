@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from .. import arguments
 from ..arguments import SpaceFiles
@@ -106,6 +107,13 @@ def add_spaces(
                         help="JSON: the space (model.pt or null) and its trained baselines"
                         if one else "JSON: the spaces (model.pt or null), their baselines",
                         required=required)  # fmt: skip
+
+
+def run_seed(run: Mapping[str, Any] | None) -> int:
+    """The seed of the autoencoder run ``run`` (its parameters), which also seeds the random
+    initial states of its decoder (:func:`aepromp.spaces.load_space`); 0 without a run (the
+    joint space, which draws nothing)."""
+    return 0 if run is None else int(run["seed"])
 
 
 def require_files(paths: Sequence[str | Path]) -> None:

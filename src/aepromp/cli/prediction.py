@@ -17,7 +17,7 @@ from ..prediction.experiments import baseline_table, prediction_table
 from ..prediction.pictures import pictures_table
 from ..prediction.rows import label_experiments
 from ..spaces import load_space, load_space_files
-from ..split import split_tensors
+from ..split import baseline_tensors
 from ..tables import (
     AE_RUNS,
     BASELINE_HISTORY,
@@ -41,6 +41,7 @@ from .options import (
     command,
     json_object,
     records,
+    run_seed,
 )
 
 log = logging.getLogger("aepromp")
@@ -67,11 +68,11 @@ def _predict_arguments(p: argparse.ArgumentParser) -> None:
          _predict_arguments)  # fmt: skip
 def predict(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
+    run = typed_run(args.run) if args.run else None
     rows = prediction_table(
-        load_space(args.model), read_table(args.trajectories, TRAJECTORIES),
+        load_space(args.model, run_seed(run)), read_table(args.trajectories, TRAJECTORIES),
         read_table(args.split, SPLIT), args.promp, args.prediction, sweep=args.sweep,
-        experiment=args.experiment, run=typed_run(args.run) if args.run else None,
-        epochs=args.epochs,
+        experiment=args.experiment, run=run, epochs=args.epochs,
     )  # fmt: skip
     meta = {"step": "predict", "run": args.run, "promp": args.promp, "prediction": args.prediction}
     write_table(rows, args.out, PREDICTION, **meta)
@@ -95,15 +96,19 @@ def _train_baseline_arguments(p: argparse.ArgumentParser) -> None:
          _train_baseline_arguments)  # fmt: skip
 def train_baseline(args: argparse.Namespace) -> None:
     run = typed_run(args.run)
-    train, _ = split_tensors(read_table(args.trajectories, TRAJECTORIES),
-                             read_table(args.split, SPLIT))  # fmt: skip
-    result = train_latent_baseline(args.method, load_model(args.model), train, args.settings,
-                                   run, args.threads)  # fmt: skip
+    fit, validation = baseline_tensors(read_table(args.trajectories, TRAJECTORIES),
+                                       read_table(args.split, SPLIT))  # fmt: skip
+    log.info("%s: %d training and %d validation trajectories", args.method, len(fit),
+             len(validation))  # fmt: skip
+    result = train_latent_baseline(args.method, load_model(args.model), fit, validation,
+                                   args.settings, run, args.threads)  # fmt: skip
     save_baseline(result.model, args.out)
     meta = {"step": "train_baseline", "method": args.method, "run": args.run}
     write_table(result.history, args.history, BASELINE_HISTORY, **meta)
-    log.info("%s in the space of %s: train MSE %.3g in %.1f s", args.method, run["model"],
-             result.history["train_mse"].iloc[-1], result.seconds)  # fmt: skip
+    history = result.history
+    log.info("%s in the space of %s: validation MSE %.3g at epoch %d (of %d run) in %.1f s",
+             args.method, run["model"], history["val_mse"].min(),
+             history["best_epoch"].iloc[0], len(history), result.seconds)  # fmt: skip
 
 
 def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:
@@ -119,11 +124,11 @@ def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:
          _predict_baselines_arguments)  # fmt: skip
 def predict_baselines(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
-    space, learned = load_space_files(args.space)
+    run = typed_run(args.run) if args.run else None
+    space, learned = load_space_files(args.space, run_seed(run))
     rows = baseline_table(
         space, read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT),
-        args.prediction, learned, run=typed_run(args.run) if args.run else None,
-        epochs=args.epochs,
+        args.prediction, learned, run=run, epochs=args.epochs,
     )  # fmt: skip
     write_table(rows, args.out, PREDICTION, step="predict_baselines", run=args.run)
     log.info("baselines %s: %d rows", sorted(set(rows["method"])), len(rows))
@@ -175,7 +180,7 @@ def _timing_arguments(p: argparse.ArgumentParser) -> None:
 def time_prediction(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     table = prediction_timing_table(
-        [load_space_files(files) for files in args.spaces],
+        [load_space_files(files, args.prediction["timing"]["seed"]) for files in args.spaces],
         read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT), args.promp,
         args.prediction, args.threads,
     )  # fmt: skip

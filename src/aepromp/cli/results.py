@@ -1,4 +1,5 @@
-"""Figures and the comparison of runs: plot, generation-gifs, compare-runs."""
+"""Figures, the thesis' claims and the comparison of runs: plot, generation-gifs, claims,
+compare-runs."""
 
 from __future__ import annotations
 
@@ -7,12 +8,19 @@ import logging
 from pathlib import Path
 
 from .. import layout
+from ..claims import CLAIM_TABLES, claims_table, read_claim_tables
 from ..figures.draw import draw_figure, read_tables
 from ..figures.registry import FIGURES
 from ..figures.select import example_rows
 from ..plots import save_figure
 from ..plots.skeleton import write_generation_gifs
-from ..tables import GENERATION_EXAMPLES, read_table, table_differences
+from ..tables import (
+    CLAIMS,
+    GENERATION_EXAMPLES,
+    read_table,
+    table_differences,
+    write_table,
+)
 from .options import Command, command, json_object, table_argument
 
 log = logging.getLogger("aepromp")
@@ -52,6 +60,22 @@ def generation_gifs(args: argparse.Namespace) -> None:
     rows = example_rows(read_table(args.examples, GENERATION_EXAMPLES), args.seed, args.action)
     paths = write_generation_gifs(rows, args.action, args.out_dir, dpi=args.dpi)
     log.info("%d GIFs of %s in %s", len(paths), args.action, args.out_dir)
+
+
+def _claims_arguments(p: argparse.ArgumentParser) -> None:
+    for name in CLAIM_TABLES:
+        p.add_argument(f"--{name.replace('_', '-')}", required=True, help=f"{name}.parquet")
+    p.add_argument("--out", required=True, help="output: claims.parquet")
+
+
+@command(COMMANDS, "claims", "check the thesis' claims against the result tables",
+         _claims_arguments)  # fmt: skip
+def claims(args: argparse.Namespace) -> None:
+    tables = read_claim_tables({name: getattr(args, name) for name in CLAIM_TABLES})
+    table = claims_table(tables)
+    write_table(table, args.out, CLAIMS, step="claims")
+    for row in table.itertuples():
+        log.info("%s (%s): %s", row.claim_id, row.section, row.verdict)
 
 
 def _compare_arguments(p: argparse.ArgumentParser) -> None:

@@ -3,6 +3,7 @@ A.3, the init-state comparison and the main models over their seeds."""
 
 from __future__ import annotations
 
+from ..models.registry import RECURRENT_DECODERS
 from ..plots import autoencoders as plots
 from . import facts
 from .draw import Drawn, FigureInputs
@@ -39,8 +40,9 @@ def latent2d(inputs: FigureInputs) -> Drawn:
 
 
 def init_state(inputs: FigureInputs) -> Drawn:
-    """The per-frame error of the recurrent decoders by initial state."""
-    models = plots.RECURRENT_DECODERS
+    """The per-frame error of the recurrent decoders by initial state (random, the
+    thesis' and the main setting; zeros; learned)."""
+    models = RECURRENT_DECODERS
     frames = _rows(inputs, "init_state", "mse_frame", models=models)
     first = _rows(inputs, "init_state", "mse_first", models=models)
     mse = _rows(inputs, "init_state", models=models)

@@ -22,6 +22,8 @@ from ..names import (
     number_text,
     ordered,
 )
+from ..plots.estimates import common_count, common_within, percent
+from ..prediction.compare import failure_rates
 from .select import SEEDLESS_GENERATORS
 
 
@@ -109,7 +111,8 @@ def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
               if s in present]  # fmt: skip
     seeds = rows.loc[rows["space"] != "joint"].groupby("space")["seed"].nunique()
     per_trajectory = rows.drop_duplicates(["space", "method", "seed", "sample_id", "observed",
-                                           "n_basis", "width", "promp_basis"])  # fmt: skip
+                                           "n_basis", "width", "promp_basis", "kl_factor",
+                                           "estimate"])  # fmt: skip
     methods = ordered(rows["method"].unique(), ["promp", "lstm3lr", "gru", "zero_velocity",
                                                 "constant_velocity"])  # fmt: skip
     return {
@@ -131,6 +134,55 @@ def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
     }
 
 
+#: How a caption names an estimate of the prediction table.
+ESTIMATE_WORDS = {"sample": "sampled", "mean": "posterior mean"}
+
+
+def group_label(group: Mapping[str, Any]) -> str:
+    """A caption's name of one group of prediction rows (values of ``method``, ``space``,
+    ``kl_factor`` and ``estimate``; a deterministic method's one estimate is not named)."""
+    parts = []
+    if "method" in group:
+        parts.append(method_label(str(group["method"])).replace("\n", " "))
+    if "space" in group:
+        parts.append("joint space" if group["space"] == "joint" else model_label(group["space"]))
+    if "kl_factor" in group:
+        parts.append(f"KL factor {number_text(float(group['kl_factor']))}")
+    if "estimate" in group and group.get("method", "promp") == "promp":
+        parts.append(ESTIMATE_WORDS.get(str(group["estimate"]), str(group["estimate"])))
+    return " ".join(parts)
+
+
+def comparison_facts(
+    rows: pd.DataFrame,
+    compared: Sequence[str],
+    within: Sequence[str] = (),
+) -> dict[str, Any]:
+    """:func:`prediction_facts` of a comparison figure's rows and what it compares on:
+    ``common``, how many trajectories (a test trajectory with a number of observed frames)
+    every group of ``compared`` scored, the trajectories its means are over (``"80 of 96"``;
+    with ``within``, the columns a comparison stays within, e.g. space and seed, counted per
+    value of its first column: ``"LSTM AE 150 of 192, LSTM VAE 192 of 192"``),
+    and ``failure_rates``: the failure rate of every group of ``compared`` (pooled over
+    ``within``) that has failures, or "none" (:mod:`aepromp.prediction.compare`)."""
+    facts = prediction_facts(rows)
+    if not within:
+        facts["common"] = common_count(rows, common_within(rows, compared))
+    else:
+        first, rest = within[0], list(within[1:])
+        facts["common"] = join(
+            f"{group_label({first: value})} "
+            f"{common_count(part, common_within(part, compared, rest), rest)}"
+            for value, part in rows.groupby(first, sort=True)
+        )  # fmt: skip
+    rates = failure_rates(rows, list(compared))
+    failed = rates[rates["failures"] > 0].to_dict("records")
+    text = "; ".join(f"{group_label(g)} {percent(g['failure_rate'])}" for g in failed)
+    others = " (the others none)" if len(failed) < len(rates) else ""
+    facts["failure_rates"] = f"{text}{others}" if failed else "none"
+    return facts
+
+
 def calibration_facts(promp: pd.DataFrame, rows: pd.DataFrame) -> dict[str, Any]:
     """:func:`prediction_facts` of the ProMP's calibration rows ``promp``, with their means
     in joint and latent spaces, and the deterministic methods among ``rows``."""
@@ -147,19 +199,25 @@ def calibration_facts(promp: pd.DataFrame, rows: pd.DataFrame) -> dict[str, Any]
 
 def prediction_timing_facts(timing: pd.DataFrame) -> dict[str, Any]:
     """Figure 4.8: repeats, threads and the ProMP's single-prediction medians per space
-    from the fewest observed frames, and whether the reference was timed."""
+    from the fewest observed frames, on the full path (condition, then sample: the thesis')
+    and through the cached map (ours), and whether the reference was timed."""
     single = timing[(timing["mode"] == "single") & (timing["method"] == "promp")]
-    fewest = single[single["observed"] == single["observed"].min()].set_index("space")["seconds"]
+    k = int(single["observed"].min())
+    fewest = single[single["observed"] == k]
     reference = timing[timing["method"] == "movement_primitives"]
+
+    def medians(path: str) -> str:
+        seconds = fewest[fewest["path"] == path].set_index("space")["seconds"]
+        return join(f"{'joint space' if s == 'joint' else model_label(s)} {1e3 * t:.3g} ms"
+                    for s, t in seconds.items()) or "not timed"  # fmt: skip
+
     return {
         "observed": join(sorted(timing["observed"].unique())),
         "repeats": join(sorted(single["repeats"].unique())),
         "threads": join(sorted(timing["threads"].unique())),
-        "k": int(single["observed"].min()),
-        "medians": join(
-            f"{'joint space' if s == 'joint' else model_label(s)} {1e3 * t:.3g} ms"
-            for s, t in fewest.items()
-        ),  # fmt: skip
+        "k": k,
+        "medians": medians("full"),
+        "cached": medians("cached"),
         "reference": (
             "movement_primitives' frame-by-frame conditioning (the thesis' way) is drawn as "
             "a reference"

@@ -9,6 +9,8 @@ import pandas as pd
 
 from ..actions import action_label
 from ..plots import prediction as plots
+from ..plots.estimates import ESTIMATES, SAME_AUTOENCODER
+from ..plots.pictures import PICTURE_POSES, picture_strips
 from ..plots.skeleton import strips_figure
 from ..plots.sweep import fig4_7_basis_sweep
 from ..plots.timing import fig4_8_timing
@@ -25,23 +27,31 @@ def _rows(inputs: FigureInputs, **conditions: object) -> pd.DataFrame:
     return prediction_rows(inputs.tables["prediction"], inputs.figure, **conditions)
 
 
+def _compared(inputs: FigureInputs, **conditions: object) -> pd.DataFrame:
+    """The rows of ``conditions`` of the estimates the comparison figures show
+    (:data:`aepromp.plots.estimates.ESTIMATES`: the sampled one and the posterior mean)."""
+    rows = _rows(inputs, **conditions)
+    return rows[rows["estimate"].isin(list(ESTIMATES))]
+
+
 def basis_sweep(inputs: FigureInputs) -> Drawn:
     """Thesis figure 4.7."""
-    rows = _rows(inputs, experiment="basis_sweep", metric="mse", estimate="mean", method="promp")
-    return Drawn(fig4_7_basis_sweep(rows), facts.prediction_facts(rows))
+    rows = _compared(inputs, experiment="basis_sweep", metric="mse", method="promp")
+    return Drawn(fig4_7_basis_sweep(rows), facts.comparison_facts(rows, ["estimate"]))
 
 
 def per_action(inputs: FigureInputs) -> Drawn:
     """Thesis figure 4.9."""
-    rows = _rows(inputs, experiment="main", metric="mse", estimate="mean", method="promp")
-    return Drawn(plots.fig4_9_prediction(rows), facts.prediction_facts(rows))
+    rows = _compared(inputs, experiment="main", metric="mse", method="promp")
+    return Drawn(plots.fig4_9_prediction(rows),
+                 facts.comparison_facts(rows, ["space", "estimate"]))  # fmt: skip
 
 
 def kl(inputs: FigureInputs, model: str) -> Drawn:
     """Thesis figures 4.12 (``model`` lstm_vae) and 4.13 (lstm_vae_linear)."""
-    rows = _rows(inputs, experiment="kl", metric="mse", estimate="mean", method="promp",
-                 space=model)  # fmt: skip
-    return Drawn(plots.fig_kl_prediction(rows, model), facts.prediction_facts(rows))
+    rows = _compared(inputs, experiment="kl", metric="mse", method="promp", space=model)
+    return Drawn(plots.fig_kl_prediction(rows, model),
+                 facts.comparison_facts(rows, ["kl_factor", "estimate"]))  # fmt: skip
 
 
 def comparison(
@@ -50,12 +60,12 @@ def comparison(
     """Thesis figures 4.10, 4.11 (``per_action`` False) and A.4-A.7: the methods in
     ``spaces``, for the first (``half`` 0) or the second (1) half of the actions (None:
     all)."""
-    rows = _rows(inputs, experiment="main", metric="mse", estimate="mean")
+    rows = _compared(inputs, experiment="main", metric="mse")
     rows = action_half(rows[rows["space"].isin(spaces)], half)
     if rows.empty:
         raise ValueError(f"{inputs.figure}: no main mse rows of the spaces {list(spaces)}")
     figure = plots.fig_method_comparison(rows, spaces, per_action=per_action)
-    return Drawn(figure, facts.prediction_facts(rows))
+    return Drawn(figure, facts.comparison_facts(rows, ["method", "estimate"], SAME_AUTOENCODER))
 
 
 def horizon(inputs: FigureInputs) -> Drawn:
@@ -72,7 +82,7 @@ def calibration(inputs: FigureInputs) -> Drawn:
 
 
 def timing(inputs: FigureInputs) -> Drawn:
-    """Thesis figure 4.8."""
+    """Thesis figure 4.8: the full paths (the thesis') and the ProMP's cached map (ours)."""
     table = inputs.tables["prediction_timing"]
     return Drawn(fig4_8_timing(table, THESIS_PREDICTION_SECONDS),
                  facts.prediction_timing_facts(table))  # fmt: skip
@@ -85,5 +95,5 @@ def pictures(inputs: FigureInputs, variants: Sequence[str]) -> Drawn:
     first = rows.sort_values("order").iloc[0]
     title = (f"{action_label(first['action'])}, sample {first['sample_id']}: "
              f"{int(first['observed'])} of {rows['frame'].nunique()} frames observed")  # fmt: skip
-    figure = strips_figure(plots.picture_strips(rows), plots.PICTURE_POSES, title, legend=True)
+    figure = strips_figure(picture_strips(rows), PICTURE_POSES, title, legend=True)
     return Drawn(figure, facts.picture_facts(rows))

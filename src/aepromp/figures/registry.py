@@ -76,11 +76,15 @@ def _comparison_spec(
         figure_id, file, SECTION_PREDICTION, ("prediction",), "prediction.comparison",
         text + " prediction MSE (m², predicted frames, joint space) of {methods} in the latent "
         "spaces of {spaces} ({seeds} each; the learned baselines trained per seed), after "
-        "observing {fractions} of the frames, " + scope + ": dots are seeds, diamonds their "
-        "mean with a 95 % bootstrap interval (min-max below 3 seeds). LSTM-3LR: three stacked "
-        "LSTM layers (Fragkiadaki et al. 2015); GRU: one residual GRU layer (Martinez et al. "
-        "2017); zero velocity repeats the last observed frame, constant velocity extrapolates "
-        "its last change. {n_unstable} of {n_predictions} predictions were not scored.",
+        "observing {fractions} of the frames, " + scope + ": the ProMP's sampled estimate "
+        "(thesis: mean error of posterior samples) and posterior mean (ours) a panel each, "
+        "the deterministic baselines in both. Means over the test trajectories x observed "
+        "fractions that every method and estimate scored in one AE's space ({common}); "
+        "dots are seeds, diamonds their mean with a 95 % bootstrap interval (min-max below 3 "
+        "seeds), each panel names its failure rates. LSTM-3LR: three stacked LSTM layers "
+        "(Fragkiadaki et al. 2015); GRU: one residual GRU layer (Martinez et al. 2017); zero "
+        "velocity repeats the last observed frame, constant velocity extrapolates its last "
+        "change. Failure rates (NaN or diverged): {failure_rates}.",
         params={"spaces": tuple(spaces), "per_action": per_action, "half": half},
         min_actions=2 if half == 1 else 1,
     )  # fmt: skip
@@ -166,7 +170,8 @@ FIGURES: dict[str, FigureSpec] = {
             "Thesis figure 4.2: test reconstruction MSE by latent dimension (x: {latent}) and "
             "hidden dimension (y: {hidden}), one heatmap per autoencoder ({models}), at batch "
             "size {batch_size}, sequence length {seq_len}, KL factor {kl_factor} (variational "
-            "models), initial state {init_state} and {epochs} epochs; each cell is the mean "
+            "models), decoder initial state {init_state} (a linear decoder has none: zeros) "
+            "and {epochs} epochs; each cell is the mean "
             "over {seeds} (annotated mean ± sd; the value alone for one seed), on one shared "
             "logarithmic colour scale. The thesis found the linear AE lowest for every "
             "setting, the recurrent models comparable to each other and struggling below a "
@@ -192,11 +197,11 @@ FIGURES: dict[str, FigureSpec] = {
             "Thesis figure 4.4: test reconstruction MSE of the LSTM VAE against the KL factor "
             "(the weight of the KL loss; {kl_factor}), on a symmetric-log axis whose shaded "
             "left part holds KL factor 0, at latent {latent}, hidden {hidden} and {epochs} "
-            "epochs. Dots are single seeds ({seeds} per factor); the line is the mean over "
-            "seeds with seaborn's bootstrapped 95 % confidence interval (fixed bootstrap "
-            "seed). The thesis found the MSE rising with the influence of the KL loss, with "
-            "some randomness from initialization and test sampling, and kept a KL factor of "
-            "1e-6 (dashed line, where it is on the grid) for later experiments.",
+            "epochs. Dots are single seeds ({seeds} per factor); the line is their mean with a "
+            "95 % bootstrap interval (min-max below 3 seeds). The thesis found the MSE rising "
+            "with the influence of the KL loss, with some randomness from initialization and "
+            "test sampling, and kept a KL factor of 1e-6 (dashed line, where it is on the grid) "
+            "for later experiments.",
             params={"model": "lstm_vae"},
         ),
         FigureSpec(
@@ -205,10 +210,10 @@ FIGURES: dict[str, FigureSpec] = {
             "Thesis figure 4.5: as figure 4.4 for the LSTM VAE with the linear decoder (LSTM "
             "VAE Linear): test reconstruction MSE against the KL factor ({kl_factor}; "
             "symmetric-log axis, factor 0 in the shaded left part), single seeds ({seeds} per "
-            "factor) as dots and the mean over seeds with a bootstrapped 95 % confidence "
-            "interval. The thesis found it behaving like the LSTM VAE, its MSE growing as the "
-            "KL factor rises, and chose a KL factor of 1e-6 (dashed line, where it is on the "
-            "grid).",
+            "factor) as dots and the mean over seeds with a 95 % bootstrap interval (min-max "
+            "below 3 seeds). The thesis found it behaving like the LSTM VAE, its MSE growing as "
+            "the KL factor rises, and chose a KL factor of 1e-6 (dashed line, where it is on "
+            "the grid).",
             params={"model": "lstm_vae_linear"},
         ),
         _latent2d_spec(
@@ -235,14 +240,16 @@ FIGURES: dict[str, FigureSpec] = {
             "fig_init_state", "fig_init_state_first_frames", SECTION_AUTOENCODERS,
             ("ae_grid", "ae_runs"), "autoencoders.init_state",
             "Not a thesis figure: per-frame test reconstruction MSE (log scale) of the models "
-            "with a recurrent decoder ({models}) when the decoder starts from a zero state "
-            "versus a learned initial state, otherwise at the main setting (latent {latent}, "
-            "hidden {hidden}, batch {batch_size}, {epochs} epochs); the lines are the mean over "
-            "{seeds} with seaborn's bootstrapped 95 % confidence band (fixed bootstrap seed), "
-            "and each panel title gives the mean MSE of the first frames for both states. It "
-            "tests the thesis's explanation (sections 4.3.2 and 4.5) that the first few frames "
-            "decoded by the recurrent decoders are poor because of their initial state, a "
-            "disadvantage the linear-decoder models do not have.",
+            "with a recurrent decoder ({models}) by the decoder's initial state: random (a new "
+            "draw from N(0, I) on every decode, the thesis' decoders and the main setting; the "
+            "distribution is not in the thesis), zeros, or learned from the first latent "
+            "frame, otherwise at the main setting (latent {latent}, hidden {hidden}, batch "
+            "{batch_size}, {epochs} epochs); the lines are the mean over {seeds} with "
+            "seaborn's bootstrapped 95 % confidence band (fixed bootstrap seed), and each panel "
+            "title gives the mean MSE of the first frames for every state. It tests the "
+            "thesis's explanation (sections 4.3.2, 4.4.4 and 4.5) that the first few frames "
+            "decoded by the recurrent decoders are poor \"because of the random "
+            "initialization\", a disadvantage the linear-decoder models do not have.",
         ),
         FigureSpec(
             "fig_ae_seeds", "fig_ae_main_seeds", SECTION_AUTOENCODERS, ("ae_grid", "ae_runs"),
@@ -257,13 +264,16 @@ FIGURES: dict[str, FigureSpec] = {
         FigureSpec(
             "fig4_7", "fig4_7_promp_basis", SECTION_PREDICTION, ("prediction",),
             "prediction.basis_sweep",
-            "Thesis figure 4.7: prediction MSE (m², joint space, posterior mean) by the number "
-            "of basis functions ({n_basis}) and their width ({width}), for the {basis} bases, of "
-            "the ProMPs in the spaces of {spaces} (one seed), averaged over the actions "
-            "({actions}), the observed fractions ({fractions}) and the test trajectories. Marked "
+            "Thesis figure 4.7: prediction MSE (m², joint space) by the number of basis "
+            "functions ({n_basis}) and their width ({width}), for the {basis} bases, of the "
+            "ProMPs in the spaces of {spaces} (one seed), as the sampled estimate (thesis: the "
+            "mean error of posterior samples) and the posterior mean (ours) side by side, "
+            "averaged over the actions ({actions}), the observed fractions ({fractions}) and "
+            "the test trajectories that both estimates scored at the cell's setting. Marked "
             "cells had predictions that were NaN, diverged (a joint farther than the "
-            "configured distance from the skeleton's origin) or failed: {n_unstable} of "
-            "{n_predictions} predictions; boxed cells are the thesis settings 25/0.001 "
+            "configured distance from the skeleton's origin) or failed, annotated with their "
+            "failure rate: {n_unstable} of {n_predictions} predictions (failure rates: "
+            "{failure_rates}); boxed cells are the thesis settings 25/0.001 "
             "(prediction) and 7/0.05 (generation). The thesis found high degrees with high "
             "widths unstable, the Von Mises basis unusable at low widths, and the recurrent "
             "AEs more tolerant of the settings.",
@@ -271,30 +281,42 @@ FIGURES: dict[str, FigureSpec] = {
         FigureSpec(
             "fig4_8", "fig4_8_prediction_time", SECTION_PREDICTION, ("prediction_timing",),
             "prediction.timing",
-            "Thesis figure 4.8: wall time to predict one 50-frame trajectory (encode the "
-            "observed frames, condition the ProMP, decode) per space, one at a time (median of "
-            "{repeats} calls after a warm-up, {threads} thread) and batched over all test "
+            "Thesis figure 4.8: wall time to predict one 50-frame trajectory per space, like "
+            "for like: every method encodes the observed frames, predicts and decodes; the "
+            "ProMP's full path conditions on the observed frames and then draws a posterior "
+            "sample (the thesis' prediction and timing), the baselines roll out; darker: the "
+            "ProMP through our cached affine map of the posterior mean. One at a time (median "
+            "of {repeats} calls after a warm-up, {threads} thread) and batched over all test "
             "trajectories (per trajectory), log scale, for {observed} observed frames. From {k} "
-            "frames, one at a time: {medians}. {reference}; the horizontal lines are the "
-            "thesis' measurements (about 5 s in joint space, 0.1 s with an AE).",
+            "frames, one at a time, full path: {medians}; cached map: {cached}. {reference}; "
+            "the horizontal lines are the thesis' measurements (about 5 s in joint space, "
+            "0.1 s with an AE).",
         ),
         FigureSpec(
             "fig4_9", "fig4_9_prediction_per_ae", SECTION_PREDICTION, ("prediction",),
             "prediction.per_action",
-            "Thesis figure 4.9: prediction MSE (m², joint space, posterior mean, predicted "
-            "frames only) per action and space ({spaces}; {seeds} each, dots) after observing "
-            "{fractions} of the frames ({observed}), mean over the {n_trajectories} test "
-            "trajectories, then over seeds with a 95 % bootstrap interval. {n_unstable} of "
-            "{n_predictions} predictions were not scored (NaN or diverged). The thesis found "
+            "Thesis figure 4.9: prediction MSE (m², joint space, predicted frames only) per "
+            "action and space ({spaces}; {seeds} each, dots) after observing {fractions} of the "
+            "frames ({observed}), for the sampled estimate (thesis: the mean error of "
+            "posterior samples) and the posterior mean (ours) in panels of their own; mean "
+            "over the {common} test trajectories x observed fractions that every space and "
+            "estimate scored, then over seeds with a 95 % bootstrap interval. "
+            "{n_unstable} of {n_predictions} predictions were not scored (NaN or diverged; "
+            "failure rates: {failure_rates}). The thesis found "
             "the error falling from 8 % to 60 % observed, hand waving and taking a selfie "
             "hardest, drink water easiest, and the LSTM VAE spaces best.",
         ),
         FigureSpec(
             "fig4_12", "fig4_12_kl_prediction_lstm_vae", SECTION_PREDICTION, ("prediction",),
             "prediction.kl",
-            "Thesis figure 4.12: prediction MSE (m², posterior mean) per action of the ProMPs "
-            "in the spaces of LSTM VAEs trained with KL factors {kl_factors}, after observing "
-            "{fractions} of the frames; mean over the test trajectories. The thesis found the "
+            "Thesis figure 4.12: prediction MSE (m²) per action of the ProMPs in the spaces of "
+            "LSTM VAEs trained with KL factors {kl_factors} ({seeds} each), after observing "
+            "{fractions} of the frames, for the sampled estimate (thesis: the mean error of "
+            "posterior samples) and the posterior mean (ours) in panels of their own; dots are "
+            "seeds (the mean over the {common} test trajectories x observed fractions that "
+            "every KL factor and estimate scored), lines their mean with a 95 % "
+            "bootstrap interval (min-max below 3 seeds). Failure rates (NaN or diverged): "
+            "{failure_rates}. The thesis found the "
             "opposite trend to reconstruction: the more KL loss, the lower the prediction error.",
             params={"model": "lstm_vae"},
         ),
@@ -302,7 +324,9 @@ FIGURES: dict[str, FigureSpec] = {
             "fig4_13", "fig4_13_kl_prediction_lstm_vae_linear", SECTION_PREDICTION,
             ("prediction",), "prediction.kl",
             "Thesis figure 4.13: as figure 4.12 for the LSTM VAE Linear (KL factors "
-            "{kl_factors}; {fractions} observed). The thesis drew the same conclusion, with "
+            "{kl_factors}; {seeds} each; {fractions} observed; means over the {common} "
+            "trajectories that every KL factor and estimate scored; failure rates: "
+            "{failure_rates}). The thesis drew the same conclusion, with "
             "higher errors than the LSTM decoder below a KL factor of 1e-5.",
             params={"model": "lstm_vae_linear"},
         ),
@@ -384,8 +408,9 @@ FIGURES: dict[str, FigureSpec] = {
             "motion is {accuracy}; diversity is the mean feature distance of {pairs} random "
             "pairs, multimodality that of same-action pairs; bone-length deviation is "
             "relative to the training data's median bone lengths, jerk the mean third "
-            "difference x fps³, and the seated share that of frames whose pelvis is below "
-            "``generation.seated_ratio`` of a leg length above the feet. The dashed lines "
+            "difference x fps³, mean joint speed the first x fps, and the seated share that of "
+            "frames whose pelvis is below ``generation.seated_ratio`` of a leg length above the "
+            "feet. The dashed lines "
             "are real test motion measured against real training motion (FID {real_fid}). "
             "FID: {fid}. Lowest FID: {best}.",
         ),
@@ -410,6 +435,13 @@ FIGURES: dict[str, FigureSpec] = {
             "after observing {fractions} of the frames; mean over actions, test trajectories "
             "and seeds with a 95 % bootstrap band. The motion-prediction literature reports "
             "this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
+        ),
+        FigureSpec(
+            "claims", "fig_claims", "Claims of the thesis", ("claims",), "claims.claims",
+            "The {n_claims} thesis claims checked (claims.parquet): mean [range] over the units "
+            "(AE seeds, else grid cells or spaces); holds if every unit is on the claimed side "
+            "of the threshold (dashed; ranges scaled per claim), does not if none is, else "
+            "inconclusive ({n_not_measured} not measured). {verdicts}.",
         ),
     )
 }  # fmt: skip

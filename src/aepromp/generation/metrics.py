@@ -20,6 +20,8 @@ frame whose y axis (index 1) points up along the spine:
   skeleton is rigid, so any deviation is an artefact of the generator;
 - :func:`mean_jerk`: mean norm of the third time derivative of the joint positions (m/s^3),
   a smoothness measure (jitter inflates it);
+- :func:`mean_speed`: mean joint speed (m/s), how much the motion moves (thesis section 4.5
+  finds the VAEs' generated motion "more static");
 - :func:`seated_share`: share of frames whose pelvis height above the lower foot
   (:func:`pelvis_heights`) is below a fraction of the leg length (:func:`leg_length`).
 
@@ -35,7 +37,8 @@ from ..skeleton import BONES, JOINT, N_JOINTS
 
 #: The quality metrics of generated motion (``aepromp.generation``), in table and figure order.
 METRICS: tuple[str, ...] = ("fid", "accuracy", "diversity", "multimodality",
-                            "bone_length_deviation", "jerk", "seated_share")  # fmt: skip
+                            "bone_length_deviation", "jerk", "mean_speed",
+                            "seated_share")  # fmt: skip
 
 N_BONES = len(BONES)
 _PARENTS, _CHILDREN = (np.array(side) for side in zip(*BONES, strict=True))
@@ -297,6 +300,19 @@ def mean_jerk(joints: np.ndarray, fps: float) -> float:
     fps = _positive(fps, "fps")
     third = np.diff(joints, n=3, axis=1) * fps**3
     return float(np.linalg.norm(third, axis=-1).mean())
+
+
+def mean_speed(joints: np.ndarray, fps: float) -> float:
+    """Mean joint speed (m/s): the mean over motions, frames and joints of the norm of the
+    first finite difference in time of the joint positions times ``fps``, joints
+    (N, T, 25, 3) or (T, 25, 3) with T >= 2. Exact for motion at constant velocity: every
+    joint moving by d metres per frame gives ``d * fps``. Thesis section 4.5 judges by eye
+    that the VAEs' motion is "more static, meaning that two frames next to each other differ
+    less than other models"; this measures it, beside the same measure of real motion.
+    """
+    joints = _motions(joints, min_frames=2)
+    fps = _positive(fps, "fps")
+    return float(np.linalg.norm(np.diff(joints, axis=1), axis=-1).mean() * fps)
 
 
 def pelvis_heights(joints: np.ndarray) -> np.ndarray:

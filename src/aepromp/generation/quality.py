@@ -4,8 +4,8 @@ Every generator is measured the way the action-conditioned generation literature
 (Action2Motion, Guo et al. 2020; ACTOR, Petrovich et al. 2021; MDM, Tevet et al. 2023): the
 features and labels of an action classifier (:mod:`aepromp.models.classifier`) give the FID
 against real test motion, the recognition accuracy, the diversity and the multimodality
-(:mod:`aepromp.generation.metrics`); the skeleton gives the bone-length deviation, the jerk
-and the share of seated frames.
+(:mod:`aepromp.generation.metrics`); the skeleton gives the bone-length deviation, the jerk,
+the mean joint speed and the share of seated frames.
 """
 
 from __future__ import annotations
@@ -46,11 +46,13 @@ def joint_positions(motion: np.ndarray) -> np.ndarray:
 
 
 def skeleton_metrics(joints: np.ndarray, bones: np.ndarray, cfg: Mapping[str, Any]) -> dict:
-    """Bone-length deviation, jerk and seated share of ``(n, T, 25, 3)`` joints."""
+    """Bone-length deviation, jerk, mean speed and seated share of ``(n, T, 25, 3)``
+    joints (``cfg["fps"]``: the frame rate of the jerk and the speed)."""
     leg = metrics.leg_length(bones)
     return {
         "bone_length_deviation": metrics.bone_length_deviation(joints, bones),
         "jerk": metrics.mean_jerk(joints, cfg["fps"]),
+        "mean_speed": metrics.mean_speed(joints, cfg["fps"]),
         "seated_share": metrics.seated_share(joints, leg, cfg["seated_ratio"]),
     }
 

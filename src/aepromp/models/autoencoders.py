@@ -19,11 +19,24 @@ by frame (chapter 3). The variational encoders parameterise ``q(z_t | x_{1:t}) =
 N(mu_t, diag(exp(logvar_t)))`` per frame and are trained with the reparameterised sample
 and the KL term of eq. 2.2 against the prior ``N(0, I)`` (section 2.2).
 
-Recurrent decoders start from ``h_0 = c_0 = 0`` (``init_state="zeros"``, the thesis
-setting, whose first decoded frames are poor, section 4.4) or from a state computed from the
-first latent frame (``init_state="learned"``: ``h_0 = tanh(W_h z_1 + b_h)`` and, for the
-LSTM, ``c_0 = W_c z_1 + b_c``). The linear decoders have no state: for them any
-``init_state`` other than ``"zeros"`` is *rejected* with a ``ValueError``.
+The initial state of a recurrent decoder (``init_state``):
+
+- ``"random"``, the thesis setting: ``h_0`` (and for the LSTM ``c_0``) drawn anew from
+  ``N(0, I)`` on every forward pass and every decode, so that the first decoded frames are
+  poor and decoding the same latent trajectory twice gives two different sequences (thesis
+  sections 4.3.2, 4.4.4, 4.4.7, 4.4.8: "because of the random initialization"; only the
+  linear decoders "could be decoded multiple times and each time the result would be the
+  same"). The distribution is not in the thesis: ``N(0, I)`` is what ``torch.randn`` draws,
+  the usual way to start a recurrent network from a random state, of the order of the
+  states the network reaches (its ``h`` is tanh-bounded).
+- ``"zeros"``: ``h_0 = c_0 = 0`` (a variant, the PyTorch default; not in the thesis).
+- ``"learned"``: computed from the first latent frame, ``h_0 = tanh(W_h z_1 + b_h)`` and, for
+  the LSTM, ``c_0 = W_c z_1 + b_c`` (a variant; not in the thesis).
+
+Training draws the random states from torch's global RNG (seeded by the run's seed);
+``decode`` and ``reconstruct`` take a ``torch.Generator`` for the draw, so that evaluation
+and the tables downstream are deterministic. The linear decoders have no state: their
+``init_state`` is ``"zeros"`` and any other is *rejected* with a ``ValueError``.
 """
 
 from __future__ import annotations
@@ -36,7 +49,7 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from .registry import AUTOENCODERS, INIT_STATES
+from .registry import AUTOENCODERS, INIT_STATES, STATELESS
 from .store import load_module, save_module
 
 #: (encoder kind, decoder kind) of every model; kinds are "linear", "rnn", "lstm", "vae".
@@ -61,13 +74,15 @@ class AEConfig:
     ``vae_samples`` is the number of posterior samples averaged per frame by
     ``Autoencoder.encode`` of the variational models (10 in the thesis, chapter 3). Integer
     fields accept numpy integers (e.g. from a pandas row) and are stored as ``int``.
+    ``init_state`` None is the thesis setting: ``"random"`` for a recurrent decoder,
+    ``"zeros"`` (no state) for a linear one.
     """
 
     model: str
     latent: int = 16
     hidden: int = 60
     n_input: int = 75
-    init_state: str = "zeros"
+    init_state: str | None = None
     vae_samples: int = 10
 
     def __post_init__(self) -> None:
@@ -75,12 +90,15 @@ class AEConfig:
             raise ValueError(f"model must be one of {AUTOENCODERS}, got {self.model!r}")
         for name in ("latent", "hidden", "n_input", "vae_samples"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
+        if self.init_state is None:
+            thesis = "random" if self.recurrent_decoder else STATELESS
+            object.__setattr__(self, "init_state", thesis)
         if self.init_state not in INIT_STATES:
             raise ValueError(f"init_state must be one of {INIT_STATES}, got {self.init_state!r}")
-        if self.init_state != "zeros" and not self.recurrent_decoder:
+        if self.init_state != STATELESS and not self.recurrent_decoder:
             raise ValueError(
                 f"init_state={self.init_state!r} needs a recurrent decoder; "
-                f"model {self.model!r} has a linear decoder (use 'zeros')"
+                f"model {self.model!r} has a linear decoder (use {STATELESS!r})"
             )
 
     @property
@@ -147,20 +165,23 @@ class RecurrentEncoder(nn.Module):
 
 
 class LinearDecoder(nn.Module):
-    """Frame-by-frame decoder of the linear AE (fig. 3.1a, d, e)."""
+    """Frame-by-frame decoder of the linear AE (fig. 3.1a, d, e); it has no state and draws
+    nothing (``generator`` is accepted for the interface of :class:`RecurrentDecoder`)."""
 
     def __init__(self, latent: int, hidden: int, n_output: int) -> None:
         super().__init__()
         self.net = linear_model(latent, hidden, n_output)
 
-    def forward(self, z: Tensor) -> Tensor:
+    def forward(self, z: Tensor, generator: torch.Generator | None = None) -> Tensor:
         return self.net(z)
 
 
 class RecurrentDecoder(nn.Module):
     """RNN (eq. 2.3) or LSTM (eq. 2.4) decoder of latent frames with a linear output head.
 
-    ``init_state="zeros"`` starts from ``h_0 = c_0 = 0`` (thesis); ``"learned"`` computes
+    ``init_state`` (module docstring): ``"random"`` draws ``h_0`` and (LSTM) ``c_0`` from
+    ``N(0, I)`` with ``generator`` (None: torch's global RNG) on every call (thesis);
+    ``"zeros"`` starts from ``h_0 = c_0 = 0``; ``"learned"`` computes
     ``h_0 = tanh(W_h z_1 + b_h)`` and (LSTM) ``c_0 = W_c z_1 + b_c`` from the first frame.
     """
 
@@ -168,25 +189,35 @@ class RecurrentDecoder(nn.Module):
         super().__init__()
         self.cell = cell
         self.hidden = hidden
+        self.init_state = init_state
         self.rnn = _RECURRENT[cell](latent, hidden, batch_first=True)
         self.head = nn.Linear(hidden, n_output)
         learned = init_state == "learned"
         self.init_h = nn.Linear(latent, hidden) if learned else None
         self.init_c = nn.Linear(latent, hidden) if learned and cell == "lstm" else None
 
-    def initial_state(self, z: Tensor) -> tuple[Tensor, ...]:
-        """``(h_0,)`` for the RNN, ``(h_0, c_0)`` for the LSTM, each ``(1, B, hidden)``."""
+    def initial_state(
+        self, z: Tensor, generator: torch.Generator | None = None
+    ) -> tuple[Tensor, ...]:
+        """``(h_0,)`` for the RNN, ``(h_0, c_0)`` for the LSTM, each ``(1, B, hidden)``;
+        the random state draws ``h_0`` first, then ``c_0``."""
+        n_states = 1 if self.cell == "rnn" else 2
+        shape = (1, z.shape[0], self.hidden)
+        if self.init_state == "random":
+            return tuple(
+                torch.randn(shape, generator=generator, device=z.device, dtype=z.dtype)
+                for _ in range(n_states)
+            )
         if self.init_h is None:
-            zeros = z.new_zeros(1, z.shape[0], self.hidden)
-            return (zeros,) if self.cell == "rnn" else (zeros, zeros.clone())
+            return tuple(z.new_zeros(shape) for _ in range(n_states))
         first = z[:, 0]
         h0 = torch.tanh(self.init_h(first)).unsqueeze(0)
         if self.init_c is None:
             return (h0,)
         return h0, self.init_c(first).unsqueeze(0)
 
-    def forward(self, z: Tensor) -> Tensor:
-        state = self.initial_state(z)
+    def forward(self, z: Tensor, generator: torch.Generator | None = None) -> Tensor:
+        state = self.initial_state(z, generator)
         h, _ = self.rnn(z, state[0] if self.cell == "rnn" else state)
         return self.head(h)
 
@@ -203,10 +234,14 @@ def kl_to_standard_normal(mu: Tensor, logvar: Tensor) -> Tensor:
 class Autoencoder(nn.Module):
     """One of the six autoencoders of fig. 3.1; build it with ``build_autoencoder``.
 
-    ``forward`` and ``loss`` are the differentiable training path. ``encode`` and ``decode``
-    run without gradients, accept float32 tensors or numpy arrays ``(B, T, .)`` and are
-    deterministic: the VAEs' ``encode`` averages ``config.vae_samples`` posterior samples
-    per frame (chapter 3) drawn from ``generator`` (default: seed ``DEFAULT_ENCODE_SEED``).
+    ``forward`` and ``loss`` are the differentiable training path (random decoder states
+    and VAE samples from torch's global RNG). ``encode`` and ``decode`` run without
+    gradients and accept float32 tensors or numpy arrays ``(B, T, .)``. ``encode`` is
+    deterministic: the VAEs average ``config.vae_samples`` posterior samples per frame
+    (chapter 3) drawn from ``generator`` (default: seed ``DEFAULT_ENCODE_SEED``). ``decode``
+    of a random-state decoder draws the initial state from its ``generator`` (default:
+    torch's global RNG, a new draw on every call as in the thesis); pass a seeded generator
+    for a deterministic decoding.
     """
 
     def __init__(self, config: AEConfig) -> None:
@@ -258,15 +293,19 @@ class Autoencoder(nn.Module):
         return (mu + torch.exp(0.5 * logvar) * eps).mean(dim=0)
 
     @torch.no_grad()
-    def decode(self, z: Tensor | np.ndarray) -> Tensor:
-        """Joint-space trajectories ``(B, T, n_input)`` of latent trajectories."""
-        return self.decoder(self._as_batch(z, self.config.latent))
+    def decode(self, z: Tensor | np.ndarray, generator: torch.Generator | None = None) -> Tensor:
+        """Joint-space trajectories ``(B, T, n_input)`` of latent trajectories; a random
+        initial state is drawn with ``generator`` (None: torch's global RNG)."""
+        return self.decoder(self._as_batch(z, self.config.latent), generator)
 
     def reconstruct(
         self, x: Tensor | np.ndarray, generator: torch.Generator | None = None
     ) -> Tensor:
-        """``decode(encode(x))``: the deterministic reconstruction used for evaluation."""
-        return self.decode(self.encode(x, generator=generator))
+        """``decode(encode(x), generator)``: the reconstruction used for evaluation, with the
+        VAEs' posterior samples of ``encode``'s fixed default (as :mod:`aepromp.spaces`
+        encodes) and a random initial state drawn with ``generator``; deterministic for a
+        seeded ``generator``."""
+        return self.decode(self.encode(x), generator=generator)
 
     def _as_batch(self, x: Tensor | np.ndarray, features: int) -> Tensor:
         """``x`` as a float32 tensor on the model's device, checked to be ``(B, T, features)``."""

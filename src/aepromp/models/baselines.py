@@ -64,6 +64,18 @@ class NextFramePredictor(nn.Module):
         out = self.head(hidden)
         return (frames + out if self.residual else out), state
 
+    def next_frame_loss(self, frames: Tensor) -> Tensor:
+        """The teacher-forced loss of ``frames`` ``(B, T, L)``: the MSE of the predictions
+        of frames ``1..T-1``, each from the true frames before it."""
+        predicted, _ = self(frames[:, :-1])
+        return torch.mean((predicted - frames[:, 1:]) ** 2)
+
+    @torch.no_grad()
+    def next_frame_mse(self, frames: Tensor) -> float:
+        """:meth:`next_frame_loss` of ``frames`` in eval mode, without gradients."""
+        self.eval()
+        return float(self.next_frame_loss(frames))
+
     @torch.no_grad()
     def predict(self, observed: Tensor, n_steps: int) -> Tensor:
         """The ``n_steps`` frames after ``observed`` ``(B, k, L)``: :func:`rollout`."""

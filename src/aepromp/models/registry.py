@@ -9,7 +9,13 @@ from __future__ import annotations
 AUTOENCODERS: tuple[str, ...] = (
     "linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear",
 )  # fmt: skip
-#: Initial states of a recurrent decoder.
-INIT_STATES: tuple[str, ...] = ("zeros", "learned")
+#: Initial states of a recurrent decoder: a new draw from N(0, I) on every decode
+#: (``random``, the thesis' decoders, sections 4.3 and 4.4.8), zeros, or computed from the
+#: first latent frame. A linear decoder has no state: its runs say ``zeros``.
+INIT_STATES: tuple[str, ...] = ("random", "zeros", "learned")
+#: The autoencoders whose decoder is recurrent (an RNN or LSTM; thesis figure 3.1).
+RECURRENT_DECODERS: tuple[str, ...] = ("rnn", "lstm", "lstm_vae")
+#: The initial state of a decoder without state.
+STATELESS: str = "zeros"
 #: The learned next-frame baselines (:mod:`aepromp.models.baselines`).
 BASELINES: tuple[str, ...] = ("lstm3lr", "gru")

@@ -3,8 +3,9 @@
 - :mod:`~aepromp.plots.style`: colours, palettes, intervals over seeds, shared axes;
 - :mod:`~aepromp.plots.skeleton`: the pose drawing, pose strips and GIFs;
 - one module per section: :mod:`~aepromp.plots.data`, :mod:`~aepromp.plots.realism`,
-  :mod:`~aepromp.plots.autoencoders`, :mod:`~aepromp.plots.prediction` (and the basis sweep
-  and timing modules), :mod:`~aepromp.plots.generation`.
+  :mod:`~aepromp.plots.autoencoders`, :mod:`~aepromp.plots.prediction` (and the basis sweep,
+  timing and pictures modules; :mod:`~aepromp.plots.estimates` holds the rules of the
+  comparison figures), :mod:`~aepromp.plots.generation`.
 
 Every figure is legible at its native size in the report: at most :data:`MAX_WIDTH_PX` wide
 at the configured dpi of 150 (:data:`REFERENCE_DPI`), no wider than :data:`MAX_ASPECT`, text

@@ -21,18 +21,19 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..grid import RUN_SETTINGS
+from ..models.registry import INIT_STATES
 from ..names import MODEL_NAMES, count_range, count_text, model_label, ordered
 from .style import (
     BOOT_SEED,
     THESIS_KL_FACTOR,
     annotated_heatmap,
+    interval_text,
     kl_axis,
     model_colors,
+    seed_interval,
     thesis_kl_handle,
 )
 
-#: Models with a recurrent decoder, whose initial decoder state matters (fig_init_state).
-RECURRENT_DECODERS: tuple[str, ...] = ("rnn", "lstm", "lstm_vae")
 #: Number of leading frames used for the first-frames gap if no ``mse_first`` rows exist.
 FIRST_FRAMES = 5
 
@@ -160,10 +161,11 @@ def fig_kl(rows: pd.DataFrame, model: str) -> Figure:
     """Thesis figures 4.4 (LSTM VAE) and 4.5 (LSTM VAE Linear): reconstruction MSE against
     the KL factor of ``model``.
 
-    ``rows``: the ``mse`` rows of the KL experiment's runs of ``model``. KL factor on a
-    symmetric-log x axis (0 in the linear part on the left, shaded), the mean over seeds with
-    seaborn's bootstrapped 95 % confidence interval (seed :data:`BOOT_SEED`) and the single
-    seeds as grey dots.
+    ``rows``: the ``mse`` rows of the KL experiment's runs of ``model``, every seed of
+    ``autoencoders.seeds``. KL factor on a symmetric-log x axis (0 in the linear part on the
+    left, shaded), the mean over seeds with the interval of
+    :func:`aepromp.plots.style.seed_interval` (a 95 % bootstrap CI, the min-max range below
+    three seeds) and the single seeds as grey dots.
     """
     what = f"fig_kl (model {model!r})"
     _check_single_setting(rows, ["kl_factor"], what)
@@ -174,17 +176,17 @@ def fig_kl(rows: pd.DataFrame, model: str) -> Figure:
     fig, ax = plt.subplots(figsize=(6.0, 3.6), layout="constrained")
     ax.scatter(rows["kl_factor"], rows["value"], s=12, color="0.6", alpha=0.7, zorder=2,
                label="single seed")  # fmt: skip
+    n_seeds = rows.groupby("kl_factor")["seed"].nunique()
     sns.lineplot(
-        data=rows, x="kl_factor", y="value", estimator="mean", errorbar=("ci", 95),
-        seed=BOOT_SEED, err_style="bars", marker="o", color="C0", ax=ax, zorder=3,
-        label="mean over seeds, 95 % CI", err_kws={"capsize": 3},
+        data=rows, x="kl_factor", y="value", estimator="mean", errorbar=seed_interval,
+        err_style="bars", marker="o", color="C0", ax=ax, zorder=3,
+        label=f"mean over seeds, {interval_text(n_seeds)}", err_kws={"capsize": 3},
     )  # fmt: skip
     kl_axis(ax, factors)
     values = rows["value"]
     if (values > 0).all() and values.max() / values.min() > 30:
         ax.set_yscale("log")
     ax.set_ylabel("reconstruction MSE")
-    n_seeds = rows.groupby("kl_factor")["seed"].nunique()
     ax.set_title(f"{model_label(model)}: MSE by KL factor ({count_text(n_seeds, 'seed')})")
     handles, _ = ax.get_legend_handles_labels()
     if THESIS_KL_FACTOR in factors:
@@ -248,39 +250,40 @@ def fig_latent2d(rows: pd.DataFrame) -> Figure:
 
 
 def _first_frames_gap(first: pd.DataFrame, frames: pd.DataFrame, model: str) -> str:
-    """Mean first-frames MSE for zeros vs learned initial state as a short text: of the
-    ``mse_first`` rows ``first``, or where they lack a state the mean of the first
-    :data:`FIRST_FRAMES` frames of the per-frame rows ``frames``."""
-    first = first[first["model"] == model]
+    """Mean first-frames MSE of every initial state of ``model`` as a short text: of the
+    ``mse_first`` rows ``first``, or where they lack a state of the per-frame rows
+    ``frames`` the mean of their first :data:`FIRST_FRAMES` frames."""
+    frames, first = frames[frames["model"] == model], first[first["model"] == model]
+    states = ordered(frames["init_state"], INIT_STATES)
     source = "mse_first"
-    if set(first["init_state"]) < {"zeros", "learned"}:
-        first = frames[(frames["model"] == model) & (frames["frame"] < FIRST_FRAMES)]
-        source = f"frames 0-{FIRST_FRAMES - 1}"
+    if not set(states) <= set(first["init_state"]):
+        first, source = frames[frames["frame"] < FIRST_FRAMES], f"frames 0-{FIRST_FRAMES - 1}"
     means = first.groupby("init_state")["value"].mean()
-    if not {"zeros", "learned"} <= set(means.index):
+    if len(states) < 2:
         return ""
-    zeros, learned = means["zeros"], means["learned"]
-    ratio = f", ratio {zeros / learned:.2g}" if learned > 0 else ""
-    return f"first frames ({source}):\nzeros {zeros:.2g}, learned {learned:.2g}{ratio}"
+    return f"first frames ({source}):\n" + ", ".join(f"{s} {means[s]:.2g}" for s in states)
 
 
 def fig_init_state(frames: pd.DataFrame, first: pd.DataFrame) -> Figure:
-    """Per-frame reconstruction MSE of the recurrent-decoder models, zeros vs learned state.
+    """Per-frame reconstruction MSE of the recurrent-decoder models by the initial state of
+    the decoder: random (a new draw from N(0, I) on every decode, the thesis' decoders and
+    the main setting), zeros and learned from the first latent frame.
 
-    Not a thesis figure: it tests the explanation of sections 4.3.2 and 4.5 that the first
-    decoded frames of the RNN/LSTM decoders are poor because of the initial (in the thesis:
-    random) decoder state. ``frames``: the ``mse_frame`` rows of the init-state runs of the
-    models of :data:`RECURRENT_DECODERS`; ``first``: their ``mse_first`` rows. One panel per
-    model, ``mse_frame`` against frame with hue ``init_state``, mean over seeds with
-    seaborn's bootstrapped 95 % confidence band (seed :data:`BOOT_SEED`), log y. The panel
-    titles give the first-frames gap (:func:`_first_frames_gap`).
+    Not a thesis figure: it tests the explanation of sections 4.3.2, 4.4.4 and 4.5 that the
+    first decoded frames of the RNN/LSTM decoders are poor "because of the random
+    initialization". ``frames``: the ``mse_frame`` rows of the init-state runs of the
+    models of :data:`aepromp.models.registry.RECURRENT_DECODERS`; ``first``: their
+    ``mse_first`` rows. One panel per model, ``mse_frame`` against frame with hue
+    ``init_state`` (in the order of :data:`aepromp.models.registry.INIT_STATES`), mean over
+    seeds with seaborn's bootstrapped 95 % confidence band (seed :data:`BOOT_SEED`), log y.
+    The panel titles give the first-frames MSE of every state (:func:`_first_frames_gap`).
     """
     what = "fig_init_state"
     _check_single_setting(frames, ["init_state", "frame"], what)
     rows = frames.assign(frame=frames["frame"].astype(int),
                          init_state=frames["init_state"].astype(str))  # fmt: skip
     models = _models(rows)
-    hue_order = ordered(rows["init_state"], ("zeros", "learned"))
+    hue_order = ordered(rows["init_state"], INIT_STATES)
     palette = dict(zip(hue_order, sns.color_palette("colorblind", len(hue_order)), strict=True))
     fig, axes = plt.subplots(1, len(models), figsize=(3.6 * len(models), 3.4), squeeze=False,
                              sharey=True, layout="constrained")  # fmt: skip

@@ -56,7 +56,7 @@ LOG_METRICS: tuple[str, ...] = ("fid", "jerk")
 #: Drawing order of the dashed real-motion line: above the grid (0.5 with seaborn's
 #: ``axes.axisbelow``), which would hide it on a grid value, and below the dots (1).
 REFERENCE_ZORDER = 0.9
-#: Metric panels per row of the quality figure (7 metrics: rows of 4 and 3).
+#: Metric panels per row of the quality figure (8 metrics: two rows of 4).
 QUALITY_COLUMNS = 4
 # Columns that identify one point of the quality figure.
 _QUALITY_ID = ("model", "space", "seed", "generation_seed", "metric")

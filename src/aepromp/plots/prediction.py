@@ -1,12 +1,14 @@
-"""Figures of the movement-prediction experiments: thesis section 4.4 (figures 4.9-4.13, the
-rows of the pictures 4.14-4.17), the MSE per predicted frame and the calibration.
+"""Figures of the movement-prediction experiments: thesis section 4.4 (figures 4.9-4.13), the
+MSE per predicted frame and the calibration.
 
 Every function takes the ``prediction`` rows it draws, selected by
 :func:`aepromp.figures.select.prediction_rows` (which adds the boolean column ``ok``: status
 ok and a finite value), checks them and returns a matplotlib Figure (saved by
 :func:`aepromp.plots.save_figure`). Only ok rows enter a mean; every other prediction is
-counted as not ok (unstable) and the count is shown. The basis sweep (4.7) is
-:mod:`aepromp.plots.sweep`, the timing figures (4.8, 4.18) :mod:`aepromp.plots.timing`.
+counted as not ok (unstable) and the count is shown; the comparison figures follow the
+rules of :mod:`aepromp.plots.estimates`. The basis sweep (4.7) is :mod:`aepromp.plots.sweep`,
+the timing figures (4.8, 4.18) :mod:`aepromp.plots.timing`, the strips of the prediction
+pictures (4.14-4.17) :mod:`aepromp.plots.pictures`.
 
 ``prediction`` (:data:`aepromp.tables.PREDICTION`) has one row per test trajectory x method
 x observed x seed x metric: ``experiment``, ``space`` (``joint`` or an autoencoder model id),
@@ -19,7 +21,7 @@ x observed x seed x metric: ``experiment``, ``space`` (``joint`` or an autoencod
 from __future__ import annotations
 
 import textwrap
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -35,15 +37,21 @@ from ..names import (
     SPACE_NAMES,
     count_range,
     method_label,
+    number_text,
     ordered,
-    seconds_text,
     space_label,
 )
-from ..tables import COORD_COLUMNS, PREDICTION, PREDICTION_PICTURES
-from .skeleton import PoseStrip
+from ..tables import PREDICTION
+from .estimates import (
+    SAME_AUTOENCODER,
+    common_rows,
+    common_text,
+    estimate_labels,
+    failure_text,
+    with_estimates,
+)
 from .style import (
     BOOT_SEED,
-    GROUND_TRUTH_COLOR,
     MIN_FONT_PT,
     THESIS_KL_FACTOR,
     hue_palette,
@@ -59,8 +67,6 @@ from .style import (
     thesis_kl_handle,
 )
 
-#: Poses per strip of the prediction pictures (figures 4.14-4.17).
-PICTURE_POSES = 8
 #: The widest a figure's panels may be together (in): below the 16 in of
 #: :data:`aepromp.plots.MAX_WIDTH_PX` at 150 dpi, with room for the axis labels.
 PANELS_WIDTH = 14.5
@@ -147,6 +153,11 @@ def _with_labels(rows: pd.DataFrame) -> pd.DataFrame:
     )
 
 
+def _method_name(method: object) -> str:
+    """A method's display name on one line."""
+    return method_label(str(method)).replace("\n", " ")
+
+
 def _seed_means(ok: pd.DataFrame, keys: Sequence[str]) -> pd.DataFrame:
     """Mean ``value`` of the ``ok`` rows (the test trajectories) per ``keys`` and seed."""
     return ok.groupby([*keys, "seed"], dropna=False)["value"].mean().reset_index()
@@ -163,6 +174,16 @@ def _panel_title(rows: pd.DataFrame, fraction: float) -> str:
     return title + (f"\n{note}" if note else "")
 
 
+def _estimate_title(
+    rows: pd.DataFrame, estimate: str, fraction: float, by: str, label: Callable[[object], str]
+) -> str:
+    """A comparison panel's title: the ``estimate``, ``"8 % observed (4 frames)"`` and the
+    failure rates of the groups of ``by`` in its ``rows`` (:func:`failure_text`)."""
+    part = rows[(rows["Estimate"] == estimate) & (rows["observed_fraction"] == fraction)]
+    frames = f"{100 * fraction:.0f} % observed ({count_range(part['observed'])} frames)"
+    return f"{estimate}\n{frames}\n{failure_text(part, by, label)}"
+
+
 def _grid(
     n_panels: int, width: float, height: float, columns: int, **subplots: object
 ) -> tuple[Figure, np.ndarray]:
@@ -177,21 +198,6 @@ def _grid(
 def _categorical_width(n_x: int, n_hues: int, per_x: float, per_hue: float) -> float:
     """Width (in) of a panel with ``n_x`` categories of ``n_hues`` dodged points each."""
     return 1.2 + n_x * (per_x + per_hue * n_hues)
-
-
-def _lineplot_per_fraction(
-    axes: Sequence[Axes],
-    data: pd.DataFrame,
-    fractions: Sequence[float],
-    legend: bool = False,
-    **lineplot: object,
-) -> None:
-    """Per panel a seaborn line plot of the mean ``value`` of the rows of one observed
-    fraction (``lineplot``: the other arguments); the legend, if any, on the last panel."""
-    for ax, fraction in zip(axes, fractions, strict=True):
-        part = data[data["observed_fraction"] == fraction]
-        sns.lineplot(data=part, y="value", estimator="mean", ax=ax,
-                     legend="auto" if legend and ax is axes[-1] else False, **lineplot)  # fmt: skip
 
 
 def _mse_points_end(
@@ -215,32 +221,38 @@ def _mse_points_end(
 def fig4_9_prediction(rows: pd.DataFrame) -> Figure:
     """Thesis figure 4.9: ProMP prediction MSE per action and space.
 
-    ``rows``: the ``main`` ProMP rows of metric ``mse`` and one estimate. One panel per
-    observed fraction, stacked, actions on x, one colour per space (joint space first). Per
-    space, action and seed the mean over the ok test trajectories is a dot; the diamond is
-    the mean over seeds with a 95 % bootstrap CI (seed :data:`BOOT_SEED`), or the min-max
-    range below :data:`aepromp.plots.style.MIN_SEEDS_FOR_CI` seeds. Log y if the values
-    span more than a factor 30.
+    ``rows``: the ``main`` ProMP rows of metric ``mse`` and the estimates of
+    :data:`aepromp.plots.estimates.ESTIMATES` (the sampled one, the thesis', and the
+    posterior mean, ours). One panel per estimate and observed fraction, stacked, actions on
+    x, one colour per space (joint space first). Only the trajectories that every space and
+    estimate scored enter (:func:`common_rows`); each panel names the spaces' failure rates.
+    Per space, action and seed their mean is a dot; the diamond is the mean over seeds with a
+    95 % bootstrap CI (seed :data:`BOOT_SEED`), or the min-max range below
+    :data:`aepromp.plots.style.MIN_SEEDS_FOR_CI` seeds. Log y if the values span more than a
+    factor 30.
     """
     what = "fig4_9_prediction"
-    rows = checked_rows(rows, what, ["experiment", "metric", "estimate", "method"])
+    rows = checked_rows(rows, what, ["experiment", "metric", "method"])
     check_single_setting(rows, [], what)
-    rows = _with_labels(rows)
-    keys = ["Space", "Action", "observed_fraction"]
-    means = _seed_means(_ok_rows(rows, what), keys)
+    rows = with_estimates(_with_labels(rows), what)
+    common = common_rows(rows, ["space", "Estimate"], what)
+    keys = ["Space", "Action", "observed_fraction", "Estimate"]
+    means = _seed_means(common, keys)
     spaces = ordered(rows["space"], list(SPACE_NAMES))
     labels = [space_label(s) for s in spaces]
     palette = space_palette(spaces)
     actions = sorted(rows["Action"].unique())
-    fractions = sorted(rows["observed_fraction"].unique())
-    fig, axes = _grid(len(fractions), _categorical_width(len(actions), len(labels), 0.4, 0.15),
+    panels = [(e, f) for f in sorted(rows["observed_fraction"].unique())
+              for e in estimate_labels(rows)]  # fmt: skip
+    fig, axes = _grid(len(panels), _categorical_width(len(actions), len(labels), 0.4, 0.15),
                       3.2, 1, sharey=True)  # fmt: skip
-    for ax, fraction in zip(axes, fractions, strict=True):
-        part = means[means["observed_fraction"] == fraction]
+    for ax, (estimate, fraction) in zip(axes, panels, strict=True):
+        part = means[(means["observed_fraction"] == fraction) & (means["Estimate"] == estimate)]
         seed_points(ax, part, "Action", actions, "Space", labels, palette)
-        ax.set_title(_panel_title(rows, fraction), fontsize=8)
+        ax.set_title(_estimate_title(rows, estimate, fraction, "space", space_label), fontsize=8)
     _mse_points_end(fig, axes, means, keys, (labels, palette),
-                    "ProMP prediction MSE per action and space")  # fmt: skip
+                    "ProMP prediction MSE per action and space\n"
+                    + common_text(rows, common, "space and estimate"))  # fmt: skip
     return fig
 
 
@@ -253,44 +265,62 @@ def fig_method_comparison(
     """Thesis figures 4.10, 4.11 (``per_action`` False) and A.4-A.7 (True): prediction MSE
     of every method (the ProMP and the baselines) in the latent spaces ``spaces``.
 
-    ``rows``: the ``main`` rows of metric ``mse`` and one estimate, of ``spaces`` only. Per
-    method, space, observed fraction (and action) and seed the mean over the ok test
-    trajectories (all actions pooled unless ``per_action``) is a dot, the mean over seeds a
-    diamond with the interval of :func:`aepromp.plots.style.seed_interval`. One panel per
-    observed fraction, spaces on x; per action: a panel per space and fraction (a row per
-    space), actions on x. Panels too wide to sit side by side are stacked.
+    ``rows``: the ``main`` rows of metric ``mse`` of ``spaces`` only: the ProMP's of the
+    estimates of :data:`aepromp.plots.estimates.ESTIMATES` (a panel each: the sampled one,
+    the thesis', and the posterior mean, ours), the deterministic baselines' drawn in
+    both. Only the trajectories that every method and estimate scored in the space of the
+    same autoencoder enter (:func:`common_rows`); each panel names the methods' failure
+    rates. Per method, space,
+    observed fraction (and action) and seed their mean (all actions pooled unless
+    ``per_action``) is a dot, the mean over seeds a diamond with the interval of
+    :func:`aepromp.plots.style.seed_interval`. One panel per estimate and observed fraction
+    (fractions side by side), spaces on x; per action: a row of panels per space and
+    estimate, actions on x. Panels too wide to sit side by side are stacked. The methods
+    are compared within one autoencoder (:data:`SAME_AUTOENCODER`: space and seed), so a
+    method that fails on a trajectory in one space and seed takes it out of that space and
+    seed only.
     """
     what = "fig_method_comparison"
-    rows = checked_rows(rows, what, ["experiment", "metric", "estimate"])
+    rows = checked_rows(rows, what, ["experiment", "metric"])
     other = sorted(set(rows["space"].astype(str)) - set(spaces))
     if other:
         raise ValueError(f"{what}: rows of the spaces {other}, not among {list(spaces)}")
-    rows = _with_labels(rows)
-    keys = ["Space", "Method", "observed_fraction", *(["Action"] if per_action else [])]
-    means = _seed_means(_ok_rows(rows, what), keys)
+    rows = with_estimates(_with_labels(rows), what)
+    common = common_rows(rows, ["method", "Estimate"], what, SAME_AUTOENCODER)
+    keys = ["Space", "Method", "observed_fraction", "Estimate", *(["Action"] if per_action
+                                                                  else [])]  # fmt: skip
+    means = _seed_means(common, keys)
     palette = method_palette(ordered(rows["method"], list(METHOD_NAMES)))
     labels = list(palette)
     present = ordered(rows["space"], list(SPACE_NAMES))
     fractions = sorted(rows["observed_fraction"].unique())
     actions = sorted(rows["Action"].unique())
-    panels = [(space, f) for space in (present if per_action else [None]) for f in fractions]
+    panels = [(space, e, f) for space in (present if per_action else [None])
+              for e in estimate_labels(rows) for f in fractions]  # fmt: skip
     n_x = len(actions) if per_action else len(present)
     fig, axes = _grid(len(panels), _categorical_width(n_x, len(labels), 0.3, 0.14), 3.0,
                       len(fractions), sharey=True)  # fmt: skip
-    for ax, (space, fraction) in zip(axes, panels, strict=True):
-        part = means[means["observed_fraction"] == fraction]
+    for ax, (space, estimate, fraction) in zip(axes, panels, strict=True):
+        part = means[(means["observed_fraction"] == fraction) & (means["Estimate"] == estimate)]
         if per_action:
             part = part[part["Space"] == space_label(space)]
             seed_points(ax, part, "Action", actions, "Method", labels, palette)
-            title = _panel_title(rows[rows["space"] == space], fraction)
+            title = _estimate_title(rows[rows["space"] == space], estimate, fraction, "method",
+                                    _method_name)  # fmt: skip
             ax.set_title(f"{space_label(space)}: {title}", fontsize=8)
         else:
             order = [space_label(s) for s in present]
             seed_points(ax, part, "Space", order, "Method", labels, palette)
-            ax.set_title(_panel_title(rows, fraction), fontsize=8)
+            ax.set_title(_estimate_title(rows, estimate, fraction, "method", _method_name),
+                         fontsize=8)  # fmt: skip
+        if part.empty:
+            ax.text(0.5, 0.5, "no trajectory that every\nmethod and estimate scored",
+                    ha="center", va="center", transform=ax.transAxes, fontsize=8)  # fmt: skip
     scope = "per action" if per_action else "over the actions"
     _mse_points_end(fig, axes, means, keys, (labels, palette),
-                    f"Prediction MSE of the ProMP and the baselines, {scope}")  # fmt: skip
+                    f"Prediction MSE of the ProMP and the baselines, {scope}\n"
+                    + common_text(rows, common, "method and estimate", SAME_AUTOENCODER,
+                                  space_label))  # fmt: skip
     return fig
 
 
@@ -301,44 +331,56 @@ def fig_kl_prediction(rows: pd.DataFrame, model: str) -> Figure:
     """Thesis figures 4.12 (``model="lstm_vae"``) and 4.13 (``"lstm_vae_linear"``): ProMP
     prediction MSE against the KL factor of the autoencoder, per action.
 
-    ``rows``: the ``kl`` ProMP rows of space ``model``, metric ``mse`` and one estimate. One
-    panel per observed fraction, one line per action through the mean over seeds of the
-    mean over the ok test trajectories, with the interval of
-    :func:`aepromp.plots.style.seed_interval`; the KL factor on the symmetric-log axis of
-    :func:`aepromp.plots.style.kl_axis` (the thesis' choice dashed).
+    ``rows``: the ``kl`` ProMP rows of space ``model``, metric ``mse`` and the estimates of
+    :data:`aepromp.plots.estimates.ESTIMATES` (the sampled one, the thesis', and the
+    posterior mean, ours), of every seed. Only the trajectories that every KL factor and
+    estimate scored enter (:func:`common_rows`); each panel names the factors' failure
+    rates. One panel per estimate and observed fraction (fractions side by side); per
+    action the seeds' means are dots and a line runs through their mean over seeds with the
+    interval of :func:`aepromp.plots.style.seed_interval`; the KL factor on the
+    symmetric-log axis of :func:`aepromp.plots.style.kl_axis` (the thesis' choice dashed).
     """
     what = f"fig_kl_prediction (space {model!r})"
-    rows = checked_rows(rows, what, ["experiment", "metric", "estimate", "method", "space"])
+    rows = checked_rows(rows, what, ["experiment", "metric", "method", "space"])
     if set(rows["space"].astype(str)) != {model}:
         raise ValueError(f"{what}: rows of space {sorted(set(rows['space']))}, not {model!r}")
     check_single_setting(rows, ["kl_factor"], what)
-    rows = _with_labels(rows).astype({"kl_factor": float})
-    means = _seed_means(_ok_rows(rows, what), ["kl_factor", "Action", "observed_fraction"])
+    rows = with_estimates(_with_labels(rows).astype({"kl_factor": float}), what)
+    common = common_rows(rows, ["kl_factor", "Estimate"], what)
+    keys = ["kl_factor", "Action", "observed_fraction", "Estimate"]
+    means = _seed_means(common, keys)
     factors = np.sort(rows["kl_factor"].dropna().unique())
     actions = sorted(rows["Action"].unique())
     palette = hue_palette(actions)
     fractions = sorted(rows["observed_fraction"].unique())
-    fig, axes = _grid(len(fractions), 4.4, 3.2, len(fractions), sharey=True)
-    _lineplot_per_fraction(
-        axes, means, fractions, x="kl_factor", hue="Action", hue_order=actions, palette=palette,
-        errorbar=seed_interval, err_style="bars", marker="o",
-    )  # fmt: skip
-    for ax, fraction in zip(axes, fractions, strict=True):
-        ax.set_xlabel("KL factor")
+    panels = [(e, f) for e in estimate_labels(rows) for f in fractions]
+    fig, axes = _grid(len(panels), 4.4, 3.2, len(fractions), sharey=True)
+    for ax, (estimate, fraction) in zip(axes, panels, strict=True):
+        part = means[(means["observed_fraction"] == fraction) & (means["Estimate"] == estimate)]
+        sns.lineplot(data=part, x="kl_factor", y="value", hue="Action", hue_order=actions,
+                     palette=palette, estimator="mean", errorbar=seed_interval,
+                     err_style="bars", marker="o", ax=ax, legend=False)  # fmt: skip
+        ax.scatter(part["kl_factor"], part["value"], s=6, alpha=0.5, zorder=3,
+                   c=[palette[a] for a in part["Action"]])  # fmt: skip
         kl_axis(ax, factors)
-        ax.set_title(_panel_title(rows, fraction), fontsize=8)
+        ax.set_title(_estimate_title(rows, estimate, fraction, "kl_factor",
+                                     lambda f: f"KL {number_text(float(f))}"),
+                     fontsize=8)  # fmt: skip
         ax.set_ylabel("prediction MSE (m²)")
     log_if_wide(axes, means["value"])
     handles = [
         Line2D([], [], color=palette[a], marker="o", label=a.replace("\n", " ")) for a in actions
     ]
+    handles.append(Line2D([], [], color="0.5", marker="o", ls="", markersize=3, alpha=0.5,
+                          label="one seed"))  # fmt: skip
     if THESIS_KL_FACTOR in factors:
         handles.append(thesis_kl_handle())
     fig.legend(handles=handles, loc="outside lower center", ncols=3, frameon=False)
-    n_seeds = means.groupby(["kl_factor", "Action", "observed_fraction"]).size()
+    n_seeds = means.groupby(keys[:-1] + ["Estimate"]).size()
     fig.suptitle(
         f"{space_label(model)}-ProMP: prediction MSE by KL factor (mean over "
-        f"{count_range(n_seeds)} seed(s), {interval_text(n_seeds)})",
+        f"{count_range(n_seeds)} seed(s), {interval_text(n_seeds)})\n"
+        + common_text(rows, common, "KL factor and estimate"),
         fontsize=10,
     )
     return fig
@@ -381,10 +423,11 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     grid = np.reshape(grid, (len(panel_rows), len(fractions)))
     for axes, (scope, part, hue, palette) in zip(grid, panel_rows, strict=True):
         drawn = ok[ok.index.isin(part.index)]
-        _lineplot_per_fraction(axes, drawn, fractions, legend=True, x="horizon", hue=hue,
-                               hue_order=list(palette), palette=palette, errorbar=("ci", 95),
-                               seed=BOOT_SEED)  # fmt: skip
         for ax, fraction in zip(axes, fractions, strict=True):
+            sns.lineplot(data=drawn[drawn["observed_fraction"] == fraction], x="horizon",
+                         y="value", hue=hue, hue_order=list(palette), palette=palette,
+                         estimator="mean", errorbar=("ci", 95), seed=BOOT_SEED, ax=ax,
+                         legend="auto" if ax is axes[-1] else False)  # fmt: skip
             top = ax.secondary_xaxis(
                 "top", functions=(lambda h: h * 1000 / fps, lambda ms: ms * fps / 1000)
             )
@@ -446,45 +489,3 @@ def fig_calibration(rows: pd.DataFrame) -> Figure:
     fig.suptitle("Calibration of the ProMP's predictive distribution (dashed: nominal)",
                  fontsize=10)  # fmt: skip
     return fig
-
-
-# ---------------------------------------------------------------- figures 4.14-4.17: pictures
-
-
-def _strip_title(label: str, strip: pd.DataFrame) -> str:
-    """The label, and for a prediction ``"MSE x m², y ms"``."""
-    mse, seconds = float(strip["mse"].iloc[0]), float(strip["seconds"].iloc[0])
-    if np.isnan(mse):
-        return label
-    time = seconds_text(seconds)
-    return f"{label}: MSE {mse:.3g} m²" + (f", {time}" if time else "")
-
-
-def picture_strips(rows: pd.DataFrame) -> list[PoseStrip]:
-    """Thesis figures 4.14-4.17: the ground truth and the predicted trajectories of one
-    figure's ``prediction_pictures`` rows as pose strips (drawn by
-    :func:`aepromp.plots.skeleton.strips_figure`).
-
-    One strip per ``label`` in ``order``, titled with its MSE and time; the ground truth
-    (whose ``mse`` is NaN) in :data:`GROUND_TRUTH_COLOR`, the predictions in the colorblind
-    palette; ``observed`` frames grey. Raises unless the rows are one figure's and every
-    strip has the frames 0..T-1 once and one observed count.
-    """
-    PREDICTION_PICTURES.require(rows)
-    figures = sorted(rows["figure"].dropna().unique())
-    if len(figures) != 1:
-        raise ValueError(f"picture_strips: expected the rows of one figure, got {figures}")
-    groups = list(rows.groupby(["order", "label"], sort=True))
-    palette = hue_palette([label for (_, label), _ in groups])
-    strips = []
-    for (_, label), strip in groups:
-        strip = strip.sort_values("frame")
-        if (strip["frame"].to_numpy() != np.arange(len(strip))).any():
-            raise ValueError(f"picture_strips: strip {label!r} lacks frames 0..T-1 once each")
-        if strip["observed"].nunique() != 1:
-            raise ValueError(f"picture_strips: strip {label!r} has several observed counts")
-        color = GROUND_TRUTH_COLOR if strip["mse"].isna().all() else palette[label]
-        joints = strip[COORD_COLUMNS].to_numpy(float).reshape(len(strip), -1, 3)
-        strips.append(PoseStrip(_strip_title(label, strip), joints, color,
-                                int(strip["observed"].iloc[0])))  # fmt: skip
-    return strips

@@ -20,7 +20,9 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch, Rectangle
 
 from ..names import BASIS_NAMES, SPACE_NAMES, ordered, space_label
-from .prediction import check_single_setting, checked_rows, not_ok_text
+from ..prediction.compare import common_trajectories, failure_rates
+from .estimates import ESTIMATES, failure_text, with_estimates
+from .prediction import check_single_setting, checked_rows
 from .style import MIN_FONT_PT, annotated_heatmap
 
 #: The thesis' ProMP settings (n_basis, width): for prediction (4.4.1) and generation (4.5).
@@ -28,9 +30,9 @@ THESIS_BASIS: dict[tuple[int, float], tuple[str, str]] = {
     (25, 1e-3): ("thesis prediction setting (25, 1e-3)", "-"),
     (7, 0.05): ("thesis generation setting (7, 0.05)", "--"),
 }
-#: Hatching of heat-map cells with some predictions that are not ok, and of cells with none ok.
+#: Hatching of heat-map cells with failed predictions, and of cells without a mean.
 UNSTABLE_HATCH, NO_OK_HATCH = "////", "xx"
-#: Face colour of heat-map cells without any ok prediction.
+#: Face colour of heat-map cells without a trajectory that every estimate scored.
 NO_OK_COLOR = "0.8"
 #: Size (in) of a heat-map cell: room for two lines of :data:`MIN_FONT_PT` text.
 CELL_WIDTH, CELL_HEIGHT = 0.42, 0.3
@@ -38,7 +40,9 @@ CELL_WIDTH, CELL_HEIGHT = 0.42, 0.3
 MIN_PANEL_WIDTH = 1.8
 #: The widest the heat maps may be together (in), besides the labels and the colour bar.
 PANELS_WIDTH = 13.0
-# Heat-map cell marks: some predictions not ok, none ok, a thesis setting (also the legend's).
+# The columns of one heat-map cell's setting.
+_SETTING = ["space", "promp_basis", "n_basis", "width"]
+# Heat-map cell marks: failures, no mean, a thesis setting (also the legend's).
 _UNSTABLE_CELL = {"fill": False, "hatch": UNSTABLE_HATCH, "edgecolor": "0.45"}
 _NO_OK_CELL = {"facecolor": NO_OK_COLOR, "hatch": NO_OK_HATCH, "edgecolor": "0.55"}
 _THESIS_OUTLINE = {"fill": False, "edgecolor": "deepskyblue", "linewidth": 2.0}
@@ -51,16 +55,16 @@ def _width_label(width: float) -> str:
 
 
 def _sweep_cells(rows: pd.DataFrame) -> pd.DataFrame:
-    """Per space, basis, n_basis and width: ``mean`` of the ok values (over actions, observed
-    fractions, trajectories and seeds), ``n_ok`` and ``n_bad`` (predictions not ok)."""
-    keys = ["space", "promp_basis", "n_basis", "width"]
-    cells = (
-        rows.assign(ok_value=rows["value"].where(rows["ok"]))
-        .groupby(keys)
-        .agg(mean=("ok_value", "mean"), n_ok=("ok", "sum"), n=("ok", "size"))
-        .reset_index()
-    )
-    return cells.assign(n_bad=cells["n"] - cells["n_ok"])
+    """Per space, basis, n_basis, width and estimate: ``mean`` over the trajectories (of
+    every action, observed fraction and seed) that every estimate of the setting scored
+    (:func:`aepromp.prediction.compare.common_trajectories` within the setting), the rows
+    ``n`` and their ``failures`` and ``failure_rate``
+    (:func:`aepromp.prediction.compare.failure_rates`)."""
+    common = pd.concat([common_trajectories(part, ["estimate"])
+                        for _, part in rows.groupby(_SETTING, sort=False)])  # fmt: skip
+    means = common.groupby([*_SETTING, "estimate"])["value"].mean().rename("mean")
+    cells = failure_rates(rows, [*_SETTING, "estimate"])
+    return cells.merge(means.reset_index(), how="left", on=[*_SETTING, "estimate"])
 
 
 def _mse_norm(means: pd.Series) -> Normalize:
@@ -78,21 +82,27 @@ def _cell_number(mean: float) -> str:
     return f"{mean:.2g}".replace("e+0", "e").replace("e-0", "e-").replace("e+", "e")
 
 
-def _sweep_text(mean: float, n_bad: int) -> str:
+def _rate_text(rate: float) -> str:
+    """A cell's failure rate in at most four characters: ``12%``, ``<1%``, ``100%``."""
+    return f"{100 * rate:.0f}%" if rate >= 0.005 else "<1%"
+
+
+def _sweep_text(mean: float, rate: float) -> str:
     if np.isnan(mean):
         return ""
-    return _cell_number(mean) + (f"\n×{n_bad}" if n_bad else "")
+    return _cell_number(mean) + (f"\n{_rate_text(rate)}" if rate > 0 else "")
 
 
-def _mark_unstable(ax: Axes, n_ok: np.ndarray, n_bad: np.ndarray) -> None:
-    """Hatch the cells with predictions that are not ok; grey out those with none ok."""
-    for i, j in zip(*np.nonzero(n_bad > 0), strict=True):
-        if n_ok[i, j] > 0:
+def _mark_unstable(ax: Axes, mean: np.ndarray, rate: np.ndarray) -> None:
+    """Hatch the cells with failed predictions; grey out those without a mean (no
+    trajectory that every estimate scored), annotated with their failure rate."""
+    for i, j in zip(*np.nonzero((rate > 0) | np.isnan(mean)), strict=True):
+        if not np.isnan(mean[i, j]):
             ax.add_patch(Rectangle((j, i), 1, 1, linewidth=0, **_UNSTABLE_CELL))
             continue
         ax.add_patch(Rectangle((j, i), 1, 1, linewidth=0, **_NO_OK_CELL))
         box = {"boxstyle": "round,pad=0.1", "facecolor": "white", "lw": 0}
-        ax.text(j + 0.5, i + 0.5, f"×{n_bad[i, j]}", ha="center", va="center",
+        ax.text(j + 0.5, i + 0.5, _rate_text(rate[i, j]), ha="center", va="center",
                 fontsize=MIN_FONT_PT, bbox=box)  # fmt: skip
 
 
@@ -116,10 +126,10 @@ def _sweep_panel(
         return table.reindex(index=degrees, columns=widths)
 
     mean = grid("mean")
-    n_ok, n_bad = (grid(c).fillna(0).to_numpy(int) for c in ("n_ok", "n_bad"))
-    text = np.vectorize(_sweep_text)(mean.to_numpy(float), n_bad)
+    rate = grid("failure_rate").fillna(0.0).to_numpy(float)
+    text = np.vectorize(_sweep_text)(mean.to_numpy(float), rate)
     annotated_heatmap(ax, mean, text, norm, cmap, xticklabels=[_width_label(w) for w in widths])
-    _mark_unstable(ax, n_ok, n_bad)
+    _mark_unstable(ax, mean.to_numpy(float), rate)
     for i, j, label, style in _thesis_cells(degrees, widths):
         ax.add_patch(Rectangle((j, i), 1, 1, linestyle=style, label=label, zorder=4,
                                **_THESIS_OUTLINE))  # fmt: skip
@@ -141,8 +151,11 @@ def _label_outer(fig: Figure, axes: np.ndarray, drawn: list[bool], ncols: int) -
 
 def _sweep_legend(fig: Figure, thesis_cells: list[tuple[int, int, str, str]]) -> None:
     handles = [
-        Patch(label="×n: n predictions not ok (nan, diverged, failed)", **_UNSTABLE_CELL),
-        Patch(label="no ok prediction", **_NO_OK_CELL),
+        Patch(
+            label="n%: failure rate (nan, diverged, failed) of the cell's predictions",
+            **_UNSTABLE_CELL,
+        ),
+        Patch(label="no trajectory that every estimate scored", **_NO_OK_CELL),
     ]
     handles += [
         Patch(linestyle=style, label=label, **_THESIS_OUTLINE)
@@ -154,40 +167,46 @@ def _sweep_legend(fig: Figure, thesis_cells: list[tuple[int, int, str, str]]) ->
 def fig4_7_basis_sweep(rows: pd.DataFrame) -> Figure:
     """Thesis figure 4.7: ProMP prediction MSE by number of basis functions and width.
 
-    ``rows``: the ``basis_sweep`` ProMP rows of metric ``mse`` and one estimate. One heat
-    map per space (the joint space first, then the autoencoders) and basis (Gaussian, Von
-    Mises), the bases of a space side by side and two spaces a row (one if they would be
-    wider than :data:`PANELS_WIDTH`); rows the number of basis functions (largest on top),
-    columns the width. A cell is the mean of the ok values over actions, observed fractions,
-    test trajectories and seeds, on one shared log colour scale; cells with predictions that
-    are not ok are hatched and annotated ``×n`` (n not ok), cells without any ok prediction
-    are grey and cross-hatched. The thesis settings (25, 1e-3) and (7, 0.05) are outlined
-    where they are on the grid.
+    ``rows``: the ``basis_sweep`` ProMP rows of metric ``mse`` and the estimates of
+    :data:`aepromp.plots.estimates.ESTIMATES` (the sampled one, the thesis', and the
+    posterior mean, ours). One heat map per space (the joint space first, then the
+    autoencoders), basis (Gaussian, Von Mises) and estimate, those of a space side by side
+    and two spaces a row (one if they would be wider than :data:`PANELS_WIDTH`); rows the
+    number of basis functions (largest on top), columns the width. A cell is the mean over
+    the trajectories (of every action, observed fraction and seed) that every estimate
+    scored at its setting, on one shared log colour scale; cells with failed predictions
+    are hatched and annotated with their failure rate, cells without a trajectory that
+    every estimate scored are grey and cross-hatched. The thesis settings (25, 1e-3) and
+    (7, 0.05) are outlined where they are on the grid.
     """
     what = "fig4_7_basis_sweep"
-    rows = checked_rows(rows, what, ["experiment", "metric", "estimate", "method"])
+    rows = checked_rows(rows, what, ["experiment", "metric", "method"])
     check_single_setting(rows, ["promp_basis", "n_basis", "width"], what)
+    rows = with_estimates(rows, what)
     cells = _sweep_cells(rows)
     spaces = ordered(cells["space"], list(SPACE_NAMES))
     bases = ordered(cells["promp_basis"], list(BASIS_NAMES))
+    estimates = [e for e in ESTIMATES if e in set(cells["estimate"])]
     degrees = sorted(cells["n_basis"].unique(), reverse=True)
     widths = sorted(cells["width"].unique())
     norm, cmap = _mse_norm(cells["mean"].dropna()), plt.get_cmap("rocket_r")
-    panels = list(itertools.product(spaces, bases))
+    panels = list(itertools.product(spaces, bases, estimates))
     panel_width = max(MIN_PANEL_WIDTH, CELL_WIDTH * len(widths))
-    pairs = 2 if len(spaces) > 2 and 2 * len(bases) * panel_width <= PANELS_WIDTH else 1
-    ncols = len(bases) * pairs
+    per_space = len(bases) * len(estimates)
+    pairs = 2 if len(spaces) > 2 and 2 * per_space * panel_width <= PANELS_WIDTH else 1
+    ncols = per_space * pairs
     nrows = -(-len(panels) // ncols)
     size = (ncols * (panel_width + 0.1) + 2.0,
-            nrows * (CELL_HEIGHT * len(degrees) + 0.35) + 1.9)  # fmt: skip
+            nrows * (CELL_HEIGHT * len(degrees) + 0.5) + 1.9)  # fmt: skip
     fig, grid = plt.subplots(nrows, ncols, figsize=size, squeeze=False, layout="constrained")
     axes = grid.flat[: len(panels)]
     for ax in grid.flat[len(panels) :]:
         ax.set_axis_off()
     drawn = []
-    for ax, (space, basis) in zip(axes, panels, strict=True):
-        part = cells[(cells["space"] == space) & (cells["promp_basis"] == basis)]
-        title = f"{space_label(space)}, {BASIS_NAMES.get(basis, basis)}"
+    for ax, (space, basis, estimate) in zip(axes, panels, strict=True):
+        part = cells[(cells["space"] == space) & (cells["promp_basis"] == basis)
+                     & (cells["estimate"] == estimate)]  # fmt: skip
+        title = f"{space_label(space)}, {BASIS_NAMES.get(basis, basis)}\n{ESTIMATES[estimate]}"
         drawn.append(not part.empty)
         if part.empty:
             ax.set_axis_off()
@@ -198,13 +217,13 @@ def fig4_7_basis_sweep(rows: pd.DataFrame) -> Figure:
     _label_outer(fig, axes, drawn, ncols)
     scale = "log scale" if isinstance(norm, LogNorm) else "linear scale"
     bar = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=grid, shrink=0.6, pad=0.02)
-    bar.set_label(f"prediction MSE (m²) of the ok predictions ({scale})")
+    bar.set_label(f"prediction MSE (m²) over the scored trajectories ({scale})")
     _sweep_legend(fig, _thesis_cells(degrees, widths))
     fractions = ", ".join(f"{100 * f:.0f} %" for f in sorted(rows["observed_fraction"].unique()))
-    note = not_ok_text(rows) or "all predictions ok"
     fig.suptitle(
-        f"ProMP basis sweep: mean over {rows['action'].nunique()} action(s) and "
-        f"{fractions} observed; {note}",
+        f"ProMP basis sweep: mean over {rows['action'].nunique()} action(s) and {fractions} "
+        "observed, per setting over the trajectories that every estimate scored\n"
+        + failure_text(rows, "Estimate", str, width=120),
         fontsize=9,
     )
     return fig

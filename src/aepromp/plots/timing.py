@@ -2,8 +2,9 @@
 to generate a motion).
 
 ``prediction_timing`` (:data:`aepromp.tables.PREDICTION_TIMING`) has one row per ``method``
-(``promp``, the baselines; ``movement_primitives`` for the reference), ``space``, ``mode``
-(``single`` or ``batched``) and ``observed``; ``generation_timing``
+(``promp``, the baselines; ``movement_primitives`` for the reference), ``path`` (``full``:
+condition, then predict, the thesis' path; ``cached``: the ProMP's cached map, ours),
+``space``, ``mode`` (``single`` or ``batched``) and ``observed``; ``generation_timing``
 (:data:`aepromp.tables.GENERATION_TIMING`) one per generator (``model``, ``space``) and
 ``mode``. Both give ``seconds`` (median wall time per trajectory), ``repeats``,
 ``n_trajectories`` and ``threads``.
@@ -18,6 +19,7 @@ import numpy as np
 import pandas as pd
 import seaborn as sns
 from matplotlib.axes import Axes
+from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
@@ -45,6 +47,13 @@ from .style import (
 
 #: Timing modes in display order, and the hatching of the batched bars of figure 4.8.
 MODES: tuple[str, ...] = ("single", "batched")
+#: The prediction paths of figure 4.8 in display order (:func:`aepromp.timing.timed_predictors`)
+#: and the ProMP's legend entry of each.
+PATHS: tuple[str, ...] = ("full", "cached")
+PROMP_PATH_LABELS = {
+    "full": "ProMP: condition, then sample (thesis)",
+    "cached": "ProMP: cached map of the posterior mean (ours)",
+}
 BATCHED_HATCH = "////"
 #: Width (in) of one bar of figure 4.8: room for its time written along it.
 BAR_WIDTH = 0.14
@@ -109,30 +118,57 @@ def _chunks(values: Sequence[str], most: int) -> list[list[str]]:
     return [[values[i] for i in run] for run in runs]
 
 
+def _series(rows: pd.DataFrame) -> list[tuple[str, str]]:
+    """The (method, path) of the bars of figure 4.8 in display order: the full paths of
+    the ProMP, the baselines and the reference, then the ProMP's cached map (ours)."""
+    methods = ordered(rows["method"], list(METHOD_NAMES))
+    pairs = set(zip(rows["method"], rows["path"], strict=True))
+    return [(m, p) for p in PATHS for m in methods if (m, p) in pairs] + sorted(
+        pairs - {(m, p) for m in methods for p in PATHS}
+    )
+
+
+def _series_label(method: str, path: str) -> str:
+    """The legend entry of a (method, path) of figure 4.8."""
+    if method == "promp":
+        return PROMP_PATH_LABELS.get(path, f"ProMP, {path}")
+    name = method_label(method).replace("\n", " ")
+    return name if path == "full" else f"{name}, {path}"
+
+
+def _series_colours(series: Sequence[tuple[str, str]]) -> dict[tuple[str, str], object]:
+    """A colour per (method, path): the method's, darkened for a path other than full."""
+    methods = ordered([m for m, _ in series], list(METHOD_NAMES))
+    colours = dict(zip(methods, method_palette(methods).values(), strict=True))
+    return {(m, p): colours[m] if p == "full" else tuple(0.55 * np.asarray(to_rgb(colours[m])))
+            for m, p in series}  # fmt: skip
+
+
 def fig4_8_timing(timing: pd.DataFrame, references: Mapping[str, float] | None = None) -> Figure:
-    """Thesis figure 4.8: time to predict one trajectory per space, method and mode.
+    """Thesis figure 4.8: time to predict one trajectory per space, method, path and mode.
 
     One panel per observed count, stacked (the spaces wrapped into further panels if they
     would be wider than :data:`PANEL_WIDTH`); per space (x, joint space first) one bar per
-    method (colour: the ProMP, then the baselines and the frame-by-frame
-    ``movement_primitives`` reference) and mode (one at a time plain, batched hatched),
-    labelled with the time, on a shared log y axis. ``references`` maps a label to seconds
-    drawn as horizontal lines, e.g. the thesis' ``{"thesis: joint space": 5.0,
-    "thesis: AE-ProMP": 0.1}``.
+    method and ``path`` (colour: the full paths of the ProMP (condition, then sample: the
+    thesis' prediction), the baselines and the frame-by-frame ``movement_primitives``
+    reference, then, darker, the ProMP's cached map of the posterior mean, ours) and mode
+    (one at a time plain, batched hatched), labelled with the time, on a shared log y axis.
+    ``references`` maps a label to seconds drawn as horizontal lines, e.g. the thesis'
+    ``{"thesis: joint space": 5.0, "thesis: AE-ProMP": 0.1}``.
     """
     what = "fig4_8_timing"
     PREDICTION_TIMING.require(timing)
     rows = _finite_rows(timing, "prediction_timing", what)
-    check_unique(rows, ["method", "space", "mode", "observed"], what)
+    check_unique(rows, ["method", "path", "space", "mode", "observed"], what)
     references = dict(references or {})
-    methods = ordered(rows["method"], list(METHOD_NAMES))
+    series = _series(rows)
     modes = ordered(rows["mode"], MODES)
-    variants = [(m, o) for m, o in itertools.product(methods, modes)
-                if ((rows["method"] == m) & (rows["mode"] == o)).any()]  # fmt: skip
-    colours = dict(zip(methods, method_palette(methods).values(), strict=True))
-    palette = {f"{m} {o}": colours[m] for m, o in variants}
-    rows = rows.assign(space_name=rows["space"].map(space_label),
-                       variant=rows["method"] + " " + rows["mode"])  # fmt: skip
+    key = rows["method"] + " " + rows["path"] + " " + rows["mode"]
+    variants = [(m, p, o) for (m, p), o in itertools.product(series, modes)
+                if (key == f"{m} {p} {o}").any()]  # fmt: skip
+    colours = _series_colours(series)
+    palette = {f"{m} {p} {o}": colours[(m, p)] for m, p, o in variants}
+    rows = rows.assign(space_name=rows["space"].map(space_label), variant=key)
     spaces = [space_label(s) for s in ordered(rows["space"], list(SPACE_NAMES))]
     space_width = BAR_WIDTH * len(variants) / 0.8  # seaborn's bars fill 0.8 of a category
     per_panel = max(1, int((PANEL_WIDTH - 1.0) // space_width))
@@ -145,7 +181,7 @@ def fig4_8_timing(timing: pd.DataFrame, references: Mapping[str, float] | None =
         sns.barplot(data=part, x="space_name", y="seconds", hue="variant", order=chunk,
                     hue_order=list(palette), palette=palette, errorbar=None, ax=ax,
                     legend=False, edgecolor="white", linewidth=0.3)  # fmt: skip
-        for container, (_, mode) in zip(ax.containers, variants, strict=True):
+        for container, (_, _, mode) in zip(ax.containers, variants, strict=True):
             for bar in container if mode != "single" else ():
                 bar.set_hatch(BATCHED_HATCH)
         _label_bars(ax, padding=1, rotation=90)
@@ -155,10 +191,11 @@ def fig4_8_timing(timing: pd.DataFrame, references: Mapping[str, float] | None =
         ax.set_ylabel("seconds per trajectory (log scale)")
     lines = _reference_lines(axes, references, vertical=False)
     _headroom(axes[0], "y", 0.25)
-    handles = [Patch(color=colours[m], label=method_label(m).replace("\n", " ")) for m in methods]
+    handles = [Patch(color=colours[s], label=_series_label(*s)) for s in series]
     handles += [Patch(facecolor="white", edgecolor="0.3", hatch="" if o == "single" else
                       BATCHED_HATCH, label=f"{o} prediction") for o in modes]  # fmt: skip
-    _legend_and_title(fig, handles + lines, 5, "Time to predict one trajectory", rows)
+    _legend_and_title(fig, handles + lines, 4, "Time to predict one trajectory (encode the "
+                      "observed frames, predict, decode)", rows)  # fmt: skip
     return fig
 
 

@@ -15,6 +15,8 @@ the horizon, Martinez et al. 2017). The baselines run through the same protocol.
 - :mod:`~aepromp.prediction.calibration`: coverage and NLL of a Gaussian prediction;
 - :mod:`~aepromp.prediction.cases`: the demonstrations and test batches per action;
 - :mod:`~aepromp.prediction.rows`: the rows of the prediction table and their keys;
+- :mod:`~aepromp.prediction.compare`: the trajectories every compared method scored, and
+  each method's failure rate;
 - :mod:`~aepromp.prediction.experiments`: the protocol, the baselines and the basis sweep in
   one space, the tables of ``aepromp predict`` and ``aepromp predict-baselines``;
 - :mod:`~aepromp.prediction.pictures`: the prediction pictures (figures 4.14-4.17).

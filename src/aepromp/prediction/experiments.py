@@ -13,7 +13,7 @@ the true aligned skeleton.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from functools import partial
 from typing import Any
 
@@ -23,6 +23,7 @@ import torch
 from tqdm import tqdm
 
 from ..frames import trajectory_tensor
+from ..promp import ProMP
 from ..spaces import JointSpace, PrompSettings, Space, stream_seed
 from .calibration import CALIBRATION_METRICS, calibration
 from .cases import Case, encode_cases
@@ -33,7 +34,7 @@ from .predictors import (
     promp_predictor,
     promp_samples,
 )
-from .protocol import complete, sample_scores, score
+from .protocol import Scores, complete, sample_scores, score
 from .rows import failed_rows, metric_rows, score_rows, typed, with_keys
 
 
@@ -79,10 +80,8 @@ def evaluate_promp(
                                          scores.status))  # fmt: skip
             if not n_samples:
                 continue
-            generator = torch.Generator().manual_seed(stream_seed(seed, int(batch.action[1:]), k))
-            draws = promp_samples(promp, observed, n_frames, settings.noise, n_samples, generator)
-            sampled, decoded = sample_scores(space, observed, draws, truth, case.truth,
-                                             divergence_m)  # fmt: skip
+            sampled, decoded = _sampled(space, promp, case, k, settings.noise,
+                                        Sampling(n_samples, seed, divergence_m))  # fmt: skip
             parts.append(score_rows(batch, k, "sample", settings, sampled, latent_metric=latent,
                                     per_frame=False))  # fmt: skip
             if latent:  # an AE-ProMP's predictive distribution: its decoded samples
@@ -92,6 +91,32 @@ def evaluate_promp(
                 parts.append(metric_rows(batch, k, "predictive", settings, metrics,
                                          sampled.status))  # fmt: skip
     return typed(pd.concat(parts, ignore_index=True))
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """Prediction by sampling (thesis section 4.4: condition the ProMP on the first frames,
+    then sample from it): ``n_samples`` posterior draws per trajectory from generators
+    seeded by ``seed``, scored with the divergence bound ``divergence_m``."""
+
+    n_samples: int
+    seed: int
+    divergence_m: float
+
+
+def _sampled(
+    space: Space, promp: ProMP, case: Case, k: int, noise: float, sampling: Sampling
+) -> tuple[Scores, np.ndarray]:
+    """The mean errors of ``sampling.n_samples`` posterior draws given the first ``k``
+    frames of ``case`` (:func:`sample_scores`), and the decoded draws. The generator is
+    seeded by ``(seed, action, k)`` (:func:`stream_seed`): the same draws of the standard
+    normal for every setting of a sweep."""
+    batch = case.batch
+    generator = torch.Generator().manual_seed(stream_seed(sampling.seed, int(batch.action[1:]), k))
+    draws = promp_samples(promp, case.observed[k], batch.trajectories.shape[1], noise,
+                          sampling.n_samples, generator)  # fmt: skip
+    return sample_scores(space, case.observed[k], draws, batch.trajectories, case.truth,
+                         sampling.divergence_m)  # fmt: skip
 
 
 def evaluate_predictor(
@@ -134,36 +159,60 @@ def sweep_promp(
     space: Space,
     cases: Sequence[Case],
     grid: Sequence[PrompSettings],
+    sampling: Sampling,
     *,
-    divergence_m: float,
     progress: Callable[[Sequence[PrompSettings]], Iterator[PrompSettings]] = iter,
 ) -> pd.DataFrame:
-    """The basis sweep (thesis figure 4.7): the posterior-mean protocol of every setting of
-    ``grid`` on encoded ``cases``; a setting whose ProMP cannot be fitted or conditioned
-    gives rows with status "failed: <error>" instead of stopping the sweep."""
+    """The basis sweep (thesis figure 4.7): per setting of ``grid`` on encoded ``cases``
+    the posterior mean (``estimate`` "mean") and, with ``sampling.n_samples``, the mean
+    error of posterior samples ("sample", the thesis' estimate); per trajectory and
+    estimate one row per metric, no per-frame rows. A setting whose ProMP cannot be fitted,
+    conditioned or sampled gives rows with status "failed: <error>" instead of stopping
+    the sweep."""
     latent = not isinstance(space, JointSpace)
+    estimates = ("mean", "sample") if sampling.n_samples else ("mean",)
     parts = []
     for settings in progress(grid):
         for case in cases:
-            batch, n_frames = case.batch, case.batch.trajectories.shape[1]
             try:
                 promp = settings.fit(case.demos)
             except ValueError as error:
-                parts += [failed_rows(batch, k, settings, error, latent_metric=latent)
-                          for k in case.observed]  # fmt: skip
+                parts += [failed_rows(case.batch, k, settings, error, estimate,
+                                      latent_metric=latent)
+                          for k in case.observed for estimate in estimates]  # fmt: skip
                 continue
-            for k, observed in case.observed.items():
-                try:
-                    with np.errstate(all="ignore"):
-                        predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
-                        prediction = complete(space, observed, predicted)
-                except ValueError as error:
-                    parts.append(failed_rows(batch, k, settings, error, latent_metric=latent))
-                    continue
-                scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
-                parts.append(score_rows(batch, k, "mean", settings, scores,
-                                        latent_metric=latent, per_frame=False))  # fmt: skip
+            for k in case.observed:
+                for estimate in estimates:
+                    parts.append(_sweep_rows(space, promp, case, k, settings, estimate, sampling))
     return typed(pd.concat(parts, ignore_index=True))
+
+
+def _sweep_rows(
+    space: Space,
+    promp: ProMP,
+    case: Case,
+    k: int,
+    settings: PrompSettings,
+    estimate: str,
+    sampling: Sampling,
+) -> pd.DataFrame:
+    """The rows of one setting, case, ``k`` and ``estimate`` of the sweep (its status
+    "failed: <error>" if the conditioning or sampling raises)."""
+    latent = not isinstance(space, JointSpace)
+    batch, observed = case.batch, case.observed[k]
+    try:
+        with np.errstate(all="ignore"):
+            if estimate == "sample":
+                scores, _ = _sampled(space, promp, case, k, settings.noise, sampling)
+            else:
+                n_frames = batch.trajectories.shape[1]
+                predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
+                scores = score(complete(space, observed, predicted), batch.trajectories,
+                               case.truth, k, sampling.divergence_m)  # fmt: skip
+    except ValueError as error:
+        return failed_rows(batch, k, settings, error, estimate, latent_metric=latent)
+    return score_rows(batch, k, estimate, settings, scores, latent_metric=latent,
+                      per_frame=False)  # fmt: skip
 
 
 def prediction_table(
@@ -187,13 +236,10 @@ def prediction_table(
     divergence_m = prediction["divergence_m"]
     if sweep:
         grid = sweep_settings(settings, prediction["sweep"])
-        rows = sweep_promp(
-            space,
-            cases,
-            grid,
-            divergence_m=divergence_m,
-            progress=lambda g: tqdm(g, desc=f"sweep {space.name}", disable=None),
-        )
+        sampling = Sampling(prediction["sweep"]["n_samples"], prediction["seed"], divergence_m)
+        rows = sweep_promp(space, cases, grid, sampling,
+                           progress=lambda g: tqdm(g, desc=f"sweep {space.name}",
+                                                   disable=None))  # fmt: skip
         experiment = "basis_sweep"
     else:
         rows = evaluate_promp(space, cases, settings, n_samples=prediction["n_samples"],

@@ -80,17 +80,19 @@ def pictures_table(
     split: pd.DataFrame,
     promp: Mapping[str, Any],
     config: Mapping[str, Any],
-    load: Callable[[str | None], Space] = load_space,
+    load: Callable[[str | None, int], Space] = load_space,
 ) -> pd.DataFrame:
     """The prediction pictures of ``strips`` (grouped by figure and action in their order):
     per picture one test sample of its action (:func:`choose_sample` with
     ``config["sample_seed"]``), observed for the fraction ``config["observed"]``
     (:func:`picture_rows`), each strip predicted in the space that ``load`` makes of its
-    model (every model loaded once)."""
+    model and ``config["seed"]`` (the seed of its decoder's random states; every model
+    loaded once)."""
     ids, tensor = trajectory_tensor(trajectories)
     demos = {batch.action: d for d, batch in action_batches(ids, tensor, split)}
     (k,) = observed_frames([config["observed"]], tensor.shape[1])
-    spaces = {model: load(model) for model in dict.fromkeys(strip.model for strip in strips)}
+    models = dict.fromkeys(strip.model for strip in strips)
+    spaces = {model: load(model, config["seed"]) for model in models}
     pictures: dict[tuple[str, str], list[tuple[str, Space]]] = {}
     for strip in strips:
         pictures.setdefault((strip.figure, strip.action), []).append(

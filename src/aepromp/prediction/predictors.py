@@ -49,6 +49,20 @@ def promp_samples(
     return posterior.sample(n_samples, n_frames, generator=generator).numpy()[:, :, k:]
 
 
+def promp_sampler(
+    promp: ProMP, n_frames: int, noise: float, generator: torch.Generator
+) -> Predictor:
+    """The thesis' prediction (section 4.4: "condition it on the first n frames and then
+    sample from it"): on every call the ProMP is conditioned on the observed frames (eq.
+    2.14) and one trajectory is drawn from the posterior (eq. 2.15), the predicted frames
+    ``(B, T - k, D)``. Nothing is cached between calls (the path timed in figure 4.8)."""
+
+    def predict_sample(observed: np.ndarray) -> np.ndarray:
+        return promp_samples(promp, observed, n_frames, noise, 1, generator)[:, 0]
+
+    return predict_sample
+
+
 def zero_velocity(n_frames: int) -> Predictor:
     """Repeat the last observed frame (the baseline of Martinez et al. 2017)."""
 

@@ -89,14 +89,21 @@ def _rows(
 
 
 def failed_rows(
-    batch: Batch, k: int, settings: PrompSettings, error: Exception, *, latent_metric: bool
+    batch: Batch,
+    k: int,
+    settings: PrompSettings,
+    error: Exception,
+    estimate: str = "mean",
+    *,
+    latent_metric: bool,
 ) -> pd.DataFrame:
-    """Rows of a batch whose ProMP could not be fitted or conditioned (status "failed")."""
+    """Rows of a batch whose ProMP could not be fitted, conditioned or sampled for
+    ``estimate`` (status "failed: <error>")."""
     n = len(batch.sample_ids)
     status = np.full(n, f"failed: {error}")
     nan = np.full(n, np.nan)
     scores = Scores(nan, nan, nan[:, None], status)
-    return score_rows(batch, k, "mean", settings, scores, latent_metric=latent_metric,
+    return score_rows(batch, k, estimate, settings, scores, latent_metric=latent_metric,
                       per_frame=False)  # fmt: skip
 
 

@@ -1,0 +1,104 @@
+"""The thesis' claims, checked claim by claim against the result tables (``claims.parquet``).
+
+Every statement of the thesis' sections 4.3-4.5 (and its discussion) that the pipeline can
+measure is a :class:`~aepromp.claims.rule.Claim` of :data:`CLAIMS`, in the order of the
+thesis' sections: the statement, the thesis' words, what is measured and the figure that
+shows it. :func:`claims_table` measures each and gives its verdict by the one rule of
+:mod:`aepromp.claims.rule` (the range over the AE seeds, or over the grid cells or spaces
+where an experiment has one seed). The claims are grouped by the tables they read:
+:mod:`~aepromp.claims.autoencoders`, :mod:`~aepromp.claims.prediction`,
+:mod:`~aepromp.claims.generation`.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..tables import CLAIMS as CLAIMS_SCHEMA
+from ..tables import SCHEMAS, read_table
+from . import autoencoders, generation, prediction
+from .rows import PREDICTION_COLUMNS, PREDICTION_METRIC
+from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
+
+log = logging.getLogger(__name__)
+
+__all__ = ["CLAIMS", "CLAIM_TABLES", "TABLE_COLUMNS", "TABLE_ROWS", "VERDICTS", "Claim",
+           "Measured", "NotMeasured", "claims_table", "read_claim_tables"]  # fmt: skip
+
+
+def _section_key(claim: Claim) -> tuple[int, ...]:
+    return tuple(int(part) for part in claim.section.split("."))
+
+
+#: Every claim by id, in the order of the thesis' sections.
+CLAIMS: dict[str, Claim] = {
+    claim.id: claim
+    for claim in sorted(
+        (*autoencoders.CLAIMS, *prediction.CLAIMS, *generation.CLAIMS), key=_section_key
+    )
+}
+#: The tables the claims read.
+CLAIM_TABLES: tuple[str, ...] = ("ae_grid", "ae_runs", "prediction", "prediction_timing",
+                                 "generation", "generation_timing")  # fmt: skip
+#: The rows and columns of the tables that the claims read, where not all (``where`` and
+#: ``columns`` of :func:`aepromp.tables.read_table`): of the prediction table only the error
+#: rows and the columns the claims compare (a fifth of the default run's table).
+TABLE_ROWS: dict[str, dict[str, list[object]]] = {"prediction": {"metric": [PREDICTION_METRIC]}}
+TABLE_COLUMNS: dict[str, tuple[str, ...]] = {"prediction": PREDICTION_COLUMNS}
+
+
+def read_claim_tables(paths: Mapping[str, str | Path]) -> dict[str, pd.DataFrame]:
+    """The tables of :data:`CLAIM_TABLES` at ``paths`` (name -> Parquet file), each checked
+    against its schema; of those of :data:`TABLE_COLUMNS` only those columns (which the
+    claims check) and the rows of :data:`TABLE_ROWS`."""
+    missing = [name for name in CLAIM_TABLES if name not in paths]
+    if missing:
+        raise ValueError(f"the claims read the tables {list(CLAIM_TABLES)}; missing {missing}")
+    tables = {}
+    for name in CLAIM_TABLES:
+        columns = TABLE_COLUMNS.get(name)
+        tables[name] = read_table(paths[name], None if columns else SCHEMAS[name], columns,
+                                  TABLE_ROWS.get(name))  # fmt: skip
+    return tables
+
+
+def claims_table(tables: Tables) -> pd.DataFrame:
+    """One row per claim of :data:`CLAIMS` (the columns of :data:`aepromp.tables.CLAIMS`),
+    measured on ``tables`` (name -> result table). A claim whose comparison the configured
+    experiments do not make (:class:`NotMeasured`) is inconclusive, its ``quantity`` says
+    why; a table that lacks a column or metric a claim reads (older code) is a ValueError
+    naming every claim it stops."""
+    rows, errors = [], []
+    for claim in CLAIMS.values():
+        try:
+            rows.append(_row(claim, claim.evaluate(tables)))
+        except NotMeasured as reason:
+            log.warning("claim %s not measured: %s", claim.id, reason)
+            rows.append(_row(claim, None, str(reason)))
+        except ValueError as error:
+            errors.append(f"{claim.id}: {error}")
+    if errors:
+        raise ValueError(f"{len(errors)} claim(s) cannot be measured: " + "; ".join(errors))
+    return CLAIMS_SCHEMA.conform(pd.DataFrame(rows, columns=list(CLAIMS_SCHEMA.columns)))
+
+
+def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str, object]:
+    quantity = claim.quantity + (f". Not measured: {reason}" if measured is None else "")
+    values = {"measured": np.nan, "low": np.nan, "high": np.nan, "verdict": INCONCLUSIVE}
+    if measured is not None:
+        values = {"measured": measured.measured, "low": measured.low, "high": measured.high,
+                  "verdict": measured.verdict}  # fmt: skip
+    return {
+        "claim_id": claim.id,
+        "claim": claim.claim,
+        "section": claim.section,
+        "quantity": quantity,
+        "thesis": claim.thesis,
+        **values,
+        "figure": claim.figure,
+    }

@@ -1,0 +1,254 @@
+"""The claims measured on the autoencoder grid (``ae_grid``, ``ae_runs``): thesis section 4.3
+and what sections 4.4 and 4.5 say about the decoders' first frames and their randomness.
+
+Errors are the test reconstruction MSE (m²) of the runs of one experiment; a ratio of two
+errors is compared on a log10 scale, so that 0 means equal.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..models.registry import RECURRENT_DECODERS
+from .rows import ae_values, having, log_ratio, models_of, per_model, split_ratio
+from .rule import Claim, NotMeasured, Tables
+
+AE_TABLES = ("ae_grid", "ae_runs")
+#: The autoencoders with an LSTM decoder, each with its linear-decoder counterpart (the same
+#: LSTM encoder; thesis figure 3.1).
+LSTM_DECODERS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
+#: The latent size below which the thesis found every model struggling (section 4.3.1).
+SMALL_LATENT = 6
+#: The batch size from which the thesis found the error "really high" (section 4.3.2).
+LARGE_BATCH = 40
+
+
+def linear_lowest(tables: Tables) -> pd.Series:
+    """Per seed: log10 of the lowest MSE of the other models over the linear AE's."""
+    rows = ae_values(tables, "main", ["mse"])
+    mse = per_model(rows, "mse", ["linear", *[m for m in models_of(rows) if m != "linear"]])
+    return log_ratio(mse.drop(columns="linear").min(axis=1), mse["linear"])
+
+
+def lstm_ae_linear_next(tables: Tables) -> pd.Series:
+    """Per seed: log10 of the lowest MSE of the models other than the linear AE and the
+    LSTM AE Linear over the LSTM AE Linear's."""
+    rows = ae_values(tables, "main", ["mse"])
+    others = [m for m in models_of(rows) if m not in ("linear", "lstm_ae_linear")]
+    mse = per_model(rows, "mse", ["lstm_ae_linear", *others])
+    if not others:
+        raise NotMeasured("the main setting has no model besides the linear AEs")
+    return log_ratio(mse[others].min(axis=1), mse["lstm_ae_linear"])
+
+
+def small_latent_worse(tables: Tables) -> pd.Series:
+    """Per model, hidden size and seed of the latent/hidden grid: log10 of the mean MSE of
+    the latent sizes below 6 over that of the others."""
+    rows = ae_values(tables, "latent_hidden", ["mse"])
+    return split_ratio(rows, rows["latent"] < SMALL_LATENT, "latent")
+
+
+def large_batch_worse(tables: Tables) -> pd.Series:
+    """Per model, sequence length and seed of the batch/sequence grid: log10 of the mean MSE
+    of the batch sizes of 40 and more over that of the smaller batches."""
+    rows = ae_values(tables, "batch_seq", ["mse"])
+    return split_ratio(rows, rows["batch_size"] >= LARGE_BATCH, "batch_size")
+
+
+def lstm_short_sequences(tables: Tables) -> pd.Series:
+    """Per batch size and seed at the shortest sequence length of the batch/sequence grid:
+    log10 of the LSTM AE's MSE over the RNN AE's."""
+    rows = ae_values(tables, "batch_seq", ["mse"])
+    rows = having(rows[rows["seq_len"] == rows["seq_len"].min()], "model", ["lstm", "rnn"],
+                  "the batch/sequence runs")  # fmt: skip
+    mse = rows.pivot_table(index=["batch_size", "seed"], columns="model", values="value")
+    return log_ratio(mse["lstm"], mse["rnn"])
+
+
+def kl_raises_mse(model: str):
+    """The measure of "the KL factor raises the MSE of ``model``": per seed, Spearman's rank
+    correlation between the KL factors of the KL grid and the MSE."""
+
+    def measure(tables: Tables) -> pd.Series:
+        rows = having(ae_values(tables, "kl", ["mse"]), "model", [model], "the KL runs")
+        rows = rows[rows["model"] == model]
+        if rows["kl_factor"].nunique() < 2:
+            raise NotMeasured(f"the KL grid of {model} has fewer than 2 KL factors")
+        return rows.groupby("seed")[["kl_factor", "value"]].apply(rank_correlation)
+
+    return measure
+
+
+def rank_correlation(pairs: pd.DataFrame) -> float:
+    """Spearman's rank correlation of the two columns of ``pairs`` (0 when a column is
+    constant: no monotonic trend)."""
+    ranks = pairs.rank()
+    if (ranks.nunique() < 2).any():
+        return 0.0
+    return float(ranks.iloc[:, 0].corr(ranks.iloc[:, 1]))
+
+
+def first_frame_excess(tables: Tables, models: list[str]) -> pd.DataFrame:
+    """Per seed (rows) and model: log10 of the MSE of the first frames (``mse_first``) over
+    that of the rest (``mse_rest``) at the main setting."""
+    rows = ae_values(tables, "main", ["mse_first", "mse_rest"])
+    return np.log10(per_model(rows, "mse_first", models) / per_model(rows, "mse_rest", models))
+
+
+def lstm_first_frames(tables: Tables) -> pd.Series:
+    """Per LSTM decoder and seed: log10 of its first frames' MSE over the rest's."""
+    return first_frame_excess(tables, list(LSTM_DECODERS)).stack()
+
+
+def linear_first_frame(tables: Tables) -> pd.Series:
+    """Per LSTM decoder and seed: its first-frame excess (:func:`first_frame_excess`) minus
+    that of its linear-decoder counterpart."""
+    excess = first_frame_excess(tables, [*LSTM_DECODERS, *LSTM_DECODERS.values()])
+    return pd.concat({lstm: excess[lstm] - excess[linear]
+                      for lstm, linear in LSTM_DECODERS.items()})  # fmt: skip
+
+
+def decode_spread(tables: Tables) -> pd.Series:
+    """Per seed: the smallest decode spread (mm) of the recurrent decoders minus the largest
+    of the linear decoders, at the main setting."""
+    rows = ae_values(tables, "main", ["decode_spread"])
+    models = models_of(rows)
+    recurrent = [m for m in models if m in RECURRENT_DECODERS]
+    linear = [m for m in models if m not in RECURRENT_DECODERS]
+    if not recurrent or not linear:
+        raise NotMeasured("the main setting lacks a recurrent or a linear decoder")
+    spread = 1000.0 * per_model(rows, "decode_spread", recurrent + linear)
+    return spread[recurrent].min(axis=1) - spread[linear].max(axis=1)
+
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "ae_linear_lowest",
+        "The linear AE reconstructs with the lowest MSE of the autoencoders.",
+        "4.3.1",
+        "log10 of the lowest test MSE of the other autoencoders over the linear AE's, at the "
+        "main setting (ae_grid mse, experiment main), per AE seed; holds above 0",
+        '"the purely linear AE has the lowest MSE out of the bunch, no matter the settings"',
+        "fig_ae_seeds",
+        AE_TABLES,
+        linear_lowest,
+    ),
+    Claim(
+        "ae_lstm_ae_linear_next",
+        "Of the other autoencoders, the LSTM AE Linear comes closest to the linear AE's MSE.",
+        "5",
+        "log10 of the lowest test MSE of the autoencoders other than the linear AE and the "
+        "LSTM AE Linear over the LSTM AE Linear's (ae_grid mse, experiment main), per AE seed; "
+        "holds above 0",
+        '"The only model that got close to the MSE of the linear AE is the LSTM AE Linear '
+        'model." (also section 4.3.1)',
+        "fig_ae_seeds",
+        AE_TABLES,
+        lstm_ae_linear_next,
+    ),
+    Claim(
+        "ae_small_latent_worse",
+        "Latent spaces smaller than six dimensions reconstruct worse.",
+        "4.3.1",
+        "log10 of the mean test MSE at latent sizes below 6 over that at the other sizes "
+        "(ae_grid mse, experiment latent_hidden), per model x hidden size x seed; holds above 0",
+        '"All of the models seem to struggle a bit with latent space sizes smaller than six"',
+        "fig4_2",
+        AE_TABLES,
+        small_latent_worse,
+    ),
+    Claim(
+        "ae_large_batch_worse",
+        "Batch sizes of 40 and more give a much higher reconstruction MSE.",
+        "4.3.2",
+        "log10 of the mean test MSE at batch sizes >= 40 over that at the smaller ones "
+        "(ae_grid mse, experiment batch_seq), per model x sequence length x seed; holds above "
+        'log10(2) ("much": at least twice; our reading)',
+        '"the MSE gets really high for batch sizes larger than 40 and is best for really '
+        'small batch sizes"',
+        "fig4_3",
+        AE_TABLES,
+        large_batch_worse,
+        np.log10(2.0),
+    ),
+    Claim(
+        "ae_lstm_short_sequences",
+        "On short sequences the LSTM AE reconstructs worse than the RNN AE.",
+        "4.3.2",
+        "log10 of the LSTM AE's test MSE over the RNN AE's at the shortest sequence length "
+        "of the batch/sequence grid (10 in the default config; ae_grid mse, experiment "
+        "batch_seq), per batch size x seed; holds above 0",
+        '"the LSTM takes longer to update the internal cell state and produce actual '
+        "reconstructions, while the RNN with its simple recurrence performs well, very "
+        'quickly"',
+        "fig4_3",
+        AE_TABLES,
+        lstm_short_sequences,
+    ),
+    Claim(
+        "ae_kl_mse_lstm_vae",
+        "The more KL loss, the higher the LSTM VAE's reconstruction MSE.",
+        "4.3.3",
+        "Spearman's rank correlation between the KL factor and the test MSE of the LSTM VAE "
+        "(ae_grid mse, experiment kl), per AE seed; holds above 0",
+        '"For both the MSE gets higher as the influence of the KL Loss on the training of '
+        'the models rises."',
+        "fig4_4",
+        AE_TABLES,
+        kl_raises_mse("lstm_vae"),
+    ),
+    Claim(
+        "ae_kl_mse_lstm_vae_linear",
+        "The more KL loss, the higher the LSTM VAE Linear's reconstruction MSE.",
+        "4.3.3",
+        "Spearman's rank correlation between the KL factor and the test MSE of the LSTM VAE "
+        "Linear (ae_grid mse, experiment kl), per AE seed; holds above 0",
+        '"For both the MSE gets higher as the influence of the KL Loss on the training of '
+        'the models rises."',
+        "fig4_5",
+        AE_TABLES,
+        kl_raises_mse("lstm_vae_linear"),
+    ),
+    Claim(
+        "ae_lstm_first_frames",
+        "The LSTM decoders decode the first frames worse than the rest.",
+        "4.4.4",
+        "log10 of the test MSE of the first 5 frames (mse_first) over that of the rest "
+        "(mse_rest) of the LSTM AE and the LSTM VAE at the main setting (ae_grid, experiment "
+        "main), per model x AE seed; holds above 0",
+        '"The first few frames of a decoded trajectory are going to be terrible for the LSTM '
+        'decoder models, because of the random initialization."',
+        "fig_init_state",
+        AE_TABLES,
+        lstm_first_frames,
+    ),
+    Claim(
+        "ae_decode_spread",
+        "Two decodings of a latent trajectory differ with a recurrent decoder, not with a "
+        "linear one.",
+        "4.4.7",
+        "the smallest decode_spread (mm: RMS joint distance between two decodings of the same "
+        "latent test trajectories) of the recurrent decoders minus the largest of the linear "
+        "decoders, at the main setting (ae_grid, experiment main), per AE seed; holds above 0",
+        '"because there is no randomness in the decoding process, sequences could be '
+        "decoded multiple times and each time the result would be the same. For all of the "
+        'RNN based models, this is not the case"',
+        "fig4_17",
+        AE_TABLES,
+        decode_spread,
+    ),
+    Claim(
+        "gen_linear_first_frame",
+        "The linear decoders are good from the first frame, where the LSTM decoders are not.",
+        "4.5",
+        "log10(mse_first / mse_rest) of each LSTM decoder minus that of its linear-decoder "
+        "counterpart (LSTM AE - LSTM AE Linear, LSTM VAE - LSTM VAE Linear) at the main "
+        "setting (ae_grid, experiment main), per pair x AE seed; holds above 0",
+        '"the AE and the LSTM AE with the linear decoder produce as expected good results '
+        'right away"; "the first few frames are reconstructed well" (section 4.4.7)',
+        "fig4_19",
+        AE_TABLES,
+        linear_first_frame,
+    ),
+)

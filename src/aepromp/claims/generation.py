@@ -1,0 +1,98 @@
+"""The claims of thesis section 4.5, motion generation (``generation``,
+``generation_timing``), and the thesis' remarks on generated skeletons (section 4.4.7).
+
+Generated motion is measured over all actions (``action`` all) and averaged over the
+generation seeds; the unit is the AE seed, and each AE-ProMP is compared with the one of
+the same architecture but one part (thesis figure 3.1). Ratios are compared on a log10
+scale.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from .prediction import VAE_PAIRS
+from .rows import generation_seconds, generation_values, log_ratio
+from .rule import Claim, NotMeasured, Tables
+
+#: Each autoencoder with a linear decoder and the one with the LSTM decoder on the same LSTM
+#: encoder (thesis figure 3.1).
+LINEAR_DECODER_PAIRS = {"lstm_ae_linear": "lstm", "lstm_vae_linear": "lstm_vae"}
+
+
+def faster_than_lstm3lr(tables: Tables) -> pd.Series:
+    """Per space that has an LSTM-3LR: log10 of LSTM-3LR's seconds to generate one motion
+    over the AE-ProMP's of that space."""
+    seconds = generation_seconds(tables)
+    models = set(seconds.index.get_level_values("model"))
+    if "lstm3lr" not in models:
+        raise NotMeasured("LSTM-3LR generation was not timed")
+    lstm3lr = seconds.loc["lstm3lr"]
+    promp = pd.Series({space: seconds.get((space, space)) for space in lstm3lr.index},
+                      dtype="float64")  # fmt: skip
+    return log_ratio(lstm3lr, promp)
+
+
+def paired(tables: Tables, metric: str, pairs: dict[str, str]) -> pd.Series:
+    """Per pair (key over value of ``pairs``) and AE seed: log10 of ``metric`` of the first
+    model's AE-ProMP over the second's."""
+    values = generation_values(tables, metric, [*pairs, *pairs.values()])
+    return pd.concat({first: log_ratio(values[first], values[second])
+                      for first, second in pairs.items()})  # fmt: skip
+
+
+def vae_static(tables: Tables) -> pd.Series:
+    """Per AE/VAE pair and AE seed: log10 of the AE-ProMP's mean joint speed over the
+    VAE-ProMP's."""
+    return paired(tables, "mean_speed", {ae: vae for vae, ae in VAE_PAIRS.items()})
+
+
+def linear_stretch(tables: Tables) -> pd.Series:
+    """Per linear/LSTM decoder pair and AE seed: log10 of the linear decoder's bone-length
+    deviation over the LSTM decoder's."""
+    return paired(tables, "bone_length_deviation", LINEAR_DECODER_PAIRS)
+
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "gen_faster_than_lstm3lr",
+        "The AE-ProMPs generate motion faster than LSTM-3LR.",
+        "4.5",
+        "log10 of LSTM-3LR's wall time over the AE-ProMP's to generate one 50-frame motion in "
+        "the same latent space (generation_timing, mode single), per space; holds above 0",
+        '"Both AE ProMPs outperform the baselines now, and still vastly outperform the joint '
+        'space ProMP."',
+        "fig4_18",
+        ("generation_timing",),
+        faster_than_lstm3lr,
+    ),
+    Claim(
+        "gen_vae_static",
+        "The VAE-ProMPs generate more static motion than the ProMPs of their AE counterparts.",
+        "4.5",
+        "log10 of the mean joint speed (m/s) of the AE-ProMP's generated motion over the "
+        "VAE-ProMP's (LSTM AE - LSTM VAE, LSTM AE Linear - LSTM VAE Linear; generation "
+        "mean_speed, all actions, mean over generation seeds; the real motion's is in the "
+        "same table), per pair x AE seed; holds above 0",
+        '"One result of using VAEs is that the movements are more static, meaning that two '
+        'frames next to each other differ less than other models."',
+        "fig_generation_quality",
+        ("generation",),
+        vae_static,
+    ),
+    Claim(
+        "gen_linear_stretch",
+        "Linear decoders stretch the skeleton: their bone lengths deviate more than the LSTM "
+        "decoders'.",
+        "4.4.7",
+        "log10 of the bone-length deviation of the generated motion of a linear-decoder "
+        "AE-ProMP over that of the LSTM-decoder one on the same encoder (LSTM AE Linear - LSTM "
+        "AE, LSTM VAE Linear - LSTM VAE; generation bone_length_deviation, all actions, mean "
+        "over generation seeds), per pair x AE seed; holds above 0",
+        '"Here the linear decoder helps a little bit. You can see a bit more of the throwing '
+        'movement, although not anatomically correct, because the arm gets a lot longer."',
+        "fig_generation_quality",
+        ("generation",),
+        linear_stretch,
+    ),
+)

@@ -1,0 +1,317 @@
+"""The claims of thesis section 4.4, movement prediction (``prediction``,
+``prediction_timing``).
+
+Errors are the prediction MSE (m², predicted frames, joint space) of the thesis' estimate
+(:func:`~aepromp.claims.rows.thesis_estimate`), averaged over the test trajectories that
+every compared space, method and seed scored (:func:`~aepromp.claims.rows.mean_errors`);
+ratios are compared on a log10 scale. Wall times are those of the thesis' path: condition
+the ProMP on the observed frames, then predict, one trajectory at a time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..models.registry import BASELINES
+from ..prediction.compare import failure_rates
+from .autoencoders import rank_correlation
+from .rows import (
+    PREDICTION_COLUMNS,
+    having,
+    log_ratio,
+    mean_errors,
+    metric_rows,
+    observed_bounds,
+    prediction_rows,
+    prediction_seconds,
+    require,
+    table,
+)
+from .rule import Claim, NotMeasured, Tables
+
+#: Each VAE with the AE of the same architecture (thesis figure 3.1).
+VAE_PAIRS = {"lstm_vae": "lstm", "lstm_vae_linear": "lstm_ae_linear"}
+#: The actions the thesis found hardest to predict: hand waving and taking a selfie.
+HARDEST = ("A023", "A032")
+#: "much faster": at least this ratio of wall times (the thesis measured about 50).
+MUCH_FASTER = 10.0
+#: The columns of one cell of the basis sweep (thesis figure 4.7).
+SWEEP_CELL = ["promp_basis", "n_basis", "width"]
+
+
+def basis_tolerance(tables: Tables) -> pd.Series:
+    """Per recurrent AE space: the share of unstable cells of the basis sweep in the linear
+    AE's space minus that in the recurrent one's; a cell (basis kind, number, width) is
+    unstable when any of its predictions failed (NaN or diverged: the cells figure 4.7
+    marks)."""
+    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction", ["mse"])
+    rows = having(rows, "experiment", ["basis_sweep"], "the prediction rows")
+    rows = rows[rows["experiment"] == "basis_sweep"]
+    require(rows, "space", ["linear"], "the basis sweep")
+    cells = failure_rates(rows, ["space", *SWEEP_CELL])
+    unstable = (cells["failures"] > 0).groupby(cells["space"]).mean()
+    recurrent = unstable.drop(["linear", "joint"], errors="ignore")
+    if recurrent.empty:
+        raise NotMeasured("the basis sweep has no recurrent autoencoder's space")
+    return unstable["linear"] - recurrent
+
+
+def vae_better(tables: Tables) -> pd.Series:
+    """Per VAE/AE pair, observed frames and seed: log10 of the AE-ProMP's MSE over the
+    VAE-ProMP's."""
+    spaces = [*VAE_PAIRS, *VAE_PAIRS.values()]
+    rows = prediction_rows(tables, "main", ["promp"], spaces)
+    rows = rows[rows["method"] == "promp"]
+    means = mean_errors(rows, ["space", "seed"], ["space", "observed", "seed"])
+    return pd.concat({vae: log_ratio(means[ae], means[vae]) for vae, ae in VAE_PAIRS.items()})
+
+
+def more_observed(tables: Tables) -> pd.Series:
+    """Per space and seed: log10 of the ProMP's MSE after the fewest observed frames over
+    that after the most."""
+    rows = prediction_rows(tables, "main", ["promp"])
+    rows = rows[rows["method"] == "promp"]
+    few, most = observed_bounds(rows)
+    if few == most:
+        raise NotMeasured("the predictions observe one number of frames only")
+    means = mean_errors(rows, ["space", "seed"], ["observed", "space", "seed"])
+    return log_ratio(means[few], means[most])
+
+
+def hardest_actions(tables: Tables) -> pd.Series:
+    """Per space, observed frames and seed: log10 of the lower ProMP MSE of hand waving and
+    taking a selfie over the highest of the other actions."""
+    rows = prediction_rows(tables, "main", ["promp"])
+    rows = rows[rows["method"] == "promp"]
+    require(rows, "action", list(HARDEST), "the predictions")
+    if rows["action"].nunique() == len(HARDEST):
+        raise NotMeasured("the predictions have no action besides A023 and A032")
+    means = mean_errors(rows, ["space", "seed"], ["space", "observed", "seed", "action"])
+    per_action = means.unstack("action")
+    hardest = per_action[list(HARDEST)].min(axis=1)
+    return log_ratio(hardest, per_action.drop(columns=list(HARDEST)).max(axis=1))
+
+
+def kl_lowers_error(model: str):
+    """The measure of "the KL factor lowers the prediction error in the space of ``model``":
+    per observed frames and seed, Spearman's rank correlation between the KL factors of the
+    KL grid and the ProMP's MSE."""
+
+    def measure(tables: Tables) -> pd.Series:
+        rows = prediction_rows(tables, "kl", ["promp"], [model])
+        rows = rows[(rows["space"] == model) & (rows["method"] == "promp")]
+        if rows["kl_factor"].nunique() < 2:
+            raise NotMeasured(f"the KL grid of {model} has fewer than 2 KL factors")
+        means = mean_errors(rows, ["kl_factor", "seed"], ["observed", "seed", "kl_factor"])
+        pairs = means.rename("value").reset_index()
+        return pairs.groupby(["observed", "seed"], dropna=False)[["kl_factor", "value"]].apply(
+            rank_correlation
+        )
+
+    return measure
+
+
+def promp_against_baselines(spaces: list[str], observed: str | None = None):
+    """The measure of "the ProMP predicts better than the learned baselines in ``spaces``":
+    per space, baseline, observed frames (only the fewest or the most, with ``observed``
+    "fewest"/"most") and seed, log10 of the baseline's MSE over the ProMP's."""
+
+    def measure(tables: Tables) -> pd.Series:
+        rows = prediction_rows(tables, "main", ["promp", *BASELINES], spaces)
+        rows = rows[rows["space"].isin(spaces)]
+        if observed is not None:
+            few, most = observed_bounds(rows)
+            rows = rows[rows["observed"] == (few if observed == "fewest" else most)]
+        means = mean_errors(rows, ["space", "method", "seed"],
+                            ["method", "space", "observed", "seed"])  # fmt: skip
+        return pd.concat({b: log_ratio(means[b], means["promp"]) for b in BASELINES})
+
+    return measure
+
+
+def ae_promp_faster(tables: Tables) -> pd.Series:
+    """Per autoencoder space and observed frames: log10 of the joint-space ProMP's seconds
+    over the AE-ProMP's."""
+    seconds = having(prediction_seconds(tables).reset_index(), "method", ["promp"],
+                     "the prediction timings")  # fmt: skip
+    seconds = seconds[seconds["method"] == "promp"]
+    require(seconds, "space", ["joint"], "the ProMP timings")
+    seconds = seconds.set_index(["space", "observed"])["seconds"]
+    joint = seconds.loc["joint"]
+    latent = seconds.drop("joint", level="space")
+    if latent.empty:
+        raise NotMeasured("no AE-ProMP was timed")
+    return log_ratio(joint.reindex(latent.index, level="observed"), latent)
+
+
+def baselines_faster(tables: Tables) -> pd.Series:
+    """Per learned baseline, space and observed frames: log10 of the ProMP's seconds over
+    the baseline's in that space."""
+    seconds = prediction_seconds(tables)
+    methods = set(seconds.index.get_level_values("method"))
+    timed = [b for b in BASELINES if b in methods]
+    if "promp" not in methods or not timed:
+        raise NotMeasured("the ProMP or the learned baselines were not timed")
+    return pd.concat({b: log_ratio(seconds.loc["promp"], seconds.loc[b]) for b in timed})
+
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "pred_basis_tolerance",
+        "The ProMPs in the recurrent AEs' spaces have fewer unstable basis settings than in the "
+        "linear AE's.",
+        "4.4.1",
+        "the share of unstable cells (basis kind x number x width with at least one NaN or "
+        "diverged prediction) of the basis sweep in the linear AE's space minus that in a "
+        "recurrent AE's (prediction mse, experiment basis_sweep, one AE seed), per recurrent "
+        "AE space; holds above 0",
+        '"the recurrent AEs have a higher tolerance against this numerical instability and '
+        'are less choosy in the kinds of settings used"',
+        "fig4_7",
+        ("prediction",),
+        basis_tolerance,
+    ),
+    Claim(
+        "pred_ae_promp_faster",
+        "Predicting with an AE-ProMP is much faster than with the joint-space ProMP.",
+        "4.4.2",
+        "log10 of the joint-space ProMP's wall time over an AE-ProMP's to predict one "
+        "trajectory (prediction_timing, path full, mode single), per AE space x observed "
+        'frames; holds above log10(10) ("much": ten times; the thesis measured about 50)',
+        '"To predict a 50 frame long sequence with the joint space ProMP takes on average '
+        'five seconds, while the AE ProMPs only take a bit more than 0.1 seconds."',
+        "fig4_8",
+        ("prediction_timing",),
+        ae_promp_faster,
+        np.log10(MUCH_FASTER),
+    ),
+    Claim(
+        "pred_baselines_faster",
+        "The learned baselines predict faster than the ProMP.",
+        "4.4.2",
+        "log10 of the ProMP's wall time over a learned baseline's (LSTM-3LR, GRU) in the same "
+        "space to predict one trajectory (prediction_timing, path full, mode single), per "
+        "baseline x space x observed frames; holds above 0",
+        '"the baselines actually outperform all ProMP based models by quite a bit. This is '
+        'the case because the conditioning takes a long time."',
+        "fig4_8",
+        ("prediction_timing",),
+        baselines_faster,
+    ),
+    Claim(
+        "pred_more_observed",
+        "Observing 60 % instead of 8 % of the motion lowers the ProMPs' prediction error.",
+        "4.4.3",
+        "log10 of the ProMP's MSE after the fewest observed frames over that after the most "
+        "(4 and 30 in the default config; prediction mse, experiment main, estimate sample, "
+        "common trajectories), per space x AE seed; holds above 0",
+        '"when the ProMP gets to observe 60% of the movement [...] making the MSE go down '
+        'for all of the model types"',
+        "fig4_9",
+        ("prediction",),
+        more_observed,
+    ),
+    Claim(
+        "pred_hardest_actions",
+        "Hand waving (A023) and taking a selfie (A032) are the hardest actions to predict.",
+        "4.4.3",
+        "log10 of the lower ProMP MSE of A023 and A032 over the highest of the other actions "
+        "(prediction mse, experiment main, estimate sample, common trajectories), per space x "
+        "observed frames x AE seed; holds above 0",
+        '"the hand waving action seems to be one of the two most difficult motions for the '
+        'ProMPs to predict. The other being the take selfie action."',
+        "fig4_9",
+        ("prediction",),
+        hardest_actions,
+    ),
+    Claim(
+        "pred_vae_better",
+        "The ProMPs predict better in the VAEs' spaces than in those of their AE counterparts.",
+        "4.4.4",
+        "log10 of the AE-ProMP's MSE over the VAE-ProMP's (LSTM AE - LSTM VAE, LSTM AE Linear "
+        "- LSTM VAE Linear; prediction mse, experiment main, estimate sample, common "
+        "trajectories), per pair x observed frames x AE seed; holds above 0",
+        '"the VAE versions outperform their AE counterparts in terms of prediction MSE"; '
+        '"The models with the lowest MSE in the majority of cases are the LSTM VAE based '
+        'models." (section 4.4.3)',
+        "fig4_9",
+        ("prediction",),
+        vae_better,
+    ),
+    Claim(
+        "pred_promp_beats_baselines_lstm",
+        "With LSTM decoders the ProMP predicts better than the learned baselines.",
+        "4.4.4",
+        "log10 of a learned baseline's (LSTM-3LR, GRU) MSE over the ProMP's in the spaces of "
+        "the LSTM AE and the LSTM VAE (prediction mse, experiment main, estimate sample for "
+        "the ProMP, common trajectories), per baseline x space x observed frames x AE seed; "
+        "holds above 0",
+        '"For the versions with an LSTM decoder both ProMPs outperform the baseline approaches."',
+        "fig4_10",
+        ("prediction",),
+        promp_against_baselines(["lstm", "lstm_vae"]),
+    ),
+    Claim(
+        "pred_baselines_beat_promp_linear",
+        "With linear decoders the learned baselines predict better than the ProMP after 8 % "
+        "observed.",
+        "4.4.4",
+        "log10 of a learned baseline's (LSTM-3LR, GRU) MSE over the ProMP's in the spaces of "
+        "the LSTM AE Linear and the LSTM VAE Linear after the fewest observed frames (4 in the "
+        "default config; prediction mse, experiment main, common trajectories), per baseline "
+        "x space x AE seed; holds below 0",
+        '"For the linear decoder, versions the exact opposite is the case. The baselines '
+        'mostly outperform the ProMP approaches."',
+        "fig4_11",
+        ("prediction",),
+        promp_against_baselines(["lstm_ae_linear", "lstm_vae_linear"], "fewest"),
+        0.0,
+        False,
+    ),
+    Claim(
+        "pred_promp_beats_baselines_linear_60",
+        "With linear decoders the ProMP predicts better than the learned baselines after 60 % "
+        "observed.",
+        "4.4.4",
+        "log10 of a learned baseline's (LSTM-3LR, GRU) MSE over the ProMP's in the spaces of "
+        "the LSTM AE Linear and the LSTM VAE Linear after the most observed frames (30 in the "
+        "default config; prediction mse, experiment main, common trajectories), per baseline "
+        "x space x AE seed; holds above 0",
+        '"Only when having observed 60% of the trajectory here does the ProMP outperform the '
+        'baselines."',
+        "fig4_11",
+        ("prediction",),
+        promp_against_baselines(["lstm_ae_linear", "lstm_vae_linear"], "most"),
+    ),
+    Claim(
+        "pred_kl_lstm_vae",
+        "The more KL loss, the lower the prediction error in the LSTM VAE's space.",
+        "4.4.5",
+        "Spearman's rank correlation between the KL factor and the ProMP's MSE in the LSTM "
+        "VAE's space (prediction mse, experiment kl, estimate sample, common trajectories), "
+        "per observed frames x AE seed; holds below 0",
+        '"both models seem to profit from increasing the influence the KL Loss has on the '
+        'training"',
+        "fig4_12",
+        ("prediction",),
+        kl_lowers_error("lstm_vae"),
+        0.0,
+        False,
+    ),
+    Claim(
+        "pred_kl_lstm_vae_linear",
+        "The more KL loss, the lower the prediction error in the LSTM VAE Linear's space.",
+        "4.4.5",
+        "Spearman's rank correlation between the KL factor and the ProMP's MSE in the LSTM "
+        "VAE Linear's space (prediction mse, experiment kl, estimate sample, common "
+        "trajectories), per observed frames x AE seed; holds below 0",
+        '"both models seem to profit from increasing the influence the KL Loss has on the '
+        'training"',
+        "fig4_13",
+        ("prediction",),
+        kl_lowers_error("lstm_vae_linear"),
+        0.0,
+        False,
+    ),
+)

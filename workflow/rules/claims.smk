@@ -1,0 +1,26 @@
+# The thesis' claims checked against the gathered result tables (aepromp.claims).
+
+
+rule check_claims:
+    input:
+        ae_grid=rules.gather_ae.output.grid,
+        ae_runs=rules.gather_ae.output.runs,
+        prediction=rules.gather_prediction.output[0],
+        prediction_timing=rules.time_prediction.output[0],
+        generation=rules.gather_generation.output.quality,
+        generation_timing=rules.time_generation.output[0],
+    output:
+        report(
+            layout.result_table("claims"),
+            caption="../report/claims.rst",
+            category=FIGURES["claims"].section,
+        ),
+    log:
+        layout.log("check_claims"),
+    resources:
+        **RESOURCES["large"],
+    shell:
+        "aepromp claims --ae-grid {input.ae_grid} --ae-runs {input.ae_runs}"
+        " --prediction {input.prediction} --prediction-timing {input.prediction_timing}"
+        " --generation {input.generation} --generation-timing {input.generation_timing}"
+        " --out {output} 2> {log}"
