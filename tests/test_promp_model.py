@@ -174,6 +174,37 @@ def test_batched_posterior_samples():
         assert np.all(err < 5 * np.sqrt(ref_var / n)), b
 
 
+def _fitted_prior(D: int, n_basis: int, T: int) -> tuple[ProMP, np.ndarray, np.ndarray]:
+    """A fitted (low-rank plus isotropic) ProMP and its dense weight mean and covariance."""
+    promp = ProMP(n_basis, 3e-2, shrinkage=0.2).fit(smooth_demos(12, T, D, seed=21))
+    return promp, np64(promp.weight_mean), np64(promp.weight_cov)
+
+
+@pytest.mark.parametrize("prior", ["dense", "fitted"])
+@pytest.mark.parametrize("frames", [[1, 6], list(range(8))])  # k < and k > n_basis
+def test_pathwise_posterior_samples_have_the_posterior_mean_and_covariance(prior, frames):
+    """Matheron's rule gives the dense posterior of eq. 2.14-2.15 (``ref_posterior``), with
+    and without the compression of more frames than basis functions."""
+    D, n_basis, T, n, noise = 2, 5, 10, 40000, 1e-2
+    if prior == "dense":
+        promp, mu, Sigma = random_prior(D, n_basis, width=3e-2, n_frames=T, seed=22)
+    else:
+        promp, mu, Sigma = _fitted_prior(D, n_basis, T)
+    obs = np.random.default_rng(23).normal(size=(len(frames), D))
+    post = promp.condition(obs, frames=frames, noise=noise)
+    flat = np64(post.sample(n, T=T, generator=torch.Generator().manual_seed(4))).reshape(n, -1)
+    basis = ref_basis(T, n_basis, 3e-2, "gaussian")
+    ref_mean, ref_cov = ref_posterior(mu, Sigma, ref_H(basis[frames], D), obs.reshape(-1), noise)
+    H = ref_H(basis, D)
+    ref_m, ref_C = H @ ref_mean, H @ ref_cov @ H.T
+    sd = np.sqrt(np.diag(ref_C))
+    assert np.all(np.abs(flat.mean(axis=0) - ref_m) < 5 * sd / np.sqrt(n))
+    se = np.sqrt((np.outer(sd**2, sd**2) + ref_C**2) / n)
+    emp_C = np.cov(flat, rowvar=False)
+    assert np.all(np.abs(emp_C - ref_C) < 6 * se), np.max(np.abs(emp_C - ref_C) / se)
+    assert not np.allclose(ref_C, H @ Sigma @ H.T, rtol=0.1)  # the observations do inform
+
+
 # ----------------------------------------------------------------------------- 6. periodicity
 @pytest.mark.parametrize("width", [1e-3, 0.05, 0.5])
 @pytest.mark.parametrize("T", [10, 50])

@@ -26,7 +26,7 @@ import dataclasses
 import numpy as np
 import torch
 
-from .linalg import DTYPE, robust_cholesky
+from .linalg import DTYPE, dense_draws, low_rank_draws, robust_cholesky
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -84,6 +84,11 @@ class DenseInnovation:
         matrix = 0.5 * (matrix + matrix.T)
         matrix.diagonal().add_(noise)
         self.factor = robust_cholesky(matrix, "the innovation covariance H Sigma H^T + noise I")
+        self.noise = noise
+
+    def prior_draws(self, count: int, generator: torch.Generator | None) -> torch.Tensor:
+        """``count`` draws of ``w - mu`` from the prior ``N(0, Sigma)``: ``(count, K)``."""
+        return dense_draws(self.prior_cov, count, generator)
 
     def gain_solve(self, rhs: torch.Tensor) -> torch.Tensor:
         """``Sigma H^T S^-1 rhs`` for ``rhs`` ``(D r, c)``: ``(K, c)``."""
@@ -140,6 +145,10 @@ class LowRankInnovation:
         capacitance.diagonal().add_(1.0)
         self.cap_factor = robust_cholesky(capacitance, "the capacitance I + V^T V")
         self.scale = scale
+
+    def prior_draws(self, count: int, generator: torch.Generator | None) -> torch.Tensor:
+        """``count`` draws of ``w - mu`` from the prior ``N(0, F F^T + s I)``: ``(count, K)``."""
+        return low_rank_draws(self.factor, self.iso, count, generator)
 
     def _whiten(self, x: torch.Tensor) -> torch.Tensor:
         """``(I_D kron M) x`` for ``x`` ``(D r, c)``."""

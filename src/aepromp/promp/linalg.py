@@ -39,6 +39,22 @@ def robust_cholesky(matrix: torch.Tensor, what: str = "matrix") -> torch.Tensor:
     )
 
 
+def dense_draws(cov: torch.Tensor, count: int, generator: torch.Generator | None) -> torch.Tensor:
+    """``count`` draws from ``N(0, cov)``: ``(count, K)``, as ``L e`` with ``cov = L L^T``."""
+    noise = torch.randn(count, cov.shape[0], dtype=DTYPE, generator=generator)
+    return noise @ robust_cholesky(cov, "the weight covariance").T
+
+
+def low_rank_draws(
+    factor: torch.Tensor, iso: float, count: int, generator: torch.Generator | None
+) -> torch.Tensor:
+    """``count`` draws from ``N(0, F F^T + s I)``: ``(count, K)``, as ``F e1 + sqrt(s) e2``
+    with ``e1 ~ N(0, I_N)``, ``e2 ~ N(0, I_K)`` (no ``K x K`` matrix is formed)."""
+    isotropic = torch.randn(count, factor.shape[0], dtype=DTYPE, generator=generator)
+    low_rank = torch.randn(count, factor.shape[1], dtype=DTYPE, generator=generator)
+    return low_rank @ factor.T + math.sqrt(iso) * isotropic
+
+
 def check_noise(noise: float) -> None:
     """ValueError unless the observation noise ``noise`` is a finite number > 0."""
     if not (math.isfinite(noise) and noise > 0):

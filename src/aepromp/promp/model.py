@@ -36,7 +36,14 @@ from .conditioning import (
     frame_indices,
     predictor_frames,
 )
-from .linalg import DTYPE, as_float64, check_noise, robust_cholesky
+from .linalg import (
+    DTYPE,
+    as_float64,
+    check_noise,
+    dense_draws,
+    low_rank_draws,
+    robust_cholesky,
+)
 
 
 class ProMP:
@@ -347,22 +354,43 @@ class ProMP:
     def sample(
         self, n: int, T: int | None = None, generator: torch.Generator | None = None
     ) -> torch.Tensor:
-        """``n`` trajectories drawn from the ProMP: ``(n, T, D)``, or ``(B, n, T, D)``."""
+        """``n`` trajectories drawn from the ProMP: ``(n, T, D)``, or ``(B, n, T, D)``.
+
+        A posterior (:meth:`condition`) is sampled pathwise, by Matheron's rule (Wilson et
+        al., "Efficiently sampling functions from Gaussian process posteriors", ICML 2020):
+        ``w' = mu' + d - G (H d + e)`` with a prior draw ``d ~ N(0, Sigma_w)``, observation
+        noise ``e ~ N(0, noise I)`` and the gain ``G = Sigma_w H^T (H Sigma_w H^T +
+        noise I)^-1`` of eq. 2.14. Its covariance is exactly the posterior's (eq. 2.15),
+        ``(I - G H) Sigma_w (I - G H)^T + noise G G^T = Sigma_w - G H Sigma_w``, and no
+        ``K x K`` matrix is formed or factorised for a fitted prior.
+        """
         if n < 1:
             raise ValueError(f"n must be >= 1, got {n}")
-        size = self.weight_mean.shape[-1]
-        noise = torch.randn(*self.batch_shape, n, size, dtype=DTYPE, generator=generator)
-        if self._lowrank is not None:
-            factor, iso = self._lowrank  # w = mu + F e1 + sqrt(s) e2, e1 ~ N(0, I_N)
-            extra = torch.randn(*self.batch_shape, n, factor.shape[1], dtype=DTYPE,
-                                generator=generator)  # fmt: skip
-            draws = extra @ factor.T + math.sqrt(iso) * noise
+        count = math.prod(self.batch_shape) * n
+        if self._pending is not None:
+            draws = self._pathwise_draws(self._pending, count, generator)
+        elif self._lowrank is not None:
+            draws = low_rank_draws(*self._lowrank, count, generator)
         else:
-            draws = noise @ robust_cholesky(self.weight_cov, "the weight covariance").T
-        weights = self.weight_mean[..., None, :] + draws
+            draws = dense_draws(self.weight_cov, count, generator)
+        weights = self.weight_mean[..., None, :] + draws.reshape(*self.batch_shape, n, -1)
         phi = self._basis(T)
         weights = weights.reshape(*weights.shape[:-1], self.n_dims, self.n_basis)
         return phi @ weights.transpose(-1, -2)
+
+    def _pathwise_draws(
+        self,
+        innovation: DenseInnovation | LowRankInnovation,
+        count: int,
+        generator: torch.Generator | None,
+    ) -> torch.Tensor:
+        """``count`` draws of ``w' - mu'`` from a posterior, ``d - G (H d + e)``: ``(count, K)``."""
+        prior = innovation.prior_draws(count, generator)
+        weights = prior.reshape(count, self.n_dims, self.n_basis)
+        observed = (weights @ innovation.design.T).reshape(count, -1)  # H d, dimension-major
+        noise = torch.randn(observed.shape, dtype=DTYPE, generator=generator)
+        observed = observed + math.sqrt(innovation.noise) * noise
+        return prior - innovation.gain_solve(observed.T).T
 
     def log_likelihood(self, traj: torch.Tensor | np.ndarray, noise: float = 1e-6) -> torch.Tensor:
         """Log density of trajectories under ``y ~ N(H mu_w, H Sigma_w H^T + noise I)``.
