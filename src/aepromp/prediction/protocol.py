@@ -48,11 +48,12 @@ def prediction_status(joints: np.ndarray, divergence_m: float) -> np.ndarray:
     """Per trajectory of ``joints`` ``(B, T, 75)``: "nan" if any value is NaN/Inf,
     "diverged" if a joint lies farther than ``divergence_m`` (m) from the origin of the
     aligned skeleton, else "ok"."""
-    joints = np.asarray(joints, dtype=np.float64)
+    joints = np.asarray(joints)
     finite = np.isfinite(joints).all(axis=(1, 2))
-    valid = np.where(np.isfinite(joints), joints, 0.0)
-    distance = np.linalg.norm(valid.reshape(len(joints), -1, 3), axis=-1)
-    diverged = distance.max(axis=1, initial=0.0) > divergence_m
+    points = joints.reshape(len(joints), -1, 3)
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN/Inf only matter for "nan"
+        squared = np.einsum("bjc,bjc->bj", points, points)  # squared distance to the origin
+    diverged = np.fmax.reduce(squared, axis=1, initial=0.0) > divergence_m**2  # NaN ignored
     return np.where(~finite, "nan", np.where(diverged, "diverged", "ok"))
 
 
