@@ -168,6 +168,9 @@ autoencoders:
   epochs: 30 # Adam; epochs and learning rate are not in the thesis (paper.yaml: 100)
   lr: 0.001
   threads: 1 # torch threads per job: `--cores 2` trains two models side by side
+  # the history's test MSE every 5 epochs and at the last (not in the thesis: a learning curve
+  # only, nothing is chosen by it; every epoch would cost a quarter of the grid's training time)
+  test_every: 5
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1, 2] # main models and init-state comparison: the spread over initialisations

@@ -171,7 +171,7 @@ def cli_ae(cli_data: Files) -> Files:
         for name, params in (("ae", RUN), ("ae2d", LATENT2D_RUN))
     ]  # fmt: skip
     run("train-ae", *data_arguments(files), "--runs", arguments.dump(runs),
-        "--settings", as_json({"epochs": 1, "lr": 0.01}))  # fmt: skip
+        "--settings", as_json({"epochs": 1, "lr": 0.01, "test_every": 1}))  # fmt: skip
     run("gather-ae", files["ae_metrics"], files["ae2d_metrics"],
         "--settings", as_json(shipped("test.yaml")["autoencoders"]),
         "--grid", files.add("ae_grid", "ae_grid.parquet"),

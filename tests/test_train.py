@@ -26,6 +26,7 @@ from aepromp.train import (
     HISTORY_COLUMNS,
     TrainConfig,
     evaluate,
+    train_ae_run,
     train_autoencoder,
     train_baseline,
     train_classifier,
@@ -67,6 +68,36 @@ def test_training_lowers_the_loss(model: str, data) -> None:
     assert history["test_mse"].iloc[-1] < history["test_mse"].iloc[0]
     assert (history["seconds"] > 0).all()
     assert not result.model.training
+
+
+@pytest.mark.parametrize("model", ["lstm_vae", "rnn"])  # both from the random state
+def test_the_test_mse_every_few_epochs_leaves_the_training_unchanged(model: str, data) -> None:
+    train, test = data
+    cfg = TrainConfig(epochs=8, lr=1e-2, batch_size=4, seq_len=T, seed=2)
+    every, sparse = (
+        train_autoencoder(
+            AEConfig(model, **SMALL), cfg, train, test, test_every=n, progress=False
+        )  # fmt: skip
+        for n in (1, 3)
+    )
+    tested = sparse.history["test_mse"].notna()
+    assert sparse.history["epoch"][tested].tolist() == [3, 6, 8]  # and the last epoch
+    np.testing.assert_array_equal(sparse.history["test_mse"][tested],
+                                  every.history["test_mse"][tested])  # fmt: skip
+    keep = every.metrics["metric"] != "seconds"
+    pd.testing.assert_frame_equal(every.metrics[keep], sparse.metrics[keep])
+    weights = [run.model.state_dict().values() for run in (every, sparse)]
+    assert all(torch.equal(a, b) for a, b in zip(*weights, strict=True))
+    assert sparse.seconds == pytest.approx(sparse.history["seconds"].sum())
+    with pytest.raises(ValueError, match="test_every"):
+        train_autoencoder(AEConfig(model, **SMALL), cfg, train, test, test_every=0)
+
+
+def test_train_ae_run_names_missing_settings(data) -> None:
+    run = {"model": "linear", "latent": 4, "hidden": 16, "batch_size": 4, "seq_len": T,
+           "kl_factor": 0.0, "init_state": "zeros", "seed": 0}  # fmt: skip
+    with pytest.raises(ValueError, match=r"lack \['test_every'\]"):
+        train_ae_run(run, {"epochs": 1, "lr": 0.01}, *data)
 
 
 @pytest.mark.parametrize("model", ["lstm_vae", "rnn"])  # both from the random state

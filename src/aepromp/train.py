@@ -228,9 +228,12 @@ def train_autoencoder(
     train: np.ndarray,
     test: np.ndarray,
     *,
+    test_every: int = 1,
     progress: bool | None = None,
 ) -> TrainResult:
-    """Train a fresh ``model_cfg`` autoencoder on ``train``, evaluating on ``test`` per epoch.
+    """Train a fresh ``model_cfg`` autoencoder on ``train``, evaluating on ``test``: the
+    history's ``test_mse`` after every ``test_every``-th and the last epoch (null between; a
+    learning curve, nothing is chosen by it); ``seconds`` count the training alone.
 
     ``progress=None`` shows a tqdm bar only when stderr is a terminal; every epoch is also
     logged to ``aepromp.train`` at INFO level. Sets torch's thread count to
@@ -240,8 +243,9 @@ def train_autoencoder(
     _check_data("test", test, model_cfg.n_input)
     if train_cfg.seq_len > train.shape[1]:
         raise ValueError(f"seq_len={train_cfg.seq_len} exceeds the {train.shape[1]} data frames")
+    test_every = positive_int("test_every", test_every)
     with _threads(train_cfg.threads):
-        return _fit(model_cfg, train_cfg, train, test, progress)
+        return _fit(model_cfg, train_cfg, train, test, test_every, progress)
 
 
 def train_ae_run(
@@ -249,18 +253,18 @@ def train_ae_run(
     threads: int = 1,
 ) -> TrainResult:  # fmt: skip
     """The autoencoder run ``run`` (the parameters of :data:`aepromp.grid.RUN_PARAMS`)
-    trained with ``settings`` (``epochs``, ``lr`` of the ``autoencoders`` config section);
-    its metrics and history carry the run's parameters (and the metrics its epochs)."""
-    model_cfg = AEConfig(
-        model=run["model"], latent=run["latent"], hidden=run["hidden"],
-        init_state=run["init_state"],
-    )  # fmt: skip
+    trained with ``settings`` (``epochs``, ``lr``, ``test_every`` of the ``autoencoders``
+    config); its metrics and history carry the run's parameters (the metrics its epochs)."""
+    missing = sorted({"epochs", "lr", "test_every"} - set(settings))
+    if missing:
+        raise ValueError(f"the training settings lack {missing} (keys of the autoencoders config)")
+    model_cfg = AEConfig(**{key: run[key] for key in ("model", "latent", "hidden", "init_state")})
     train_cfg = TrainConfig(
         epochs=settings["epochs"], lr=settings["lr"], batch_size=run["batch_size"],
         seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"], threads=threads,
     )  # fmt: skip
     logger.info("training %s on %d trajectories, testing on %d", model_cfg, len(train), len(test))
-    result = train_autoencoder(model_cfg, train_cfg, train, test)
+    result = train_autoencoder(model_cfg, train_cfg, train, test, test_every=settings["test_every"])
     metrics = AE_METRICS.conform(result.metrics.assign(**run, epochs=train_cfg.epochs))
     history = AE_HISTORY.conform(result.history.assign(**run))
     return TrainResult(result.model, history, metrics, result.seconds)
@@ -296,23 +300,25 @@ def _fit(
     train_cfg: TrainConfig,
     train: np.ndarray,
     test: np.ndarray,
+    test_every: int,
     progress: bool | None,
 ) -> TrainResult:
     model, optimizer, generator = _seeded_start(lambda: build_autoencoder(model_cfg), train_cfg)
     data = torch.as_tensor(train, dtype=torch.float32)
     show = sys.stderr.isatty() if progress is None else progress
     history = []
-    start = time.perf_counter()
     epochs = tqdm(range(1, train_cfg.epochs + 1), desc=model_cfg.model, disable=not show)
     for epoch in epochs:
         tic = time.perf_counter()
         row = {"epoch": epoch, **_train_epoch(model, optimizer, data, train_cfg, generator)}
-        row["test_mse"] = reconstruction_mse(model, test, train_cfg.seed)
         row["seconds"] = time.perf_counter() - tic
+        tested = epoch % test_every == 0 or epoch == train_cfg.epochs
+        # the evaluation draws from generators of its own: skipping it changes no weights
+        row["test_mse"] = reconstruction_mse(model, test, train_cfg.seed) if tested else math.nan
         history.append(row)
         epochs.set_postfix(loss=f"{row['train_loss']:.3g}", test_mse=f"{row['test_mse']:.3g}")
         _log_epoch(epoch, train_cfg, row)
-    seconds = time.perf_counter() - start
+    seconds = float(sum(row["seconds"] for row in history))
     if not all(math.isfinite(row["train_loss"]) for row in history):
         logger.warning("non-finite training loss for %s", model_cfg.model)
     metrics = _tidy(

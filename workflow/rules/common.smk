@@ -156,7 +156,7 @@ def training_runs(batch):
 
 
 def train_settings():
-    return json.dumps({k: _AE_CFG[k] for k in ("epochs", "lr")})
+    return json.dumps({k: _AE_CFG[k] for k in ("epochs", "lr", "test_every")})
 
 
 def get_run_model(run):

@@ -190,6 +190,13 @@ properties:
       epochs: {type: integer, minimum: 1, default: 30}
       lr: {type: number, exclusiveMinimum: 0, default: 0.001}
       threads: {description: torch threads per training job, type: integer, minimum: 1, default: 1}
+      test_every:
+        description: >-
+          The training history's test MSE after every test_every-th epoch and the last one (a
+          learning curve to look at; nothing is chosen by it)
+        type: integer
+        minimum: 1
+        default: 5
       runs_per_job:
         description: >-
           Training runs of one train_ae job (one process trains them one after the other, each
