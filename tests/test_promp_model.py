@@ -99,6 +99,43 @@ def test_fit_covariance_is_sample_covariance_when_shrinkage_negligible(basis):
     np.testing.assert_allclose(np64(promp.weight_cov), S, rtol=0, atol=1e-3 * np.max(np.abs(S)))
 
 
+@pytest.mark.parametrize("basis", BASES)
+def test_residual_variance_is_the_lstsq_residual_per_dimension(basis):
+    """Sigma_y of eq. 2.13 from the demos: the squared residual of each dimension's basis
+    regression over N (T - n_basis) degrees of freedom, recovering a planted noise level."""
+    N, T, D, n_basis = 40, 50, 3, 20
+    width = WIDTH[basis]
+    sd = np.array([0.03, 0.1, 0.3])
+    demos = smooth_demos(N, T, D, seed=24) + sd * np.random.default_rng(25).normal(size=(N, T, D))
+    promp = ProMP(n_basis=n_basis, width=width, basis=basis, ridge=1e-12).fit(demos)
+    phi = ref_basis(T, n_basis, width, basis)
+    weights = lstsq_weights(demos, phi).reshape(N, D, n_basis)
+    residual = demos - np.einsum("ti,ndi->ntd", phi, weights)
+    expected = (residual**2).sum(axis=(0, 1)) / (N * (T - n_basis))
+    np.testing.assert_allclose(np64(promp.residual_variance), expected, rtol=1e-6)
+    if basis == "gaussian":  # the smooth signal is in the span: the planted noise remains
+        np.testing.assert_allclose(np.sqrt(expected), sd, rtol=0.1)
+
+
+def test_the_observation_term_adds_to_variance_and_samples():
+    """Eq. 2.13: y_t = Psi_t^T w + eps, eps ~ N(0, Sigma_y) with a diagonal Sigma_y."""
+    D, n_basis, T, n = 2, 5, 10, 40000
+    promp, _, _ = random_prior(D, n_basis, width=3e-2, n_frames=T, seed=26)
+    noise = np.array([0.5, 2.0])
+    np.testing.assert_allclose(np64(promp.variance(noise=noise)),
+                               np64(promp.variance()) + noise, rtol=1e-12)  # fmt: skip
+    np.testing.assert_allclose(np64(promp.variance(noise=0.5)),
+                               np64(promp.variance()) + 0.5, rtol=1e-12)  # fmt: skip
+    flat = np64(promp.sample(n, generator=torch.Generator().manual_seed(5), noise=noise))
+    ref_C = np64(promp.cov()) + np.diag(np.tile(noise, T))
+    emp_C = np.cov(flat.reshape(n, -1), rowvar=False)
+    sd = np.sqrt(np.diag(ref_C))
+    assert np.all(np.abs(emp_C - ref_C) < 6 * np.sqrt((np.outer(sd**2, sd**2) + ref_C**2) / n))
+    for bad in (np.ones(3), -1.0, np.nan):
+        with pytest.raises(ValueError, match="noise"):
+            promp.variance(noise=bad)
+
+
 def test_fit_encodes_coupling_between_dimensions():
     """Dimension 1 mirrors dimension 0 (section 2.6.3): the fitted trajectory distribution
     correlates them at -1 at every frame; dimension 2 barely varies."""

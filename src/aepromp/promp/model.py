@@ -45,6 +45,10 @@ from .linalg import (
     robust_cholesky,
 )
 
+#: An observation noise variance ``Sigma_y`` (eq. 2.13): one for every dimension, one per
+#: dimension ``(D,)``, or None (no observation term).
+NoiseVariance = float | np.ndarray | torch.Tensor | None
+
 
 class ProMP:
     """A ProMP over ``D``-dimensional trajectories, or a batch of ProMPs sharing a covariance.
@@ -96,6 +100,9 @@ class ProMP:
         self.shrinkage = float(shrinkage)
         self.min_variance = float(min_variance)
         self.n_frames: int | None = None
+        #: Per dimension, the variance of the demonstrations around their basis regression
+        #: (``(D,)``, set by :meth:`fit`): an estimate of the observation noise ``Sigma_y``.
+        self.residual_variance: torch.Tensor | None = None
         self._mean: torch.Tensor | None = None
         self._cov: torch.Tensor | None = None
         #: ``(F, s)`` with ``Sigma_w = F F^T + s I`` for a fitted ProMP (low rank + isotropic).
@@ -139,7 +146,9 @@ class ProMP:
 
         Per demonstration, the weights are the ridge regression of each dimension onto
         the basis, ``w_d = (Phi^T Phi + lambda I)^-1 Phi^T y_d`` (thesis section 2.6.4);
-        ``mu_w`` is their mean and ``Sigma_w`` their shrunk sample covariance.
+        ``mu_w`` is their mean and ``Sigma_w`` their shrunk sample covariance. The mean squared
+        residual of the regression per dimension (``N (T - n_basis)`` degrees of freedom) is
+        kept as :attr:`residual_variance`, the estimate of ``Sigma_y`` in eq. 2.13.
         """
         demos = as_float64(demos, "demos")
         if demos.ndim != 3:
@@ -159,6 +168,10 @@ class ProMP:
         rhs = phi.T @ demos.permute(1, 0, 2).reshape(n_frames, n_demos * n_dims)
         coef = torch.cholesky_solve(rhs, robust_cholesky(gram, "the basis Gram matrix"))
         weights = coef.reshape(self.n_basis, n_demos, n_dims).permute(1, 2, 0)
+        fitted = torch.einsum("ti,ndi->ntd", phi, weights)
+        # degrees of freedom: T - n_basis residual frames per demonstration and dimension
+        dof = n_demos * max(n_frames - self.n_basis, 1)
+        residual = (demos - fitted).square().sum(dim=(0, 1)) / dof
         weights = weights.reshape(n_demos, n_dims * self.n_basis)
         mean = weights.mean(dim=0)
         # S = C^T C / (N - 1) is kept as its factor: Sigma_w = F F^T + s I
@@ -166,6 +179,7 @@ class ProMP:
         nu = float((weights - mean).square().sum()) / ((n_demos - 1) * weights.shape[1])
         iso = self.shrinkage * max(nu, self.min_variance)
         self._set(mean, None, n_frames, lowrank=(centred, iso))
+        self.residual_variance = residual.clamp_min(self.min_variance)
         return self
 
     def _set(
@@ -337,12 +351,14 @@ class ProMP:
         weights = self.weight_mean.reshape(*self.batch_shape, self.n_dims, self.n_basis)
         return phi @ weights.transpose(-1, -2)
 
-    def variance(self, T: int | None = None) -> torch.Tensor:
-        """Marginal variance per frame and dimension, ``Psi_t^T Sigma_w Psi_t``: ``(T, D)``."""
+    def variance(self, T: int | None = None, noise: NoiseVariance = None) -> torch.Tensor:
+        """Marginal variance per frame and dimension, ``Psi_t^T Sigma_w Psi_t``: ``(T, D)``;
+        with ``noise`` (a variance, or one per dimension ``(D,)``) the observation term of
+        eq. 2.13 is added, ``Psi_t^T Sigma_w Psi_t + Sigma_y``."""
         phi = self._basis(T)
         blocks = self._cov_blocks()
         diagonal = blocks[torch.arange(self.n_dims), :, torch.arange(self.n_dims), :]
-        return torch.einsum("ti,dij,tj->td", phi, diagonal, phi)
+        return torch.einsum("ti,dij,tj->td", phi, diagonal, phi) + self._noise(noise)
 
     def cov(self, T: int | None = None) -> torch.Tensor:
         """Full trajectory covariance ``(T D, T D)``, time-major (index ``t * D + d``)."""
@@ -352,9 +368,14 @@ class ProMP:
         return full.reshape(size, size)
 
     def sample(
-        self, n: int, T: int | None = None, generator: torch.Generator | None = None
+        self,
+        n: int,
+        T: int | None = None,
+        generator: torch.Generator | None = None,
+        noise: NoiseVariance = None,
     ) -> torch.Tensor:
-        """``n`` trajectories drawn from the ProMP: ``(n, T, D)``, or ``(B, n, T, D)``.
+        """``n`` trajectories drawn from the ProMP: ``(n, T, D)``, or ``(B, n, T, D)``; with
+        ``noise`` (as in :meth:`variance`) every frame gets its ``N(0, Sigma_y)`` draw too.
 
         A posterior (:meth:`condition`) is sampled pathwise, by Matheron's rule (Wilson et
         al., "Efficiently sampling functions from Gaussian process posteriors", ICML 2020):
@@ -376,7 +397,25 @@ class ProMP:
         weights = self.weight_mean[..., None, :] + draws.reshape(*self.batch_shape, n, -1)
         phi = self._basis(T)
         weights = weights.reshape(*weights.shape[:-1], self.n_dims, self.n_basis)
-        return phi @ weights.transpose(-1, -2)
+        trajectories = phi @ weights.transpose(-1, -2)
+        if noise is None:
+            return trajectories
+        scale = self._noise(noise).sqrt()
+        return trajectories + scale * torch.randn(
+            trajectories.shape, dtype=DTYPE, generator=generator
+        )
+
+    def _noise(self, noise: NoiseVariance) -> torch.Tensor:
+        """The observation noise variance ``Sigma_y`` as a ``(D,)`` tensor (0 for None)."""
+        if noise is None:
+            return torch.zeros(self.n_dims, dtype=DTYPE)
+        variance = as_float64(noise, "noise").reshape(-1)
+        if variance.shape[0] not in (1, self.n_dims):
+            raise ValueError(f"noise must be a variance or {self.n_dims} variances, got "
+                             f"{tuple(variance.shape)}")  # fmt: skip
+        if not bool((torch.isfinite(variance) & (variance >= 0)).all()):
+            raise ValueError("noise variances must be finite and >= 0")
+        return variance.expand(self.n_dims)
 
     def _pathwise_draws(
         self,
