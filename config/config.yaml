@@ -94,6 +94,11 @@ prediction:
   seed: 0 # of the posterior samples
   divergence_m: 5.0 # a decoded joint farther from the origin (m) makes a prediction "diverged"
   threads: 1 # torch threads per prediction job
+  calibration: # the ProMP's noise model (not in the thesis; aepromp.prediction.uncertainty)
+    # chosen per space by the negative log-likelihood of the predicted frames of the calibration
+    # performers (split.validation_performers), never by the test split; promp_noise.parquet
+    shrinkage: [1.0e-3, 1.0e-2, 0.1, 0.5]
+    noise_scale: [1, 10, 100, 1000, 1.0e+4, 1.0e+5, 1.0e+6]
   sweep: # figure 4.7: the ProMPs of every main model of this seed, and the joint-space ProMP
     seed: 0
     # posterior samples per test trajectory (estimate "sample", the thesis' prediction; 0: the

@@ -66,7 +66,7 @@ def pose(
 # ---------------------------------------------------------------- the command-line chain
 
 ACTIONS = ["A007", "A038"]
-SYNTHETIC = {"seed": 11, "n_performers": 3, "n_replications": 1, "cameras": [1, 2],
+SYNTHETIC = {"seed": 11, "n_performers": 3, "n_replications": 2, "cameras": [1, 2],
              "keep_fraction": 1.0, "fault_rate": 0.0}  # fmt: skip
 SPLIT = {"train_performers": [1, 2], "validation_performers": [2], "n_promp_demos": 2, "seed": 0}
 RUN = {"model": "lstm", "latent": 4, "hidden": 8, "batch_size": 10, "seq_len": 50,
@@ -74,6 +74,7 @@ RUN = {"model": "lstm", "latent": 4, "hidden": 8, "batch_size": 10, "seq_len": 5
 LATENT2D_RUN = {**RUN, "model": "linear", "latent": 2, "init_state": "zeros"}
 PREDICTION = {
     "observed": [0.08, 0.6], "n_samples": 2, "seed": 0, "divergence_m": 5.0, "threads": 1,
+    "calibration": {"shrinkage": [1e-3, 0.1], "noise_scale": [1, 100]},
     "sweep": {"seed": 0, "n_samples": 1, "basis": ["gaussian"], "n_basis": [5, 25],
               "width": [1e-3]},
     "timing": {"seed": 0, "warmup": 1, "repeats": 2, "reference_repeats": 0},
@@ -199,7 +200,8 @@ def cli_prediction(cli_ae: Files) -> Files:
     run_json = as_json({k: str(v) for k, v in RUN.items()})
     common = [*data_arguments(files), "--promp", promp, "--prediction", as_json(PREDICTION)]
     run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
-        "--out", files.add("promp", "prediction/ae/promp.parquet"))  # fmt: skip
+        "--out", files.add("promp", "prediction/ae/promp.parquet"), "--calibrate",
+        "--noise-out", files.add("noise", "prediction/ae/noise.parquet"))  # fmt: skip
     run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
         "--sweep", "--out", files.add("sweep", "prediction/ae/sweep.parquet"))  # fmt: skip
     run("predict", *common, "--experiment", "main",
@@ -229,7 +231,7 @@ def cli_prediction(cli_ae: Files) -> Files:
     strips = [Strip("fig4_16", "A007", "joint-space ProMP", None),
               Strip("fig4_16", "A007", "LSTM AE", str(files["ae_model"]))]  # fmt: skip
     run("predict-pictures", "--strips", arguments.dump(strips), *data_arguments(files),
-        "--promp", promp, "--pictures", as_json(PREDICTION["pictures"]),
+        "--promp", promp, "--prediction", as_json(PREDICTION),
         "--out", files.add("pictures", "prediction_pictures.parquet"))  # fmt: skip
     run("time-prediction", "--spaces", arguments.dump([SpaceFiles(None, {}), space]), *common,
         "--out", files.add("prediction_timing", "prediction_timing.parquet"))  # fmt: skip

@@ -35,7 +35,7 @@ def split_table(actions: dict[str, tuple[int, int]]) -> tuple[list[str], pd.Data
 #: The columns of the rows of one space before their keys (aepromp.prediction.rows.KEY_COLUMNS).
 ROW_COLUMNS = (
     "action", "action_name", "sample_id", "observed", "observed_fraction", "estimate",
-    "promp_basis", "n_basis", "width", "metric", "frame", "value", "status",
+    "variant", "promp_basis", "n_basis", "width", "metric", "frame", "value", "status",
 )  # fmt: skip
 
 

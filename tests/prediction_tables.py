@@ -9,7 +9,7 @@ import pandas as pd
 
 from aepromp.figures.select import prediction_rows
 from aepromp.plots import timing as tm
-from aepromp.tables import COORD_COLUMNS, PREDICTION, PREDICTION_TIMING
+from aepromp.tables import BAND_JOINTS, COORD_COLUMNS, PREDICTION, PREDICTION_TIMING
 
 ACTIONS = {"A001": "drink water", "A007": "throw", "A023": "hand waving", "A032": "taking a selfie",
            "A038": "salute"}  # fmt: skip
@@ -34,14 +34,18 @@ def prediction_table(
     metric="mse",
     estimate="mean",
     seed=0,
+    variant=None,
 ) -> pd.DataFrame:
     """A ``prediction`` table (:data:`aepromp.tables.PREDICTION`): every combination of the
-    arguments, all status ok.
+    arguments, all status ok; ``variant`` defaults to "raw" for ``estimate="predictive"``
+    (None otherwise).
 
     The joint space has no AE run (NA parameters, one NA seed); ``metric="mse_frame"`` gives
     one row per predicted frame k <= t < T.
     """
     rng = np.random.default_rng(seed)
+    if variant is None and estimate == "predictive":
+        variant = "raw"
     records = []
     for space, method, (basis, n_basis, width), kl in itertools.product(
         spaces, methods, bases, kl_factors
@@ -56,7 +60,7 @@ def prediction_table(
                     "action": action, "action_name": ACTIONS[action],
                     "sample_id": f"S001C001P001R{sample + 1:03d}{action}", "observed": k,
                     "observed_fraction": round(k / N_FRAMES, 2), "estimate": estimate,
-                    "promp_basis": basis, "n_basis": n_basis, "width": width,
+                    "variant": variant, "promp_basis": basis, "n_basis": n_basis, "width": width,
                     "status": "ok"}  # fmt: skip
             frames = range(k, N_FRAMES) if metric == "mse_frame" else [None]
             for frame in frames:
@@ -83,6 +87,10 @@ def ok_mean(rows: pd.DataFrame, keys: list[str]) -> pd.Series:
     return rows[rows["status"] == "ok"].groupby(keys)["value"].mean()
 
 
+#: The band columns of the prediction pictures (m).
+BAND_COLUMNS = [f"band_{joint}" for joint in BAND_JOINTS]
+
+
 def picture_table(figure: str = "fig4_16", observed: int = 4) -> pd.DataFrame:
     """Ground truth and two predictions of one sample: a skeleton moving right over time."""
     rng = np.random.default_rng(3)
@@ -97,7 +105,10 @@ def picture_table(figure: str = "fig4_16", observed: int = 4) -> pd.DataFrame:
                             "sample_id": "S001C001P001R001A007", "action": "A007",
                             "observed": observed, "mse": mse, "seconds": seconds,
                             "frame": frame,
-                            **dict(zip(COORD_COLUMNS, coords, strict=True))})  # fmt: skip
+                            **dict(zip(COORD_COLUMNS, coords, strict=True)),
+                            **dict.fromkeys(BAND_COLUMNS, 0.05 * order
+                                            if order and frame >= observed
+                                            else np.nan)})  # fmt: skip
     return pd.DataFrame(records)
 
 

@@ -32,7 +32,8 @@ def read(files: Files, name: str, schema) -> pd.DataFrame:
 def test_synthesize_writes_the_files_the_list_and_the_manifest_where_asked(cli_data: Files):
     manifest = read(cli_data, "manifest", MANIFEST)
     files = sorted(p.stem for p in cli_data["skeletons"].glob("*.skeleton"))
-    assert files == sorted(manifest["sample_id"]) and len(files) == 3 * 2 * len(ACTIONS)
+    # performers x replications x cameras x actions
+    assert files == sorted(manifest["sample_id"]) and len(files) == 3 * 2 * 2 * len(ACTIONS)
     assert cli_data["missing"].read_bytes().startswith(b"Samples of the synthetic")
     assert not (cli_data["skeletons"] / "manifest.parquet").exists()
 

@@ -8,7 +8,13 @@ import pytest
 
 from aepromp import cli
 from aepromp.models.baselines import load_baseline
-from aepromp.tables import BASELINE_HISTORY, PREDICTION, PREDICTION_PICTURES, PREDICTION_TIMING
+from aepromp.tables import (
+    BASELINE_HISTORY,
+    PREDICTION,
+    PREDICTION_PICTURES,
+    PREDICTION_TIMING,
+    PROMP_NOISE,
+)
 from conftest import BASELINES, RUN, Files
 
 
@@ -18,6 +24,11 @@ def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_predi
     assert set(promp["space"]) == {"lstm"} and promp["experiment"].isna().all()
     assert (promp["seed"] == RUN["seed"]).all() and set(promp["estimate"]) == {
         "mean", "sample", "predictive"}  # fmt: skip
+    predictive = promp[promp["estimate"] == "predictive"]
+    assert set(predictive["variant"]) == {"raw", "model", "conformal"}
+    noise = pd.read_parquet(cli_prediction["noise"])
+    assert list(noise.columns) == list(PROMP_NOISE.columns) and noise["chosen"].sum() == 1
+    assert len(noise) == 4 and set(noise["space"]) == {"lstm"}  # 2 shrinkages x 2 noise scales
     sweep = pd.read_parquet(cli_prediction["sweep"])
     assert set(sweep["experiment"]) == {"basis_sweep"} and set(sweep["n_basis"]) == {5, 25}
     joint = pd.read_parquet(cli_prediction["joint"])
@@ -49,6 +60,9 @@ def test_pictures_and_timing(cli_prediction: Files):
     assert list(pictures.columns) == list(PREDICTION_PICTURES.columns)
     labels = pictures.drop_duplicates("label").sort_values("order")["label"].tolist()
     assert labels == ["ground truth", "joint-space ProMP", "LSTM AE"]
+    band = pictures[["band_hand_left", "band_hand_right"]]
+    predicted = (pictures["label"] != "ground truth") & (pictures["frame"] >= pictures["observed"])
+    assert band[~predicted].isna().all().all() and (band[predicted] > 0).all().all()
     timing = pd.read_parquet(cli_prediction["prediction_timing"])
     assert list(timing.columns) == list(PREDICTION_TIMING.columns)
     lstm = set(timing.loc[timing["space"] == "lstm", "method"])

@@ -11,12 +11,13 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgba
 
 from aepromp.figures import prediction as fp
-from aepromp.figures.draw import FigureInputs
+from aepromp.figures.draw import FigureInputs, draw_figure
 from aepromp.figures.select import action_half, prediction_rows
 from aepromp.plots.skeleton import SPACING
 from aepromp.plots.style import OBSERVED_COLOR
 from aepromp.skeleton import BONES
 from aepromp.tables import COORD_COLUMNS
+from calibration_tables import seed_then_mean, variant_table
 from figure_checks import panels
 from prediction_tables import (
     METHODS,
@@ -140,25 +141,94 @@ def test_comparison_draws_its_spaces_and_half_of_the_actions():
         fp.comparison(inputs("fig4_11", prediction=table), ["rnn"], False, None)
 
 
-def test_calibration_draws_the_promp_and_names_the_deterministic_methods():
-    metrics = ("coverage_50", "coverage_95", "nll")
-    table = pd.concat(
-        [prediction_table(spaces=("joint", "lstm"), metric=m, estimate="predictive",
-                          methods=("promp", "zero_velocity")) for m in metrics]
-        + [prediction_table(spaces=("joint", "lstm"))], ignore_index=True,
-    )  # fmt: skip
-    baseline = table["method"] == "zero_velocity"
-    table.loc[baseline, "status"] = "deterministic"
-    table.loc[baseline, "value"] = np.nan
+def test_calibration_draws_the_promps_raw_variant_and_names_the_deterministic_methods():
+    metrics = ("coverage_50", "coverage_95", "nll", "crps")
+    table = pd.concat([variant_table(("joint", "lstm"), methods=("promp", "zero_velocity"),
+                                     metrics=metrics),
+                       prediction_table(spaces=("joint", "lstm"))], ignore_index=True)  # fmt: skip
     drawn = fp.calibration(inputs("fig_calibration", prediction=table))
     assert drawn.facts["deterministic"] == "zero_velocity"
     axes = panels(drawn.figure)
-    assert len(axes) == 3
-    promp = table[(table["metric"] == "nll") & ~baseline]
-    per_seed = promp.groupby(["space", "observed", "seed"], dropna=False)["value"].mean()
-    expected = per_seed.groupby(["space", "observed"], dropna=False).mean()
+    assert len(axes) == 4
+    raw = table[(table["variant"] == "raw") & (table["method"] == "promp")]
     means = np.concatenate([ln.get_xdata() for ln in axes[2].lines if ln.get_marker() == "D"])
+    expected = seed_then_mean(raw[raw["metric"] == "nll"], ["space", "observed"])
     np.testing.assert_allclose(np.sort(means), np.sort(expected.to_numpy()))
+    # the caption's means are over the raw rows only
+    joint = raw[raw["space"] == "joint"].groupby("metric")["value"].mean()
+    assert drawn.facts["joint"] == ", ".join(f"{m} {joint[m]:.3g}" for m in metrics)
+    with pytest.raises(ValueError, match="fig_calibration: no prediction rows with variant 'raw"):
+        fp.calibration(inputs("fig_calibration", prediction=table[table["variant"] != "raw"]))
+
+
+def test_reliability_facts_state_each_variants_coverage_and_farthest_space():
+    table = variant_table(("joint", "linear", "lstm_vae"), methods=("promp", "gru"))
+    drawn = fp.reliability(inputs("fig_reliability", prediction=table))
+    assert len(panels(drawn.figure)) == 6  # the ProMP's 3 variants x 2 observed fractions
+    promp = table[table["method"] == "promp"]
+    expected = []
+    for variant in ("raw", "model", "conformal"):
+        stated = []
+        for level, metric in ((0.5, "coverage_50"), (0.95, "coverage_95")):
+            rows = promp[(promp["variant"] == variant) & (promp["metric"] == metric)]
+            cells = seed_then_mean(rows, ["space", "observed"])
+            per_space = cells.groupby("space").mean()
+            worst = (per_space - level).abs().sort_values().index[-1]
+            name = {"joint": "joint space", "linear": "Linear AE", "lstm_vae": "LSTM VAE"}[worst]
+            stated.append(f"{100 * level:g} % interval {cells.mean():.3f} (farthest: {name} "
+                          f"{per_space[worst]:.3f})")  # fmt: skip
+        expected.append(f"{variant} " + ", ".join(stated))
+    assert drawn.facts["coverage"] == "; ".join(expected)
+    assert drawn.facts["levels"] == "0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95"
+    assert drawn.facts["interval"] == "min-max"  # 2 seeds (and the joint space's one)
+    assert drawn.facts["spaces"] == "joint space, Linear AE, LSTM VAE"
+    with pytest.raises(ValueError, match="fig_reliability: no prediction rows with estimate 'p"):
+        fp.reliability(inputs("fig_reliability", prediction=prediction_table()))
+    with pytest.raises(ValueError, match="fig_reliability: no prediction rows with method 'pro"):
+        fp.reliability(inputs("fig_reliability", prediction=table[table["method"] == "gru"]))
+
+
+def test_sharpness_facts_name_the_narrowest_interval_within_the_band_per_fraction():
+    table = variant_table(("joint", "lstm_vae"), methods=("promp", "gru", "zero_velocity"),
+                          metrics=("width_95", "coverage_95"))  # fmt: skip
+    # conformal: calibrated at 8 % observed; at 60 % only the GRU's in the LSTM VAE space
+    coverage = (table["metric"] == "coverage_95") & (table["variant"] == "conformal")
+    late = table["observed"] == 30
+    table.loc[coverage, "value"] = 0.95 + 0.005 * table.loc[coverage, "value"]
+    table.loc[coverage & late & ~((table["method"] == "gru") & (table["space"] == "lstm_vae")),
+              "value"] = 0.9  # fmt: skip
+    drawn = fp.sharpness(inputs("fig_sharpness", prediction=table))
+    assert len(panels(drawn.figure)) == 2
+    rows = table[table["status"] != "deterministic"]
+    keys = ["observed", "method", "variant", "space"]
+    cells = pd.DataFrame({m: seed_then_mean(rows[rows["metric"] == m], keys)
+                          for m in ("width_95", "coverage_95")})  # fmt: skip
+    within = cells[(cells["coverage_95"] - 0.95).abs() <= 0.02]
+    names = {"promp": "ProMP", "gru": "GRU", "zero_velocity": "zero velocity",
+             "joint": "joint space", "lstm_vae": "LSTM VAE"}  # fmt: skip
+    texts = []
+    for k, fraction in ((4, "8 %"), (30, "60 %")):
+        part = within.loc[k]
+        method, variant, space = part["width_95"].idxmin()
+        best = part.loc[(method, variant, space)]
+        texts.append(f"{fraction} observed: {names[method]} {variant} in {names[space]} "
+                     f"({best['width_95']:.3g} m, coverage {best['coverage_95']:.3f}; "
+                     f"{len(part)} of {len(cells.loc[k])} points within)")  # fmt: skip
+    assert drawn.facts["narrowest"] == "; ".join(texts)
+    assert "60 % observed: GRU conformal in LSTM VAE" in drawn.facts["narrowest"]
+    assert drawn.facts["baselines"] == "GRU, zero velocity"
+    assert drawn.facts["band"] == "[0.93, 0.97]"
+    far = table.assign(value=np.where(table["metric"] == "coverage_95", 0.5, table["value"]))
+    facts = fp.sharpness(inputs("fig_sharpness", prediction=far)).facts
+    assert facts["narrowest"] == ("8 % observed: none of 10 points within; "
+                                  "60 % observed: none of 10 points within")  # fmt: skip
+
+
+@pytest.mark.parametrize("figure", ["fig_calibration", "fig_reliability", "fig_sharpness"])
+def test_calibration_captions_are_filled(figure):
+    table = variant_table(methods=("promp", "gru"))
+    _, caption = draw_figure(figure, {"prediction": table}, {})
+    assert caption.startswith("Not a thesis figure") and "{" not in caption
 
 
 def test_timing_draws_the_thesis_references():

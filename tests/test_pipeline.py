@@ -20,6 +20,7 @@ from aepromp import layout, ntu, synthetic
 from aepromp.figures.registry import FIGURES, figure_file, wanted_figures
 from aepromp.grid import RUN_PARAMS, unique_runs, with_decoder_state
 from aepromp.plots import LEGIBILITY_KEY, REFERENCE_DPI, legibility_problems
+from aepromp.prediction.experiments import UNCALIBRATED
 from aepromp.tables import COORD_COLUMNS, read_provenance, table_differences
 from shipped import shipped_config
 from workflow_runs import copy_workflow, run_ok, snakemake
@@ -78,8 +79,18 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
                        "lstm3lr": set(config["baselines"]["models"]),
                        "gru": set(config["baselines"]["models"])}  # fmt: skip
     calibration = rows[rows["estimate"] == "predictive"]
-    assert (calibration.loc[calibration["method"] != "promp", "status"] == "deterministic").all()
-    assert set(calibration.loc[calibration["method"] == "promp", "space"]) == velocity
+    baselines = calibration[calibration["method"] != "promp"]
+    assert (baselines.loc[baselines["variant"] == "raw", "status"] == "deterministic").all()
+    assert set(baselines["variant"]) == {"raw", "conformal"}  # no model of their noise
+    promp = calibration[(calibration["method"] == "promp") & (calibration["experiment"] == "main")]
+    assert set(promp["space"]) == velocity
+    assert set(zip(promp["space"], promp["variant"], strict=True)) == {
+        (space, variant) for space in velocity for variant in ("raw", "model", "conformal")
+    }
+    noise = pd.read_parquet(pipeline_run / layout.result_table("promp_noise"))
+    chosen = noise[noise["chosen"]]
+    assert sorted(chosen["space"]) == sorted(["joint", *[m for m in ae["models"] for _ in
+                                                         ae["seeds"]]])  # fmt: skip
     main = main[main["method"] == "promp"]
     keys = set(zip(main["space"], main["seed"].fillna(-1), main["sample_id"], main["observed"],
                    main["estimate"], strict=True))  # fmt: skip
@@ -96,7 +107,7 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     cells = len(grid["basis"]) * len(grid["n_basis"]) * len(grid["width"])
     estimates = 2 if grid["n_samples"] else 1  # the posterior mean and the samples
     assert len(sweep) == (len(ae["models"]) + 1) * cells * len(tests) * 2 * estimates
-    assert set(rows["status"]) <= {"ok", "nan", "diverged", "deterministic"} | set(
+    assert set(rows["status"]) <= {"ok", "nan", "diverged", "deterministic", UNCALIBRATED} | set(
         rows.loc[rows["status"].str.startswith("failed"), "status"]
     )
     timing = pd.read_parquet(pipeline_run / layout.result_table("prediction_timing"))

@@ -10,6 +10,7 @@ from matplotlib.colors import to_rgba
 
 from aepromp.plots import pictures as pr
 from aepromp.plots.style import GROUND_TRUTH_COLOR
+from aepromp.skeleton import JOINT_NAMES
 from aepromp.tables import COORD_COLUMNS
 from prediction_tables import N_FRAMES, picture_table
 
@@ -28,6 +29,12 @@ def test_picture_strips():
     truth = rows[rows["order"] == 0].sort_values("frame")[COORD_COLUMNS].to_numpy()
     np.testing.assert_allclose(strips[0].joints, truth.reshape(N_FRAMES, 25, 3))
     assert pr.PICTURE_POSES == 8
+    # the hands' band of a prediction's predicted frames, nothing for the truth or elsewhere
+    assert np.isnan(strips[0].band).all()
+    hands = [JOINT_NAMES.index("hand_left"), JOINT_NAMES.index("hand_right")]
+    np.testing.assert_array_equal(strips[2].band[4:, hands], 0.1)
+    assert np.isnan(strips[2].band[:4]).all()
+    assert np.isnan(np.delete(strips[2].band, hands, axis=1)).all()
 
 
 def test_picture_strips_reject_bad_rows():

@@ -1,5 +1,6 @@
-"""Tests of the movement-prediction figures (thesis figures 4.9-4.13, the rows of 4.14-4.17,
-the horizon and the calibration): :mod:`aepromp.plots.prediction`."""
+"""Tests of the movement-prediction figures (thesis figures 4.9-4.13, the rows of 4.14-4.17 and
+the horizon): :mod:`aepromp.plots.prediction` (the calibration figures:
+``test_plots_calibration.py``)."""
 
 from __future__ import annotations
 
@@ -370,36 +371,6 @@ def test_prediction_horizon_is_legible_for_every_space_and_method():
     table = prediction_table(metric="mse_frame", spaces=SPACES, methods=METHODS, seeds=(0,),
                              samples=1)  # fmt: skip
     legible(pr.fig_prediction_horizon(selected(table)))
-
-
-# ---------------------------------------------------------------- calibration
-
-
-def _calibration_table(spaces=("joint", "lstm_vae"), **kwargs) -> pd.DataFrame:
-    return pd.concat([
-        prediction_table(spaces=spaces, metric=metric, estimate="predictive", **kwargs)
-        for metric in ("coverage_50", "coverage_95", "nll")
-    ], ignore_index=True)  # fmt: skip
-
-
-def test_calibration_panels_with_nominal_lines(tmp_path):
-    table = _calibration_table()
-    axes = panels(pr.fig_calibration(selected(table)))
-    assert [ax.get_title() for ax in axes] == [pr.CALIBRATION_LABELS[m] for m in
-                                               ("coverage_50", "coverage_95", "nll")]  # fmt: skip
-    # spaces on y, the nominal coverage a dashed vertical line
-    assert [t.get_text() for t in axes[0].get_yticklabels()] == ["Joint space", "LSTM VAE"]
-    nominal = [{ln.get_xdata()[0] for ln in ax.lines if ln.get_ls() == "--"} for ax in axes]
-    assert nominal == [{0.5}, {0.95}, set()]
-    nll = table[table["metric"] == "nll"].assign(seed=lambda r: r["seed"].fillna(-1))
-    expected = ok_mean(nll, ["space", "observed", "seed"]).groupby(["space", "observed"]).mean()
-    means = np.concatenate([ln.get_xdata() for ln in _diamonds(axes[2])])
-    np.testing.assert_allclose(np.sort(means), np.sort(expected.to_numpy()))
-    saves(axes[0].figure, tmp_path, "calibration")
-
-
-def test_calibration_is_legible_for_every_space():
-    legible(pr.fig_calibration(selected(_calibration_table(SPACES, samples=1))))
 
 
 # ---------------------------------------------------------------- errors and robustness

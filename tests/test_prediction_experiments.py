@@ -40,13 +40,18 @@ def test_the_table_has_a_row_per_test_trajectory_fraction_estimate_and_metric() 
     assert set(rows["metric"]) == {"mse", "mse_frame", *CALIBRATION_METRICS}  # no latent
     calibration = rows[rows["estimate"] == "predictive"]
     assert set(calibration["metric"]) == set(CALIBRATION_METRICS)
-    assert len(calibration) == 3 * len(tests) * 2
+    assert len(calibration) == len(CALIBRATION_METRICS) * len(tests) * 2
+    assert (calibration["variant"] == "raw").all() and rows["variant"].notna().sum() == len(
+        calibration
+    )
     frames = rows[rows["metric"] == "mse_frame"]
     assert (frames["estimate"] == "mean").all()
     counts = frames.groupby(["sample_id", "observed"]).size()
     assert (counts.xs(4, level="observed") == T - 4).all()
     assert sorted(frames.loc[frames["observed"] == 30, "frame"].unique()) == list(range(30, T))
-    assert (rows["status"] == "ok").all() and rows["value"].notna().all()
+    assert (rows["status"] == "ok").all()
+    no_band = (rows["metric"] == "band_95").to_numpy(bool)  # a Gaussian has no simultaneous band
+    assert (rows["value"].isna().to_numpy() == no_band).all()
     coverage = calibration.loc[calibration["metric"].str.startswith("coverage"), "value"]
     assert coverage.between(0, 1).all()
     assert set(rows["observed_fraction"]) == {4 / T, 30 / T}

@@ -26,44 +26,46 @@ def samples_grid(performers: range, actions: list[str], replications: int = 1) -
 
 def test_split_is_cross_subject_and_deterministic() -> None:
     samples = samples_grid(range(1, 11), ["A001", "A007"])
-    split = split_samples(samples, [1, 2, 4, 5, 6], [6], n_promp_demos=5, seed=3)
+    split = split_samples(samples, [1, 2, 4, 5, 6], [6], n_promp_demos=4, seed=3)
     assert len(split) == len(samples)
     train = split[split["split"] == "train"]
     assert set(train["performer"]) == {1, 2, 4, 5, 6}
     assert set(split.loc[split["split"] == "test", "performer"]) == {3, 7, 8, 9, 10}
     demos = split[split["promp_demo"]]
-    assert demos.groupby("action").size().to_dict() == {"A001": 5, "A007": 5}
-    assert (demos["split"] == "train").all()
-    again = split_samples(samples.sample(frac=1, random_state=1), [1, 2, 4, 5, 6], [6], 5, 3)
+    assert demos.groupby("action").size().to_dict() == {"A001": 4, "A007": 4}
+    assert (demos["split"] == "train").all() and not demos["validation"].any()
+    again = split_samples(samples.sample(frac=1, random_state=1), [1, 2, 4, 5, 6], [6], 4, 3)
     pd.testing.assert_frame_equal(split, again)
-    other = split_samples(samples, [1, 2, 4, 5, 6], [6], 5, 4)
+    other = split_samples(samples, [1, 2, 4, 5, 6], [6], 4, 4)
     assert set(other.loc[other["promp_demo"], "sample_id"]) != set(demos["sample_id"])
 
 
 def test_demonstrations_are_one_view_of_distinct_recordings() -> None:
-    # 4 training performers x 2 replications = 8 recordings of 3 views each per action: all 8
-    # recordings are demonstrations, one view each, and the seed chooses which view.
+    # 4 training performers (one of them validation) x 2 replications = 6 demonstrable
+    # recordings of 3 views each per action: all 6 are demonstrations, one view each, and the
+    # seed chooses which view.
     samples = samples_grid(range(1, 7), ["A001", "A038"], replications=2)
     views = []
     for seed in range(4):
-        split = split_samples(samples, [1, 2, 3, 4], [4], n_promp_demos=8, seed=seed)
+        split = split_samples(samples, [1, 2, 3, 4], [4], n_promp_demos=6, seed=seed)
         demos = samples.merge(split.loc[split["promp_demo"], ["sample_id"]], on="sample_id")
-        assert len(demos) == 16
+        assert len(demos) == 12 and 4 not in set(demos["performer"])
         assert not demos.duplicated(RECORDING).any()
         views.append(tuple(demos["camera"]))
     assert len(set(views)) > 1
-    # a near-complete draw (7 of 8) repeated over seeds never takes two views of one take
+    # a near-complete draw (5 of 6) repeated over seeds never takes two views of one take
     for seed in range(20):
-        split = split_samples(samples, [1, 2, 3, 4], [4], n_promp_demos=7, seed=seed)
+        split = split_samples(samples, [1, 2, 3, 4], [4], n_promp_demos=5, seed=seed)
         demos = samples.merge(split.loc[split["promp_demo"], ["sample_id"]], on="sample_id")
-        assert demos.groupby("action").size().tolist() == [7, 7]
+        assert demos.groupby("action").size().tolist() == [5, 5]
         assert not demos.duplicated(RECORDING).any()
 
 
 def test_validation_marks_the_validation_performers_and_keeps_them_in_training() -> None:
-    samples = samples_grid(range(1, 6), ["A001"])
+    samples = samples_grid(range(1, 6), ["A001"], replications=2)
     split = split_samples(samples, [1, 2, 3], [2, 3], n_promp_demos=2, seed=0)
     assert split["validation"].dtype == bool
+    assert set(split.loc[split["promp_demo"], "performer"]) == {1}  # never a validation one
     assert set(split.loc[split["validation"], "performer"]) == {2, 3}
     assert (split.loc[split["validation"], "split"] == "train").all()
     assert not split.loc[split["split"] == "test", "validation"].any()
@@ -71,11 +73,13 @@ def test_validation_marks_the_validation_performers_and_keeps_them_in_training()
 
 def test_split_says_when_demos_are_too_few_or_the_performers_do_not_fit() -> None:
     samples = samples_grid(range(1, 4), ["A001"])
-    # two training performers: 6 samples but only 2 recordings
+    # three training performers, one of them validation: only 2 demonstrable recordings
     with pytest.raises(ValueError, match=r"'split.n_promp_demos': 3 .* only 2 recordings"):
-        split_samples(samples, [1, 2], [2], 3, 0)
+        split_samples(samples, [1, 2, 3], [3], 3, 0)
     with pytest.raises(ValueError, match=r"'split.train_performers': no training samples"):
         split_samples(samples_grid(range(5, 7), ["A001"]), [1, 2], [2], 2, 0)
+    with pytest.raises(ValueError, match=r"no training samples outside .* for action\(s\) A007"):
+        split_samples(pd.concat([samples, samples_grid([2], ["A007"])]), [1, 2], [2], 1, 0)
     with pytest.raises(ValueError, match=r"'split.validation_performers': .*\[3\] are not"):
         split_samples(samples, [1, 2], [2, 3], 2, 0)
     with pytest.raises(ValueError, match=r"'split.validation_performers': holds every"):
@@ -99,7 +103,7 @@ def test_baseline_tensors_are_the_training_split_without_and_with_the_validation
 
 
 def test_split_aligned_samples_leaves_out_the_unaligned_ones_and_says_so(caplog) -> None:
-    samples = samples_grid(range(1, 5), ["A007"])
+    samples = samples_grid(range(1, 5), ["A007"], replications=2)
     report = samples.assign(status="kept")
     report.loc[0, "status"] = "too_short"  # dropped by the filter: neither split nor warning
     unaligned = {samples["sample_id"][1]: "cannot align: spine_base and spine_shoulder are 0 m",

@@ -32,8 +32,8 @@ CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
 DATA_TABLES = ("samples", "frames", "filter_report", "dropped_bodies", "kept", "trajectories",
                "trims", "split")  # fmt: skip
 RESULT_TABLES = ("filter_summary", "data_realism", "ae_grid", "ae_runs", "ae_latent2d",
-                 "prediction", "prediction_timing", "prediction_pictures", "generation",
-                 "generation_timing", "generation_examples", "claims")  # fmt: skip
+                 "prediction", "promp_noise", "prediction_timing", "prediction_pictures",
+                 "generation", "generation_timing", "generation_examples", "claims")  # fmt: skip
 
 
 def _table(folder: str, name: str, names: tuple[str, ...]) -> str:

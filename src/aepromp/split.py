@@ -5,9 +5,11 @@ The NTU RGB-D cross-subject protocol (Shahroudy et al. 2016) trains on a fixed l
 of performers and tests on the rest. A few training performers (``validation``) are held
 out for the early stopping of the learned baselines (not in the thesis: section 4.4.4 gives
 no training budget; the design's "equal effort" trains them to convergence on a validation
-set of training performers, never the test split); the autoencoders and the ProMP
-demonstrations use the whole training split. The thesis (section 4.4) gives every ProMP 25
-demonstrations of its action, drawn here from the training split with a fixed seed.
+set of training performers, never the test split); the same performers are the
+calibration set of the predictive distributions (:mod:`aepromp.prediction.uncertainty`).
+The autoencoders use the whole training split. The thesis (section 4.4) gives every ProMP 25
+demonstrations of its action, drawn here with a fixed seed from the training split without
+the validation performers, so that calibration and demonstrations never share a performer.
 """
 
 from __future__ import annotations
@@ -66,7 +68,7 @@ def split_samples(
     ``action``, one row per sample (a camera view of a recording, :data:`RECORDING`).
     ``validation`` marks the training samples of ``validation_performers`` (a subset of the
     training performers; their split stays ``train``). Per action, ``n_promp_demos``
-    training recordings are drawn without replacement with
+    recordings of the other training performers are drawn without replacement with
     ``numpy.random.default_rng([seed, action number])``, independent of the other actions,
     and then one camera view of each: the thesis (4.4) says 25 demonstrations; that they
     are distinct performances is our choice (not in the thesis: after alignment the views
@@ -78,13 +80,14 @@ def split_samples(
     out["split"] = np.where(out["performer"].isin(train), "train", "test")
     out["validation"] = out["performer"].isin(held_out)
     out["promp_demo"] = False
-    for action, group in out[out["split"] == "train"].groupby("action", sort=True):
+    demonstrators = out[(out["split"] == "train") & ~out["validation"]]
+    for action, group in demonstrators.groupby("action", sort=True):
         out.loc[_demonstrations(group, n_promp_demos, seed, str(action)), "promp_demo"] = True
-    missing = sorted(set(out["action"]) - set(out.loc[out["split"] == "train", "action"]))
+    missing = sorted(set(out["action"]) - set(demonstrators["action"]))
     if missing:
         raise ValueError(
-            f"config key 'split.train_performers': no training samples for action(s)"
-            f" {', '.join(missing)}"
+            f"config key 'split.train_performers': no training samples outside"
+            f" split.validation_performers for action(s) {', '.join(missing)}"
         )
     return SPLIT.conform(out[list(SPLIT.columns)])
 
@@ -112,7 +115,8 @@ def _demonstrations(group: pd.DataFrame, n: int, seed: int, action: str) -> np.n
     if len(views) < n:
         raise ValueError(
             f"config key 'split.n_promp_demos': {n} demonstrations requested for action"
-            f" {action}, but its training split has only {len(views)} recordings"
+            f" {action}, but its training split has only {len(views)} recordings outside"
+            " split.validation_performers"
             f" ({len(group)} samples; a demonstration is one view of a distinct recording)"
         )
     rng = np.random.default_rng([seed, int(action.lstrip("A"))])

@@ -130,19 +130,28 @@ PREDICTION = Schema("prediction", {
     "latent": "Int64", "hidden": "Int64", "batch_size": "Int64", "seq_len": "Int64",
     "kl_factor": "Float64", "init_state": "string", "seed": "Int64", "epochs": "Int64",
     "action": "string", "action_name": "string", "sample_id": "string", "observed": "int64",
-    "observed_fraction": "float64", "estimate": "string", "promp_basis": "string",
+    "observed_fraction": "float64", "estimate": "string", "variant": "string",
+    "promp_basis": "string",
     "n_basis": "Int64", "width": "Float64", "metric": "string", "frame": "Int64",
     "value": "float64", "status": "string",
+})  # fmt: skip
+PROMP_NOISE = Schema("promp_noise", {
+    "space": "string", "model": "string", "latent": "Int64", "hidden": "Int64",
+    "batch_size": "Int64", "seq_len": "Int64", "kl_factor": "Float64", "init_state": "string",
+    "seed": "Int64", "epochs": "Int64", "shrinkage": "float64", "noise_scale": "float64",
+    "nll": "float64", "chosen": "bool",
 })  # fmt: skip
 PREDICTION_TIMING = Schema("prediction_timing", {
     "method": "str", "space": "str", "action": "str", "path": "str", "mode": "str",
     "observed": "int64", "seconds": "float64", "repeats": "int64", "n_trajectories": "int64",
     "threads": "int64",
 })  # fmt: skip
+#: The joints whose 95 % band the prediction pictures draw (``band_<joint>`` columns, m).
+BAND_JOINTS = ("hand_left", "hand_right")
 PREDICTION_PICTURES = Schema("prediction_pictures", {
     "figure": "str", "label": "str", "order": "int64", "sample_id": "str", "action": "str",
     "observed": "int64", "mse": "float64", "seconds": "float64", "frame": "int64",
-    **_coordinates(),
+    **_coordinates(), **{f"band_{joint}": "float64" for joint in BAND_JOINTS},
 })  # fmt: skip
 BASELINE_HISTORY = Schema("baseline_history", {
     "epoch": "int64", "train_mse": "float64", "val_mse": "float64", "seconds": "float64",
@@ -178,7 +187,8 @@ SCHEMAS: dict[str, Schema] = {
     for schema in (
         MANIFEST, SAMPLES, FRAMES, KEPT, FILTER_REPORT, DROPPED_BODIES, TRAJECTORIES, TRIMS,
         SPLIT, FILTER_SUMMARY, DATA_REALISM, AE_METRICS, AE_GRID, AE_HISTORY, AE_RUNS,
-        AE_LATENT2D, PREDICTION, PREDICTION_TIMING, PREDICTION_PICTURES, BASELINE_HISTORY,
+        AE_LATENT2D, PREDICTION, PROMP_NOISE, PREDICTION_TIMING, PREDICTION_PICTURES,
+        BASELINE_HISTORY,
         CLASSIFIER_HISTORY, GENERATION, GENERATION_TIMING, GENERATION_EXAMPLES, CLAIMS,
     )
 }  # fmt: skip

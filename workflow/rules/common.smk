@@ -142,6 +142,18 @@ def get_run(wildcards):
     return json.dumps({name: wildcards[name] for name in RUN_PARAMS})
 
 
+_MAIN_RUN_DIRS = set(MAIN_RUNS.instance_patterns)
+
+
+def noise_options(wildcards, output):
+    """`aepromp predict`'s noise-model options of an AE run: its candidates' file, and
+    --calibrate (the noise model, the model and conformal variants) for the main runs only,
+    whose predictive distributions the figures and claims judge (the KL grid's are not).
+    """
+    main = PREDICTION_RUNS.wildcard_pattern.format(**wildcards) in _MAIN_RUN_DIRS
+    return f"--noise-out {output.noise}" + (" --calibrate" if main else "")
+
+
 def training_runs(batch):
     """The TrainingRun records of the runs (positions in AE_RUNS) of one training job."""
     runs = AE_RUNS.dataframe.reset_index(drop=True)

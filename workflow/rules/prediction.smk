@@ -13,7 +13,8 @@ rule predict_ae:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        layout.prediction_part(PREDICTION_RUN, "promp"),
+        rows=layout.prediction_part(PREDICTION_RUN, "promp"),
+        noise=layout.prediction_part(PREDICTION_RUN, "noise"),
     log:
         layout.log("predict_ae", PREDICTION_RUN),
     benchmark:
@@ -25,15 +26,16 @@ rule predict_ae:
         run=get_run,
         settings=sections("promp", "prediction"),
         epochs=_AE_CFG["epochs"],
+        noise=noise_options,
     shell:
         "aepromp predict --model {input.model} --run {params.run:q} --epochs {params.epochs}"
         " --trajectories {input.trajectories} --split {input.split} {params.settings}"
-        " --threads {threads} --out {output} 2> {log}"
+        " --threads {threads} --out {output.rows} {params.noise} 2> {log}"
 
 
 use rule predict_ae as sweep_ae with:
     output:
-        layout.prediction_part(PREDICTION_RUN, "sweep"),
+        rows=layout.prediction_part(PREDICTION_RUN, "sweep"),
     log:
         layout.log("sweep_ae", PREDICTION_RUN),
     benchmark:
@@ -44,6 +46,7 @@ use rule predict_ae as sweep_ae with:
         run=get_run,
         settings=sections("promp", "prediction") + " --sweep",
         epochs=_AE_CFG["epochs"],
+        noise="",
 
 
 rule predict_joint:
@@ -51,7 +54,8 @@ rule predict_joint:
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
-        layout.prediction_part("joint", "promp"),
+        rows=layout.prediction_part("joint", "promp"),
+        noise=layout.prediction_part("joint", "noise"),
     log:
         layout.log("predict_joint"),
     benchmark:
@@ -61,20 +65,22 @@ rule predict_joint:
         **RESOURCES["large"],
     params:
         settings=sections("promp", "prediction") + " --experiment main",
+        noise=lambda wildcards, output: f"--noise-out {output.noise} --calibrate",
     shell:
         "aepromp predict --trajectories {input.trajectories} --split {input.split}"
-        " {params.settings} --threads {threads} --out {output} 2> {log}"
+        " {params.settings} --threads {threads} --out {output.rows} {params.noise} 2> {log}"
 
 
 use rule predict_joint as sweep_joint with:
     output:
-        layout.prediction_part("joint", "sweep"),
+        rows=layout.prediction_part("joint", "sweep"),
     log:
         layout.log("sweep_joint"),
     benchmark:
         layout.benchmark("sweep_joint")
     params:
         settings=sections("promp", "prediction") + " --sweep",
+        noise="",
 
 
 rule gather_prediction:
@@ -88,23 +94,32 @@ rule gather_prediction:
                 layout.prediction_part("{run}", "sweep"),
                 run=SWEEP_RUNS.instance_patterns,
             ),
-            rules.predict_joint.output[0],
-            rules.sweep_joint.output[0],
+            rules.predict_joint.output.rows,
+            rules.sweep_joint.output.rows,
             *expand(
                 layout.prediction_part("{run}", "baselines"),
                 run=MAIN_RUNS.instance_patterns,
             ),
             layout.prediction_part("joint", "baselines"),
         ],
+        noise=[
+            *expand(
+                layout.prediction_part("{run}", "noise"),
+                run=PREDICTION_RUNS.instance_patterns,
+            ),
+            rules.predict_joint.output.noise,
+        ],
         runs=rules.gather_ae.output.runs,
     output:
-        layout.result_table("prediction"),
+        rows=layout.result_table("prediction"),
+        noise=layout.result_table("promp_noise"),
     log:
         layout.log("gather_prediction"),
     resources:
         **RESOURCES["small"],
     shell:
-        "aepromp gather-prediction {input.rows} --runs {input.runs} --out {output} 2> {log}"
+        "aepromp gather-prediction {input.rows} --runs {input.runs} --out {output.rows}"
+        " --noise {input.noise} --noise-out {output.noise} 2> {log}"
 
 
 rule predict_pictures:
@@ -122,10 +137,10 @@ rule predict_pictures:
     params:
         strips=arguments.dump(picture_strips()),
         promp=settings("promp"),
-        pictures=json.dumps(config["prediction"]["pictures"], sort_keys=True),
+        prediction=settings("prediction"),
     shell:
         "aepromp predict-pictures --strips {params.strips:q} --trajectories {input.trajectories}"
-        " --split {input.split} --promp {params.promp:q} --pictures {params.pictures:q}"
+        " --split {input.split} --promp {params.promp:q} --prediction {params.prediction:q}"
         " --threads {threads} --out {output} 2> {log}"
 
 

@@ -321,7 +321,7 @@ properties:
     description: Movement prediction experiments (thesis section 4.4, aepromp.prediction)
     type: object
     additionalProperties: false
-    required: [observed, n_samples, seed, divergence_m, threads, sweep, timing, pictures]
+    required: [observed, n_samples, seed, divergence_m, threads, calibration, sweep, timing, pictures]
     properties:
       observed:
         description: Observed fractions of align_trim.seq_len
@@ -333,6 +333,27 @@ properties:
       seed: {$ref: "#/$defs/seed"}
       divergence_m: {type: number, exclusiveMinimum: 0}
       threads: {type: integer, minimum: 1}
+      calibration:
+        description: >-
+          Candidates of the ProMP's noise model (aepromp.prediction.uncertainty): the one with
+          the lowest negative log-likelihood of the calibration performers' predicted frames is
+          used; the test split is only scored
+        type: object
+        additionalProperties: false
+        required: [shrinkage, noise_scale]
+        properties:
+          shrinkage:
+            description: Shrinkages of the weight covariance
+            type: array
+            items: {type: number, minimum: 0, maximum: 1}
+            minItems: 1
+            uniqueItems: true
+          noise_scale:
+            description: Scales c of the observation noise Sigma_y = c x the demos' residual variance
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
+            uniqueItems: true
       sweep:
         type: object
         additionalProperties: false

@@ -24,6 +24,7 @@ from ..tables import (
     PREDICTION,
     PREDICTION_PICTURES,
     PREDICTION_TIMING,
+    PROMP_NOISE,
     SPLIT,
     TRAJECTORIES,
     read_concat,
@@ -62,6 +63,11 @@ def _predict_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--experiment", help="experiment label (default: from ae_runs when gathered)")
     add_threads(p)
     p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
+    p.add_argument("--calibrate", action="store_true",
+                   help="choose the noise model on the calibration performers and score the"
+                   " model and conformal variants of the predictive distribution")  # fmt: skip
+    p.add_argument("--noise-out", help="output: the noise model's candidates and choice"
+                   " (.parquet; empty without --calibrate)")  # fmt: skip
 
 
 @command(COMMANDS, "predict", "ProMP movement prediction in one space (section 4.4)",
@@ -69,13 +75,25 @@ def _predict_arguments(p: argparse.ArgumentParser) -> None:
 def predict(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     run = typed_run(args.run) if args.run else None
-    rows = prediction_table(
+    rows, choices = prediction_table(
         load_space(args.model, run_seed(run)), read_table(args.trajectories, TRAJECTORIES),
         read_table(args.split, SPLIT), args.promp, args.prediction, sweep=args.sweep,
-        experiment=args.experiment, run=run, epochs=args.epochs,
+        calibrate=args.calibrate, experiment=args.experiment, run=run, epochs=args.epochs,
     )  # fmt: skip
     meta = {"step": "predict", "run": args.run, "promp": args.promp, "prediction": args.prediction}
     write_table(rows, args.out, PREDICTION, **meta)
+    if args.noise_out:
+        write_table(PROMP_NOISE.empty() if choices is None else choices, args.noise_out,
+                    PROMP_NOISE, **meta)  # fmt: skip
+    if choices is not None:
+        chosen = choices[choices["chosen"]].iloc[0]
+        log.info(
+            "%s: noise model shrinkage %g, noise scale %g (calibration NLL %.3g)",
+            chosen["space"],
+            chosen["shrinkage"],
+            chosen["noise_scale"],
+            chosen["nll"],
+        )
     statuses = rows.loc[rows["metric"] == "mse", "status"].value_counts().to_dict()
     log.info("%s: %d rows; predictions %s", rows["space"].iloc[0], len(rows), statuses)
 
@@ -118,6 +136,11 @@ def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:
     add_sections(p, "prediction")
     add_threads(p)
     p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
+    p.add_argument("--calibrate", action="store_true",
+                   help="choose the noise model on the calibration performers and score the"
+                   " model and conformal variants of the predictive distribution")  # fmt: skip
+    p.add_argument("--noise-out", help="output: the noise model's candidates and choice"
+                   " (.parquet; empty without --calibrate)")  # fmt: skip
 
 
 @command(COMMANDS, "predict-baselines", "the prediction baselines in one space",
@@ -138,6 +161,9 @@ def _gather_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("rows", nargs="+", help="the .parquet files of aepromp predict")
     p.add_argument("--runs", required=True, help="ae_runs.parquet (which experiment uses a run)")
     p.add_argument("--out", required=True, help="output: prediction.parquet")
+    p.add_argument("--noise", nargs="+", default=[],
+                   help="the noise-model files of aepromp predict (--noise-out)")  # fmt: skip
+    p.add_argument("--noise-out", help="output: promp_noise.parquet (with --noise)")
 
 
 @command(COMMANDS, "gather-prediction", "the prediction table of all spaces", _gather_arguments)
@@ -146,13 +172,18 @@ def gather_prediction(args: argparse.Namespace) -> None:
                              ["main", "kl"])  # fmt: skip
     write_table(rows, args.out, PREDICTION, step="gather_prediction")
     log.info("prediction table: %d rows of %d files", len(rows), len(args.rows))
+    if bool(args.noise) != bool(args.noise_out):
+        raise ValueError("--noise and --noise-out go together")
+    if args.noise:
+        noise = read_concat(args.noise, PROMP_NOISE)
+        write_table(noise, args.noise_out, PROMP_NOISE, step="gather_prediction")
 
 
 def _pictures_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--strips", type=records(Strip), required=True,
                    help="JSON: the strips (figure, action, label, model.pt or null)")  # fmt: skip
     add_data(p)
-    add_sections(p, "promp", "pictures")
+    add_sections(p, "promp", "prediction")
     add_threads(p)
     p.add_argument("--out", required=True, help="output: prediction_pictures.parquet")
 
@@ -162,9 +193,9 @@ def _pictures_arguments(p: argparse.ArgumentParser) -> None:
 def predict_pictures(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     table = pictures_table(args.strips, read_table(args.trajectories, TRAJECTORIES),
-                           read_table(args.split, SPLIT), args.promp, args.pictures)  # fmt: skip
+                           read_table(args.split, SPLIT), args.promp, args.prediction)  # fmt: skip
     write_table(table, args.out, PREDICTION_PICTURES, step="predict_pictures",
-                pictures=args.pictures)  # fmt: skip
+                prediction=args.prediction)  # fmt: skip
 
 
 def _timing_arguments(p: argparse.ArgumentParser) -> None:

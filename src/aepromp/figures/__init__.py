@@ -1,7 +1,9 @@
 """The figures of the pipeline: what each figure is (its registry entry), how its rows are
 selected, how it is drawn and what its caption says.
 
-- :mod:`~aepromp.figures.registry`: one :class:`~aepromp.figures.registry.FigureSpec` per
+- :mod:`~aepromp.figures.spec`: what a figure is (:class:`~aepromp.figures.spec.FigureSpec`)
+  and the builders of the specs that several figures share;
+- :mod:`~aepromp.figures.registry`: one :class:`~aepromp.figures.spec.FigureSpec` per
   figure and the queries Snakemake asks of them (files, settings, ``rule all``);
 - :mod:`~aepromp.figures.draw`: draw a figure of the registry and fill its caption;
 - :mod:`~aepromp.figures.select`: the rows a figure draws, selected once;

@@ -1,5 +1,5 @@
 """Caption facts: the values that fill a figure's caption template
-(:attr:`aepromp.figures.registry.FigureSpec.caption`), computed from the rows the figure
+(:attr:`aepromp.figures.spec.FigureSpec.caption`), computed from the rows the figure
 drew, so that no caption states a number that the config or the data can change."""
 
 from __future__ import annotations
@@ -7,11 +7,13 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from ..actions import action_label
 from ..grid import RUN_SETTINGS
 from ..names import (
+    METHOD_NAMES,
     MODEL_NAMES,
     count_text,
     generator_label,
@@ -22,7 +24,18 @@ from ..names import (
     number_text,
     ordered,
 )
+from ..plots.calibration import (
+    CALIBRATION_TARGETS,
+    COVERAGE_TOLERANCE,
+    SHARPNESS_LEVEL,
+    VARIANTS,
+    predictor_label,
+    reliability_cells,
+    sharpness_cells,
+)
 from ..plots.estimates import common_count, common_within, percent
+from ..plots.style import interval_text
+from ..prediction.calibration import LEVELS
 from ..prediction.compare import failure_rates
 from .select import SEEDLESS_GENERATORS
 
@@ -112,7 +125,7 @@ def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
     seeds = rows.loc[rows["space"] != "joint"].groupby("space")["seed"].nunique()
     per_trajectory = rows.drop_duplicates(["space", "method", "seed", "sample_id", "observed",
                                            "n_basis", "width", "promp_basis", "kl_factor",
-                                           "estimate"])  # fmt: skip
+                                           "estimate", "variant"])  # fmt: skip
     methods = ordered(rows["method"].unique(), ["promp", "lstm3lr", "gru", "zero_velocity",
                                                 "constant_velocity"])  # fmt: skip
     return {
@@ -183,17 +196,83 @@ def comparison_facts(
     return facts
 
 
+def space_text(space: object) -> str:
+    """A caption's name of a space: ``"joint space"`` or the model's display name."""
+    return "joint space" if space == "joint" else model_label(str(space))
+
+
 def calibration_facts(promp: pd.DataFrame, rows: pd.DataFrame) -> dict[str, Any]:
-    """:func:`prediction_facts` of the ProMP's calibration rows ``promp``, with their means
-    in joint and latent spaces, and the deterministic methods among ``rows``."""
+    """:func:`prediction_facts` of the ProMP's raw calibration rows ``promp``, with the means
+    of the metrics drawn (:data:`aepromp.plots.calibration.CALIBRATION_TARGETS`) over the ok
+    rows in joint and latent spaces, and the deterministic methods among ``rows``."""
     facts = prediction_facts(promp)
-    ok = promp[promp["status"] == "ok"]
-    joint = ok[ok["space"] == "joint"].groupby("metric")["value"].mean()
-    latent = ok[ok["space"] != "joint"].groupby("metric")["value"].mean()
-    facts["joint"] = ", ".join(f"{m} {joint[m]:.3g}" for m in joint.index) or "none"
-    facts["latent"] = ", ".join(f"{m} {latent[m]:.3g}" for m in latent.index) or "none"
+    ok = promp[promp["ok"] & promp["metric"].isin(list(CALIBRATION_TARGETS))]
+    for name, part in (("joint", ok[ok["space"] == "joint"]),
+                       ("latent", ok[ok["space"] != "joint"])):  # fmt: skip
+        means = part.groupby("metric")["value"].mean()
+        facts[name] = ", ".join(f"{m} {means[m]:.3g}" for m in CALIBRATION_TARGETS
+                                if m in means.index) or "none"  # fmt: skip
     facts["deterministic"] = join(sorted(set(rows.loc[rows["status"] == "deterministic",
-                                                      "method"])))  # fmt: skip
+                                                      "method"]))) or "none"  # fmt: skip
+    return facts
+
+
+#: The interval levels whose coverage the reliability caption states.
+STATED_LEVELS = (0.5, 0.95)
+
+
+def reliability_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """:func:`prediction_facts` of the reliability figure's ``rows`` (the ProMP's predictive
+    rows), its nominal ``levels``, the ``interval`` over seeds, and ``coverage``: per variant
+    the empirical coverage of the 50 % and 95 % intervals, the mean over the spaces x
+    observed fractions of :func:`aepromp.plots.calibration.reliability_cells` (means over
+    seeds), and the space whose mean over the fractions is farthest from nominal."""
+    facts = prediction_facts(rows)
+    cells = reliability_cells(rows)
+    parts = []
+    for variant in [v for v in VARIANTS if v in set(cells["variant"])]:
+        stated = []
+        for level in STATED_LEVELS:
+            part = cells[(cells["variant"] == variant) & np.isclose(cells["level"], level)]
+            if part.empty:
+                continue
+            per_space = part.groupby("space")["value"].mean()
+            worst = (per_space - level).abs().idxmax()
+            stated.append(f"{100 * level:g} % interval {part['value'].mean():.3f} (farthest: "
+                          f"{space_text(worst)} {per_space[worst]:.3f})")  # fmt: skip
+        parts.append(f"{variant} " + ", ".join(stated))
+    facts["coverage"] = "; ".join(parts)
+    facts["levels"] = join(f"{level:g}" for level in LEVELS)
+    facts["interval"] = interval_text(cells["n_seeds"])
+    return facts
+
+
+def sharpness_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """:func:`prediction_facts` of the sharpness figure's ``rows``, the ``baselines`` drawn,
+    the ``interval`` over seeds, and ``narrowest``: per observed fraction the point of
+    :func:`aepromp.plots.calibration.sharpness_cells` (method, variant, space) with the
+    narrowest 95 % interval among those whose coverage is within
+    :data:`aepromp.plots.calibration.COVERAGE_TOLERANCE` of 0.95."""
+    cells = sharpness_cells(rows)
+    facts = prediction_facts(rows[rows["status"] != "deterministic"])
+    baselines = ordered(set(cells["method"]) - {"promp"}, list(METHOD_NAMES))
+    facts["baselines"] = join(method_label(m).replace("\n", " ") for m in baselines) or "none"
+    facts["interval"] = interval_text(cells["n_seeds"])
+    low, high = SHARPNESS_LEVEL - COVERAGE_TOLERANCE, SHARPNESS_LEVEL + COVERAGE_TOLERANCE
+    facts["band"] = f"[{low:g}, {high:g}]"
+    texts = []
+    for fraction, part in cells.groupby("observed_fraction", sort=True):
+        within = part[(part["coverage"] - SHARPNESS_LEVEL).abs() <= COVERAGE_TOLERANCE + 1e-12]
+        scope = f"{100 * fraction:.0f} % observed"
+        if within.empty:
+            texts.append(f"{scope}: none of {len(part)} points within")
+            continue
+        best = within.loc[within["width"].idxmin()]
+        name = predictor_label(best["method"], best["variant"])
+        texts.append(f"{scope}: {name} in {space_text(best['space'])} ({best['width']:.3g} m, "
+                     f"coverage {best['coverage']:.3f}; {len(within)} of {len(part)} points "
+                     "within)")  # fmt: skip
+    facts["narrowest"] = "; ".join(texts)
     return facts
 
 

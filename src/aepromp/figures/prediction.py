@@ -1,5 +1,6 @@
 """The draw functions of the movement-prediction section (thesis section 4.4): figures 4.7-4.17,
-the calibration and the horizon figure."""
+the horizon figure and the calibration figures (the raw distribution, the reliability diagram
+and the sharpness)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from collections.abc import Sequence
 import pandas as pd
 
 from ..actions import action_label
+from ..plots import calibration as calibration_plots
 from ..plots import prediction as plots
 from ..plots.estimates import ESTIMATES, SAME_AUTOENCODER
 from ..plots.pictures import PICTURE_POSES, picture_strips
@@ -75,10 +77,22 @@ def horizon(inputs: FigureInputs) -> Drawn:
 
 
 def calibration(inputs: FigureInputs) -> Drawn:
-    """The calibration of the ProMP's predictive distribution."""
+    """The calibration of the ProMP's raw predictive distribution (variant ``raw``)."""
     rows = _rows(inputs, experiment="main", estimate="predictive")
+    promp = _rows(inputs, experiment="main", estimate="predictive", method="promp", variant="raw")
+    return Drawn(calibration_plots.fig_calibration(promp), facts.calibration_facts(promp, rows))
+
+
+def reliability(inputs: FigureInputs) -> Drawn:
+    """The reliability diagram of the ProMP's predictive distributions (every variant)."""
     promp = _rows(inputs, experiment="main", estimate="predictive", method="promp")
-    return Drawn(plots.fig_calibration(promp), facts.calibration_facts(promp, rows))
+    return Drawn(calibration_plots.fig_reliability(promp), facts.reliability_facts(promp))
+
+
+def sharpness(inputs: FigureInputs) -> Drawn:
+    """Width against coverage of every method's 95 % predictive intervals."""
+    rows = _rows(inputs, experiment="main", estimate="predictive")
+    return Drawn(calibration_plots.fig_sharpness(rows), facts.sharpness_facts(rows))
 
 
 def timing(inputs: FigureInputs) -> Drawn:

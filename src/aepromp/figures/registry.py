@@ -1,10 +1,10 @@
 """The registry of figures: every figure the pipeline draws, declared once.
 
-A :class:`FigureSpec` states what a figure is: its id (the thesis figure number, or a new
-name), its file, the tables it reads, the config values it uses, the function that draws
-it, its caption template and its report section. The Snakemake rules of
-``workflow/rules/figures.smk``, ``rule all``, the choices of ``aepromp plot`` and the
-captions of ``snakemake --report`` are all generated from :data:`FIGURES`.
+A :class:`~aepromp.figures.spec.FigureSpec` states what a figure is: its id (the thesis
+figure number, or a new name), its file, the tables it reads, the config values it uses,
+the function that draws it, its caption template and its report section. The Snakemake
+rules of ``workflow/rules/figures.smk``, ``rule all``, the choices of ``aepromp plot`` and
+the captions of ``snakemake --report`` are all generated from :data:`FIGURES`.
 
 Captions are :meth:`str.format` templates whose fields the figure's draw function fills
 from the data it drew and the config values it was given (:mod:`aepromp.figures.facts`), so
@@ -19,119 +19,25 @@ only when the figure is drawn (:func:`aepromp.figures.draw.draw_figure`).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping
 from typing import Any
 
 from ..actions import action_slug
+from .spec import (
+    SECTION_AUTOENCODERS,
+    SECTION_DATA,
+    SECTION_GENERATION,
+    SECTION_PREDICTION,
+    FigureSpec,
+    comparison_spec,
+    generation_picture_spec,
+    latent2d_spec,
+    picture_spec,
+)
 
-#: Report categories, in the order of the thesis.
-SECTION_DATA = "4.1-4.2 Data"
-SECTION_AUTOENCODERS = "4.3 Autoencoders"
-SECTION_PREDICTION = "4.4 Movement prediction"
-SECTION_GENERATION = "4.5 Motion generation"
-
-
-@dataclass(frozen=True)
-class FigureSpec:
-    """One figure of the pipeline.
-
-    ``id``: thesis number (``fig4_2``, ``figA_1``) or a new name; the rule name.
-    ``file``: file name in ``results/figures`` without ``.png``; ``{action}`` stands for
-        the name of a single-action figure's action (:func:`aepromp.actions.action_slug`).
-    ``section``: the report category (a thesis section).
-    ``tables``: names of the tables it reads (``figures.smk`` maps them to rule outputs).
-    ``draw``: its draw function, ``"<module>.<function>"`` of :mod:`aepromp.figures`; it
-        turns :class:`aepromp.figures.draw.FigureInputs` (and ``params``) into
-        :class:`aepromp.figures.draw.Drawn`.
-    ``caption``: the caption template, filled from ``Drawn.facts``.
-    ``settings``: dotted config keys it reads (only these re-run it when changed).
-    ``single_action``: it shows the one action ``figures.actions[id]``.
-    ``params``: the draw function's keyword arguments (e.g. the spaces of a comparison).
-    ``min_actions``: it is only drawn with at least this many ``data.actions``.
-    """
-
-    id: str
-    file: str
-    section: str
-    tables: tuple[str, ...]
-    draw: str
-    caption: str
-    settings: tuple[str, ...] = ()
-    single_action: bool = False
-    params: Mapping[str, Any] = field(default_factory=dict)
-    min_actions: int = 1
-
-
-# ---------------------------------------------------------------- spec builders
-
-
-def _comparison_spec(
-    figure_id: str, file: str, spaces: Sequence[str], text: str, half: int | None = None
-) -> FigureSpec:
-    """Thesis figure 4.10/4.11 (``half`` None) or A.4-A.7: the ProMP against the baselines."""
-    per_action = half is not None
-    scope = "per action ({actions})" if per_action else "over the actions ({actions})"
-    return FigureSpec(
-        figure_id, file, SECTION_PREDICTION, ("prediction",), "prediction.comparison",
-        text + " prediction MSE (m², predicted frames, joint space) of {methods} in the latent "
-        "spaces of {spaces} ({seeds} each; the learned baselines trained per seed), after "
-        "observing {fractions} of the frames, " + scope + ": the ProMP's sampled estimate "
-        "(thesis: mean error of posterior samples) and posterior mean (ours) a panel each, "
-        "the deterministic baselines in both. Means over the test trajectories x observed "
-        "fractions that every method and estimate scored in one AE's space ({common}); "
-        "dots are seeds, diamonds their mean with a 95 % bootstrap interval (min-max below 3 "
-        "seeds), each panel names its failure rates. LSTM-3LR: three stacked LSTM layers "
-        "(Fragkiadaki et al. 2015); GRU: one residual GRU layer (Martinez et al. 2017); zero "
-        "velocity repeats the last observed frame, constant velocity extrapolates its last "
-        "change. Failure rates (NaN or diverged): {failure_rates}.",
-        params={"spaces": tuple(spaces), "per_action": per_action, "half": half},
-        min_actions=2 if half == 1 else 1,
-    )  # fmt: skip
-
-
-def _generation_picture_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
-    """Thesis figures 4.19-4.21: the generated motions of one action."""
-    return FigureSpec(
-        figure_id, figure_id + "_generation_{action}", SECTION_GENERATION,
-        ("generation_examples", "generation"), "generation.pictures",
-        f"Thesis figure {number}: generated *{{action_name}}* ({{action}}) motion of every "
-        "generator (AE seed {seed}, first generation seed), {n_frames} frames from the front, "
-        "beside a real test motion: the ProMPs sampled without conditioning in the latent "
-        "spaces and in joint space, decoded, and LSTM-3LR rolled out from a random first "
-        "latent frame. Recognised by the classifier (share of this action's generated "
-        "motions): {accuracy}. Bone-length deviation: {bones}. " + finding,
-        settings=("generation.examples_seed", "figures.poses_per_strip"), single_action=True,
-    )  # fmt: skip
-
-
-def _picture_spec(figure_id: str, number: str, variants: Sequence[str], text: str) -> FigureSpec:
-    """A prediction picture (thesis figures 4.14-4.17): ground truth and the predictions of
-    ``variants`` (``"joint"``, a main model, or ``"<model>@kl"``: that model at every KL
-    factor of ``prediction.pictures.kl_factors``)."""
-    return FigureSpec(
-        figure_id, figure_id + "_prediction_{action}", SECTION_PREDICTION,
-        ("prediction_pictures",), "prediction.pictures",
-        f"Thesis figure {number}: " + text + " *{action_name}* ({action}), test sample "
-        "{sample_id}: the ground truth and the ProMP's posterior-mean prediction after "
-        "observing {k} of {n_frames} frames (observed frames in grey, the prediction starts at "
-        "the marker); {strips} (one prediction, one thread).",
-        single_action=True, params={"variants": tuple(variants)},
-    )  # fmt: skip
-
-
-def _latent2d_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
-    """A 2D latent picture (thesis figures 4.6, A.2, A.3) of the action it is configured for."""
-    return FigureSpec(
-        figure_id, figure_id + "_latent2d_{action}", SECTION_AUTOENCODERS, ("ae_latent2d",),
-        "autoencoders.latent2d",
-        f"Thesis figure {number}: the 2-dimensional latent trajectories of {{trajectories}} of "
-        "*{action_name}* ({action}), one panel per autoencoder trained with a latent dimension "
-        "of 2 ({models}); each line becomes more opaque as time goes on, open circles mark the "
-        "first and black triangles the last frame. No error bars: every trajectory is drawn. "
-        + finding,
-        single_action=True,
-    )  # fmt: skip
+__all__ = ["FIGURES", "SECTION_AUTOENCODERS", "SECTION_DATA", "SECTION_GENERATION",
+           "SECTION_PREDICTION", "FigureSpec", "figure_action", "figure_file",
+           "figure_settings", "wanted_figures"]  # fmt: skip
 
 
 # ---------------------------------------------------------------- the registry
@@ -216,20 +122,20 @@ FIGURES: dict[str, FigureSpec] = {
             "the grid).",
             params={"model": "lstm_vae_linear"},
         ),
-        _latent2d_spec(
+        latent2d_spec(
             "fig4_6", "4.6",
             "For *salute* the thesis found all AEs mapping the demonstrations very similarly, "
             "most ending in the same point, the linear AE with the largest spread, and the LSTM "
             "AE/VAE looking much like their linear-decoder counterparts.",
         ),
-        _latent2d_spec(
+        latent2d_spec(
             "figA_2", "A.2",
             "For *throw* the thesis found the LSTM VAE and LSTM VAE Linear ending throws in the "
             "same hook towards the top left as salutes (both motions end by lowering the right "
             "arm), the LSTM AEs less so and the linear and RNN AE least, with the chaotic middle "
             "part differing in all models.",
         ),
-        _latent2d_spec(
+        latent2d_spec(
             "figA_3", "A.3",
             "For *hand waving*, the only one of the three actions with many sitting "
             "demonstrations, the thesis found most AEs (perhaps not the LSTM AE) mapping sitting "
@@ -330,44 +236,44 @@ FIGURES: dict[str, FigureSpec] = {
             "higher errors than the LSTM decoder below a KL factor of 1e-5.",
             params={"model": "lstm_vae_linear"},
         ),
-        _picture_spec(
+        picture_spec(
             "fig4_14", "4.14", ["lstm_vae@kl"],
             "predictions in the latent spaces of LSTM VAEs trained with different KL factors, of",
         ),
-        _picture_spec(
+        picture_spec(
             "fig4_15", "4.15", ["lstm_vae_linear@kl"],
             "as figure 4.14 with the linear decoder (LSTM VAE Linear), for",
         ),
-        _picture_spec(
+        picture_spec(
             "fig4_16", "4.16", ["joint", "linear", "rnn"],
             "predictions of the joint-space ProMP and the ProMPs of the linear and the RNN AE, of",
         ),
-        _picture_spec(
+        picture_spec(
             "fig4_17", "4.17", ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"],
             "predictions of the ProMPs of the four LSTM-based AEs, of",
         ),
-        _comparison_spec(
+        comparison_spec(
             "fig4_10", "fig4_10_baselines_lstm_decoders", ["lstm", "lstm_vae"],
             "Thesis figure 4.10: the ProMP against the baselines with LSTM decoders:",
         ),
-        _comparison_spec(
+        comparison_spec(
             "fig4_11", "fig4_11_baselines_linear_decoders", ["lstm_ae_linear", "lstm_vae_linear"],
             "Thesis figure 4.11: the ProMP against the baselines with linear decoders:",
         ),
-        _comparison_spec(
+        comparison_spec(
             "figA_4", "figA_4_baselines_lstm_decoders_actions", ["lstm", "lstm_vae"],
             "Thesis figure A.4 (first half of the actions): as figure 4.10,", half=0,
         ),
-        _comparison_spec(
+        comparison_spec(
             "figA_5", "figA_5_baselines_lstm_decoders_actions", ["lstm", "lstm_vae"],
             "Thesis figure A.5 (the other actions): as figure 4.10,", half=1,
         ),
-        _comparison_spec(
+        comparison_spec(
             "figA_6", "figA_6_baselines_linear_decoders_actions",
             ["lstm_ae_linear", "lstm_vae_linear"],
             "Thesis figure A.6 (first half of the actions): as figure 4.11,", half=0,
         ),
-        _comparison_spec(
+        comparison_spec(
             "figA_7", "figA_7_baselines_linear_decoders_actions",
             ["lstm_ae_linear", "lstm_vae_linear"],
             "Thesis figure A.7 (the other actions): as figure 4.11,", half=1,
@@ -383,16 +289,16 @@ FIGURES: dict[str, FigureSpec] = {
             "The thesis found generation much faster than prediction (no conditioning, 7 "
             "instead of 25 bases) and the AE-ProMPs faster than LSTM-3LR.",
         ),
-        _generation_picture_spec(
+        generation_picture_spec(
             "fig4_19", "4.19",
             "The thesis found the linear and LSTM-AE-linear decoders good right away but "
             "conservative, and throw the hardest action for them.",
         ),
-        _generation_picture_spec(
+        generation_picture_spec(
             "fig4_20", "4.20",
             "The thesis found the VAEs more static than the other models.",
         ),
-        _generation_picture_spec(
+        generation_picture_spec(
             "fig4_21", "4.21",
             "The thesis saw salutes without recognisable movement (LSTM AE Linear) and "
             "LSTM-3LR with an LSTM decoder barely of human shape.",
@@ -417,15 +323,52 @@ FIGURES: dict[str, FigureSpec] = {
         FigureSpec(
             "fig_calibration", "fig_prediction_calibration", SECTION_PREDICTION, ("prediction",),
             "prediction.calibration",
-            "Not a thesis figure: calibration of the ProMP's predictive distribution in the "
-            "spaces of {spaces}, after observing {fractions} of the frames. In joint space the "
-            "posterior gives every predicted coordinate a Gaussian; in a latent space the "
+            "Not a thesis figure: calibration of the ProMP's raw predictive distribution "
+            "(variant raw: the posterior as the thesis fits it, without observation noise) in "
+            "the spaces of {spaces}, after observing {fractions} of the frames. In joint space "
+            "the posterior gives every predicted coordinate a Gaussian; in a latent space the "
             "Gaussian is fitted to the decoded posterior samples (mean and variance per "
             "coordinate). Shown: the fraction of true coordinates inside the central 50 % and "
-            "95 % intervals (a calibrated predictor gives 0.50 and 0.95, dashed) and the mean "
-            "negative log-likelihood of the truth per coordinate. Means: joint space {joint}; "
-            "latent spaces {latent}. The deterministic baselines ({deterministic}) have no "
-            "predictive distribution: their rows say so (status deterministic).",
+            "95 % intervals (a calibrated predictor gives 0.50 and 0.95, dashed), the mean "
+            "negative log-likelihood of the truth and the mean CRPS (m) per coordinate. Means: "
+            "joint space {joint}; latent spaces {latent}. The deterministic baselines "
+            "({deterministic}) have no predictive distribution: their raw rows say so (status "
+            "deterministic). The ProMP with its observation noise (variant model) and the "
+            "split-conformal intervals of every method are in fig_prediction_reliability and "
+            "fig_prediction_sharpness.",
+        ),
+        FigureSpec(
+            "fig_reliability", "fig_prediction_reliability", SECTION_PREDICTION,
+            ("prediction",), "prediction.reliability",
+            "Not a thesis figure: reliability diagram of the ProMP's predictive distributions "
+            "in the spaces of {spaces} ({seeds} each), after observing {fractions} of the "
+            "frames: the empirical coverage of the central interval of each nominal level "
+            "({levels}), i.e. the fraction of a test trajectory's predicted coordinates inside "
+            "it, averaged over the ok test trajectories and then over seeds (error bars: "
+            "{interval} over seeds), one line per space, one panel per variant and observed "
+            "fraction. On the dashed diagonal a distribution is calibrated; below it, it is "
+            "overconfident. Variants: raw, the posterior as the thesis fits it (joint space: its "
+            "Gaussian; latent spaces: the Gaussian of the decoded posterior samples); model, "
+            "the ProMP with its observation noise Sigma_y (thesis eq. 2.13), noise scale and "
+            "shrinkage chosen on the calibration performers; conformal, split-conformal "
+            "intervals from the calibration performers' scores. Coverage of the 50 % and 95 % "
+            "intervals (nominal 0.50 and 0.95), mean over spaces and observed fractions (and "
+            "the space farthest from nominal): {coverage}.",
+        ),
+        FigureSpec(
+            "fig_sharpness", "fig_prediction_sharpness", SECTION_PREDICTION, ("prediction",),
+            "prediction.sharpness",
+            "Not a thesis figure: the sharpness-calibration trade-off of the 95 % predictive "
+            "intervals: their mean full width per coordinate (m) against their coverage (the "
+            "fraction of a test trajectory's predicted coordinates inside), after observing "
+            "{fractions} of the frames (a panel each), in the spaces of {spaces} (marker). "
+            "Colour: the ProMP's raw posterior, the ProMP with its observation noise (model) "
+            "and split-conformal intervals around the ProMP and the baselines ({baselines}; "
+            "having no predictive distribution, they have conformal intervals only), "
+            "calibrated on the calibration performers. Points are means over the ok test "
+            "trajectories, then over seeds ({seeds}; error bars: {interval} over seeds); "
+            "nominal 0.95 dashed, the band {band} shaded. Narrow inside the band is best. "
+            "Narrowest interval with a coverage within {band}: {narrowest}.",
         ),
         FigureSpec(
             "fig_prediction_horizon", "fig_prediction_horizon", SECTION_PREDICTION,

@@ -4,8 +4,8 @@
 - :mod:`~aepromp.plots.skeleton`: the pose drawing, pose strips and GIFs;
 - one module per section: :mod:`~aepromp.plots.data`, :mod:`~aepromp.plots.realism`,
   :mod:`~aepromp.plots.autoencoders`, :mod:`~aepromp.plots.prediction` (and the basis sweep,
-  timing and pictures modules; :mod:`~aepromp.plots.estimates` holds the rules of the
-  comparison figures), :mod:`~aepromp.plots.generation`.
+  timing, pictures and calibration modules; :mod:`~aepromp.plots.estimates` holds the rules
+  of the comparison figures), :mod:`~aepromp.plots.generation`.
 
 Every figure is legible at its native size in the report: at most :data:`MAX_WIDTH_PX` wide
 at the configured dpi of 150 (:data:`REFERENCE_DPI`), no wider than :data:`MAX_ASPECT`, text

@@ -9,7 +9,8 @@ import numpy as np
 import pandas as pd
 
 from ..names import seconds_text
-from ..tables import COORD_COLUMNS, PREDICTION_PICTURES
+from ..skeleton import JOINT_NAMES
+from ..tables import BAND_JOINTS, COORD_COLUMNS, PREDICTION_PICTURES
 from .skeleton import PoseStrip
 from .style import GROUND_TRUTH_COLOR, hue_palette
 
@@ -33,7 +34,8 @@ def picture_strips(rows: pd.DataFrame) -> list[PoseStrip]:
 
     One strip per ``label`` in ``order``, titled with its MSE and time; the ground truth
     (whose ``mse`` is NaN) in :data:`GROUND_TRUTH_COLOR`, the predictions in the colorblind
-    palette; ``observed`` frames grey. Raises unless the rows are one figure's and every
+    palette; ``observed`` frames grey; the hand joints' 95 % band (``band_<joint>``) as
+    translucent discs. Raises unless the rows are one figure's and every
     strip has the frames 0..T-1 once and one observed count.
     """
     PREDICTION_PICTURES.require(rows)
@@ -52,5 +54,13 @@ def picture_strips(rows: pd.DataFrame) -> list[PoseStrip]:
         color = GROUND_TRUTH_COLOR if strip["mse"].isna().all() else palette[label]
         joints = strip[COORD_COLUMNS].to_numpy(float).reshape(len(strip), -1, 3)
         strips.append(PoseStrip(_strip_title(label, strip), joints, color,
-                                int(strip["observed"].iloc[0])))  # fmt: skip
+                                int(strip["observed"].iloc[0]), _band(strip)))  # fmt: skip
     return strips
+
+
+def _band(strip: pd.DataFrame) -> np.ndarray:
+    """The 95 % band radius ``(T, 25)`` of a strip's :data:`BAND_JOINTS` (NaN elsewhere)."""
+    band = np.full((len(strip), len(JOINT_NAMES)), np.nan)
+    for joint in BAND_JOINTS:
+        band[:, JOINT_NAMES.index(joint)] = strip[f"band_{joint}"].to_numpy(float)
+    return band

@@ -1,5 +1,6 @@
-"""Figures of the movement-prediction experiments: thesis section 4.4 (figures 4.9-4.13), the
-MSE per predicted frame and the calibration.
+"""Figures of the movement-prediction experiments: thesis section 4.4 (figures 4.9-4.13) and the
+MSE per predicted frame; the helpers that the calibration figures
+(:mod:`aepromp.plots.calibration`) share.
 
 Every function takes the ``prediction`` rows it draws, selected by
 :func:`aepromp.figures.select.prediction_rows` (which adds the boolean column ``ok``: status
@@ -13,9 +14,10 @@ pictures (4.14-4.17) :mod:`aepromp.plots.pictures`.
 ``prediction`` (:data:`aepromp.tables.PREDICTION`) has one row per test trajectory x method
 x observed x seed x metric: ``experiment``, ``space`` (``joint`` or an autoencoder model id),
 ``method``, the autoencoder run parameters (missing for the joint space), ``action``,
-``sample_id``, ``observed`` (frames k), ``observed_fraction``, ``estimate``, the ProMP basis
-(``promp_basis``, ``n_basis``, ``width``), ``metric``, ``frame`` (``mse_frame`` only),
-``value`` and ``status`` (``ok``, ``nan``, ``diverged`` or ``failed: <error>``).
+``sample_id``, ``observed`` (frames k), ``observed_fraction``, ``estimate``, ``variant`` (of a
+``predictive`` row: ``raw``, ``model`` or ``conformal``), the ProMP basis (``promp_basis``,
+``n_basis``, ``width``), ``metric``, ``frame`` (``mse_frame`` only), ``value`` and ``status``
+(``ok``, ``nan``, ``diverged``, ``deterministic`` or ``failed: <error>``).
 """
 
 from __future__ import annotations
@@ -70,22 +72,11 @@ from .style import (
 #: The widest a figure's panels may be together (in): below the 16 in of
 #: :data:`aepromp.plots.MAX_WIDTH_PX` at 150 dpi, with room for the axis labels.
 PANELS_WIDTH = 14.5
-#: Nominal value of each calibration metric (None: no nominal value).
-CALIBRATION_TARGETS: dict[str, float | None] = {
-    "coverage_50": 0.5,
-    "coverage_95": 0.95,
-    "nll": None,
-}
-CALIBRATION_LABELS = {
-    "coverage_50": "coverage of the central 50 % interval",
-    "coverage_95": "coverage of the central 95 % interval",
-    "nll": "negative log-likelihood per coordinate",
-}
 # Settings that must be constant per space and method within one plotted cell.
 _SETTINGS = ("model", *RUN_SETTINGS, "promp_basis", "n_basis", "width")
 # Columns that identify one prediction (a prediction has one row per metric and frame).
 _PREDICTION_ID = ("experiment", "space", "method", *_SETTINGS, "seed", "epochs", "sample_id",
-                  "observed", "estimate")  # fmt: skip
+                  "observed", "estimate", "variant")  # fmt: skip
 
 
 # ---------------------------------------------------------------- checking the rows
@@ -133,7 +124,7 @@ def not_ok_text(rows: pd.DataFrame) -> str:
     return f"{bad} of {len(ok)} predictions not ok" if bad else ""
 
 
-def _ok_rows(rows: pd.DataFrame, what: str) -> pd.DataFrame:
+def ok_rows(rows: pd.DataFrame, what: str) -> pd.DataFrame:
     """The ok rows; raises ValueError with the statuses if there are none."""
     ok = rows[rows["ok"]]
     if ok.empty:
@@ -142,7 +133,7 @@ def _ok_rows(rows: pd.DataFrame, what: str) -> pd.DataFrame:
     return ok
 
 
-def _with_labels(rows: pd.DataFrame) -> pd.DataFrame:
+def with_labels(rows: pd.DataFrame) -> pd.DataFrame:
     """``rows`` with the display columns ``Space``, ``Method`` and ``Action`` (which
     seaborn shows as legend headings)."""
     names = rows["action_name"].astype("string").fillna("")
@@ -158,7 +149,7 @@ def _method_name(method: object) -> str:
     return method_label(str(method)).replace("\n", " ")
 
 
-def _seed_means(ok: pd.DataFrame, keys: Sequence[str]) -> pd.DataFrame:
+def seed_means(ok: pd.DataFrame, keys: Sequence[str]) -> pd.DataFrame:
     """Mean ``value`` of the ``ok`` rows (the test trajectories) per ``keys`` and seed."""
     return ok.groupby([*keys, "seed"], dropna=False)["value"].mean().reset_index()
 
@@ -184,7 +175,7 @@ def _estimate_title(
     return f"{estimate}\n{frames}\n{failure_text(part, by, label)}"
 
 
-def _grid(
+def bounded_grid(
     n_panels: int, width: float, height: float, columns: int, **subplots: object
 ) -> tuple[Figure, np.ndarray]:
     """:func:`aepromp.plots.style.panel_grid` of panels ``width`` x ``height`` in, at most
@@ -234,17 +225,17 @@ def fig4_9_prediction(rows: pd.DataFrame) -> Figure:
     what = "fig4_9_prediction"
     rows = checked_rows(rows, what, ["experiment", "metric", "method"])
     check_single_setting(rows, [], what)
-    rows = with_estimates(_with_labels(rows), what)
+    rows = with_estimates(with_labels(rows), what)
     common = common_rows(rows, ["space", "Estimate"], what)
     keys = ["Space", "Action", "observed_fraction", "Estimate"]
-    means = _seed_means(common, keys)
+    means = seed_means(common, keys)
     spaces = ordered(rows["space"], list(SPACE_NAMES))
     labels = [space_label(s) for s in spaces]
     palette = space_palette(spaces)
     actions = sorted(rows["Action"].unique())
     panels = [(e, f) for f in sorted(rows["observed_fraction"].unique())
               for e in estimate_labels(rows)]  # fmt: skip
-    fig, axes = _grid(len(panels), _categorical_width(len(actions), len(labels), 0.4, 0.15),
+    fig, axes = bounded_grid(len(panels), _categorical_width(len(actions), len(labels), 0.4, 0.15),
                       3.2, 1, sharey=True)  # fmt: skip
     for ax, (estimate, fraction) in zip(axes, panels, strict=True):
         part = means[(means["observed_fraction"] == fraction) & (means["Estimate"] == estimate)]
@@ -285,11 +276,11 @@ def fig_method_comparison(
     other = sorted(set(rows["space"].astype(str)) - set(spaces))
     if other:
         raise ValueError(f"{what}: rows of the spaces {other}, not among {list(spaces)}")
-    rows = with_estimates(_with_labels(rows), what)
+    rows = with_estimates(with_labels(rows), what)
     common = common_rows(rows, ["method", "Estimate"], what, SAME_AUTOENCODER)
     keys = ["Space", "Method", "observed_fraction", "Estimate", *(["Action"] if per_action
                                                                   else [])]  # fmt: skip
-    means = _seed_means(common, keys)
+    means = seed_means(common, keys)
     palette = method_palette(ordered(rows["method"], list(METHOD_NAMES)))
     labels = list(palette)
     present = ordered(rows["space"], list(SPACE_NAMES))
@@ -298,7 +289,7 @@ def fig_method_comparison(
     panels = [(space, e, f) for space in (present if per_action else [None])
               for e in estimate_labels(rows) for f in fractions]  # fmt: skip
     n_x = len(actions) if per_action else len(present)
-    fig, axes = _grid(len(panels), _categorical_width(n_x, len(labels), 0.3, 0.14), 3.0,
+    fig, axes = bounded_grid(len(panels), _categorical_width(n_x, len(labels), 0.3, 0.14), 3.0,
                       len(fractions), sharey=True)  # fmt: skip
     for ax, (space, estimate, fraction) in zip(axes, panels, strict=True):
         part = means[(means["observed_fraction"] == fraction) & (means["Estimate"] == estimate)]
@@ -345,16 +336,16 @@ def fig_kl_prediction(rows: pd.DataFrame, model: str) -> Figure:
     if set(rows["space"].astype(str)) != {model}:
         raise ValueError(f"{what}: rows of space {sorted(set(rows['space']))}, not {model!r}")
     check_single_setting(rows, ["kl_factor"], what)
-    rows = with_estimates(_with_labels(rows).astype({"kl_factor": float}), what)
+    rows = with_estimates(with_labels(rows).astype({"kl_factor": float}), what)
     common = common_rows(rows, ["kl_factor", "Estimate"], what)
     keys = ["kl_factor", "Action", "observed_fraction", "Estimate"]
-    means = _seed_means(common, keys)
+    means = seed_means(common, keys)
     factors = np.sort(rows["kl_factor"].dropna().unique())
     actions = sorted(rows["Action"].unique())
     palette = hue_palette(actions)
     fractions = sorted(rows["observed_fraction"].unique())
     panels = [(e, f) for e in estimate_labels(rows) for f in fractions]
-    fig, axes = _grid(len(panels), 4.4, 3.2, len(fractions), sharey=True)
+    fig, axes = bounded_grid(len(panels), 4.4, 3.2, len(fractions), sharey=True)
     for ax, (estimate, fraction) in zip(axes, panels, strict=True):
         part = means[(means["observed_fraction"] == fraction) & (means["Estimate"] == estimate)]
         sns.lineplot(data=part, x="kl_factor", y="value", hue="Action", hue_order=actions,
@@ -404,8 +395,8 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     if rows["frame"].isna().any():
         raise ValueError(f"{what}: mse_frame rows without a frame")
     check_single_setting(rows, [], what)
-    rows = _with_labels(rows)
-    ok = _ok_rows(rows, what)
+    rows = with_labels(rows)
+    ok = ok_rows(rows, what)
     ok = ok.assign(horizon=(ok["frame"] - ok["observed"] + 1).astype(int))
     methods = ordered(rows["method"], list(METHOD_NAMES))
     first = "promp" if "promp" in methods else methods[0]
@@ -442,50 +433,4 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     log_if_wide(grid.flat, ok["value"], ratio=1)
     fig.suptitle("MSE per predicted frame (mean over test trajectories, actions and seeds; "
                  "95 % bootstrap band)", fontsize=9)  # fmt: skip
-    return fig
-
-
-# ---------------------------------------------------------------- calibration
-
-
-def fig_calibration(rows: pd.DataFrame) -> Figure:
-    """Calibration of the ProMP's predictive distribution per space (joint space: the
-    posterior's Gaussian; latent spaces: the Gaussian of the decoded posterior samples).
-
-    ``rows``: the ``main`` ProMP rows of estimate ``predictive``. Per calibration metric a
-    panel side by side, spaces on y, observed fraction as hue; dots are seed means over the
-    ok test trajectories, diamonds the mean over seeds with its interval; the nominal
-    coverage is a dashed line.
-    """
-    what = "fig_calibration"
-    rows = checked_rows(rows, what, ["experiment", "estimate", "method"])
-    rows = _with_labels(rows).assign(
-        Observed=lambda r: (
-            (100 * r["observed_fraction"]).round().astype(int).astype(str) + " % observed"
-        )
-    )
-    ok = _ok_rows(rows, what)
-    metrics = [m for m in CALIBRATION_TARGETS if m in set(ok["metric"])]
-    if not metrics:
-        raise ValueError(f"{what}: no ok rows of the metrics {list(CALIBRATION_TARGETS)}")
-    spaces = [space_label(s) for s in ordered(rows["space"], list(SPACE_NAMES))]
-    fractions = sorted(rows["Observed"].unique(), key=lambda t: int(t.split()[0]))
-    palette = hue_palette(fractions)
-    height = max(1.8, 0.6 + 0.22 * len(spaces) * (1 + 0.5 * (len(fractions) - 1)))
-    fig, axes = _grid(len(metrics), 3.4, height, len(metrics), sharey=True)
-    for ax, metric in zip(axes, metrics, strict=True):
-        part = _seed_means(ok[ok["metric"] == metric], ["Space", "Observed"])
-        seed_points(ax, part, "value", spaces, "Observed", fractions, palette, y="Space")
-        target = CALIBRATION_TARGETS[metric]
-        if target is not None:
-            ax.axvline(target, color="0.3", ls="--", lw=1, zorder=0)
-            ax.set_xlim(0, 1.02)
-        else:
-            log_if_wide([ax], part["value"], axis="x")
-        ax.set_title(CALIBRATION_LABELS[metric], fontsize=8)
-        ax.set_xlabel("")
-        ax.set_ylabel("")
-    seed_legend(fig, fractions, palette, "min-max or 95 % bootstrap CI over seeds", ncols=2)
-    fig.suptitle("Calibration of the ProMP's predictive distribution (dashed: nominal)",
-                 fontsize=10)  # fmt: skip
     return fig

@@ -17,6 +17,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection, PathCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.patches import Circle
 
 from ..layout import generator_file
 from ..names import generator_label, generator_order
@@ -55,12 +56,14 @@ def draw_pose(ax: Axes, pose: np.ndarray, color: object) -> tuple[LineCollection
 @dataclass(frozen=True)
 class PoseStrip:
     """One strip: its ``title``, the motion ``joints`` ``(T, 25, 3)``, its ``color`` (None:
-    darkening with time) and the number of ``observed`` frames (drawn grey, 0: none)."""
+    darkening with time), the number of ``observed`` frames (drawn grey, 0: none) and the
+    ``band`` ``(T, 25)``: the radius (m) of a 95 % band drawn around a joint (NaN: none)."""
 
     title: str
     joints: np.ndarray
     color: object | None = None
     observed: int = 0
+    band: np.ndarray | None = None
 
 
 def _pose_color(strip: PoseStrip, frame: int, slot: int, n_slots: int) -> object:
@@ -79,7 +82,10 @@ def draw_strip(ax: Axes, strip: PoseStrip, n_poses: int) -> None:
     floor = np.nanmin(joints[:, :, 1]) - 0.15
     for slot, t in enumerate(frames):
         pose = joints[t, :, :2] + [slot * SPACING, 0.0]
-        draw_pose(ax, pose, _pose_color(strip, t, slot, len(frames)))
+        color = _pose_color(strip, t, slot, len(frames))
+        draw_pose(ax, pose, color)
+        if strip.band is not None:
+            _draw_band(ax, pose, strip.band[t], color)
         ax.text(slot * SPACING, floor, f"t={t}", ha="center", fontsize=MIN_FONT_PT)
     if 0 < strip.observed < len(joints):
         ax.axvline((frames.index(strip.observed) - 0.5) * SPACING, color="C3", ls="--", lw=1)
@@ -87,6 +93,12 @@ def draw_strip(ax: Axes, strip: PoseStrip, n_poses: int) -> None:
     ax.autoscale_view()
     ax.set_axis_off()
     ax.set_title(strip.title, fontsize=8, loc="left")
+
+
+def _draw_band(ax: Axes, pose: np.ndarray, radius: np.ndarray, color: object) -> None:
+    """A translucent disc of ``radius`` (m, front view) around every joint that has one."""
+    for joint in np.flatnonzero(np.isfinite(radius)):
+        ax.add_patch(Circle(pose[joint], radius[joint], color=color, alpha=0.2, lw=0))
 
 
 def strips_figure(

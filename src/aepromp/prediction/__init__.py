@@ -12,7 +12,10 @@ the horizon, Martinez et al. 2017). The baselines run through the same protocol.
 - :mod:`~aepromp.prediction.predictors`: the ProMP's posterior mean and samples, zero and
   constant velocity, the learned baselines' rollout;
 - :mod:`~aepromp.prediction.protocol`: predict, decode and score one batch;
-- :mod:`~aepromp.prediction.calibration`: coverage and NLL of a Gaussian prediction;
+- :mod:`~aepromp.prediction.calibration`: coverage, width, NLL and CRPS of a Gaussian
+  prediction, and split-conformal bands;
+- :mod:`~aepromp.prediction.uncertainty`: the ProMP's noise model chosen on the calibration
+  performers, and the raw, model and conformal variants of a predictive distribution;
 - :mod:`~aepromp.prediction.cases`: the demonstrations and test batches per action;
 - :mod:`~aepromp.prediction.rows`: the rows of the prediction table and their keys;
 - :mod:`~aepromp.prediction.compare`: the trajectories every compared method scored, and

@@ -22,23 +22,37 @@ class Batch:
     trajectories: np.ndarray
 
 
+#: The trajectories a batch can hold: the test split, or the calibration set (the training
+#: split's validation performers, never demonstrations: performer-disjoint from both).
+PARTS = ("test", "calibration")
+
+
+def _part(group: pd.DataFrame, part: str) -> pd.Series:
+    if part == "test":
+        return group["split"] == "test"
+    if part == "calibration":
+        return (group["split"] == "train") & group["validation"] & ~group["promp_demo"]
+    raise ValueError(f"part must be one of {PARTS}, got {part!r}")
+
+
 def action_batches(
-    sample_ids: Sequence[str], trajectories: np.ndarray, split: pd.DataFrame
+    sample_ids: Sequence[str], trajectories: np.ndarray, split: pd.DataFrame, part: str = "test"
 ) -> Iterator[tuple[np.ndarray, Batch]]:
-    """Per action (sorted): its ProMP demonstrations ``(N, T, 75)`` and its test batch.
+    """Per action (sorted): its ProMP demonstrations ``(N, T, 75)`` and the batch of its
+    ``part`` (:data:`PARTS`) of the split.
 
     ``trajectories[i]`` belongs to ``sample_ids[i]``; ``split`` has ``sample_id``,
-    ``action``, ``split`` and ``promp_demo`` (``split.parquet``).
+    ``action``, ``split``, ``validation`` and ``promp_demo`` (``split.parquet``).
     """
     position = {sample_id: i for i, sample_id in enumerate(sample_ids)}
     rows = split[split["sample_id"].isin(position)]
     for action, group in rows.groupby("action", sort=True):
         demos = sorted(group.loc[group["promp_demo"], "sample_id"])
-        test = sorted(group.loc[group["split"] == "test", "sample_id"])
+        test = sorted(group.loc[_part(group, part), "sample_id"])
         if len(demos) < 2 or not test:
             raise ValueError(
-                f"action {action}: expected >= 2 ProMP demonstrations and >= 1 test trajectory,"
-                f" got {len(demos)} and {len(test)}"
+                f"action {action}: expected >= 2 ProMP demonstrations and >= 1 {part}"
+                f" trajectory, got {len(demos)} and {len(test)}"
             )
         demo_x = trajectories[[position[s] for s in demos]]
         yield demo_x, Batch(str(action), test, trajectories[[position[s] for s in test]])
@@ -72,10 +86,12 @@ def encode_cases(
     trajectories: np.ndarray,
     split: pd.DataFrame,
     fractions: Sequence[float],
+    part: str = "test",
 ) -> list[Case]:
-    """Every action of ``split`` encoded in ``space`` for the observed ``fractions``."""
+    """Every action of ``split`` encoded in ``space`` for the observed ``fractions``: its
+    demonstrations and its ``part`` (:data:`PARTS`)."""
     cases = []
-    for demos, batch in action_batches(sample_ids, trajectories, split):
+    for demos, batch in action_batches(sample_ids, trajectories, split, part):
         ks = observed_frames(fractions, batch.trajectories.shape[1])
         observed = {k: space.encode(batch.trajectories[:, :k]) for k in ks}
         cases.append(Case(space.encode(demos), batch, space.encode(batch.trajectories), observed))

@@ -25,7 +25,7 @@ from tqdm import tqdm
 from ..frames import trajectory_tensor
 from ..promp import ProMP
 from ..spaces import JointSpace, PrompSettings, Space, stream_seed
-from .calibration import CALIBRATION_METRICS, calibration
+from .calibration import CALIBRATION_METRICS, calibration, conformal_metrics
 from .cases import Case, encode_cases
 from .predictors import (
     VELOCITY_BASELINES,
@@ -34,8 +34,18 @@ from .predictors import (
     promp_predictor,
     promp_samples,
 )
-from .protocol import Scores, complete, sample_scores, score
-from .rows import failed_rows, metric_rows, score_rows, typed, with_keys
+from .protocol import Scores, complete, prediction_status, sample_scores, score
+from .rows import failed_rows, metric_rows, noise_choice_keys, score_rows, typed, with_keys
+from .uncertainty import (
+    Gaussian,
+    ModelSampling,
+    NoiseGrid,
+    NoiseModel,
+    choose_noise,
+    decoder_variance,
+    model_predictive,
+    pooled_bands,
+)
 
 
 def evaluate_promp(
@@ -46,6 +56,7 @@ def evaluate_promp(
     n_samples: int,
     seed: int,
     divergence_m: float,
+    uncertainty: Uncertainty | None = None,
 ) -> pd.DataFrame:
     """The ProMP prediction protocol in ``space`` (module docstring) for encoded ``cases``
     (:func:`encode_cases`): per action and number of observed frames, the posterior mean
@@ -58,7 +69,8 @@ def evaluate_promp(
     Calibration rows (``estimate`` "predictive", :data:`CALIBRATION_METRICS`) judge the
     predictive distribution: in joint space the posterior's Gaussian of every predicted
     coordinate, in a latent space the Gaussian of the ``n_samples`` decoded samples (mean and
-    variance per coordinate; none without samples).
+    variance per coordinate; none without samples): the variant "raw". With ``uncertainty``
+    also the variants "model" and "conformal" (:mod:`aepromp.prediction.uncertainty`).
     """
     latent = not isinstance(space, JointSpace)
     parts = []
@@ -77,7 +89,7 @@ def evaluate_promp(
                 metrics = calibration(prediction.joints[:, k:], variance, truth[:, k:],
                                       scores.status)  # fmt: skip
                 parts.append(metric_rows(batch, k, "predictive", settings, metrics,
-                                         scores.status))  # fmt: skip
+                                         scores.status, "raw"))  # fmt: skip
             if not n_samples:
                 continue
             sampled, decoded = _sampled(space, promp, case, k, settings.noise,
@@ -89,8 +101,66 @@ def evaluate_promp(
                 metrics = calibration(decoded.mean(axis=1), decoded.var(axis=1, ddof=1),
                                       truth[:, k:], sampled.status)  # fmt: skip
                 parts.append(metric_rows(batch, k, "predictive", settings, metrics,
-                                         sampled.status))  # fmt: skip
+                                         sampled.status, "raw"))  # fmt: skip
+    if uncertainty is not None:
+        model = uncertainty.model
+        promps = {case.batch.action: model.fit(case.demos) for case in cases}
+        parts += _variant_rows(cases, uncertainty, model.settings, partial(
+            _promp_predictive, space, model, promps, uncertainty.sampling))  # fmt: skip
     return typed(pd.concat(parts, ignore_index=True))
+
+
+@dataclass(frozen=True)
+class Uncertainty:
+    """What the "model" and "conformal" variants need (:mod:`aepromp.prediction.uncertainty`):
+    the encoded calibration ``cases``, the chosen noise ``model`` (None for a method without
+    a predictive distribution) and how a latent space's model variant is drawn."""
+
+    cases: list[Case]
+    model: NoiseModel | None
+    sampling: ModelSampling | None
+
+
+def _promp_predictive(
+    space: Space, model: NoiseModel, promps: Mapping[str, ProMP], sampling: ModelSampling,
+    case: Case, k: int, part: str,
+) -> Gaussian:  # fmt: skip
+    promp = promps[case.batch.action]
+    return model_predictive(space, model, promp, case, k, sampling, part)
+
+
+def _variant_rows(
+    cases: Sequence[Case],
+    uncertainty: Uncertainty,
+    settings: PrompSettings | None,
+    predictive: Callable[[Case, int, str], Gaussian],
+) -> list[pd.DataFrame]:
+    """Per observed fraction: split-conformal bands from the calibration cases' predictions
+    (pooled over actions) and, on the test ``cases``, the rows of the "model" variant (with a
+    noise model) and of the "conformal" one (status :data:`UNCALIBRATED` without any ok
+    calibration prediction)."""
+    parts = []
+    for k in cases[0].observed:
+        calibrated = [predictive(case, k, "calibration") for case in uncertainty.cases]
+        bands = pooled_bands(calibrated, [c.batch.trajectories[:, k:] for c in uncertainty.cases])
+        for case in cases:
+            gaussian, truth = predictive(case, k, "test"), case.batch.trajectories[:, k:]
+            if uncertainty.model is not None:
+                metrics = calibration(gaussian.mean, gaussian.variance, truth, gaussian.status)
+                parts.append(metric_rows(case.batch, k, "predictive", settings, metrics,
+                                         gaussian.status, "model"))  # fmt: skip
+            status = gaussian.status if bands is not None else np.full_like(
+                gaussian.status, UNCALIBRATED, dtype=object)  # fmt: skip
+            metrics = (dict.fromkeys(CALIBRATION_METRICS, np.full(len(status), np.nan))
+                       if bands is None else conformal_metrics(
+                           bands, gaussian.mean, gaussian.scale, truth, status))  # fmt: skip
+            parts.append(metric_rows(case.batch, k, "predictive", settings, metrics, status,
+                                     "conformal"))  # fmt: skip
+    return parts
+
+
+#: The status of conformal rows when no calibration prediction of their method is ok.
+UNCALIBRATED = "uncalibrated: no calibration prediction is ok"
 
 
 @dataclass(frozen=True)
@@ -125,10 +195,12 @@ def evaluate_predictor(
     predictor: Callable[[int], Predictor],
     *,
     divergence_m: float,
+    uncertainty: Uncertainty | None = None,
 ) -> pd.DataFrame:
     """The protocol for a deterministic ``predictor`` (built per trajectory length): the
     ``mean`` estimate with per-frame rows, and calibration rows that say it has no
-    predictive distribution (NaN values, status "deterministic")."""
+    predictive distribution (variant "raw": NaN values, status "deterministic"); with
+    ``uncertainty`` the split-conformal variant's rows (scores not normalised)."""
     latent = not isinstance(space, JointSpace)
     parts = []
     for case in cases:
@@ -141,8 +213,23 @@ def evaluate_predictor(
             none = np.full(len(batch.sample_ids), np.nan)
             status = np.full(len(batch.sample_ids), "deterministic")
             parts.append(metric_rows(batch, k, "predictive", None,
-                                     dict.fromkeys(CALIBRATION_METRICS, none), status))  # fmt: skip
+                                     dict.fromkeys(CALIBRATION_METRICS, none), status,
+                                     "raw"))  # fmt: skip
+    if uncertainty is not None:
+        parts += _variant_rows(cases, uncertainty, None, partial(
+            _point_predictive, space, predictor, divergence_m))  # fmt: skip
     return typed(pd.concat(parts, ignore_index=True))
+
+
+def _point_predictive(
+    space: Space, predictor: Callable[[int], Predictor], divergence_m: float, case: Case,
+    k: int, part: str,
+) -> Gaussian:  # fmt: skip
+    """A deterministic prediction as a "Gaussian" of unit scale (its conformal scores are
+    the absolute errors)."""
+    observed, n_frames = case.observed[k], case.truth.shape[1]
+    joints = complete(space, observed, predictor(n_frames)(observed)).joints
+    return Gaussian(joints[:, k:], np.ones(1), prediction_status(joints, divergence_m))
 
 
 def sweep_settings(base: PrompSettings, grid: Mapping[str, Sequence[Any]]) -> list[PrompSettings]:
@@ -223,17 +310,22 @@ def prediction_table(
     prediction: Mapping[str, Any],
     *,
     sweep: bool = False,
+    calibrate: bool = False,
     experiment: str | None = None,
     run: Mapping[str, Any] | None = None,
     epochs: int | None = None,
-) -> pd.DataFrame:
+) -> tuple[pd.DataFrame, pd.DataFrame | None]:
     """The per-trajectory rows of one space (``aepromp predict``): the protocol with the
     ``promp`` and ``prediction`` config sections, or with ``sweep`` the basis sweep of
-    ``prediction.sweep`` (experiment "basis_sweep"), keyed by :func:`with_keys`."""
+    ``prediction.sweep`` (experiment "basis_sweep"), keyed by :func:`with_keys`; and the
+    protocol's choice of the noise model on the calibration trajectories with ``calibrate``
+    (:func:`aepromp.prediction.uncertainty.choose_noise`, keyed like the rows; None without,
+    for the sweep and for a latent space with fewer than 2 posterior samples)."""
     ids, tensor = trajectory_tensor(trajectories)
     cases = encode_cases(space, ids, tensor, split, prediction["observed"])
     settings = PrompSettings(**promp)
     divergence_m = prediction["divergence_m"]
+    choices = None
     if sweep:
         grid = sweep_settings(settings, prediction["sweep"])
         sampling = Sampling(prediction["sweep"]["n_samples"], prediction["seed"], divergence_m)
@@ -242,10 +334,39 @@ def prediction_table(
                                                    disable=None))  # fmt: skip
         experiment = "basis_sweep"
     else:
+        uncertainty = None
+        if calibrate and (isinstance(space, JointSpace) or prediction["n_samples"] >= 2):
+            uncertainty, choices = promp_uncertainty(space, ids, tensor, split, settings,
+                                                     prediction)  # fmt: skip
         rows = evaluate_promp(space, cases, settings, n_samples=prediction["n_samples"],
-                              seed=prediction["seed"], divergence_m=divergence_m)  # fmt: skip
-    return with_keys(rows, experiment=experiment, space=space.name, method="promp", run=run,
-                     epochs=epochs)  # fmt: skip
+                              seed=prediction["seed"], divergence_m=divergence_m,
+                              uncertainty=uncertainty)  # fmt: skip
+    keys = {"space": space.name, "run": run, "epochs": epochs}
+    rows = with_keys(rows, experiment=experiment, method="promp", **keys)
+    return rows, None if choices is None else noise_choice_keys(choices, **keys)
+
+
+def _calibration_cases(
+    space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame, fractions: list[float]
+) -> tuple[list[Case], np.ndarray]:
+    """The encoded calibration cases and the decoder's error variance on them."""
+    cases = encode_cases(space, ids, tensor, split, fractions, part="calibration")
+    trajectories = np.concatenate([case.batch.trajectories for case in cases])
+    return cases, decoder_variance(space, trajectories)
+
+
+def promp_uncertainty(
+    space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame,
+    settings: PrompSettings, prediction: Mapping[str, Any],
+) -> tuple[Uncertainty, pd.DataFrame]:  # fmt: skip
+    """The calibration cases of ``space``, the noise model chosen on them for the observed
+    fractions of ``prediction`` and how its latent-space distribution is sampled."""
+    cases, decoder = _calibration_cases(space, ids, tensor, split, prediction["observed"])
+    grid = NoiseGrid(**{key: tuple(values) for key, values in prediction["calibration"].items()})
+    model, choices = choose_noise(cases, settings, grid)
+    sampling = ModelSampling(prediction["n_samples"], prediction["seed"],
+                             prediction["divergence_m"], decoder)  # fmt: skip
+    return Uncertainty(cases, model, sampling), choices
 
 
 def baseline_table(
@@ -260,16 +381,19 @@ def baseline_table(
 ) -> pd.DataFrame:
     """The baselines' rows of one space (``aepromp predict-baselines``, experiment "main"):
     the velocity baselines and the ``learned`` ones (method -> trained model), keyed by
-    :func:`with_keys`."""
+    :func:`with_keys`, with their split-conformal intervals from the calibration cases."""
     ids, tensor = trajectory_tensor(trajectories)
     cases = encode_cases(space, ids, tensor, split, prediction["observed"])
+    calibration_cases, _ = _calibration_cases(space, ids, tensor, split, prediction["observed"])
+    uncertainty = Uncertainty(calibration_cases, None, None)
     predictors = {**VELOCITY_BASELINES}
     predictors.update(
         {method: partial(learned_predictor, model) for method, model in learned.items()}
     )
     parts = [
         with_keys(
-            evaluate_predictor(space, cases, predictor, divergence_m=prediction["divergence_m"]),
+            evaluate_predictor(space, cases, predictor, divergence_m=prediction["divergence_m"],
+                               uncertainty=uncertainty),
             experiment="main", space=space.name, method=method, run=run, epochs=epochs,
         )
         for method, predictor in predictors.items()

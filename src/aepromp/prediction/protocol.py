@@ -117,7 +117,7 @@ def sample_scores(
         k,
         divergence_m,
     )
-    status = _first_problem(scores.status.reshape(n, n_samples))
+    status = first_problem(scores.status.reshape(n, n_samples))
     # a sample that is not ok has NaN errors, so its trajectory's means are NaN too
     means = Scores(
         scores.mse.reshape(n, n_samples).mean(axis=1),
@@ -128,7 +128,7 @@ def sample_scores(
     return means, decoded.joints.reshape(n, n_samples, *decoded.joints.shape[1:])
 
 
-def _first_problem(status: np.ndarray) -> np.ndarray:
+def first_problem(status: np.ndarray) -> np.ndarray:
     """Per row of ``status`` ``(B, S)``: its first entry that is not "ok", else "ok"."""
     bad = status != "ok"
     first = status[np.arange(len(status)), bad.argmax(axis=1)]

@@ -13,7 +13,7 @@ import pandas as pd
 from ..actions import action_name
 from ..grid import RUN_PARAMS, experiment_rows
 from ..spaces import PrompSettings
-from ..tables import PREDICTION
+from ..tables import PREDICTION, PROMP_NOISE
 from .cases import Batch
 from .protocol import Scores
 
@@ -53,11 +53,14 @@ def metric_rows(
     settings: PrompSettings | None,
     metrics: Mapping[str, np.ndarray],
     status: np.ndarray,
+    variant: str | None = None,
 ) -> pd.DataFrame:
-    """One row per trajectory and metric of ``metrics`` (name -> ``(B,)`` values)."""
+    """One row per trajectory and metric of ``metrics`` (name -> ``(B,)`` values);
+    ``variant`` names the predictive distribution of ``predictive`` rows
+    (:mod:`aepromp.prediction.uncertainty`)."""
     return pd.concat(
         [_rows(batch, k, estimate, settings, metric, np.asarray(values, dtype=np.float64)[:, None],
-               None, status) for metric, values in metrics.items()],
+               None, status, variant) for metric, values in metrics.items()],
         ignore_index=True,
     )  # fmt: skip
 
@@ -71,6 +74,7 @@ def _rows(
     values: np.ndarray,
     frames: np.ndarray | None,
     status: np.ndarray,
+    variant: str | None = None,
 ) -> pd.DataFrame:
     """Rows of one metric: ``values`` ``(B, F)`` for ``F`` frames (or one value, F = 1)."""
     n, width = values.shape
@@ -82,7 +86,8 @@ def _rows(
     return pd.DataFrame({
         "action": batch.action, "action_name": action_name(batch.action),
         "sample_id": np.repeat(batch.sample_ids, width), "observed": k,
-        "observed_fraction": k / n_frames, "estimate": estimate, "promp_basis": basis[0],
+        "observed_fraction": k / n_frames, "estimate": estimate, "variant": variant,
+        "promp_basis": basis[0],
         "n_basis": basis[1], "width": basis[2], "metric": metric, "frame": frame,
         "value": values.ravel(), "status": np.repeat(status, width),
     })  # fmt: skip
@@ -131,6 +136,22 @@ def with_keys(
     keys.update(experiment=experiment, space=space, method=method, epochs=epochs if run else None)
     front = pd.DataFrame({name: [value] * len(rows) for name, value in keys.items()})
     return PREDICTION.conform(pd.concat([front, rows.reset_index(drop=True)], axis=1))
+
+
+def noise_choice_keys(
+    choices: pd.DataFrame,
+    *,
+    space: str,
+    run: Mapping[str, Any] | None = None,
+    epochs: int | None = None,
+) -> pd.DataFrame:
+    """The candidates of a space's noise model (:func:`~aepromp.prediction.uncertainty.
+    choose_noise`) with the space and its autoencoder run in front
+    (:data:`aepromp.tables.PROMP_NOISE`)."""
+    keys = {**dict.fromkeys(RUN_PARAMS), **(run or {}), "space": space,
+            "epochs": epochs if run else None}  # fmt: skip
+    front = pd.DataFrame({name: [value] * len(choices) for name, value in keys.items()})
+    return PROMP_NOISE.conform(pd.concat([front, choices.reset_index(drop=True)], axis=1))
 
 
 def label_experiments(

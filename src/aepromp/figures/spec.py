@@ -1,0 +1,122 @@
+"""What a figure of the registry is (:class:`FigureSpec`), the report sections, and the
+builders of the specs that several figures share (the baseline comparisons, the prediction
+and generation pictures, the 2D latent pictures). :mod:`aepromp.figures.registry` lists
+the figures.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Report categories, in the order of the thesis.
+SECTION_DATA = "4.1-4.2 Data"
+SECTION_AUTOENCODERS = "4.3 Autoencoders"
+SECTION_PREDICTION = "4.4 Movement prediction"
+SECTION_GENERATION = "4.5 Motion generation"
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure of the pipeline.
+
+    ``id``: thesis number (``fig4_2``, ``figA_1``) or a new name; the rule name.
+    ``file``: file name in ``results/figures`` without ``.png``; ``{action}`` stands for
+        the name of a single-action figure's action (:func:`aepromp.actions.action_slug`).
+    ``section``: the report category (a thesis section).
+    ``tables``: names of the tables it reads (``figures.smk`` maps them to rule outputs).
+    ``draw``: its draw function, ``"<module>.<function>"`` of :mod:`aepromp.figures`; it
+        turns :class:`aepromp.figures.draw.FigureInputs` (and ``params``) into
+        :class:`aepromp.figures.draw.Drawn`.
+    ``caption``: the caption template, filled from ``Drawn.facts``.
+    ``settings``: dotted config keys it reads (only these re-run it when changed).
+    ``single_action``: it shows the one action ``figures.actions[id]``.
+    ``params``: the draw function's keyword arguments (e.g. the spaces of a comparison).
+    ``min_actions``: it is only drawn with at least this many ``data.actions``.
+    """
+
+    id: str
+    file: str
+    section: str
+    tables: tuple[str, ...]
+    draw: str
+    caption: str
+    settings: tuple[str, ...] = ()
+    single_action: bool = False
+    params: Mapping[str, Any] = field(default_factory=dict)
+    min_actions: int = 1
+
+
+# ---------------------------------------------------------------- spec builders
+
+
+def comparison_spec(
+    figure_id: str, file: str, spaces: Sequence[str], text: str, half: int | None = None
+) -> FigureSpec:
+    """Thesis figure 4.10/4.11 (``half`` None) or A.4-A.7: the ProMP against the baselines."""
+    per_action = half is not None
+    scope = "per action ({actions})" if per_action else "over the actions ({actions})"
+    return FigureSpec(
+        figure_id, file, SECTION_PREDICTION, ("prediction",), "prediction.comparison",
+        text + " prediction MSE (m², predicted frames, joint space) of {methods} in the latent "
+        "spaces of {spaces} ({seeds} each; the learned baselines trained per seed), after "
+        "observing {fractions} of the frames, " + scope + ": the ProMP's sampled estimate "
+        "(thesis: mean error of posterior samples) and posterior mean (ours) a panel each, "
+        "the deterministic baselines in both. Means over the test trajectories x observed "
+        "fractions that every method and estimate scored in one AE's space ({common}); "
+        "dots are seeds, diamonds their mean with a 95 % bootstrap interval (min-max below 3 "
+        "seeds), each panel names its failure rates. LSTM-3LR: three stacked LSTM layers "
+        "(Fragkiadaki et al. 2015); GRU: one residual GRU layer (Martinez et al. 2017); zero "
+        "velocity repeats the last observed frame, constant velocity extrapolates its last "
+        "change. Failure rates (NaN or diverged): {failure_rates}.",
+        params={"spaces": tuple(spaces), "per_action": per_action, "half": half},
+        min_actions=2 if half == 1 else 1,
+    )  # fmt: skip
+
+
+def generation_picture_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
+    """Thesis figures 4.19-4.21: the generated motions of one action."""
+    return FigureSpec(
+        figure_id, figure_id + "_generation_{action}", SECTION_GENERATION,
+        ("generation_examples", "generation"), "generation.pictures",
+        f"Thesis figure {number}: generated *{{action_name}}* ({{action}}) motion of every "
+        "generator (AE seed {seed}, first generation seed), {n_frames} frames from the front, "
+        "beside a real test motion: the ProMPs sampled without conditioning in the latent "
+        "spaces and in joint space, decoded, and LSTM-3LR rolled out from a random first "
+        "latent frame. Recognised by the classifier (share of this action's generated "
+        "motions): {accuracy}. Bone-length deviation: {bones}. " + finding,
+        settings=("generation.examples_seed", "figures.poses_per_strip"), single_action=True,
+    )  # fmt: skip
+
+
+def picture_spec(figure_id: str, number: str, variants: Sequence[str], text: str) -> FigureSpec:
+    """A prediction picture (thesis figures 4.14-4.17): ground truth and the predictions of
+    ``variants`` (``"joint"``, a main model, or ``"<model>@kl"``: that model at every KL
+    factor of ``prediction.pictures.kl_factors``)."""
+    return FigureSpec(
+        figure_id, figure_id + "_prediction_{action}", SECTION_PREDICTION,
+        ("prediction_pictures",), "prediction.pictures",
+        f"Thesis figure {number}: " + text + " *{action_name}* ({action}), test sample "
+        "{sample_id}: the ground truth and the ProMP's posterior-mean prediction after "
+        "observing {k} of {n_frames} frames (observed frames in grey, the prediction starts at "
+        "the marker); {strips} (one prediction, one thread). Translucent discs around the "
+        "hands (ours, not in the thesis): the radius of the 95 % band of the ProMP's model "
+        "variant (its observation noise chosen on the calibration performers; "
+        "fig_prediction_reliability).",
+        single_action=True, params={"variants": tuple(variants)},
+    )  # fmt: skip
+
+
+def latent2d_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
+    """A 2D latent picture (thesis figures 4.6, A.2, A.3) of the action it is configured for."""
+    return FigureSpec(
+        figure_id, figure_id + "_latent2d_{action}", SECTION_AUTOENCODERS, ("ae_latent2d",),
+        "autoencoders.latent2d",
+        f"Thesis figure {number}: the 2-dimensional latent trajectories of {{trajectories}} of "
+        "*{action_name}* ({action}), one panel per autoencoder trained with a latent dimension "
+        "of 2 ({models}); each line becomes more opaque as time goes on, open circles mark the "
+        "first and black triangles the last frame. No error bars: every trajectory is drawn. "
+        + finding,
+        single_action=True,
+    )  # fmt: skip
