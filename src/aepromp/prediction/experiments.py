@@ -202,13 +202,14 @@ def evaluate_predictor(
     predictive distribution (variant "raw": NaN values, status "deterministic"); with
     ``uncertainty`` the split-conformal variant's rows (scores not normalised)."""
     latent = not isinstance(space, JointSpace)
-    parts = []
+    parts, tested = [], {}
     for case in cases:
         batch, n_frames = case.batch, case.batch.trajectories.shape[1]
         predict_frames = predictor(n_frames)
         for k, observed in case.observed.items():
             prediction = complete(space, observed, predict_frames(observed))
             scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
+            tested[batch.action, k] = Gaussian(prediction.joints[:, k:], np.ones(1), scores.status)
             parts.append(score_rows(batch, k, "mean", None, scores, latent_metric=latent))
             none = np.full(len(batch.sample_ids), np.nan)
             status = np.full(len(batch.sample_ids), "deterministic")
@@ -217,16 +218,19 @@ def evaluate_predictor(
                                      "raw"))  # fmt: skip
     if uncertainty is not None:
         parts += _variant_rows(cases, uncertainty, None, partial(
-            _point_predictive, space, predictor, divergence_m))  # fmt: skip
+            _point_predictive, space, predictor, divergence_m, tested))  # fmt: skip
     return typed(pd.concat(parts, ignore_index=True))
 
 
 def _point_predictive(
-    space: Space, predictor: Callable[[int], Predictor], divergence_m: float, case: Case,
-    k: int, part: str,
+    space: Space, predictor: Callable[[int], Predictor], divergence_m: float,
+    tested: Mapping[tuple[str, int], Gaussian], case: Case, k: int, part: str,
 ) -> Gaussian:  # fmt: skip
     """A deterministic prediction as a "Gaussian" of unit scale (its conformal scores are
-    the absolute errors)."""
+    the absolute errors); the test predictions are those already scored (``tested``, by
+    action and ``k``), the calibration ones are predicted here."""
+    if part == "test":
+        return tested[case.batch.action, k]
     observed, n_frames = case.observed[k], case.truth.shape[1]
     joints = complete(space, observed, predictor(n_frames)(observed)).joints
     return Gaussian(joints[:, k:], np.ones(1), prediction_status(joints, divergence_m))
@@ -346,22 +350,14 @@ def prediction_table(
     return rows, None if choices is None else noise_choice_keys(choices, **keys)
 
 
-def _calibration_cases(
-    space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame, fractions: list[float]
-) -> tuple[list[Case], np.ndarray]:
-    """The encoded calibration cases and the decoder's error variance on them."""
-    cases = encode_cases(space, ids, tensor, split, fractions, part="calibration")
-    trajectories = np.concatenate([case.batch.trajectories for case in cases])
-    return cases, decoder_variance(space, trajectories)
-
-
 def promp_uncertainty(
     space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame,
     settings: PrompSettings, prediction: Mapping[str, Any],
 ) -> tuple[Uncertainty, pd.DataFrame]:  # fmt: skip
     """The calibration cases of ``space``, the noise model chosen on them for the observed
     fractions of ``prediction`` and how its latent-space distribution is sampled."""
-    cases, decoder = _calibration_cases(space, ids, tensor, split, prediction["observed"])
+    cases = encode_cases(space, ids, tensor, split, prediction["observed"], part="calibration")
+    decoder = decoder_variance(space, np.concatenate([case.batch.trajectories for case in cases]))
     grid = NoiseGrid(**{key: tuple(values) for key, values in prediction["calibration"].items()})
     model, choices = choose_noise(cases, settings, grid)
     sampling = ModelSampling(prediction["n_samples"], prediction["seed"],
@@ -383,9 +379,10 @@ def baseline_table(
     the velocity baselines and the ``learned`` ones (method -> trained model), keyed by
     :func:`with_keys`, with their split-conformal intervals from the calibration cases."""
     ids, tensor = trajectory_tensor(trajectories)
-    cases = encode_cases(space, ids, tensor, split, prediction["observed"])
-    calibration_cases, _ = _calibration_cases(space, ids, tensor, split, prediction["observed"])
-    uncertainty = Uncertainty(calibration_cases, None, None)
+    fractions = prediction["observed"]
+    cases = encode_cases(space, ids, tensor, split, fractions)
+    calibration = encode_cases(space, ids, tensor, split, fractions, part="calibration")
+    uncertainty = Uncertainty(calibration, None, None)
     predictors = {**VELOCITY_BASELINES}
     predictors.update(
         {method: partial(learned_predictor, model) for method, model in learned.items()}
