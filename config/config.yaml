@@ -43,8 +43,9 @@ split:
   seed: 2020
 
 baselines:
-  # Learned prediction baselines (thesis section 4.4.4) in the latent spaces of these main-setting
-  # autoencoders, every seed; AE frozen, all actions pooled. They train on the training split
+  # Learned baselines of prediction (thesis section 4.4.4: lstm3lr, gru) and generation (4.5:
+  # lstm3lr, lstm3lr_action) in the latent spaces of these main-setting autoencoders, every
+  # seed; AE frozen, all actions pooled. They train on the training split
   # without split.validation_performers and stop early on their next-frame MSE (the thesis
   # gives no budget; ours: trained to convergence, the best epoch's weights kept).
   models: [lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
@@ -57,6 +58,11 @@ baselines:
   # published sizes are config/paper.yaml's.
   lstm3lr: {hidden: 64, layers: 3} # Fragkiadaki et al. 2015: 3 x 1000
   gru: {hidden: 64, layers: 1} # Martinez et al. 2017: 1 x 1024
+  # LSTM-3LR with the action's one-hot beside the latent frame at every step: a generation
+  # baseline only (not in the thesis, whose LSTM-3LR knows no action, so its motion is
+  # recognised at chance by construction; ours, to compare the ProMPs with a learned model
+  # that is told the action). LSTM-3LR's size, for a like-for-like comparison.
+  lstm3lr_action: {hidden: 64, layers: 3}
   max_epochs: 150 # a cap: the runs stop at 65-126 epochs, 13-33 s of training a job
   patience: 10 # epochs without a lower validation MSE before stopping
   lr: 0.005 # reaches in ~80 epochs the validation MSE that 0.002 reaches in ~140 (size 64)
@@ -125,23 +131,40 @@ prediction:
 
 generation:
   # Thesis section 4.5: unconditioned ProMP samples, decoded, for every main-setting AE (each seed)
-  # and the joint space; LSTM-3LR (baselines.models) from a random first latent frame. Measured as
-  # in ACTOR (Petrovich et al. 2021) with the features of an action classifier.
+  # and the joint space; LSTM-3LR (baselines.models) from a random first latent frame, and (ours)
+  # the same with the action's one-hot input. Measured as in ACTOR (Petrovich et al. 2021) with
+  # the features of an action classifier.
   promp: {basis: gaussian, n_basis: 7, width: 0.05} # latent-space ProMPs (thesis)
   joint_promp: {basis: gaussian, n_basis: 25, width: 0.001} # the joint-space ProMP (thesis)
-  n_samples: 100 # generated motions per action and generation seed (about the test motions)
+  # the quality is measured on as many motions per action as the measured half of the test
+  # performers has (like-for-like with the real row, aepromp.generation.quality); n_samples:
+  # the motions of one batched call of the generation timing (figure 4.18)
+  n_samples: 100
   seeds: [0, 1, 2] # generation seeds: the spread of every metric
   n_examples: 1 # motions per action and generator kept for figures 4.19-4.21 and the GIFs
   diversity_pairs: 200 # random pairs of the whole set (ACTOR's S_d)
-  multimodality_pairs: 20 # same-action pairs per action (ACTOR's S_l)
+  # same-action pairs per action (ACTOR's S_l is 20; with 20 the spread of the estimate hid the
+  # drop of within-action variety under mode dropping, metric_sensitivity.parquet)
+  multimodality_pairs: 200
+  nearest_k: 5 # neighbours of precision, recall, density and coverage (Naeem et al. 2020: 5)
   fps: 30 # of the jerk (third difference x fps^3)
   seated_ratio: 0.7 # seated: the pelvis less than this share of a leg length above the lower foot
   threads: 1 # torch threads per job
-  classifier: # the evaluation classifier (GRU, Guo et al. 2020): trained on the training split
+  classifier: # the evaluation classifier (GRU, Guo et al. 2020; aepromp.classifier_training)
     hidden: 128
     layers: 2
     features: 30
-    epochs: 30
+    # not Guo et al.'s training (theirs has no held-out set; trained to 1.000 accuracy the tanh
+    # features saturate): stopped early on the cross-entropy of split.validation_performers,
+    # label smoothing and dropout between the GRU layers; the test split is never used
+    max_epochs: 60
+    patience: 8
+    label_smoothing: 0.1
+    dropout: 0.2
+    # the GRU reads each frame's joint velocities (m/s: frame differences x 30) beside the
+    # positions; on positions alone the features did not see joint noise of 8 cm (FID flat,
+    # metric_sensitivity.parquet), on velocities they do
+    velocity_scale: 30
     lr: 0.001
     batch_size: 16
     seed: 0

@@ -42,6 +42,8 @@ baselines:
   # et al. 2017); the rest as config.yaml
   lstm3lr: {hidden: 1000, layers: 3}
   gru: {hidden: 1024, layers: 1}
+  # not in the thesis (config.yaml): LSTM-3LR's published size with the action's one-hot input
+  lstm3lr_action: {hidden: 1000, layers: 3}
 
 figures:
   dpi: 150

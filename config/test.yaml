@@ -8,8 +8,8 @@ data:
 
 synthetic:
   seed: 7
-  n_performers: 6
-  n_replications: 1
+  n_performers: 8 # test performers 3, 6, 7, 8: two per half of the generation reference
+  n_replications: 2 # enough test motion of every action in each half (the generation metrics)
   cameras: [1, 2]
   keep_fraction: 1.0
   fault_rate: 0.05
@@ -38,6 +38,7 @@ baselines:
   models: [lstm, lstm_ae_linear]
   lstm3lr: {hidden: 8, layers: 3}
   gru: {hidden: 8, layers: 1}
+  lstm3lr_action: {hidden: 8, layers: 3} # generation only, not in the thesis (config.yaml)
   max_epochs: 3
   patience: 2
 
@@ -63,7 +64,10 @@ prediction:
 generation:
   n_samples: 8
   seeds: [0, 1]
-  classifier: {hidden: 32, layers: 2, features: 30, epochs: 40, lr: 0.003, batch_size: 8, seed: 0}
+  nearest_k: 2
+  classifier: {hidden: 32, layers: 2, features: 30, max_epochs: 40, patience: 8,
+               label_smoothing: 0.1, dropout: 0.2, velocity_scale: 30, lr: 0.003,
+               batch_size: 8, seed: 0}
   timing: {seed: 0, warmup: 2, repeats: 5}
 
 figures:

@@ -9,6 +9,7 @@ from collections.abc import Callable, Sequence
 
 import pandas as pd
 
+from aepromp.generation.experiments import with_intervals
 from aepromp.models.registry import RECURRENT_DECODERS
 from aepromp.tables import SCHEMAS
 
@@ -125,7 +126,7 @@ def generation_table(values: Callable[[str, int], float], metric: str, models) -
                 "metric": metric, "n": 10}  # fmt: skip
         rows += [{**base, "action": "all", "value": values(model, seed)},
                  {**base, "action": "A001", "value": 1 / values(model, seed)}]  # fmt: skip
-    return full("generation", rows)
+    return with_intervals(full("generation_part", rows))
 
 
 def generation_timing(seconds: dict[tuple[str, str], float]) -> pd.DataFrame:

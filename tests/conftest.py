@@ -66,7 +66,7 @@ def pose(
 # ---------------------------------------------------------------- the command-line chain
 
 ACTIONS = ["A007", "A038"]
-SYNTHETIC = {"seed": 11, "n_performers": 3, "n_replications": 2, "cameras": [1, 2],
+SYNTHETIC = {"seed": 11, "n_performers": 4, "n_replications": 2, "cameras": [1, 2],
              "keep_fraction": 1.0, "fault_rate": 0.0}  # fmt: skip
 SPLIT = {"train_performers": [1, 2], "validation_performers": [2], "n_promp_demos": 2, "seed": 0}
 RUN = {"model": "lstm", "latent": 4, "hidden": 8, "batch_size": 10, "seq_len": 50,
@@ -82,8 +82,9 @@ PREDICTION = {
                  "repeats": 1},
 }  # fmt: skip
 BASELINES = {"models": ["lstm"], "lstm3lr": {"hidden": 4, "layers": 1},
-             "gru": {"hidden": 4, "layers": 1}, "max_epochs": 2, "patience": 1, "lr": 0.01,
-             "batch_size": 8, "threads": 1}  # fmt: skip
+             "gru": {"hidden": 4, "layers": 1}, "lstm3lr_action": {"hidden": 4, "layers": 1},
+             "max_epochs": 2, "patience": 1, "lr": 0.01, "batch_size": 8,
+             "threads": 1}  # fmt: skip
 
 
 def shipped(name: str = "config.yaml") -> dict:
@@ -207,13 +208,14 @@ def cli_prediction(cli_ae: Files) -> Files:
     run("predict", *common, "--experiment", "main",
         "--out", files.add("joint", "prediction/joint/promp.parquet"))  # fmt: skip
     baselines = {}
-    for method in ("lstm3lr", "gru"):
+    for method in ("lstm3lr", "gru", "lstm3lr_action"):
         baselines[method] = str(files.add(method, f"baselines/{method}/model.pt"))
         run("train-baseline", "--method", method, "--model", files["ae_model"], "--run",
             run_json, *data_arguments(files), "--settings", as_json(BASELINES),
             "--out", files[method], "--history",
             files.add(f"{method}_history", f"baselines/{method}/history.parquet"))  # fmt: skip
-    space = SpaceFiles(str(files["ae_model"]), baselines)
+    # the prediction baselines (the action-conditioned LSTM-3LR generates only)
+    space = SpaceFiles(str(files["ae_model"]), {m: baselines[m] for m in ("lstm3lr", "gru")})
     run("predict-baselines", "--space", arguments.dump_record(space), "--run", run_json,
         "--epochs", 1, *data_arguments(files), "--prediction", as_json(PREDICTION),
         "--out", files.add("baselines", "prediction/ae/baselines.parquet"))  # fmt: skip
@@ -241,18 +243,22 @@ def cli_prediction(cli_ae: Files) -> Files:
 @pytest.fixture(scope="session")
 def cli_generation(cli_prediction: Files) -> Files:
     """The generation commands: train-classifier, evaluate-generation (an AE space with its
-    LSTM-3LR, the joint space, real motion), gather-generation, time-generation."""
+    LSTM-3LR with and without the action, the joint space, real motion), gather-generation,
+    metric-sensitivity, time-generation."""
     files = cli_prediction
     config = shipped()
-    generation = {**config["generation"], "n_samples": 4, "seeds": [0, 1],
+    generation = {**config["generation"], "n_samples": 4, "seeds": [0, 1], "nearest_k": 2,
                   "timing": {"seed": 0, "warmup": 1, "repeats": 2}}  # fmt: skip
-    classifier = {**config["generation"]["classifier"], "hidden": 8, "layers": 1, "epochs": 2}
+    classifier = {**config["generation"]["classifier"], "hidden": 8, "layers": 1, "dropout": 0.0,
+                  "max_epochs": 2}  # fmt: skip
     run("train-classifier", *data_arguments(files), "--settings", as_json(classifier),
         "--out", files.add("classifier", "classifier/model.pt"),
-        "--history", files.add("classifier_history", "classifier/history.parquet"))  # fmt: skip
+        "--history", files.add("classifier_history", "classifier/history.parquet"),
+        "--accuracy", files.add("classifier_accuracy", "classifier/accuracy.parquet"))  # fmt: skip
     sections = ["--promp", as_json(config["promp"]), "--generation", as_json(generation)]
     common = ["--classifier", files["classifier"], *data_arguments(files), *sections]
-    space = SpaceFiles(str(files["ae_model"]), {"lstm3lr": str(files["lstm3lr"])})
+    generating = {m: str(files[m]) for m in ("lstm3lr", "lstm3lr_action")}
+    space = SpaceFiles(str(files["ae_model"]), generating)
     jobs = {
         "ae": ["--space", arguments.dump_record(space), "--run", as_json(RUN)],
         "joint": ["--space", arguments.dump_record(SpaceFiles(None, {}))],
@@ -267,6 +273,9 @@ def cli_generation(cli_prediction: Files) -> Files:
         "--examples", *(files[f"{n}_examples"] for n in jobs),
         "--out", files.add("generation", "generation.parquet"), "--out-examples",
         files.add("generation_examples", "generation_examples.parquet"))  # fmt: skip
+    run("metric-sensitivity", "--classifier", files["classifier"], *data_arguments(files),
+        "--generation", as_json(generation),
+        "--out", files.add("metric_sensitivity", "metric_sensitivity.parquet"))  # fmt: skip
     run("time-generation", "--spaces", arguments.dump([SpaceFiles(None, {}), space]),
         *data_arguments(files), *sections,
         "--out", files.add("generation_timing", "generation_timing.parquet"))  # fmt: skip

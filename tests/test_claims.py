@@ -211,6 +211,10 @@ CASES = {
     "gen_vae_static": lambda e: generation_pairs(e, "mean_speed", ("lstm", "lstm_ae_linear")),
     "gen_linear_stretch": lambda e: generation_pairs(
         e, "bone_length_deviation", ("lstm_ae_linear", "lstm_vae_linear")),
+    "gen_linear_conservative": lambda e: {"generation": pd.concat([
+        generation_table(lambda m, s: 1 / effect(e, s), "range_of_motion",
+                         ("linear", "lstm_ae_linear")),
+        generation_table(lambda m, s: 1.0, "range_of_motion", ("real",))], ignore_index=True)},
 }  # fmt: skip
 
 

@@ -33,7 +33,7 @@ def test_synthesize_writes_the_files_the_list_and_the_manifest_where_asked(cli_d
     manifest = read(cli_data, "manifest", MANIFEST)
     files = sorted(p.stem for p in cli_data["skeletons"].glob("*.skeleton"))
     # performers x replications x cameras x actions
-    assert files == sorted(manifest["sample_id"]) and len(files) == 3 * 2 * 2 * len(ACTIONS)
+    assert files == sorted(manifest["sample_id"]) and len(files) == 4 * 2 * 2 * len(ACTIONS)
     assert cli_data["missing"].read_bytes().startswith(b"Samples of the synthetic")
     assert not (cli_data["skeletons"] / "manifest.parquet").exists()
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from aepromp import cli
+from aepromp import arguments, cli
+from aepromp.arguments import SpaceFiles
 from aepromp.models.baselines import load_baseline
 from aepromp.tables import (
     BASELINE_HISTORY,
@@ -15,7 +16,8 @@ from aepromp.tables import (
     PREDICTION_TIMING,
     PROMP_NOISE,
 )
-from conftest import BASELINES, RUN, Files
+from conftest import ACTIONS, BASELINES, RUN, Files, as_json
+from conftest import PREDICTION as PREDICTION_SETTINGS
 
 
 def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_prediction: Files):
@@ -37,7 +39,7 @@ def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_predi
 
 
 def test_baselines_are_trained_and_predicted_in_the_space(cli_prediction: Files):
-    for method in ("lstm3lr", "gru"):
+    for method in ("lstm3lr", "gru", "lstm3lr_action"):
         assert load_baseline(cli_prediction[method]).config.method == method
         history = pd.read_parquet(cli_prediction[f"{method}_history"])
         assert list(history.columns) == list(BASELINE_HISTORY.columns)
@@ -46,6 +48,21 @@ def test_baselines_are_trained_and_predicted_in_the_space(cli_prediction: Files)
         assert 1 <= history["best_epoch"].iloc[0] <= len(history) <= BASELINES["max_epochs"]
     rows = pd.read_parquet(cli_prediction["baselines"])
     assert set(rows["method"]) == {"lstm3lr", "gru", "zero_velocity", "constant_velocity"}
+
+
+def test_the_action_conditioned_baseline_knows_the_sorted_training_actions(cli_prediction: Files):
+    assert load_baseline(cli_prediction["lstm3lr_action"]).config.actions == tuple(ACTIONS)
+    assert load_baseline(cli_prediction["lstm3lr"]).config.actions == ()
+
+
+def test_predict_baselines_refuses_the_action_conditioned_baseline(cli_prediction: Files, caplog):
+    files = cli_prediction
+    space = SpaceFiles(str(files["ae_model"]), {"lstm3lr_action": str(files["lstm3lr_action"])})
+    argv = ["predict-baselines", "--space", arguments.dump_record(space), "--trajectories",
+            files["trajectories"], "--split", files["split"], "--prediction",
+            as_json(PREDICTION_SETTINGS), "--out", files.root / "refused.parquet"]  # fmt: skip
+    code = cli.main([str(arg) for arg in argv])
+    assert code != 0 and "not prediction baselines" in caplog.text
 
 
 def test_gather_prediction_labels_every_row_with_its_experiment(cli_prediction: Files):

@@ -35,7 +35,8 @@ def test_generation_gifs_one_per_generator(cli_generation: Files, tmp_path):
     run("generation-gifs", "--examples", cli_generation["generation_examples"], "--action",
         "A038", "--seed", 0, "--dpi", 20, "--out-dir", tmp_path)  # fmt: skip
     assert sorted(p.name for p in tmp_path.glob("*.gif")) == [
-        "joint_promp.gif", "lstm3lr_lstm.gif", "promp_lstm.gif", "real.gif"]  # fmt: skip
+        "joint_promp.gif", "lstm3lr_action_lstm.gif", "lstm3lr_lstm.gif", "promp_lstm.gif",
+        "real.gif"]  # fmt: skip
 
 
 def test_compare_runs_says_equal_or_names_the_table_that_differs(cli_data: Files, tmp_path,

@@ -104,8 +104,8 @@ def errors_of(config: dict) -> str:
             " generation.n_samples they are taken from",
         ),
         (
-            lambda c: c["generation"]["classifier"].update(epochs=0),
-            "config key 'generation.classifier.epochs': 0 is out of range; expected an integer"
+            lambda c: c["generation"]["classifier"].update(max_epochs=0),
+            "config key 'generation.classifier.max_epochs': 0 is out of range; expected an integer"
             " >= 1",
         ),
         (

@@ -4,17 +4,27 @@ functions (aepromp.figures.generation): thesis figures 4.19-4.21 and the quality
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 from matplotlib.collections import LineCollection
+from matplotlib.colors import to_rgb
 
 from aepromp.figures import facts as facts_module
 from aepromp.figures import generation as draw
 from aepromp.figures.draw import FigureInputs, draw_figure
 from aepromp.figures.select import example_rows, generation_rows
+from aepromp.plots import sensitivity
 from aepromp.skeleton import BONES
-from generation_tables import LABELS, examples_table, motion, quality_table
+from generation_tables import (
+    LABELS,
+    accuracy_table,
+    examples_table,
+    motion,
+    quality_table,
+    sensitivity_rows,
+)
 
-SETTINGS = {"generation.examples_seed": 1, "figures.poses_per_strip": 5}
+SETTINGS = {"generation.examples_seed": 1, "figures.poses_per_strip": 5, "generation.nearest_k": 5}
 
 pytestmark = pytest.mark.usefixtures("close_figures")
 
@@ -72,7 +82,12 @@ def test_example_rows_of_one_action_and_ae_seed() -> None:
 
 
 def _inputs(figure: str, action: str | None = None) -> FigureInputs:
-    tables = {"generation_examples": examples_table(), "generation": quality_table()}
+    tables = {
+        "generation_examples": examples_table(),
+        "generation": quality_table(),
+        "classifier_accuracy": accuracy_table(),
+        "metric_sensitivity": sensitivity_rows(),
+    }
     return FigureInputs(figure, tables, SETTINGS, action)
 
 
@@ -101,7 +116,50 @@ def test_quality_draws_the_rows_of_all_actions() -> None:
     assert [t.get_text() for t in first.get_yticklabels()] == LABELS[:-1]
     # the A007 rows are left out: 2 x 2 dots per AE generator, 2 for the joint space
     assert [len(c.get_offsets()) for c in first.collections[: len(LABELS) - 1]] == [2, 4, 4, 4, 4]
-    assert drawn.facts == facts_module.generation_quality_facts(inputs.tables["generation"])
+    found = facts_module.generation_quality_facts(inputs.tables["generation"], accuracy_table())
+    assert drawn.facts == {**found, "k": 5}
+    assert (found["val_accuracy"], found["test_accuracy"]) == ("0.970", "0.950")
+
+
+def separated(means: dict[str, tuple[float, float, float]]) -> pd.DataFrame:
+    """``generation`` summary rows of FID per AE-ProMP model: mean, interval."""
+    return pd.DataFrame([
+        {"model": m, "space": m, "seed": 0, "generation_seed": 0, "action": "all",
+         "metric": "fid", "value": mean, "n": 10, "mean": mean, "ci_low": low, "ci_high": high,
+         "n_values": 3} for m, (mean, low, high) in means.items()
+    ])  # fmt: skip
+
+
+def test_the_caption_names_the_best_generator_and_those_it_is_not_separated_from() -> None:
+    rows = separated({"linear": (1.0, 0.9, 1.1), "lstm": (1.15, 1.05, 1.3),
+                      "lstm_vae": (2.0, 1.8, 2.2)})  # fmt: skip
+    text = facts_module.separation_text(rows, "fid", lower=True)
+    assert text == "best ProMP, Linear AE 1 [0.9, 1.1]; not separated from it: ProMP, LSTM AE"
+    apart = separated({"linear": (1.0, 0.9, 1.1), "lstm_vae": (2.0, 1.8, 2.2)})
+    assert facts_module.separation_text(apart, "fid", lower=True).endswith(
+        "separated from every other generator")  # fmt: skip
+    highest = facts_module.separation_text(apart, "fid", lower=False)
+    assert highest.startswith("best ProMP, LSTM VAE 2 [1.8, 2.2]")
+    assert facts_module.separation_text(apart, "kid", lower=True) == "not measured"
+
+
+def test_magnitude_draws_speed_and_range_per_action_and_over_all() -> None:
+    table = quality_table(metrics=("mean_speed", "range_of_motion"))
+    drawn = draw.magnitude(FigureInputs("fig_generation_magnitude", {"generation": table},
+                                        SETTINGS, None))  # fmt: skip
+    titles = [ax.get_title() for ax in drawn.figure.axes if ax.axison]
+    assert len(titles) == 4
+    assert titles[0].startswith("A007 throw: mean joint speed") and titles[1].startswith("mean")
+    assert titles[2].startswith("A007 throw: range of motion")
+    assert "ProMP, Linear AE" in drawn.facts["range"] and "%" in drawn.facts["speed"]
+
+
+def test_sensitivity_names_the_metrics_that_do_not_respond() -> None:
+    drawn = draw.sensitivity(_inputs("fig_metric_sensitivity"))
+    assert "are not monotone: FID to joint_noise" in drawn.facts["failing"]
+    assert drawn.facts["failing"].startswith("1 of the ")
+    tinted = {ax.get_facecolor()[:3] for ax in drawn.figure.axes}
+    assert to_rgb(sensitivity.FAILS) in tinted and to_rgb(sensitivity.RESPONDS) in tinted
 
 
 def test_picture_caption_through_the_registry() -> None:

@@ -154,8 +154,9 @@ def test_every_picture_strip_is_a_trained_run(name: str) -> None:
 
 
 def test_generator_keys_are_real_motion_the_joint_space_the_ae_promps_then_lstm3lr() -> None:
-    assert generator_keys(["lstm_vae", "linear"], ["linear"]) == [
+    assert generator_keys(["lstm_vae", "linear"], ["linear", "lstm_vae"]) == [
         ("real", "real"), ("joint", "joint"), ("lstm_vae", "lstm_vae"), ("linear", "linear"),
-        ("lstm3lr", "linear"),
+        ("lstm3lr", "linear"), ("lstm3lr", "lstm_vae"), ("lstm3lr_action", "linear"),
+        ("lstm3lr_action", "lstm_vae"),
     ]  # fmt: skip
     assert generator_keys([], []) == [("real", "real"), ("joint", "joint")]

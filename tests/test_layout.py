@@ -24,9 +24,10 @@ from aepromp.tables import SCHEMAS
 def test_generator_files_name_every_generator_once() -> None:
     keys = generator_keys(["linear", "lstm"], ["lstm"])
     assert keys == [("real", "real"), ("joint", "joint"), ("linear", "linear"), ("lstm", "lstm"),
-                    ("lstm3lr", "lstm")]  # fmt: skip
+                    ("lstm3lr", "lstm"), ("lstm3lr_action", "lstm")]  # fmt: skip
     files = [generator_file(*key) for key in keys]
-    assert files == ["real", "joint_promp", "promp_linear", "promp_lstm", "lstm3lr_lstm"]
+    assert files == ["real", "joint_promp", "promp_linear", "promp_lstm", "lstm3lr_lstm",
+                     "lstm3lr_action_lstm"]  # fmt: skip
 
 
 def test_every_data_and_result_table_path_names_a_declared_schema() -> None:
@@ -56,6 +57,7 @@ def test_gif_paths_per_generator() -> None:
         "results/figures/gifs/throw/joint_promp.gif",
         "results/figures/gifs/throw/promp_lstm_vae.gif",
         "results/figures/gifs/throw/lstm3lr_lstm_vae.gif",
+        "results/figures/gifs/throw/lstm3lr_action_lstm_vae.gif",
     ]
     assert all(path.startswith(gif_dir("throw") + "/") for path in gifs)
     assert gif_dir("hand_waving") == "results/figures/gifs/hand_waving"

@@ -14,6 +14,7 @@ from aepromp.models.classifier import (
     ClassifierConfig,
     build_classifier,
     classifier_features,
+    feature_labels,
     load_classifier,
     predicted_labels,
     save_classifier,
@@ -104,3 +105,34 @@ def test_bad_config_raises(kwargs: dict, message: str) -> None:
 def test_numpy_integers_are_stored_as_int() -> None:
     config = ClassifierConfig(ACTIONS, hidden=np.int64(8))
     assert type(config.hidden) is int
+
+
+def test_the_labels_of_the_features_are_the_predicted_labels() -> None:
+    torch.manual_seed(3)
+    model = build_classifier(ClassifierConfig(actions=ACTIONS, hidden=8, features=4))
+    with torch.no_grad():
+        model.head.weight.normal_(0.0, 5.0)  # weights that tell random features apart
+    x = np.random.default_rng(0).normal(0, 1, (40, 12, 75)).astype(np.float32)
+    np.testing.assert_array_equal(feature_labels(model, classifier_features(model, x)),
+                                  predicted_labels(model, x))  # fmt: skip
+    features = np.random.default_rng(1).uniform(-1, 1, (200, 4))
+    weight, bias = (p.detach().numpy().astype(np.float64) for p in model.head.parameters())
+    expected = np.argmax(features @ weight.T + bias, axis=1)
+    assert len(set(expected.tolist())) == len(ACTIONS)
+    np.testing.assert_array_equal(feature_labels(model, features), expected)
+
+
+def test_with_a_velocity_scale_the_gru_reads_the_scaled_frame_differences_too() -> None:
+    torch.manual_seed(0)
+    model = build_classifier(ClassifierConfig(ACTIONS, hidden=8, features=4, velocity_scale=30))
+    assert model.rnn.input_size == 150
+    x = torch.as_tensor(np.random.default_rng(0).normal(0, 1, (3, 6, 75)), dtype=torch.float32)
+    velocity = torch.zeros_like(x)
+    velocity[:, 1:] = 30 * (x[:, 1:] - x[:, :-1])
+    with torch.no_grad():
+        _, state = model.rnn(torch.cat([x, velocity], dim=-1))
+        expected = torch.tanh(model.embed(state[-1]))
+        np.testing.assert_allclose(model.features(x).numpy(), expected.numpy(), rtol=1e-6)
+    assert build_classifier(ClassifierConfig(ACTIONS, hidden=8)).rnn.input_size == 75
+    with pytest.raises(ValueError, match="velocity_scale must be a number >= 0, got -1"):
+        ClassifierConfig(ACTIONS, velocity_scale=-1)

@@ -6,7 +6,14 @@ from __future__ import annotations
 from pathlib import Path
 
 from aepromp.config import load_schema
-from aepromp.models.registry import AUTOENCODERS, BASELINES, INIT_STATES
+from aepromp.models.registry import (
+    ACTION_CONDITIONED,
+    AUTOENCODERS,
+    BASELINES,
+    GENERATION_BASELINES,
+    INIT_STATES,
+    PREDICTION_BASELINES,
+)
 from aepromp.names import METHOD_NAMES, MODEL_NAMES
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,3 +36,11 @@ def test_every_baseline_has_a_name_and_a_config_section() -> None:
     assert set(BASELINES) <= set(baselines["required"])
     assert all(baselines["properties"][method] == {"$ref": "#/$defs/recurrent"}
                for method in BASELINES)  # fmt: skip
+
+
+def test_prediction_uses_the_unconditioned_baselines_and_generation_both_lstm3lr() -> None:
+    assert PREDICTION_BASELINES == ("lstm3lr", "gru")
+    assert not set(PREDICTION_BASELINES) & set(ACTION_CONDITIONED)
+    assert set(PREDICTION_BASELINES) | set(ACTION_CONDITIONED) == set(BASELINES)
+    assert GENERATION_BASELINES == ("lstm3lr", "lstm3lr_action")
+    assert set(GENERATION_BASELINES) <= set(BASELINES)

@@ -41,7 +41,8 @@ def test_save_writes_the_config_beside_the_state_dict(tmp_path: Path) -> None:
     save_module(model, path)
     assert config_path(path) == tmp_path / "deep" / "er" / "model.json"
     assert sorted(p.name for p in path.parent.iterdir()) == ["model.json", "model.pt"]
-    assert json.loads(config_path(path).read_text()) == dataclasses.asdict(model.config)
+    written = json.loads(config_path(path).read_text())
+    assert written == json.loads(json.dumps(dataclasses.asdict(model.config)))
     loaded = load_module(path, BaselineConfig, build_baseline)
     assert loaded.config == model.config and not loaded.training
     for a, b in zip(loaded.state_dict().values(), model.state_dict().values(), strict=True):

@@ -33,6 +33,16 @@ def test_generator_order() -> None:
     ]
 
 
+def test_the_action_conditioned_lstm3lr_is_a_kind_of_its_own_after_lstm3lr() -> None:
+    assert generator_kind("lstm3lr_action") == "lstm3lr_action"
+    assert generator_label("lstm3lr_action", "lstm") == "LSTM-3LR (action), LSTM AE"
+    shuffled = [("real", "real"), ("lstm3lr_action", "linear"), ("lstm3lr", "lstm"),
+                ("lstm", "lstm")]  # fmt: skip
+    assert generator_order(shuffled) == [
+        ("lstm", "lstm"), ("lstm3lr", "lstm"), ("lstm3lr_action", "linear"), ("real", "real"),
+    ]  # fmt: skip
+
+
 def test_every_metric_has_a_title_and_a_direction() -> None:
     assert tuple(METRIC_NAMES) == METRICS
     assert set(METRIC_BETTER) == set(METRICS)

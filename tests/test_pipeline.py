@@ -114,7 +114,8 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     assert set(timing["space"]) == {"joint", *ae["models"]} and (timing["seconds"] > 0).all()
     assert {"lstm3lr", "gru", "zero_velocity"} <= set(timing["method"])
     trained = sorted((pipeline_run / "results/baselines").glob("*/**/model.pt"))
-    assert len(trained) == 2 * len(config["baselines"]["models"]) * len(ae["seeds"])
+    # LSTM-3LR, GRU and the action-conditioned LSTM-3LR (which predicts nothing: generation only)
+    assert len(trained) == 3 * len(config["baselines"]["models"]) * len(ae["seeds"])
 
 
 def test_generation_table_holds_every_generator_action_seed_and_metric(pipeline_run: Path) -> None:
@@ -131,7 +132,8 @@ def test_generation_table_holds_every_generator_action_seed_and_metric(pipeline_
     actions = config["data"]["actions"]
     generators = {("real", "real", 0), ("joint", "joint", 0)}
     generators |= {(m, m, s) for m in ae["models"] for s in ae["seeds"]}
-    generators |= {("lstm3lr", m, s) for m in config["baselines"]["models"] for s in ae["seeds"]}
+    generators |= {(b, m, s) for b in ("lstm3lr", "lstm3lr_action")
+                   for m in config["baselines"]["models"] for s in ae["seeds"]}  # fmt: skip
     keys = set(zip(rows["model"], rows["space"], rows["seed"], rows["generation_seed"],
                    rows["action"], rows["metric"], strict=True))  # fmt: skip
     expected = {(*g, seed, action, metric) for g in generators for seed in generation["seeds"]
@@ -139,6 +141,13 @@ def test_generation_table_holds_every_generator_action_seed_and_metric(pipeline_
                 if not (metric == "diversity" and action != ALL)}  # fmt: skip
     assert keys == expected and len(rows) == len(expected)
     assert np.isfinite(rows["value"]).all()
+    summary = rows.drop_duplicates(["model", "space", "action", "metric"])
+    assert (summary["ci_low"] <= summary["mean"]).all() and (
+        summary["mean"] <= summary["ci_high"]
+    ).all()
+    sensitivity = pd.read_parquet(pipeline_run / layout.result_table("metric_sensitivity"))
+    assert set(sensitivity["generation_seed"]) == set(generation["seeds"])
+    assert np.isfinite(sensitivity["value"]).all()
     real = rows[(rows["model"] == "real") & (rows["action"] == ALL)]
     accuracy = real.loc[real["metric"] == "accuracy", "value"]
     assert (accuracy >= 2.5 / len(actions)).all(), "the classifier must be well above chance"
@@ -147,7 +156,7 @@ def test_generation_table_holds_every_generator_action_seed_and_metric(pipeline_
     assert fid.mean()["real"] < learned.min(), "real motion is below every learned generator"
     timing = pd.read_parquet(pipeline_run / layout.result_table("generation_timing"))
     timed = set(zip(timing["model"], timing["space"], strict=True))
-    assert {("joint", "joint"), ("lstm3lr", "lstm")} <= timed
+    assert {("joint", "joint"), ("lstm3lr", "lstm"), ("lstm3lr_action", "lstm")} <= timed
     assert (timing["seconds"] > 0).all()
     for action in actions:
         for key in generator_keys(ae["models"], config["baselines"]["models"]):
@@ -234,8 +243,9 @@ def test_trajectories_contract(pipeline_run: Path) -> None:
 
 def test_same_seed_gives_identical_tables(pipeline_run: Path, tmp_path: Path) -> None:
     """Every stage of one main run (its autoencoder, ProMP and baseline predictions and
-    generation, with the classifier) rebuilt in a fresh tree gives the same tables; the
-    gathered tables only concatenate such per-run tables."""
+    generation, with the classifier, the real reference and the metrics' sensitivity) rebuilt
+    in a fresh tree gives the same tables; the gathered tables only concatenate such per-run
+    tables (and add their intervals)."""
     again = copy_workflow(tmp_path / "again")
     main_lstm = "model~lstm/*/*/*/*/*/init_state~random/seed~0"  # not an init-state variant
     run = next((pipeline_run / "results/ae").glob(main_lstm))
@@ -246,7 +256,10 @@ def test_same_seed_gives_identical_tables(pipeline_run: Path, tmp_path: Path) ->
         layout.prediction_part(str(run), "promp"),
         layout.prediction_part(str(run), "baselines"),
         layout.generation_part(str(run), "quality"),
+        layout.generation_part("real", "quality"),
         layout.classifier_file("history.parquet"),
+        layout.classifier_file("accuracy.parquet"),
+        layout.result_table("metric_sensitivity"),
     ]
     run_ok(again, "--configfile=config/test.yaml", *same)
     assert table_differences(pipeline_run, again, same) == []

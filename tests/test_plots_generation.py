@@ -17,6 +17,9 @@ from aepromp.plots.style import GROUND_TRUTH_COLOR
 from aepromp.skeleton import N_JOINTS
 from generation_tables import GENERATORS, LABELS, N_FRAMES, examples_table, motion, quality_table
 
+#: The metrics the quality figure draws.
+DRAWN = [m for m in METRICS if m not in gen.NOT_DRAWN]
+
 AE_MODELS = ["linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"]
 # the largest realistic design: the joint space, six AE-ProMPs and six LSTM-3LRs (13
 # generators) beside real motion
@@ -112,8 +115,8 @@ def test_generation_quality_figure() -> None:
     table = _all(quality_table())
     fig = gen.fig_generation_quality(table)
     axes = [ax for ax in fig.axes if ax.axison]
-    assert len(axes) == len(METRICS)
-    for ax, metric in zip(axes, METRICS, strict=True):
+    assert len(axes) == len(DRAWN)
+    for ax, metric in zip(axes, DRAWN, strict=True):
         assert ax.get_title().startswith(METRIC_NAMES[metric])
         assert METRIC_BETTER[metric] in ax.get_title()
         assert ax.get_xscale() == ("log" if metric in gen.LOG_METRICS else "linear")
@@ -134,7 +137,7 @@ def test_generation_quality_wraps_the_panels_into_rows_labelled_on_the_left() ->
     axes = [ax for ax in fig.axes if ax.axison]
     columns = gen.QUALITY_COLUMNS
     rows = sorted({round(ax.get_position().y0, 3) for ax in axes}, reverse=True)
-    assert len(rows) == -(-len(METRICS) // columns)
+    assert len(rows) == -(-len(DRAWN) // columns)
     for i, ax in enumerate(axes):  # in METRICS order, row by row
         assert round(ax.get_position().y0, 3) == rows[i // columns]
         assert _visible_labels(ax) == (LABELS[:-1] if i % columns == 0 else [])
@@ -186,7 +189,8 @@ def test_generation_quality_rejects_bad_rows() -> None:
 
 
 def test_generation_quality_of_every_generator_is_legible() -> None:
-    """13 generators beside real motion on the 7 metrics, 2 AE seeds x 3 generation seeds."""
+    """The generators beside real motion on every drawn metric, 2 AE seeds x 3 generation
+    seeds."""
     table = _all(quality_table(generation_seeds=(0, 1, 2), generators=ALL_GENERATORS))
     fig = gen.fig_generation_quality(table)
     assert len(_visible_labels(fig.axes[0])) == 13

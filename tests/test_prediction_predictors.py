@@ -3,8 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
-from aepromp.prediction.predictors import constant_velocity, zero_velocity
+from aepromp.prediction.predictors import (
+    check_prediction_baselines,
+    constant_velocity,
+    zero_velocity,
+)
 
 
 def test_velocity_baselines_on_a_straight_line() -> None:
@@ -18,3 +23,10 @@ def test_velocity_baselines_on_a_straight_line() -> None:
     np.testing.assert_allclose(line[:, k:] - still, lag)
     np.testing.assert_array_equal(constant_velocity(12)(line[:, :1]),
                                   zero_velocity(12)(line[:, :1]))  # fmt: skip
+
+
+def test_only_the_unconditioned_learned_baselines_predict() -> None:
+    check_prediction_baselines({"lstm3lr": None, "gru": None})
+    check_prediction_baselines({})
+    with pytest.raises(ValueError, match=r"\['lstm3lr_action'\] are not prediction baselines"):
+        check_prediction_baselines({"lstm3lr": None, "lstm3lr_action": None})

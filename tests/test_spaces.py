@@ -17,6 +17,7 @@ from aepromp.spaces import (
     decode_spread,
     encode,
     load_space,
+    reseeded,
     stream_seed,
 )
 
@@ -94,3 +95,15 @@ def test_decode_spread_is_the_rms_joint_distance_of_two_draws() -> None:
         stateless = build_autoencoder(AEConfig("rnn", latent=3, hidden=8, init_state=state))
         assert decode_spread(stateless, x, 5) == 0.0
     assert decode_spread(build_autoencoder(AEConfig("linear", latent=3, hidden=8)), x, 5) == 0.0
+
+
+def test_a_reseeded_latent_space_decodes_with_other_random_states_the_joint_space_is_itself():
+    torch.manual_seed(0)
+    config = AEConfig(model="lstm", latent=3, hidden=6, init_state="random")
+    space = LatentSpace(build_autoencoder(config).eval(), seed=1)
+    latent = np.random.default_rng(0).normal(0, 1, (2, 5, 3))
+    same = reseeded(space, 7)
+    np.testing.assert_array_equal(same.decode(latent), reseeded(space, 7).decode(latent))
+    assert not np.allclose(same.decode(latent), reseeded(space, 8).decode(latent))
+    assert not np.allclose(same.decode(latent), space.decode(latent))
+    assert reseeded(JointSpace(), 7) == JointSpace()

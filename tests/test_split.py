@@ -9,7 +9,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from aepromp.split import RECORDING, baseline_tensors, split_aligned_samples, split_samples
+from aepromp.split import (
+    RECORDING,
+    baseline_sets,
+    baseline_tensors,
+    split_aligned_samples,
+    split_samples,
+)
 from aepromp.tables import COORD_COLUMNS
 
 
@@ -100,6 +106,24 @@ def test_baseline_tensors_are_the_training_split_without_and_with_the_validation
     assert set(np.unique(fit)) == {1.0, 2.0} and set(np.unique(validation)) == {3.0}
     with pytest.raises(ValueError, match="'split.validation_performers': no trajectories"):
         baseline_tensors(trajectories[trajectories["sample_id"].str.contains("P00[12]")], split)
+
+
+def test_baseline_sets_give_the_action_of_every_baseline_trajectory_in_its_order() -> None:
+    samples = samples_grid(range(1, 5), ["A001", "A007"])
+    split = split_samples(samples, [1, 2, 3], [3], n_promp_demos=2, seed=0)
+    # every sample's trajectory: 2 frames, all coordinates its action's number
+    trajectories = pd.DataFrame(
+        [{"sample_id": s, "frame": f, **dict.fromkeys(COORD_COLUMNS, float(a[1:]))}
+         for s, a in zip(samples["sample_id"], samples["action"], strict=True)
+         for f in (0, 1)]
+    )  # fmt: skip
+    fit, validation, fit_actions, validation_actions = baseline_sets(trajectories, split)
+    for tensor, actions in [(fit, fit_actions), (validation, validation_actions)]:
+        assert actions.shape == (len(tensor),) and set(actions) == {"A001", "A007"}
+        np.testing.assert_array_equal(tensor[:, 0, 0], [float(a[1:]) for a in actions])
+    tensors = baseline_tensors(trajectories, split)
+    np.testing.assert_array_equal(tensors[0], fit)
+    np.testing.assert_array_equal(tensors[1], validation)
 
 
 def test_split_aligned_samples_leaves_out_the_unaligned_ones_and_says_so(caplog) -> None:

@@ -6,11 +6,18 @@ import time
 
 import numpy as np
 import pandas as pd
+import pytest
 import torch
 
+from aepromp.models.baselines import BaselineConfig, build_baseline
 from aepromp.spaces import JointSpace, PrompSettings
-from aepromp.tables import COORD_COLUMNS, PREDICTION_TIMING
-from aepromp.timing import prediction_timing_table, time_prediction, timed_predictors
+from aepromp.tables import COORD_COLUMNS, GENERATION_TIMING, PREDICTION_TIMING
+from aepromp.timing import (
+    generation_timing_table,
+    prediction_timing_table,
+    time_prediction,
+    timed_predictors,
+)
 from prediction_cases import split_table
 
 PROMP = {"basis": "gaussian", "n_basis": 5, "width": 0.01, "noise": 1e-4, "shrinkage": 1e-3,
@@ -73,3 +80,30 @@ def test_the_timing_table_has_the_promp_on_both_paths_and_the_baselines_on_the_f
                      "constant_velocity": ["full"]}  # fmt: skip
     assert len(table) == 4 * 2 and (table["seconds"] > 0).all()  # 4 predictors x 2 modes
     assert set(table["observed"]) == {4}
+
+
+def test_timing_refuses_the_action_conditioned_lstm3lr_as_a_predictor() -> None:
+    promp = PrompSettings(**PROMP).fit(np.zeros((3, 20, 4)) + np.arange(20)[None, :, None])
+    model = build_baseline(BaselineConfig("lstm3lr_action", latent=4, actions=("A007",)))
+    with pytest.raises(ValueError, match="not prediction baselines"):
+        timed_predictors(promp, {"lstm3lr_action": model}, 4, 20, PROMP["noise"],
+                         torch.Generator())  # fmt: skip
+
+
+def test_generation_timing_times_both_lstm3lr_baselines_of_a_space() -> None:
+    ids, split = split_table({"A007": (5, 2), "A023": (5, 2)})
+    split = split.assign(validation=False)
+    trajectories = _trajectories(ids)
+    torch.manual_seed(0)
+    learned = {
+        "lstm3lr": build_baseline(BaselineConfig("lstm3lr", latent=75, hidden=4, layers=1)),
+        "lstm3lr_action": build_baseline(BaselineConfig(
+            "lstm3lr_action", latent=75, hidden=4, layers=1, actions=("A007", "A023"))),
+    }  # fmt: skip
+    generation = {"joint_promp": {"basis": "gaussian", "n_basis": 5, "width": 0.05},
+                  "n_samples": 3, "timing": {"warmup": 0, "repeats": 2}}  # fmt: skip
+    table = generation_timing_table([(JointSpace(), learned)], trajectories, split, PROMP,
+                                    generation, threads=1)  # fmt: skip
+    assert list(table.columns) == list(GENERATION_TIMING.columns)
+    assert set(table["model"]) == {"joint", "lstm3lr", "lstm3lr_action"}
+    assert (table["seconds"] > 0).all()

@@ -1,10 +1,10 @@
 """Training (:mod:`aepromp.train`): the loop and the evaluation metrics of the autoencoders
-(section 4.3), the learned prediction baselines and the action classifier."""
+(section 4.3) and the learned baselines (of prediction, and the action-conditioned one of
+generation)."""
 
 from __future__ import annotations
 
 import logging
-import time
 
 import numpy as np
 import pandas as pd
@@ -19,7 +19,6 @@ from aepromp.models.autoencoders import (
     save_model,
 )
 from aepromp.models.baselines import BaselineConfig
-from aepromp.models.classifier import ClassifierConfig, predicted_labels
 from aepromp.skeleton import JOINT_NAMES
 from aepromp.spaces import decode_generator
 from aepromp.train import (
@@ -29,10 +28,8 @@ from aepromp.train import (
     train_ae_run,
     train_autoencoder,
     train_baseline,
-    train_classifier,
+    train_latent_baseline,
 )
-from model_helpers import ACTIONS
-from model_helpers import SMALL as CLASSIFIER_SMALL
 
 T = 20
 SMALL = {"latent": 4, "hidden": 16}
@@ -336,98 +333,63 @@ def test_baseline_training_stops_early_and_keeps_the_best_epoch() -> None:
     assert len(capped.history) == 2
 
 
-# ---------------------------------------------------------------- the action classifier
+def turning(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """``n`` latent circles (:func:`circles`) and their class indices: class 0 turns one way,
+    class 1 the other, from the same kind of first frames."""
+    latent = circles(n, seed)
+    labels = np.arange(n) % 2
+    latent[labels == 1, :, 0] *= -1  # mirrored: the same first frames' x flipped
+    return latent, labels
 
 
-@pytest.fixture
-def one_thread():
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+def test_the_conditioned_baseline_learns_to_turn_the_way_its_action_says() -> None:
+    (latent, labels), (validation, held_out) = turning(32, 1), turning(8, 2)
+    config = BaselineConfig("lstm3lr_action", latent=2, hidden=16, layers=3, actions=("a", "b"))
+    settings = TrainConfig(epochs=40, lr=0.01, batch_size=8, seq_len=20, seed=0)
+    result, again = (
+        train_baseline(config, settings, latent, validation, 5, actions=labels,
+                       validation_actions=held_out, progress=False)
+        for _ in range(2)
+    )  # fmt: skip
+    for a, b in zip(result.model.state_dict().values(), again.model.state_dict().values(),
+                    strict=True):  # fmt: skip
+        assert torch.equal(a, b)
+    first = torch.tensor([[[0.0, 1.0]]]).expand(2, 1, 2)  # the same first frame, both actions
+    frames = result.model.predict(first, 4, actions=torch.tensor([0, 1])).numpy()
+    # class 0 moves from (0, 1) towards +x (sin), class 1 towards -x
+    assert frames[0, -1, 0] > 0.5 and frames[1, -1, 0] < -0.5
+    with pytest.raises(ValueError, match="action-conditioned; give the class index"):
+        train_baseline(config, settings, latent, validation, 5, progress=False)
+    with pytest.raises(ValueError, match=r"validation_actions must be \(8,\) integer"):
+        train_baseline(config, settings, latent, validation, 5, actions=labels,
+                       validation_actions=held_out[:3], progress=False)  # fmt: skip
+    with pytest.raises(ValueError, match=r"must lie in \[0, 2\)"):
+        train_baseline(config, settings, latent, validation, 5, actions=labels + 1,
+                       validation_actions=held_out, progress=False)  # fmt: skip
+    plain = BaselineConfig("lstm3lr", latent=2, hidden=4, layers=1)
+    with pytest.raises(ValueError, match="lstm3lr has no action input"):
+        train_baseline(plain, settings, latent, validation, 5, actions=labels, progress=False)
 
 
-def sinusoids(per_class: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """Class k: sinusoids of frequency k + 1 (random phase, amplitude 1) on the first 6
-    coordinates; noise (sd 0.1) on all 75."""
-    rng = np.random.default_rng(seed)
-    labels = np.repeat(np.arange(len(ACTIONS)), per_class)
-    phase = rng.uniform(0, 2 * np.pi, (len(labels), 1, 1))
-    t = np.arange(T)[None, :, None] / T
-    x = 0.1 * rng.standard_normal((len(labels), T, 75))
-    x[:, :, :6] += np.sin(2 * np.pi * (labels[:, None, None] + 1) * t + phase)
-    return x.astype(np.float32), labels
-
-
-@pytest.fixture(scope="module")
-def labelled() -> tuple[np.ndarray, np.ndarray]:
-    return sinusoids(per_class=20, seed=0)
-
-
-def fit_classifier(data, seed: int = 0, epochs: int = 3):
-    x, y = data
-    cfg = TrainConfig(epochs=epochs, lr=1e-2, batch_size=10, seed=seed, threads=1)
-    return train_classifier(ClassifierConfig(ACTIONS, **CLASSIFIER_SMALL), cfg, x, y,
-                            progress=False)  # fmt: skip
-
-
-def with_nan(x: np.ndarray) -> np.ndarray:
-    x = x.copy()
-    x[3, 4, 5] = np.nan
-    return x
-
-
-@pytest.mark.usefixtures("one_thread")
-def test_classifier_same_seed_same_result_different_seed_different(labelled, caplog) -> None:
-    with caplog.at_level(logging.INFO, logger="aepromp.train"):
-        runs = [fit_classifier(labelled, seed=seed) for seed in (0, 0, 1)]
-    assert sum("train_accuracy" in r.getMessage() for r in caplog.records) == 9
-    history = runs[0].history
-    assert list(history.columns) == ["epoch", "train_loss", "train_accuracy", "seconds"]
-    assert history["epoch"].tolist() == [1, 2, 3]
-    assert history["train_accuracy"].between(0, 1).all()
-    assert runs[0].history["train_loss"].tolist() == runs[1].history["train_loss"].tolist()
-    same = zip(*(run.model.state_dict().values() for run in runs[:2]), strict=True)
-    assert all(torch.equal(u, v) for u, v in same)
-    assert runs[0].history["train_loss"].tolist() != runs[2].history["train_loss"].tolist()
-    first, other = runs[0].model.state_dict(), runs[2].model.state_dict()
-    assert not torch.equal(first["embed.weight"], other["embed.weight"])
-    metrics = runs[0].metrics
-    assert metrics["metric"].tolist() == ["train_accuracy", "seconds"]
-    assert metrics["frame"].isna().all() and metrics["joint"].isna().all()
-    x, y = labelled
-    accuracy = np.mean(predicted_labels(runs[0].model, x) == y)
-    assert metrics["value"].iloc[0] == pytest.approx(accuracy)
-    assert metrics["value"].iloc[1] == pytest.approx(runs[0].seconds)
-    assert not runs[0].model.training
-
-
-@pytest.mark.usefixtures("one_thread")
-def test_the_classifier_learns_a_tiny_problem_well_above_chance(labelled) -> None:
-    tic = time.perf_counter()
-    result = fit_classifier(labelled, epochs=25)
-    seconds = time.perf_counter() - tic
-    test_x, test_y = sinusoids(per_class=10, seed=1)
-    accuracy = np.mean(predicted_labels(result.model, test_x) == test_y)
-    assert accuracy >= 0.8, accuracy  # chance: 1/3
-    assert result.history["train_loss"].iloc[-1] < 0.5 * result.history["train_loss"].iloc[0]
-    assert seconds < 30, seconds
-
-
-@pytest.mark.usefixtures("one_thread")
-@pytest.mark.parametrize(
-    ("change", "message"),
-    [
-        (lambda x, y: (x, y[:-1]), r"labels must be an \(60,\) array, one per trajectory"),
-        (lambda x, y: (x, y[:, None]), r"labels must be an \(60,\) array"),
-        (lambda x, y: (x, np.where(y == 2, 3, y)), r"labels must lie in \[0, 3\), got .* \[0, 3\]"),
-        (lambda x, y: (x, y - 1), r"labels must lie in \[0, 3\)"),
-        (lambda x, y: (x, y.astype(float)), "labels must be integer class indices"),
-        (lambda x, y: (x[..., :74], y), r"trajectories must be an \(N, T, 75\) array"),
-        (lambda x, y: (x[0], y), r"trajectories must be an \(N, T, 75\) array"),
-        (lambda x, y: (with_nan(x), y), "trajectories must be finite"),
-    ],
-)
-def test_bad_classifier_input_raises(labelled, change, message: str) -> None:
-    with pytest.raises(ValueError, match=message):
-        fit_classifier(change(*labelled), epochs=1)
+def test_a_latent_baseline_conditioned_on_the_action_stores_the_sorted_training_actions(
+    data,
+) -> None:
+    train, validation = data
+    autoencoder = build_autoencoder(AEConfig("linear", latent=2, hidden=8))
+    settings = {"lstm3lr_action": {"hidden": 4, "layers": 1}, "lstm3lr": {"hidden": 4, "layers": 1},
+                "max_epochs": 2, "patience": 1, "lr": 0.01, "batch_size": 4}  # fmt: skip
+    run = {"model": "linear", "latent": 2, "hidden": 8, "batch_size": 4, "seq_len": T,
+           "kl_factor": 0.0, "init_state": "zeros", "seed": 0}  # fmt: skip
+    fit_actions = np.array(["A038", "A007", "A023"] * 4)
+    held_out = np.array(["A007", "A038"] * 3)
+    result = train_latent_baseline("lstm3lr_action", autoencoder, train, validation, settings,
+                                   run, train_actions=fit_actions,
+                                   validation_actions=held_out)  # fmt: skip
+    assert result.model.config.actions == ("A007", "A023", "A038")
+    assert set(result.history["method"]) == {"lstm3lr_action"}
+    with pytest.raises(ValueError, match="give train_actions and validation_actions"):
+        train_latent_baseline("lstm3lr_action", autoencoder, train, validation, settings, run)
+    with pytest.raises(ValueError, match="lstm3lr has no action input"):
+        train_latent_baseline("lstm3lr", autoencoder, train, validation, settings, run,
+                              train_actions=fit_actions,
+                              validation_actions=held_out)  # fmt: skip

@@ -13,7 +13,7 @@ import logging
 import math
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import pandas as pd
@@ -41,21 +41,26 @@ class EarlyStopping:
 def fit_early_stopping(
     model: torch.nn.Module,
     train_epoch: Callable[[], float],
-    validation_error: Callable[[], float],
+    validation_error: Callable[[], float | Mapping[str, float]],
     stopping: EarlyStopping,
     *,
     desc: str,
     progress: bool | None = None,
+    names: tuple[str, str] = ("train_mse", "val_mse"),
 ) -> pd.DataFrame:
-    """Run ``train_epoch`` (one pass, returns its training MSE) and then
+    """Run ``train_epoch`` (one pass, returns its training error) and then
     ``validation_error`` until ``stopping`` says stop; ``model`` ends with the weights of the
     epoch of the lowest (strictly improved, finite) validation error. ``progress``: a tqdm
     bar named ``desc`` (None: only when stderr is a terminal); every epoch is logged.
+    ``validation_error`` may return a mapping: its ``names[1]`` entry is the validation
+    error, the others are further columns of the history.
 
-    Returns the history: ``epoch``, ``train_mse``, ``val_mse``, ``seconds`` and
-    ``best_epoch`` (the kept epoch on every row; 0 and the initial weights, with a warning,
-    if no epoch gave a finite validation error).
+    Returns the history: ``epoch``, the training and validation errors (columns ``names``),
+    any further validation columns, ``seconds`` and ``best_epoch`` (the kept epoch on every
+    row; 0 and the initial weights, with a warning, if no epoch gave a finite validation
+    error).
     """
+    train_name, val_name = names
     best_error, best_epoch = math.inf, 0
     best_state = copy.deepcopy(model.state_dict())
     rows = []
@@ -63,15 +68,17 @@ def fit_early_stopping(
     bar = tqdm(range(1, stopping.max_epochs + 1), desc=desc, disable=not show)
     for epoch in bar:
         tic = time.perf_counter()
-        row = {"epoch": epoch, "train_mse": train_epoch(), "val_mse": validation_error()}
+        row = {"epoch": epoch, train_name: train_epoch()}
+        held_out = validation_error()
+        row.update(held_out if isinstance(held_out, Mapping) else {val_name: held_out})
         rows.append({**row, "seconds": time.perf_counter() - tic})
-        if row["val_mse"] < best_error:
-            best_error, best_epoch = row["val_mse"], epoch
+        if row[val_name] < best_error:
+            best_error, best_epoch = row[val_name], epoch
             best_state = copy.deepcopy(model.state_dict())
-        bar.set_postfix(val_mse=f"{row['val_mse']:.3g}", best=best_epoch)
-        logger.info("epoch %d/%d train_mse %.6g val_mse %.6g best epoch %d (%.2fs)", epoch,
-                    stopping.max_epochs, row["train_mse"], row["val_mse"], best_epoch,
-                    rows[-1]["seconds"])  # fmt: skip
+        bar.set_postfix({val_name: f"{row[val_name]:.3g}", "best": best_epoch})
+        logger.info("epoch %d/%d %s %.6g %s %.6g best epoch %d (%.2fs)", epoch,
+                    stopping.max_epochs, train_name, row[train_name], val_name, row[val_name],
+                    best_epoch, rows[-1]["seconds"])  # fmt: skip
         if epoch - best_epoch >= stopping.patience:
             break
     bar.close()

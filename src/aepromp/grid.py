@@ -16,7 +16,7 @@ from typing import Any
 
 import pandas as pd
 
-from .models.registry import INIT_STATES, RECURRENT_DECODERS, STATELESS
+from .models.registry import GENERATION_BASELINES, INIT_STATES, RECURRENT_DECODERS, STATELESS
 from .names import model_label, number_text
 from .tables import AE_RUNS, RUN_COLUMNS
 
@@ -140,7 +140,7 @@ def picture_runs(
 
 def generator_keys(models: Sequence[str], baseline_models: Sequence[str]) -> list[tuple[str, str]]:
     """``(model, space)`` of every generator of the pipeline (the ``generation`` table's
-    keys): real motion, the joint-space ProMP, the AE-ProMPs of ``models`` and LSTM-3LR in
-    the spaces of ``baseline_models``."""
+    keys): real motion, the joint-space ProMP, the AE-ProMPs of ``models`` and LSTM-3LR,
+    then the action-conditioned LSTM-3LR, in the spaces of ``baseline_models``."""
     return [("real", "real"), ("joint", "joint"), *((m, m) for m in models),
-            *(("lstm3lr", m) for m in baseline_models)]  # fmt: skip
+            *((b, m) for b in GENERATION_BASELINES for m in baseline_models)]  # fmt: skip

@@ -33,7 +33,8 @@ DATA_TABLES = ("samples", "frames", "filter_report", "dropped_bodies", "kept", "
                "trims", "split")  # fmt: skip
 RESULT_TABLES = ("filter_summary", "data_realism", "ae_grid", "ae_runs", "ae_latent2d",
                  "prediction", "promp_noise", "prediction_timing", "prediction_pictures",
-                 "generation", "generation_timing", "generation_examples", "claims")  # fmt: skip
+                 "generation", "metric_sensitivity", "generation_timing",
+                 "generation_examples", "claims")  # fmt: skip
 
 
 def _table(folder: str, name: str, names: tuple[str, ...]) -> str:
@@ -86,7 +87,7 @@ def baseline_file(method: str, run: str, name: str) -> str:
 
 def classifier_file(name: str) -> str:
     """A file of the evaluation action classifier: ``model.pt``, ``model.json``,
-    ``history.parquet``."""
+    ``history.parquet``, ``accuracy.parquet``."""
     return f"{RESULTS}/classifier/{name}"
 
 

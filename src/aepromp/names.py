@@ -24,7 +24,8 @@ MODEL_NAMES: dict[str, str] = {
 }
 #: Spaces in display order (the joint space first, then the autoencoders) and their names.
 SPACE_NAMES: dict[str, str] = {"joint": "Joint space", **MODEL_NAMES}
-#: Prediction methods in display order and their names.
+#: Prediction methods in display order and their names; last the action-conditioned
+#: LSTM-3LR, a generation baseline only (there: a method's place fixes its colour).
 METHOD_NAMES: dict[str, str] = {
     "promp": "ProMP",
     "lstm3lr": "LSTM-3LR",
@@ -32,33 +33,54 @@ METHOD_NAMES: dict[str, str] = {
     "zero_velocity": "zero velocity",
     "constant_velocity": "constant velocity",
     "movement_primitives": "movement_primitives\n(reference)",
+    "lstm3lr_action": "LSTM-3LR (action)",
 }
 #: ProMP basis functions in display order and their names.
 BASIS_NAMES: dict[str, str] = {"gaussian": "Gaussian", "vonmises": "Von Mises"}
 #: Kinds of generator in display order: the joint-space ProMP, the AE-ProMPs, the LSTM-3LR
-#: baselines and real motion.
-GENERATOR_KINDS: tuple[str, ...] = ("joint", "promp", "lstm3lr", "real")
+#: baselines (without, then with the action input) and real motion.
+GENERATOR_KINDS: tuple[str, ...] = ("joint", "promp", "lstm3lr", "lstm3lr_action", "real")
 #: Generated-motion quality metrics (:data:`aepromp.generation.metrics.METRICS`) with their
 #: panel titles and which direction is better.
 METRIC_NAMES: dict[str, str] = {
     "fid": "FID",
+    "kid": "KID",
+    "kid_se": "KID standard error",
+    "precision": "precision",
+    "recall": "recall",
+    "density": "density",
+    "coverage": "coverage",
     "accuracy": "action recognition accuracy",
     "diversity": "diversity",
     "multimodality": "multimodality",
     "bone_length_deviation": "bone length deviation",
     "jerk": "jerk",
     "mean_speed": "mean joint speed",
+    "range_of_motion": "range of motion",
     "seated_share": "share of seated poses",
+    "nearest_demo": "distance to the nearest demonstration",
+    "nearest_test": "distance to the nearest test motion",
+    "demo_ratio": "nearest demonstration / nearest test distance",
 }
 METRIC_BETTER: dict[str, str] = {
     "fid": "lower is better",
+    "kid": "lower is better",
+    "kid_se": "lower is more precise",
+    "precision": "higher is better",
+    "recall": "higher is better",
+    "density": "closer to real is better",
+    "coverage": "higher is better",
     "accuracy": "higher is better",
     "diversity": "closer to real is better",
     "multimodality": "closer to real is better",
     "bone_length_deviation": "lower is better",
     "jerk": "closer to real is better",
     "mean_speed": "closer to real is better",
+    "range_of_motion": "closer to real is better",
     "seated_share": "lower is better",
+    "nearest_demo": "closer to real is better",
+    "nearest_test": "lower is better",
+    "demo_ratio": "closer to real is better",
 }
 
 
@@ -100,8 +122,8 @@ def ordered(values: Iterable, known: Sequence) -> list:
 
 def generator_order(generators: Iterable[tuple[str, str]]) -> list[tuple[str, str]]:
     """The distinct (``model``, ``space``) pairs in display order: the joint-space ProMP,
-    the AE-ProMPs, then the LSTM-3LR baselines (each in :data:`MODEL_NAMES` order, unknown
-    spaces sorted after them) and real motion last."""
+    the AE-ProMPs, then the LSTM-3LR baselines, without and then with the action (each in
+    :data:`MODEL_NAMES` order, unknown spaces sorted after them) and real motion last."""
     known = list(MODEL_NAMES)
 
     def key(generator: tuple[str, str]) -> tuple:

@@ -14,7 +14,7 @@ A latent space owns the random initial states of its recurrent decoder (``init_s
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -135,6 +135,15 @@ class LatentSpace:
     def decode(self, latent: np.ndarray) -> np.ndarray:
         generator = decode_generator(self.seed, self.name)
         return decode(self.model, latent, generator).astype(np.float64)
+
+
+def reseeded(space: JointSpace | LatentSpace, seed: int) -> JointSpace | LatentSpace:
+    """``space`` whose decoder draws its random states from a stream of its seed and
+    ``seed`` (a latent space; the joint space has none to draw): the motions generated with
+    different seeds get independent decoder states, as they get independent samples."""
+    if isinstance(space, LatentSpace):
+        return replace(space, seed=stream_seed(space.seed, "sample", seed))
+    return space
 
 
 def load_space(model: str | Path | None, seed: int) -> JointSpace | LatentSpace:

@@ -151,27 +151,66 @@ def baseline_tensors(
 ) -> tuple[np.ndarray, np.ndarray]:
     """The (fit, validation) ``(N, T, 75)`` tensors of the learned baselines: the training
     split without, and only, its ``validation`` samples (sample-id order)."""
+    fit, validation, _, _ = baseline_sets(trajectories, split)
+    return fit, validation
+
+
+def baseline_sets(
+    trajectories: pd.DataFrame, split: pd.DataFrame
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`baseline_tensors` and the action ids of their trajectories (in the same
+    order): (fit, validation, fit actions ``(N,)``, validation actions ``(M,)``)."""
     ids, tensor = trajectory_tensor(trajectories)
     rows = split.set_index("sample_id").reindex(ids)
     train = (rows["split"] == "train").to_numpy()
     held_out = rows["validation"].eq(True).to_numpy()
     if not (train & held_out).any():
         raise ValueError("config key 'split.validation_performers': no trajectories of them")
-    return tensor[train & ~held_out], tensor[train & held_out]
+    fit, validation = train & ~held_out, train & held_out
+    actions = rows["action"].astype(str).to_numpy()
+    return tensor[fit], tensor[validation], actions[fit], actions[validation]
 
 
 def motions_by_action(
     trajectories: pd.DataFrame, split: pd.DataFrame, which: str
 ) -> dict[str, np.ndarray]:
     """Action -> ``(n, T, 75)`` trajectories of the split part ``which`` (``train``,
-    ``test``, or ``demos``: the ProMP demonstrations), sorted by sample id."""
+    ``test``, ``demos``: the ProMP demonstrations, ``fit``: training samples outside the
+    validation performers, ``validation``: theirs), sorted by sample id."""
     ids, tensor = trajectory_tensor(trajectories)
     position = {sample_id: i for i, sample_id in enumerate(ids)}
     rows = split[split["sample_id"].isin(position)]
-    chosen = rows["promp_demo"] if which == "demos" else rows["split"] == which
+    chosen = _part(rows, which)
     out = {}
     for action, group in rows[chosen].groupby("action", sort=True):
         out[str(action)] = tensor[[position[s] for s in sorted(group["sample_id"])]]
     if not out:
         raise ValueError(f"no {which} trajectories in the split")
     return out
+
+
+def _part(rows: pd.DataFrame, which: str) -> pd.Series:
+    """The rows of ``split`` in the part ``which`` (:func:`motions_by_action`)."""
+    parts = {
+        "train": lambda: rows["split"] == "train",
+        "test": lambda: rows["split"] == "test",
+        "demos": lambda: rows["promp_demo"],
+        "fit": lambda: (rows["split"] == "train") & ~rows["validation"],
+        "validation": lambda: (rows["split"] == "train") & rows["validation"],
+    }
+    if which not in parts:
+        raise ValueError(f"unknown split part {which!r}; expected one of {', '.join(parts)}")
+    return parts[which]()
+
+
+def performer_halves(split: pd.DataFrame, seed: int) -> tuple[frozenset[int], frozenset[int]]:
+    """The test performers in two random halves of (as nearly as possible) equal size,
+    drawn with ``seed``: the ``real`` reference of generated motion (one half is measured
+    against the other, as every generator is). Performer-disjoint, so that no recording of
+    one half is a view of a recording of the other."""
+    performers = np.sort(split.loc[split["split"] == "test", "performer"].dropna().unique())
+    if len(performers) < 2:
+        raise ValueError(f"the split has {len(performers)} test performer(s); halves need 2")
+    order = np.random.default_rng(seed).permutation(performers.astype(np.int64))
+    half = len(order) // 2
+    return frozenset(order[:half].tolist()), frozenset(order[half:].tolist())

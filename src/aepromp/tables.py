@@ -158,13 +158,30 @@ BASELINE_HISTORY = Schema("baseline_history", {
     "best_epoch": "int64", "method": "str", **RUN_COLUMNS,
 })  # fmt: skip
 CLASSIFIER_HISTORY = Schema("classifier_history", {
-    "epoch": "int64", "train_loss": "float64", "train_accuracy": "float64", "seconds": "float64",
+    "epoch": "int64", "train_loss": "float64", "val_loss": "float64", "val_accuracy": "float64",
+    "seconds": "float64", "best_epoch": "int64",
 })  # fmt: skip
-#: Generated-motion quality; the per-job parts (``results/generation/<run>/quality.parquet``)
-#: have the same columns.
-GENERATION = Schema("generation", {
+#: The evaluation classifier's accuracy and share of saturated features per split part.
+CLASSIFIER_ACCURACY = Schema("classifier_accuracy", {
+    "part": "str", "metric": "str", "value": "float64", "n": "int64",
+})  # fmt: skip
+_QUALITY = {
     "model": "string", "space": "string", "seed": "int64", "generation_seed": "int64",
     "action": "string", "metric": "string", "value": "float64", "n": "int64",
+}  # fmt: skip
+#: Generated-motion quality of one generation job (``results/generation/<run>/quality.parquet``).
+GENERATION_PART = Schema("generation_part", _QUALITY)
+#: Generated-motion quality of every job, each row with the mean and the 95 % interval
+#: (:func:`aepromp.intervals.seed_interval`) of its generator, action and metric over all
+#: its AE seeds x generation seeds (``n_values`` values).
+GENERATION = Schema("generation", {
+    **_QUALITY, "mean": "float64", "ci_low": "float64", "ci_high": "float64",
+    "n_values": "int64",
+})  # fmt: skip
+#: The quality metrics of graded corruptions of real test motion (all actions).
+METRIC_SENSITIVITY = Schema("metric_sensitivity", {
+    "corruption": "str", "strength": "float64", "generation_seed": "int64", "metric": "str",
+    "value": "float64", "n": "int64",
 })  # fmt: skip
 GENERATION_TIMING = Schema("generation_timing", {
     "model": "str", "space": "str", "mode": "str", "seconds": "float64", "repeats": "int64",
@@ -189,7 +206,8 @@ SCHEMAS: dict[str, Schema] = {
         SPLIT, FILTER_SUMMARY, DATA_REALISM, AE_METRICS, AE_GRID, AE_HISTORY, AE_RUNS,
         AE_LATENT2D, PREDICTION, PROMP_NOISE, PREDICTION_TIMING, PREDICTION_PICTURES,
         BASELINE_HISTORY,
-        CLASSIFIER_HISTORY, GENERATION, GENERATION_TIMING, GENERATION_EXAMPLES, CLAIMS,
+        CLASSIFIER_HISTORY, CLASSIFIER_ACCURACY, GENERATION_PART, GENERATION,
+        METRIC_SENSITIVITY, GENERATION_TIMING, GENERATION_EXAMPLES, CLAIMS,
     )
 }  # fmt: skip
 

@@ -23,6 +23,7 @@ from .prediction.cases import action_batches, observed_frames
 from .prediction.predictors import (
     VELOCITY_BASELINES,
     Predictor,
+    check_prediction_baselines,
     learned_predictor,
     promp_predictor,
     promp_sampler,
@@ -80,7 +81,9 @@ def timed_predictors(
     "full" path (condition on the observed frames, then draw one posterior sample: the
     thesis' prediction and its timing, section 4.4), its "cached" affine map of the
     posterior mean (:func:`promp_predictor`, ours), and the "full" rollouts of the velocity
-    baselines and of the ``learned`` ones (method -> trained model)."""
+    baselines and of the ``learned`` ones (method -> trained model, of
+    :data:`aepromp.models.registry.PREDICTION_BASELINES`)."""
+    check_prediction_baselines(learned)
     predictors = {
         ("promp", "full"): promp_sampler(promp, n_frames, noise, generator),
         ("promp", "cached"): promp_predictor(promp, k, n_frames, noise),
@@ -173,12 +176,13 @@ def generation_timing_table(
     threads: int,
 ) -> pd.DataFrame:
     """Thesis figure 4.18 (:func:`generation_timing_rows`) of the generators of every
-    ``(space, method -> trained baseline)`` of ``spaces`` (LSTM-3LR where it has one),
+    ``(space, method -> trained baseline)`` of ``spaces`` (:func:`generators`: the ProMP,
+    and LSTM-3LR and the action-conditioned LSTM-3LR where it has them),
     ``generation.n_samples`` motions per batched call."""
     timing = generation["timing"]
     rows = []
     for space, learned in spaces:
-        named = generators(space, trajectories, split, promp, generation, learned.get("lstm3lr"))
+        named = generators(space, trajectories, split, promp, generation, learned)
         rows += generation_timing_rows(named, space.name, n_batch=generation["n_samples"],
                                        warmup=timing["warmup"],
                                        repeats=timing["repeats"])  # fmt: skip

@@ -32,12 +32,8 @@ from tqdm.auto import tqdm
 from aepromp.early_stopping import EarlyStopping, fit_early_stopping
 from aepromp.models.autoencoders import AEConfig, Autoencoder, build_autoencoder, positive_int
 from aepromp.models.baselines import BaselineConfig, NextFramePredictor, build_baseline
-from aepromp.models.classifier import (
-    ActionClassifier,
-    ClassifierConfig,
-    build_classifier,
-    predicted_labels,
-)
+from aepromp.models.classifier import ActionClassifier
+from aepromp.models.registry import ACTION_CONDITIONED
 from aepromp.skeleton import JOINT_NAMES
 from aepromp.spaces import decode_generator, decode_spread, encode
 from aepromp.tables import AE_HISTORY, AE_METRICS, BASELINE_HISTORY, RUN_COLUMNS
@@ -91,7 +87,8 @@ class TrainResult:
     seconds: float
 
 
-def _check_data(name: str, data: np.ndarray, n_input: int) -> None:
+def check_data(name: str, data: np.ndarray, n_input: int) -> None:
+    """ValueError unless ``data`` is an ``(N, T, n_input)`` array of at least one frame."""
     if not isinstance(data, np.ndarray) or data.ndim != 3 or data.shape[-1] != n_input:
         shape = getattr(data, "shape", None)
         raise ValueError(f"{name} must be an (N, T, {n_input}) array, got shape {shape}")
@@ -99,7 +96,7 @@ def _check_data(name: str, data: np.ndarray, n_input: int) -> None:
         raise ValueError(f"{name} must hold at least one frame of one trajectory")
 
 
-def _index_batches(n: int, batch_size: int, generator: torch.Generator) -> Iterator[torch.Tensor]:
+def index_batches(n: int, batch_size: int, generator: torch.Generator) -> Iterator[torch.Tensor]:
     """The indices ``0..n-1`` shuffled, in mini-batches of ``batch_size`` (the last shorter)."""
     order = torch.randperm(n, generator=generator)
     for start in range(0, n, batch_size):
@@ -111,7 +108,7 @@ def _batches(
 ) -> Iterator[torch.Tensor]:
     """Shuffled mini-batches; every sample a random crop of ``seq_len`` frames if shorter."""
     n_frames = data.shape[1]
-    for index in _index_batches(len(data), batch_size, generator):
+    for index in index_batches(len(data), batch_size, generator):
         batch = data[index]
         if seq_len < n_frames:
             offsets = torch.randint(0, n_frames - seq_len + 1, (len(batch), 1), generator=generator)
@@ -187,7 +184,7 @@ def evaluate(model: Autoencoder, data: np.ndarray, n_first: int = 5, seed: int =
     - ``decode_spread``: :func:`aepromp.spaces.decode_spread` (m), how far apart two
       decodings of the same latent trajectories are (thesis section 4.4.7).
     """
-    _check_data("data", data, model.config.n_input)
+    check_data("data", data, model.config.n_input)
     n_frames = data.shape[1]
     if isinstance(n_first, bool) or not isinstance(n_first, int) or not 0 < n_first < n_frames:
         raise ValueError(f"n_first must be an integer in [1, {n_frames - 1}], got {n_first!r}")
@@ -239,12 +236,12 @@ def train_autoencoder(
     logged to ``aepromp.train`` at INFO level. Sets torch's thread count to
     ``train_cfg.threads`` for the run and restores it afterwards.
     """
-    _check_data("train", train, model_cfg.n_input)
-    _check_data("test", test, model_cfg.n_input)
+    check_data("train", train, model_cfg.n_input)
+    check_data("test", test, model_cfg.n_input)
     if train_cfg.seq_len > train.shape[1]:
         raise ValueError(f"seq_len={train_cfg.seq_len} exceeds the {train.shape[1]} data frames")
     test_every = positive_int("test_every", test_every)
-    with _threads(train_cfg.threads):
+    with torch_threads(train_cfg.threads):
         return _fit(model_cfg, train_cfg, train, test, test_every, progress)
 
 
@@ -271,7 +268,7 @@ def train_ae_run(
 
 
 @contextlib.contextmanager
-def _threads(threads: int) -> Iterator[None]:
+def torch_threads(threads: int) -> Iterator[None]:
     """Run with torch's thread count set to ``threads``, restored afterwards."""
     before = torch.get_num_threads()
     torch.set_num_threads(threads)
@@ -281,7 +278,7 @@ def _threads(threads: int) -> Iterator[None]:
         torch.set_num_threads(before)
 
 
-def _seeded_start(
+def seeded_start(
     build: Callable[[], torch.nn.Module], cfg: TrainConfig
 ) -> tuple[torch.nn.Module, torch.optim.Optimizer, torch.Generator]:
     """A model built after seeding torch with ``cfg.seed`` (its initial weights), its Adam
@@ -303,7 +300,7 @@ def _fit(
     test_every: int,
     progress: bool | None,
 ) -> TrainResult:
-    model, optimizer, generator = _seeded_start(lambda: build_autoencoder(model_cfg), train_cfg)
+    model, optimizer, generator = seeded_start(lambda: build_autoencoder(model_cfg), train_cfg)
     data = torch.as_tensor(train, dtype=torch.float32)
     show = sys.stderr.isatty() if progress is None else progress
     history = []
@@ -334,7 +331,8 @@ def _fit(
 
 def train_baseline(
     config: BaselineConfig, train_cfg: TrainConfig, latent: np.ndarray, validation: np.ndarray,
-    patience: int, *, progress: bool | None = None,
+    patience: int, *, actions: np.ndarray | None = None,
+    validation_actions: np.ndarray | None = None, progress: bool | None = None,
 ) -> TrainResult:  # fmt: skip
     """Train a fresh next-frame predictor on latent trajectories ``(N, T, latent)`` with
     teacher forcing: from the true frames ``0..t`` it predicts frame ``t + 1`` (MSE in the
@@ -342,35 +340,67 @@ def train_baseline(
     ``kl_factor`` of ``train_cfg`` are not used), stopped early on the same loss of the
     ``validation`` trajectories (:mod:`aepromp.early_stopping`; at most ``train_cfg.epochs``
     epochs). Deterministic for ``train_cfg.seed``. ``metrics``: the kept ``val_mse``, ``seconds``.
+
+    An action-conditioned ``config`` (``config.n_actions``) needs the class indices into
+    ``config.actions`` of every trajectory, ``actions`` ``(N,)`` and ``validation_actions``
+    ``(M,)``; the others take none. The batches are the same either way.
     """
-    _check_data("latent", latent, config.latent)
-    _check_data("validation", validation, config.latent)
+    check_data("latent", latent, config.latent)
+    check_data("validation", validation, config.latent)
     if latent.shape[1] < 2:
         raise ValueError("latent trajectories need at least 2 frames to learn the next one")
-    with _threads(train_cfg.threads):
-        model, optimizer, generator = _seeded_start(lambda: build_baseline(config), train_cfg)
+    labels = _baseline_labels("actions", actions, len(latent), config)
+    held_out_labels = _baseline_labels("validation_actions", validation_actions,
+                                       len(validation), config)  # fmt: skip
+    with torch_threads(train_cfg.threads):
+        model, optimizer, generator = seeded_start(lambda: build_baseline(config), train_cfg)
         data, held_out = (torch.as_tensor(x, dtype=torch.float32) for x in (latent, validation))
         start = time.perf_counter()
         history = fit_early_stopping(
-            model, lambda: _teacher_forced_epoch(model, optimizer, data, train_cfg.batch_size,
-                                                 generator),
-            lambda: model.next_frame_mse(held_out), EarlyStopping(train_cfg.epochs, patience),
-            desc=config.method, progress=progress,
+            model, lambda: _teacher_forced_epoch(model, optimizer, data, labels,
+                                                 train_cfg.batch_size, generator),
+            lambda: model.next_frame_mse(held_out, held_out_labels),
+            EarlyStopping(train_cfg.epochs, patience), desc=config.method, progress=progress,
         )  # fmt: skip
         seconds = time.perf_counter() - start
     metrics = _tidy([_rows("val_mse", history["val_mse"].min()), _rows("seconds", seconds)])
     return TrainResult(model=model.eval(), history=history, metrics=metrics, seconds=seconds)
 
 
+def _baseline_labels(
+    name: str, labels: np.ndarray | None, n: int, config: BaselineConfig
+) -> torch.Tensor | None:
+    """``labels`` as a long tensor if ``config`` is action-conditioned and they are ``n``
+    class indices into its actions; None if it is not and they are None."""
+    if not config.n_actions:
+        if labels is not None:
+            raise ValueError(f"{name}: {config.method} has no action input; give no actions")
+        return None
+    if labels is None:
+        raise ValueError(f"{name}: {config.method} is action-conditioned; give the class index"
+                         f" into {list(config.actions)} of every trajectory")  # fmt: skip
+    labels = np.asarray(labels)
+    if labels.shape != (n,) or not np.issubdtype(labels.dtype, np.integer):
+        raise ValueError(f"{name} must be ({n},) integer class indices, one per trajectory,"
+                         f" got {labels.dtype} of shape {labels.shape}")  # fmt: skip
+    if n and not 0 <= labels.min() <= labels.max() < config.n_actions:
+        raise ValueError(f"{name} must lie in [0, {config.n_actions}), got values in"
+                         f" [{labels.min()}, {labels.max()}]")  # fmt: skip
+    return torch.as_tensor(labels, dtype=torch.long)
+
+
 def _teacher_forced_epoch(
     model: NextFramePredictor, optimizer: torch.optim.Optimizer, data: torch.Tensor,
-    batch_size: int, generator: torch.Generator,
+    labels: torch.Tensor | None, batch_size: int, generator: torch.Generator,
 ) -> float:  # fmt: skip
-    """One pass over ``data``; returns the sample-weighted mean next-frame MSE."""
+    """One pass over ``data`` (with the class indices ``labels`` of an action-conditioned
+    model); returns the sample-weighted mean next-frame MSE."""
     model.train()
     total = 0.0
-    for batch in _batches(data, batch_size, data.shape[1], generator):
-        loss = model.next_frame_loss(batch)
+    # whole sequences: the batches of _batches without crops, the same draws of generator
+    for index in index_batches(len(data), batch_size, generator):
+        batch = data[index]
+        loss = model.next_frame_loss(batch, None if labels is None else labels[index])
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
@@ -380,121 +410,42 @@ def _teacher_forced_epoch(
 
 def train_latent_baseline(
     method: str, autoencoder: Autoencoder, train: np.ndarray, validation: np.ndarray,
-    settings: Mapping[str, Any], run: Mapping[str, Any], threads: int = 1,
+    settings: Mapping[str, Any], run: Mapping[str, Any], threads: int = 1, *,
+    train_actions: np.ndarray | None = None, validation_actions: np.ndarray | None = None,
 ) -> TrainResult:  # fmt: skip
     """A learned baseline (``settings``: the ``baselines`` config section) trained in the
     latent space of the frozen ``autoencoder`` of the run ``run`` on its encodings of the
     ``(N, T, 75)`` training trajectories (all actions pooled) and stopped early on those of
     the ``validation`` trajectories, seeded with the run's seed; its history carries the
-    method and the run's parameters."""
+    method and the run's parameters.
+
+    An action-conditioned ``method`` (:data:`aepromp.models.registry.ACTION_CONDITIONED`)
+    needs the action ids of the trajectories, ``train_actions`` ``(N,)`` and
+    ``validation_actions`` ``(M,)`` (:func:`aepromp.split.baseline_sets`); its class order,
+    stored in its config, is the sorted actions of both (the training split's). The others
+    take none."""
     latent = encode(autoencoder, train)
-    config = BaselineConfig(method=method, latent=latent.shape[-1], **settings[method])
+    conditioned = method in ACTION_CONDITIONED
+    if conditioned and (train_actions is None or validation_actions is None):
+        raise ValueError(f"{method} is action-conditioned: give train_actions and"
+                         " validation_actions, the action id of every trajectory")  # fmt: skip
+    if not conditioned and (train_actions is not None or validation_actions is not None):
+        raise ValueError(f"{method} has no action input: give no train_actions or"
+                         " validation_actions")  # fmt: skip
+    order: tuple[str, ...] = ()
+    labels: list[np.ndarray | None] = [None, None]
+    if conditioned:
+        given = [np.asarray(train_actions).astype(str), np.asarray(validation_actions).astype(str)]
+        order = tuple(sorted(set(given[0]) | set(given[1])))
+        labels = [np.searchsorted(np.array(order), a).astype(np.int64) for a in given]
+    config = BaselineConfig(method=method, latent=latent.shape[-1], actions=order,
+                            **settings[method])  # fmt: skip
     train_cfg = TrainConfig(
         epochs=settings["max_epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
         seq_len=latent.shape[1], seed=run["seed"], threads=threads,
     )  # fmt: skip
     result = train_baseline(config, train_cfg, latent, encode(autoencoder, validation),
-                            settings["patience"])  # fmt: skip
+                            settings["patience"], actions=labels[0],
+                            validation_actions=labels[1])  # fmt: skip
     history = BASELINE_HISTORY.conform(result.history.assign(method=method, **run))
     return TrainResult(result.model, history, result.metrics, result.seconds)
-
-
-def train_classifier(
-    config: ClassifierConfig,
-    train_cfg: TrainConfig,
-    trajectories: np.ndarray,
-    labels: np.ndarray,
-    *,
-    progress: bool | None = None,
-) -> TrainResult:
-    """Train a fresh action classifier on ``trajectories`` ``(N, T, n_input)`` with class
-    indices ``labels`` ``(N,)`` into ``config.actions``: cross-entropy of the logits, Adam,
-    shuffled mini-batches of whole sequences (``seq_len`` and ``kl_factor`` of ``train_cfg``
-    are not used). Deterministic for ``train_cfg.seed``; runs on ``train_cfg.threads``.
-
-    The history holds per epoch the sample-weighted mean batch loss and accuracy during the
-    epoch; the ``metrics`` hold the trained model's ``train_accuracy`` on all of
-    ``trajectories`` and the ``seconds`` of training.
-    """
-    _check_data("trajectories", trajectories, config.n_input)
-    if not np.isfinite(trajectories).all():
-        raise ValueError("trajectories must be finite (no NaN or inf)")
-    targets = torch.as_tensor(_class_indices(labels, len(trajectories), config.n_classes))
-    show = sys.stderr.isatty() if progress is None else progress
-    with _threads(train_cfg.threads):
-        model, optimizer, generator = _seeded_start(lambda: build_classifier(config), train_cfg)
-        data = torch.as_tensor(trajectories, dtype=torch.float32)
-        history, start = [], time.perf_counter()
-        epochs = tqdm(range(1, train_cfg.epochs + 1), desc="classifier", disable=not show)
-        for epoch in epochs:
-            tic = time.perf_counter()
-            row = _classifier_epoch(model, optimizer, data, targets, train_cfg, generator)
-            row = {"epoch": epoch, **row, "seconds": time.perf_counter() - tic}
-            history.append(row)
-            loss, accuracy = row["train_loss"], row["train_accuracy"]
-            epochs.set_postfix(loss=f"{loss:.3g}", accuracy=f"{accuracy:.3f}")
-            logger.info("epoch %d/%d train_loss %.6g train_accuracy %.4f (%.2fs)", epoch,
-                        train_cfg.epochs, loss, accuracy, row["seconds"])  # fmt: skip
-        seconds = time.perf_counter() - start
-        accuracy = float(np.mean(predicted_labels(model, trajectories) == targets.numpy()))
-    metrics = _tidy([_rows("train_accuracy", accuracy), _rows("seconds", seconds)])
-    return TrainResult(model=model.eval(), history=pd.DataFrame(history), metrics=metrics,
-                       seconds=seconds)  # fmt: skip
-
-
-def _class_indices(labels: np.ndarray, n: int, n_classes: int) -> np.ndarray:
-    """``labels`` as int64 if they are ``n`` integer class indices in ``[0, n_classes)``."""
-    labels = np.asarray(labels)
-    if labels.shape != (n,):
-        raise ValueError(f"labels must be an ({n},) array, one per trajectory, got {labels.shape}")
-    if not np.issubdtype(labels.dtype, np.integer):
-        raise ValueError(f"labels must be integer class indices, got dtype {labels.dtype}")
-    if labels.min() < 0 or labels.max() >= n_classes:
-        raise ValueError(
-            f"labels must lie in [0, {n_classes}), got values in [{labels.min()}, {labels.max()}]"
-        )
-    return labels.astype(np.int64)
-
-
-def _classifier_epoch(
-    model: ActionClassifier,
-    optimizer: torch.optim.Optimizer,
-    data: torch.Tensor,
-    targets: torch.Tensor,
-    cfg: TrainConfig,
-    generator: torch.Generator,
-) -> dict[str, float]:
-    """One pass over ``data``; returns the sample-weighted means of the cross-entropy
-    (``train_loss``) and the accuracy (``train_accuracy``) of the batches."""
-    model.train()
-    loss_sum, correct = 0.0, 0
-    for index in _index_batches(len(data), cfg.batch_size, generator):
-        logits = model(data[index])
-        loss = torch.nn.functional.cross_entropy(logits, targets[index])
-        optimizer.zero_grad()
-        loss.backward()
-        optimizer.step()
-        loss_sum += len(index) * loss.item()
-        correct += int((logits.argmax(dim=1) == targets[index]).sum())
-    return {"train_loss": loss_sum / len(data), "train_accuracy": correct / len(data)}
-
-
-def train_action_classifier(
-    train: Mapping[str, np.ndarray], settings: Mapping[str, Any], threads: int = 1
-) -> TrainResult:
-    """The evaluation classifier of generated motion (``settings``: the
-    ``generation.classifier`` config section) trained on the ``(N, T, 75)`` training
-    trajectories of every action of ``train`` (action -> trajectories; the class order is
-    the order of ``train``)."""
-    actions = list(train)
-    x = np.concatenate([train[action] for action in actions])
-    labels = np.concatenate([np.full(len(train[a]), i) for i, a in enumerate(actions)])
-    config = ClassifierConfig(
-        actions=tuple(actions), n_input=x.shape[-1], hidden=settings["hidden"],
-        layers=settings["layers"], features=settings["features"],
-    )  # fmt: skip
-    train_cfg = TrainConfig(
-        epochs=settings["epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
-        seq_len=x.shape[1], seed=settings["seed"], threads=threads,
-    )  # fmt: skip
-    return train_classifier(config, train_cfg, x, labels)

@@ -29,7 +29,11 @@ from aepromp.grid import (
     runs_of,
     unique_runs,
 )
-from aepromp.models.registry import BASELINES
+from aepromp.models.registry import (
+    BASELINES,
+    GENERATION_BASELINES,
+    PREDICTION_BASELINES,
+)
 
 validate_config(
     config, load_schema(workflow.source_path("../schemas/config.schema.yaml"))
@@ -111,7 +115,10 @@ def get_final_outputs():
         layout.data_table("trajectories"),
         layout.data_table("split"),
         *map(layout.result_table, ["filter_summary", "data_realism", "ae_grid"]),
-        *map(layout.result_table, ["prediction", "generation", "claims"]),
+        *map(
+            layout.result_table,
+            ["prediction", "generation", "metric_sensitivity", "claims"],
+        ),
         *generation_gifs(),
         *[layout.figure(name) for name in wanted_figures(config)],
     ]
@@ -188,13 +195,18 @@ def run_of(wildcards):
     return MAIN_RUN.format(**wildcards)
 
 
-def get_learned_baselines(wildcards):
-    """The trained baselines of a main run's space (none unless baselines.models has it)."""
+def baseline_files(wildcards, methods):
+    """The trained baselines `methods` of a main run's space (none unless baselines.models
+    has it)."""
     if wildcards.model not in config["baselines"]["models"]:
         return {}
-    return {
-        m: layout.baseline_file(m, run_of(wildcards), "model.pt") for m in BASELINES
-    }
+    return {m: layout.baseline_file(m, run_of(wildcards), "model.pt") for m in methods}
+
+
+def get_prediction_baselines(wildcards):
+    """The trained prediction baselines of a main run's space (PREDICTION_BASELINES: not the
+    action-conditioned LSTM-3LR, whose predictor would need the action)."""
+    return baseline_files(wildcards, PREDICTION_BASELINES)
 
 
 def space_argument(wildcards, input):
@@ -244,13 +256,10 @@ def model_files(records):
 # ---------------------------------------------------------------- motion generation (generation.smk)
 
 
-def get_lstm3lr(wildcards):
-    """The trained LSTM-3LR of a main run's space, if baselines.models has it."""
-    return {
-        m: path
-        for m, path in get_learned_baselines(wildcards).items()
-        if m == "lstm3lr"
-    }
+def get_generation_baselines(wildcards):
+    """The trained generation baselines of a main run's space (GENERATION_BASELINES:
+    LSTM-3LR and its action-conditioned variant), if baselines.models has it."""
+    return baseline_files(wildcards, GENERATION_BASELINES)
 
 
 def generation_gifs():

@@ -14,6 +14,8 @@ FIGURE_TABLES = {
     "prediction_timing": rules.time_prediction.output[0],
     "prediction_pictures": rules.predict_pictures.output[0],
     "generation": rules.gather_generation.output.quality,
+    "classifier_accuracy": rules.train_classifier.output.accuracy,
+    "metric_sensitivity": rules.metric_sensitivity.output[0],
     "generation_timing": rules.time_generation.output[0],
     "generation_examples": rules.gather_generation.output.examples,
     "claims": rules.check_claims.output[0],

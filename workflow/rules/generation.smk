@@ -1,6 +1,7 @@
 # Motion generation (thesis section 4.5): sampled ProMPs in every main-setting AE space and the
-# joint space, LSTM-3LR from a random first frame, measured with an action classifier's
-# features (aepromp.generation); timing, examples and GIFs.
+# joint space, LSTM-3LR (and, ours, LSTM-3LR with the action's one-hot input) from a random
+# first frame, measured with an action classifier's features (aepromp.generation); timing,
+# examples and GIFs.
 
 
 rule train_classifier:
@@ -11,6 +12,7 @@ rule train_classifier:
         model=layout.classifier_file("model.pt"),
         config=layout.classifier_file("model.json"),
         history=layout.classifier_file("history.parquet"),
+        accuracy=layout.classifier_file("accuracy.parquet"),
     log:
         layout.log("train_classifier"),
     benchmark:
@@ -23,12 +25,12 @@ rule train_classifier:
     shell:
         "aepromp train-classifier --trajectories {input.trajectories} --split {input.split}"
         " --settings {params.settings:q} --threads {threads} --out {output.model}"
-        " --history {output.history} 2> {log}"
+        " --history {output.history} --accuracy {output.accuracy} 2> {log}"
 
 
 rule generate_ae:
     input:
-        unpack(get_lstm3lr),
+        unpack(get_generation_baselines),
         model=layout.ae_file(MAIN_RUN, "model.pt"),
         classifier=rules.train_classifier.output.model,
         trajectories=rules.align_trim.output.trajectories,
@@ -107,9 +109,31 @@ rule gather_generation:
         " --out {output.quality} --out-examples {output.examples} 2> {log}"
 
 
+rule metric_sensitivity:
+    input:
+        classifier=rules.train_classifier.output.model,
+        trajectories=rules.align_trim.output.trajectories,
+        split=rules.split.output[0],
+    output:
+        layout.result_table("metric_sensitivity"),
+    log:
+        layout.log("metric_sensitivity"),
+    benchmark:
+        layout.benchmark("metric_sensitivity")
+    threads: config["generation"]["threads"]
+    resources:
+        **RESOURCES["small"],
+    params:
+        settings=sections("generation"),
+    shell:
+        "aepromp metric-sensitivity --classifier {input.classifier}"
+        " --trajectories {input.trajectories} --split {input.split} {params.settings}"
+        " --threads {threads} --out {output} 2> {log}"
+
+
 rule time_generation:
     input:
-        models=model_files(timed_spaces(GENERATION_TIMING_RUNS, ["lstm3lr"])),
+        models=model_files(timed_spaces(GENERATION_TIMING_RUNS, GENERATION_BASELINES)),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
@@ -122,7 +146,9 @@ rule time_generation:
     resources:
         **RESOURCES["small"],
     params:
-        spaces=arguments.dump(timed_spaces(GENERATION_TIMING_RUNS, ["lstm3lr"])),
+        spaces=arguments.dump(
+            timed_spaces(GENERATION_TIMING_RUNS, GENERATION_BASELINES)
+        ),
         settings=sections("promp", "generation"),
     shell:
         "aepromp time-generation --spaces {params.spaces:q} --trajectories {input.trajectories}"

@@ -146,7 +146,7 @@ rule predict_pictures:
 
 rule time_prediction:
     input:
-        models=model_files(timed_spaces(TIMING_RUNS, BASELINES)),
+        models=model_files(timed_spaces(TIMING_RUNS, PREDICTION_BASELINES)),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],
     output:
@@ -159,7 +159,7 @@ rule time_prediction:
     resources:
         **RESOURCES["small"],
     params:
-        spaces=arguments.dump(timed_spaces(TIMING_RUNS, BASELINES)),
+        spaces=arguments.dump(timed_spaces(TIMING_RUNS, PREDICTION_BASELINES)),
         settings=sections("promp", "prediction"),
     shell:
         "aepromp time-prediction --spaces {params.spaces:q} --trajectories {input.trajectories}"
@@ -194,7 +194,7 @@ rule train_baseline:
 
 rule predict_baselines:
     input:
-        unpack(get_learned_baselines),
+        unpack(get_prediction_baselines),
         model=layout.ae_file(MAIN_RUN, "model.pt"),
         trajectories=rules.align_trim.output.trajectories,
         split=rules.split.output[0],

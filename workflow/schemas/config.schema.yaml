@@ -292,10 +292,12 @@ properties:
       shrinkage: {type: number, minimum: 0, maximum: 1}
       ridge: {type: number, minimum: 0}
   baselines:
-    description: Learned prediction baselines (aepromp.models.baselines; thesis section 4.4.4)
+    description: >-
+      Learned baselines (aepromp.models.baselines): of prediction (thesis section 4.4.4) and
+      generation (4.5; lstm3lr_action, LSTM-3LR with the action's one-hot input, is ours)
     type: object
     additionalProperties: false
-    required: [models, lstm3lr, gru, max_epochs, patience, lr, batch_size, threads]
+    required: [models, lstm3lr, gru, lstm3lr_action, max_epochs, patience, lr, batch_size, threads]
     properties:
       models:
         description: Autoencoders (of autoencoders.models) in whose latent spaces the baselines run
@@ -304,6 +306,7 @@ properties:
         uniqueItems: true
       lstm3lr: {$ref: "#/$defs/recurrent"}
       gru: {$ref: "#/$defs/recurrent"}
+      lstm3lr_action: {$ref: "#/$defs/recurrent"}
       max_epochs:
         description: Most training epochs (early stopping on split.validation_performers)
         type: integer
@@ -405,12 +408,12 @@ properties:
     type: object
     additionalProperties: false
     required: [promp, joint_promp, n_samples, seeds, n_examples, diversity_pairs,
-               multimodality_pairs, fps, seated_ratio, threads, classifier, timing,
+               multimodality_pairs, nearest_k, fps, seated_ratio, threads, classifier, timing,
                examples_seed, gif_dpi]
     properties:
       promp: {description: the basis of the latent-space ProMPs, $ref: "#/$defs/promp_basis"}
       joint_promp: {description: the basis of the joint-space ProMP, $ref: "#/$defs/promp_basis"}
-      n_samples: {description: generated motions per action and generation seed, type: integer, minimum: 2}
+      n_samples: {description: motions of one batched call of the generation timing, type: integer, minimum: 2}
       seeds:
         type: array
         items: {$ref: "#/$defs/seed"}
@@ -419,18 +422,34 @@ properties:
       n_examples: {type: integer, minimum: 1}
       diversity_pairs: {type: integer, minimum: 1}
       multimodality_pairs: {type: integer, minimum: 1}
+      nearest_k:
+        description: >-
+          neighbours of precision, recall, density and coverage; every action needs more test
+          motions in each half of the test performers
+        type: integer
+        minimum: 1
       fps: {type: number, exclusiveMinimum: 0}
       seated_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
       threads: {type: integer, minimum: 1}
       classifier:
         type: object
         additionalProperties: false
-        required: [hidden, layers, features, epochs, lr, batch_size, seed]
+        required: [hidden, layers, features, max_epochs, patience, label_smoothing, dropout,
+                   velocity_scale, lr, batch_size, seed]
         properties:
           hidden: {type: integer, minimum: 1}
           layers: {type: integer, minimum: 1}
           features: {type: integer, minimum: 1}
-          epochs: {type: integer, minimum: 1}
+          max_epochs: {type: integer, minimum: 1}
+          patience: {description: epochs without a lower validation cross-entropy, type: integer, minimum: 1}
+          label_smoothing: {type: number, minimum: 0, exclusiveMaximum: 1}
+          dropout: {description: between the GRU layers (0 with one layer), type: number, minimum: 0, exclusiveMaximum: 1}
+          velocity_scale:
+            description: >-
+              > 0: the GRU reads the frame differences times this factor beside the positions
+              (the frame rate: m/s); 0: positions alone
+            type: number
+            minimum: 0
           lr: {type: number, exclusiveMinimum: 0}
           batch_size: {type: integer, minimum: 1}
           seed: {$ref: "#/$defs/seed"}

@@ -47,6 +47,20 @@ def vae_static(tables: Tables) -> pd.Series:
     return paired(tables, "mean_speed", {ae: vae for vae, ae in VAE_PAIRS.items()})
 
 
+def linear_conservative(tables: Tables) -> pd.Series:
+    """Per linear-decoder AE-ProMP of the thesis' remark (Linear AE, LSTM AE Linear) and AE
+    seed: log10 of real motion's range of motion over the generated motion's."""
+    models = ["linear", "lstm_ae_linear"]
+    values = generation_values(tables, "range_of_motion", models)
+    rows = tables["generation"]
+    real = rows[(rows["model"] == "real") & (rows["action"] == "all")
+                & (rows["metric"] == "range_of_motion")]["value"]  # fmt: skip
+    if real.empty:
+        raise NotMeasured("the real motion's range of motion was not measured")
+    return pd.concat({m: log_ratio(pd.Series(real.mean(), index=values.index), values[m])
+                      for m in models})  # fmt: skip
+
+
 def linear_stretch(tables: Tables) -> pd.Series:
     """Per linear/LSTM decoder pair and AE seed: log10 of the linear decoder's bone-length
     deviation over the LSTM decoder's."""
@@ -76,9 +90,24 @@ CLAIMS: tuple[Claim, ...] = (
         "same table), per pair x AE seed; holds above 0",
         '"One result of using VAEs is that the movements are more static, meaning that two '
         'frames next to each other differ less than other models."',
-        "fig_generation_quality",
+        "fig_generation_magnitude",
         ("generation",),
         vae_static,
+    ),
+    Claim(
+        "gen_linear_conservative",
+        "The ProMPs of the linear-decoder AEs (Linear AE, LSTM AE Linear) generate motion that "
+        "moves less far than real motion.",
+        "4.5",
+        "log10 of the range of motion (per joint the norm of its extent over a motion, mean "
+        "over joints and motions; generation range_of_motion, all actions) of real test "
+        "motion (mean over generation seeds) over the AE-ProMP's (mean over generation "
+        "seeds), per model x AE seed; holds above 0",
+        '"They also do seem to perform quite good in general, albeit much more conservative in '
+        'how far they move."',
+        "fig_generation_magnitude",
+        ("generation",),
+        linear_conservative,
     ),
     Claim(
         "gen_linear_stretch",

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..models.registry import BASELINES
+from ..models.registry import PREDICTION_BASELINES
 from ..prediction.compare import failure_rates
 from .autoencoders import rank_correlation
 from .rows import (
@@ -118,14 +118,14 @@ def promp_against_baselines(spaces: list[str], observed: str | None = None):
     "fewest"/"most") and seed, log10 of the baseline's MSE over the ProMP's."""
 
     def measure(tables: Tables) -> pd.Series:
-        rows = prediction_rows(tables, "main", ["promp", *BASELINES], spaces)
+        rows = prediction_rows(tables, "main", ["promp", *PREDICTION_BASELINES], spaces)
         rows = rows[rows["space"].isin(spaces)]
         if observed is not None:
             few, most = observed_bounds(rows)
             rows = rows[rows["observed"] == (few if observed == "fewest" else most)]
         means = mean_errors(rows, ["space", "method", "seed"],
                             ["method", "space", "observed", "seed"])  # fmt: skip
-        return pd.concat({b: log_ratio(means[b], means["promp"]) for b in BASELINES})
+        return pd.concat({b: log_ratio(means[b], means["promp"]) for b in PREDICTION_BASELINES})
 
     return measure
 
@@ -150,7 +150,7 @@ def baselines_faster(tables: Tables) -> pd.Series:
     the baseline's in that space."""
     seconds = prediction_seconds(tables)
     methods = set(seconds.index.get_level_values("method"))
-    timed = [b for b in BASELINES if b in methods]
+    timed = [b for b in PREDICTION_BASELINES if b in methods]
     if "promp" not in methods or not timed:
         raise NotMeasured("the ProMP or the learned baselines were not timed")
     return pd.concat({b: log_ratio(seconds.loc["promp"], seconds.loc[b]) for b in timed})

@@ -23,6 +23,7 @@ SECTIONS: dict[str, tuple[str, ...]] = {
     "prediction": ("predict", "train-baseline", "predict-baselines", "gather-prediction",
                    "predict-pictures", "time-prediction"),
     "generation": ("train-classifier", "evaluate-generation", "gather-generation",
+                   "metric-sensitivity",
                    "time-generation", "generate"),
     "results": ("plot", "generation-gifs", "claims", "compare-runs"),
 }  # fmt: skip

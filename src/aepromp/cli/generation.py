@@ -1,5 +1,5 @@
 """Motion generation (thesis section 4.5): train-classifier, evaluate-generation,
-gather-generation, time-generation, generate."""
+gather-generation, metric-sensitivity, time-generation, generate."""
 
 from __future__ import annotations
 
@@ -10,19 +10,24 @@ from pathlib import Path
 import torch
 
 from .. import layout
+from ..classifier_training import accuracy_rows, train_action_classifier
 from ..config import load_config
 from ..generation.examples import write_motions
-from ..generation.experiments import real_tables, space_tables
+from ..generation.experiments import real_tables, space_tables, with_intervals
 from ..generation.generators import sample_action
+from ..generation.sensitivity import responses, sensitivity_table
 from ..grid import typed_run
 from ..models.classifier import load_classifier, save_classifier
 from ..spaces import load_space, load_space_files
 from ..split import motions_by_action
 from ..tables import (
+    CLASSIFIER_ACCURACY,
     CLASSIFIER_HISTORY,
     GENERATION,
     GENERATION_EXAMPLES,
+    GENERATION_PART,
     GENERATION_TIMING,
+    METRIC_SENSITIVITY,
     SPLIT,
     TRAJECTORIES,
     read_concat,
@@ -30,7 +35,6 @@ from ..tables import (
     write_table,
 )
 from ..timing import generation_timing_table
-from ..train import train_action_classifier
 from .options import (
     Command,
     add_data,
@@ -54,20 +58,23 @@ def _classifier_arguments(p: argparse.ArgumentParser) -> None:
     add_threads(p)
     p.add_argument("--out", required=True, help="output: model.pt (model.json beside it)")
     p.add_argument("--history", required=True, help="output: history.parquet")
+    p.add_argument("--accuracy", required=True, help="output: accuracy.parquet")
 
 
 @command(COMMANDS, "train-classifier", "train the evaluation action classifier",
          _classifier_arguments)  # fmt: skip
 def train_classifier(args: argparse.Namespace) -> None:
-    train = motions_by_action(read_table(args.trajectories, TRAJECTORIES),
-                              read_table(args.split, SPLIT), "train")  # fmt: skip
-    result = train_action_classifier(train, args.settings, args.threads)
+    trajectories, split = read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT)
+    parts = {p: motions_by_action(trajectories, split, p) for p in ("fit", "validation", "test")}
+    result = train_action_classifier(parts, args.settings, args.threads)
     save_classifier(result.model, args.out)
-    write_table(result.history, args.history, CLASSIFIER_HISTORY, step="train_classifier",
-                settings=args.settings)  # fmt: skip
-    accuracy = result.metrics.set_index("metric")["value"]["train_accuracy"]
-    log.info("action classifier of %s: train accuracy %.3f in %.1f s", ", ".join(train),
-             accuracy, result.seconds)  # fmt: skip
+    meta = {"step": "train_classifier", "settings": args.settings}
+    write_table(result.history, args.history, CLASSIFIER_HISTORY, **meta)
+    accuracy = accuracy_rows(result.model, parts)
+    write_table(accuracy, args.accuracy, CLASSIFIER_ACCURACY, **meta)
+    log.info("action classifier of %s, best epoch %d, %.1f s:\n%s", ", ".join(parts["fit"]),
+             result.history["best_epoch"].iloc[0], result.seconds,
+             accuracy.to_string(index=False))  # fmt: skip
 
 
 def _evaluate_arguments(p: argparse.ArgumentParser) -> None:
@@ -98,7 +105,7 @@ def evaluate_generation(args: argparse.Namespace) -> None:
         quality, examples = space_tables(space, learned, seed, classifier, trajectories, split,
                                          args.promp, args.generation)  # fmt: skip
     meta = {"step": "evaluate_generation", "run": args.run, "generation": args.generation}
-    write_table(quality, args.quality, GENERATION, **meta)
+    write_table(quality, args.quality, GENERATION_PART, **meta)
     write_table(examples, args.examples, GENERATION_EXAMPLES, **meta)
     overall = quality[quality["action"] == "all"].groupby(["model", "metric"])["value"].mean()
     log.info("generation quality (mean over seeds, all actions):\n%s", overall.to_string())
@@ -114,12 +121,34 @@ def _gather_arguments(p: argparse.ArgumentParser) -> None:
 @command(COMMANDS, "gather-generation", "the generation tables of all generators",
          _gather_arguments)  # fmt: skip
 def gather_generation(args: argparse.Namespace) -> None:
-    jobs = ((args.quality, args.out, GENERATION),
-            (args.examples, args.out_examples, GENERATION_EXAMPLES))  # fmt: skip
-    for paths, out, schema in jobs:
-        rows = read_concat(paths, schema)
+    quality = with_intervals(read_concat(args.quality, GENERATION_PART))
+    examples = read_concat(args.examples, GENERATION_EXAMPLES)
+    for rows, out, schema in ((quality, args.out, GENERATION),
+                              (examples, args.out_examples, GENERATION_EXAMPLES)):  # fmt: skip
         write_table(rows, out, schema, step="gather_generation")
-        log.info("%s: %d rows of %d files", out, len(rows), len(paths))
+        log.info("%s: %d rows of %d files", out, len(rows), len(args.quality))
+
+
+def _sensitivity_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--classifier", required=True, help="model.pt of the action classifier")
+    add_data(p)
+    add_sections(p, "generation")
+    add_threads(p)
+    p.add_argument("--out", required=True, help="output: metric_sensitivity.parquet")
+
+
+@command(COMMANDS, "metric-sensitivity", "the quality metrics of corrupted real motion",
+         _sensitivity_arguments)  # fmt: skip
+def metric_sensitivity(args: argparse.Namespace) -> None:
+    torch.set_num_threads(args.threads)
+    table = sensitivity_table(load_classifier(args.classifier),
+                              read_table(args.trajectories, TRAJECTORIES),
+                              read_table(args.split, SPLIT), args.generation)  # fmt: skip
+    write_table(table, args.out, METRIC_SENSITIVITY, step="metric_sensitivity",
+                generation=args.generation)  # fmt: skip
+    checked = responses(table)
+    log.info("metric responses to the corruptions they should see:\n%s",
+             checked.to_string(index=False))  # fmt: skip
 
 
 def _timing_arguments(p: argparse.ArgumentParser) -> None:

@@ -12,12 +12,12 @@ from ..arguments import Strip
 from ..grid import typed_run
 from ..models.autoencoders import load_model
 from ..models.baselines import save_baseline
-from ..models.registry import BASELINES
+from ..models.registry import ACTION_CONDITIONED, BASELINES
 from ..prediction.experiments import baseline_table, prediction_table
 from ..prediction.pictures import pictures_table
 from ..prediction.rows import label_experiments
 from ..spaces import load_space, load_space_files
-from ..split import baseline_tensors
+from ..split import baseline_sets
 from ..tables import (
     AE_RUNS,
     BASELINE_HISTORY,
@@ -110,16 +110,20 @@ def _train_baseline_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--history", required=True, help="output: history.parquet")
 
 
-@command(COMMANDS, "train-baseline", "train LSTM-3LR or GRU in an AE's latent space",
+@command(COMMANDS, "train-baseline",
+         "train LSTM-3LR, GRU or the action-conditioned LSTM-3LR in an AE's latent space",
          _train_baseline_arguments)  # fmt: skip
 def train_baseline(args: argparse.Namespace) -> None:
     run = typed_run(args.run)
-    fit, validation = baseline_tensors(read_table(args.trajectories, TRAJECTORIES),
-                                       read_table(args.split, SPLIT))  # fmt: skip
+    fit, validation, fit_actions, validation_actions = baseline_sets(
+        read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT))  # fmt: skip
     log.info("%s: %d training and %d validation trajectories", args.method, len(fit),
              len(validation))  # fmt: skip
+    labels = {}
+    if args.method in ACTION_CONDITIONED:
+        labels = {"train_actions": fit_actions, "validation_actions": validation_actions}
     result = train_latent_baseline(args.method, load_model(args.model), fit, validation,
-                                   args.settings, run, args.threads)  # fmt: skip
+                                   args.settings, run, args.threads, **labels)  # fmt: skip
     save_baseline(result.model, args.out)
     meta = {"step": "train_baseline", "method": args.method, "run": args.run}
     write_table(result.history, args.history, BASELINE_HISTORY, **meta)

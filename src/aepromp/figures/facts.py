@@ -14,6 +14,7 @@ from ..actions import action_label
 from ..grid import RUN_SETTINGS
 from ..names import (
     METHOD_NAMES,
+    METRIC_NAMES,
     MODEL_NAMES,
     count_text,
     generator_label,
@@ -335,25 +336,84 @@ def metric_text(rows: pd.DataFrame, metric: str) -> str:
                      for m, s in generator_order(means.index))  # fmt: skip
 
 
-def generation_quality_facts(rows: pd.DataFrame) -> dict[str, Any]:
-    """The quality figure: seeds, actions, the real row's accuracy and FID, the pairs of
-    the diversity, every generator's FID and the lowest."""
+def _interval_text(row: Any) -> str:
+    """``"<mean> [<low>, <high>]"`` of a ``generation`` row."""
+    return f"{row['mean']:.3g} [{row['ci_low']:.3g}, {row['ci_high']:.3g}]"
+
+
+def separation_text(rows: pd.DataFrame, metric: str, lower: bool) -> str:
+    """Which generator is best on ``metric`` over all actions (``lower``: the lowest mean)
+    with its 95 % interval, and which generators it is not separated from (their intervals
+    overlap its interval) and which it is."""
+    summary = rows[(rows["metric"] == metric) & (rows["action"] == "all")
+                   & (rows["model"] != "real")].drop_duplicates(["model", "space"])  # fmt: skip
+    if summary.empty:
+        return "not measured"
+    best = summary.loc[summary["mean"].idxmin() if lower else summary["mean"].idxmax()]
+    others = summary.drop(index=best.name)
+    tied = others[(others["ci_low"] <= best["ci_high"]) & (others["ci_high"] >= best["ci_low"])]
+    text = f"best {generator_label(best['model'], best['space'])} {_interval_text(best)}"
+    if tied.empty:
+        return text + "; separated from every other generator"
+    order = generator_order(zip(tied["model"], tied["space"], strict=True))
+    return text + "; not separated from it: " + ", ".join(generator_label(*g) for g in order)
+
+
+def generation_quality_facts(rows: pd.DataFrame, accuracy: pd.DataFrame) -> dict[str, Any]:
+    """The quality figure: seeds, actions, the classifier's validation and test accuracy
+    (``accuracy``: the ``classifier_accuracy`` table), the real row's FID and KID, the
+    pairs of the diversity, and the best generator of FID, KID, precision and recall with
+    the generators it is not separated from."""
     every = rows[rows["action"] == "all"]
-    fid = every[(every["metric"] == "fid") & (every["model"] != "real")]
-    best = fid.groupby(["model", "space"])["value"].mean().idxmin()
-    real = every[every["model"] == "real"].groupby("metric")["value"].mean()
+    real = every[every["model"] == "real"].drop_duplicates("metric").set_index("metric")
     pairs = every[every["metric"] == "diversity"]["n"]
     seeded = rows[~rows["model"].isin(SEEDLESS_GENERATORS)]
+    classifier = accuracy.set_index(["part", "metric"])["value"]
     return {
         "seeds": count_text(seeded.groupby(["model", "space"])["seed"].nunique(), "AE seed"),
         "generation_seeds": rows["generation_seed"].nunique(),
         "actions": actions_text(set(rows["action"]) - {"all"}),
-        "accuracy": f"{real['accuracy']:.3f}",
-        "real_fid": f"{real['fid']:.3g}",
+        "val_accuracy": f"{classifier[('validation', 'accuracy')]:.3f}",
+        "test_accuracy": f"{classifier[('test', 'accuracy')]:.3f}",
+        "saturated": percent(classifier[("test", "saturated")]),
+        "real_fid": _interval_text(real.loc["fid"]),
+        "real_kid": _interval_text(real.loc["kid"]),
         "pairs": join(sorted(pairs.unique())),
-        "best": generator_label(*best),
-        "fid": metric_text(rows, "fid"),
-    }
+        **{metric: separation_text(rows, metric, lower=metric in ("fid", "kid"))
+           for metric in ("fid", "kid", "precision", "recall")},
+    }  # fmt: skip
+
+
+def magnitude_facts(rows: pd.DataFrame) -> dict[str, Any]:
+    """The magnitude figure: every generator's range of motion and mean joint speed over all
+    actions as a share of real motion's."""
+    every = rows[(rows["action"] == "all") & rows["metric"].isin(["mean_speed", "range_of_motion"])]
+    means = every.groupby(["metric", "model", "space"])["value"].mean()
+
+    def shares(metric: str) -> str:
+        real = means[(metric, "real", "real")]
+        order = [g for g in generator_order(means[metric].index) if g[0] != "real"]
+        return "; ".join(f"{generator_label(*g)} {percent(means[(metric, *g)] / real)}"
+                         for g in order)  # fmt: skip
+
+    return {"range": shares("range_of_motion"), "speed": shares("mean_speed"),
+            "actions": actions_text(set(rows["action"]) - {"all"})}  # fmt: skip
+
+
+def sensitivity_facts(rows: pd.DataFrame, responses: pd.DataFrame) -> dict[str, Any]:
+    """The sensitivity figure: the generation seeds, and the metrics that do not respond
+    monotonically to a corruption they should see (``responses``:
+    :func:`aepromp.generation.sensitivity.responses`)."""
+    failing = responses[~responses["monotone"]]
+    pairs = failing[["corruption", "metric"]].itertuples(index=False)
+    named = "; ".join(f"{METRIC_NAMES.get(m, m)} to {c}" for c, m in pairs)
+    return {
+        "generation_seeds": rows["generation_seed"].nunique(),
+        "checked": len(responses),
+        "failing": (f"{len(failing)} of the {len(responses)} expected responses are not "
+                    f"monotone: {named}") if len(failing) else
+                   f"all {len(responses)} expected responses are monotone",
+    }  # fmt: skip
 
 
 def generation_timing_facts(timing: pd.DataFrame) -> dict[str, Any]:

@@ -1,10 +1,12 @@
 """The draw functions of the motion-generation section (thesis section 4.5): figures
-4.18-4.21 and the quality figure."""
+4.18-4.21, the quality figure and the metrics' sensitivity figure."""
 
 from __future__ import annotations
 
 from ..actions import action_label
+from ..generation.sensitivity import responses
 from ..plots import generation as plots
+from ..plots.sensitivity import fig_metric_sensitivity
 from ..plots.skeleton import strips_figure
 from ..plots.timing import fig4_18_generation_time
 from . import facts
@@ -34,4 +36,19 @@ def quality(inputs: FigureInputs) -> Drawn:
     """The quality of the generated motion, over all actions."""
     table = inputs.tables["generation"]
     rows = generation_rows(table, action="all")
-    return Drawn(plots.fig_generation_quality(rows), facts.generation_quality_facts(table))
+    found = facts.generation_quality_facts(table, inputs.tables["classifier_accuracy"])
+    return Drawn(plots.fig_generation_quality(rows),
+                 {**found, "k": inputs.settings["generation.nearest_k"]})  # fmt: skip
+
+
+def magnitude(inputs: FigureInputs) -> Drawn:
+    """How far and how fast the generated motion moves, per action, against real motion."""
+    table = inputs.tables["generation"]
+    return Drawn(plots.fig_generation_magnitude(table), facts.magnitude_facts(table))
+
+
+def sensitivity(inputs: FigureInputs) -> Drawn:
+    """The quality metrics' response to graded corruptions of real test motion."""
+    table = inputs.tables["metric_sensitivity"]
+    checked = responses(table)
+    return Drawn(fig_metric_sensitivity(table, checked), facts.sensitivity_facts(table, checked))

@@ -305,20 +305,57 @@ FIGURES: dict[str, FigureSpec] = {
         ),
         FigureSpec(
             "fig_generation_quality", "fig_generation_quality", SECTION_GENERATION,
-            ("generation",), "generation.quality",
+            ("generation", "classifier_accuracy"), "generation.quality",
             "Not a thesis figure: generated motion measured as in the action-conditioned "
             "generation literature (ACTOR, Petrovich et al. 2021), over all actions "
             "({actions}); dots are AE seeds ({seeds}) x generation seeds "
-            "({generation_seeds}). FID and recognition accuracy use a GRU action classifier "
-            "trained on the training split (Guo et al. 2020), whose accuracy on the real test "
-            "motion is {accuracy}; diversity is the mean feature distance of {pairs} random "
-            "pairs, multimodality that of same-action pairs; bone-length deviation is "
-            "relative to the training data's median bone lengths, jerk the mean third "
-            "difference x fps³, mean joint speed the first x fps, and the seated share that of "
-            "frames whose pelvis is below ``generation.seated_ratio`` of a leg length above the "
-            "feet. The dashed lines "
-            "are real test motion measured against real training motion (FID {real_fid}). "
-            "FID: {fid}. Lowest FID: {best}.",
+            "({generation_seeds}), diamonds their mean with its 95 % interval (bootstrap; "
+            "min-max below three values; the columns mean, ci_low, ci_high of "
+            "generation.parquet). Every set is measured "
+            "against the real test motion of one half of the test performers (drawn per "
+            "generation seed) with as many motions per action as the other half, which is "
+            "the real row (dashed lines: FID {real_fid}, KID {real_kid}). Features: a GRU "
+            "action classifier (Guo et al. 2020) of the joints' positions and velocities, "
+            "stopped early on held-out training performers, with label smoothing and dropout; it recognises {val_accuracy} of the "
+            "validation and {test_accuracy} of the test motion, {saturated} of its test "
+            "features are saturated (|f| > 0.99). KID is unbiased (Binkowski et al. 2018); "
+            "precision and recall (Kynkaanniemi et al. 2019) and density and coverage (Naeem "
+            "et al. 2020) use {k} nearest neighbours (``generation.nearest_k``); diversity "
+            "is the mean feature distance of {pairs} random pairs, multimodality that of "
+            "same-action pairs. Skeleton: bone-length deviation relative to the training "
+            "median bone lengths, jerk (third difference x fps³), mean joint speed, range of "
+            "motion (per joint the norm of its extent over the motion) and the seated share. "
+            "Memorisation: the mean distance (MPJPE) to the nearest ProMP demonstration and "
+            "to the nearest reference motion, and their ratio. FID: {fid}. KID: {kid}. "
+            "Precision: {precision}. Recall: {recall}.",
+            ("generation.nearest_k",),
+        ),
+        FigureSpec(
+            "fig_generation_magnitude", "fig_generation_magnitude", SECTION_GENERATION,
+            ("generation",), "generation.magnitude",
+            "Not a thesis figure: how much the generated motion moves, per action ({actions}) "
+            "and over all: the mean joint speed (first difference x fps) and the range of "
+            "motion (per joint the norm of its extent over the motion, mean over joints and "
+            "motions); dots are AE seeds x generation seeds, diamonds their mean with its "
+            "95 % interval, dashed lines real test motion. The thesis (4.5) saw the VAEs' "
+            "motion \"more static\" and the linear decoders' \"more conservative in how far "
+            "they move\". Range of motion as a share of real motion's, all actions: {range}. "
+            "Mean joint speed: {speed}.",
+        ),
+        FigureSpec(
+            "fig_metric_sensitivity", "fig_metric_sensitivity", SECTION_GENERATION,
+            ("metric_sensitivity",), "generation.sensitivity",
+            "Not a thesis figure: does a quality metric measure what it claims? Real test "
+            "motion of one half of the test performers, corrupted at graded strengths (joint "
+            "noise, a monotone random time warp, the right arm's bones stretched, mode "
+            "dropping: motions replaced by copies of three, copies of the ProMP "
+            "demonstrations, blending toward a static mean pose, time reversal), measured "
+            "against the other half exactly like a generator; lines are means over "
+            "{generation_seeds} generation seeds with 95 % intervals. Arrows mark the metrics "
+            "that should respond to a corruption and the direction, stated before measuring "
+            "(aepromp.generation.sensitivity.EXPECTED); green panels respond monotonically "
+            "(paired with the uncorrupted value of the same seed, up to the intervals, and "
+            "beyond zero at the strongest corruption), red ones do not: {failing}.",
         ),
         FigureSpec(
             "fig_calibration", "fig_prediction_calibration", SECTION_PREDICTION, ("prediction",),

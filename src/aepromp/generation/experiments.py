@@ -1,7 +1,7 @@
 """The tables of the generation steps (``aepromp evaluate-generation``): the quality of every
 generator of one space over the generation seeds, its example motions, and the ``real`` row
-that makes the numbers readable (real test motion measured against real training motion:
-the floor of the FID, the ceiling of the accuracy)."""
+that makes the numbers readable (one half of the real test motion measured against the
+other, like every generator: the floor of the FID, the ceiling of the accuracy)."""
 
 from __future__ import annotations
 
@@ -11,13 +11,13 @@ from typing import Any
 
 import pandas as pd
 
-from ..models.classifier import classifier_features
+from ..intervals import seed_interval
 from ..spaces import Space, stream_seed
 from ..split import motions_by_action
-from ..tables import GENERATION, GENERATION_EXAMPLES
+from ..tables import GENERATION, GENERATION_EXAMPLES, GENERATION_PART
 from .examples import example_rows
 from .generators import Generator, generators
-from .quality import quality_rows, real_reference
+from .quality import quality_rows, real_halves
 
 log = logging.getLogger(__name__)
 
@@ -31,19 +31,20 @@ def generation_tables(
     split: pd.DataFrame,
     generation: Mapping[str, Any],
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The quality rows of every generator of ``named`` (:func:`generators`) over the
-    ``generation.seeds`` (``generation.n_samples`` motions per action and seed), and its
-    examples: the first ``generation.n_examples`` of the motions measured at the first
-    seed."""
-    real = real_reference(classifier, motions_by_action(trajectories, split, "train"),
-                          motions_by_action(trajectories, split, "test"))  # fmt: skip
+    """The quality rows of every generator of ``named`` (:func:`generators`) per generation
+    seed of ``generation.seeds``, each against that seed's reference half of the test
+    motion with as many motions per action as the measured half
+    (:func:`~aepromp.generation.quality.real_halves`), and its examples: the first
+    ``generation.n_examples`` of the motions measured at the first seed."""
+    references = {seed: real_halves(classifier, trajectories, split, seed)[0]
+                  for seed in generation["seeds"]}  # fmt: skip
     first = generation["seeds"][0]
     quality, examples = [], []
     for model, by_action in named.items():
-        for seed in generation["seeds"]:
-            motion = {action: generate(generation["n_samples"], stream_seed(seed, model, action))
+        for seed, reference in references.items():
+            motion = {action: generate(reference.sizes[action], stream_seed(seed, model, action))
                       for action, generate in by_action.items()}  # fmt: skip
-            rows = quality_rows(motion, real.features, classifier, real, generation, seed)
+            rows = quality_rows(motion, classifier, reference, generation, seed)
             quality.append(rows.assign(model=model, space=space, seed=ae_seed,
                                        generation_seed=seed))  # fmt: skip
             if seed == first:
@@ -51,7 +52,7 @@ def generation_tables(
                                           seed=ae_seed, action=action)
                              for action, x in motion.items()]  # fmt: skip
     return (
-        GENERATION.conform(pd.concat(quality, ignore_index=True)),
+        GENERATION_PART.conform(pd.concat(quality, ignore_index=True)),
         GENERATION_EXAMPLES.conform(pd.concat(examples, ignore_index=True)),
     )
 
@@ -67,12 +68,11 @@ def space_tables(
     generation: Mapping[str, Any],
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """:func:`generation_tables` of the generators of ``space`` (:func:`generators`): its
-    ProMP and, if ``learned`` (method -> trained baseline) has one, its LSTM-3LR."""
-    lstm3lr = learned.get("lstm3lr")
-    if lstm3lr is None:
+    ProMP and the LSTM-3LRs that ``learned`` (method -> trained baseline) has."""
+    if not learned:
         log.info("%s: no LSTM-3LR generation (no trained baseline given; baselines.models"
                  " lists the spaces that have one)", space.name)  # fmt: skip
-    named = generators(space, trajectories, split, promp, generation, lstm3lr)
+    named = generators(space, trajectories, split, promp, generation, learned)
     return generation_tables(named, space.name, ae_seed, classifier, trajectories, split,
                              generation)  # fmt: skip
 
@@ -80,22 +80,34 @@ def space_tables(
 def real_tables(
     classifier: Any, trajectories: pd.DataFrame, split: pd.DataFrame, generation: Mapping
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The ``real`` row: real test motion measured against real training motion (its
-    features stand where the real test features stand for a generator), per generation
-    seed (the pairs of diversity and multimodality); and the first test motions as
+    """The ``real`` row: per generation seed, the real test motion of one half of the test
+    performers measured against the other half, exactly as the generators are
+    (:func:`~aepromp.generation.quality.real_halves`); and the first test motions as
     examples."""
-    train = motions_by_action(trajectories, split, "train")
+    quality = []
+    for seed in generation["seeds"]:
+        reference, measured = real_halves(classifier, trajectories, split, seed)
+        rows = quality_rows(measured, classifier, reference, generation, seed)
+        quality.append(rows.assign(model="real", space="real", seed=0, generation_seed=seed))
     test = motions_by_action(trajectories, split, "test")
-    real = real_reference(classifier, train, test)
-    against = {action: classifier_features(classifier, x) for action, x in train.items()}
-    quality = [
-        quality_rows(test, against, classifier, real, generation, seed).assign(
-            model="real", space="real", seed=0, generation_seed=seed)
-        for seed in generation["seeds"]
-    ]  # fmt: skip
     examples = [example_rows(x[: generation["n_examples"]], model="real", space="real", seed=0,
                              action=action) for action, x in test.items()]  # fmt: skip
     return (
-        GENERATION.conform(pd.concat(quality, ignore_index=True)),
+        GENERATION_PART.conform(pd.concat(quality, ignore_index=True)),
         GENERATION_EXAMPLES.conform(pd.concat(examples, ignore_index=True)),
     )
+
+
+def with_intervals(parts: pd.DataFrame) -> pd.DataFrame:
+    """The ``generation`` table of the gathered job rows ``parts``: every row with the
+    ``mean``, the 95 % interval (``ci_low``, ``ci_high``: :func:`aepromp.intervals.seed_interval`)
+    and the number of values (``n_values``) of its generator, action and metric over the AE
+    seeds x generation seeds."""
+    keys = ["model", "space", "action", "metric"]
+    summary = [
+        (*key, values.mean(), *seed_interval(values.to_numpy()), len(values))
+        for key, values in parts.groupby(keys, sort=False)["value"]
+    ]
+    columns = [*keys, "mean", "ci_low", "ci_high", "n_values"]
+    return GENERATION.conform(parts.merge(pd.DataFrame(summary, columns=columns), on=keys,
+                                          how="left", validate="many_to_one"))  # fmt: skip

@@ -7,7 +7,9 @@ action from a seed.
 - the **joint-space ProMP**: the same in the 75 coordinates (thesis: 25 bases, 0.001);
 - **LSTM-3LR** (Fragkiadaki et al. 2015, the baseline of section 4.4.4): a first latent
   frame drawn from the Gaussian of the action's training encodings' first frames (the
-  thesis "randomly initialised" it), then the model's own rollout, decoded.
+  thesis "randomly initialised" it), then the model's own rollout, decoded;
+- **LSTM-3LR (action)** (``lstm3lr_action``, not in the thesis): the same from the same
+  Gaussian, with the action's one-hot fed beside the latent frame at every step.
 """
 
 from __future__ import annotations
@@ -20,7 +22,8 @@ import numpy as np
 import pandas as pd
 import torch
 
-from ..spaces import PrompSettings, Space
+from ..models.registry import ACTION_CONDITIONED, GENERATION_BASELINES
+from ..spaces import PrompSettings, Space, reseeded
 from ..split import motions_by_action
 
 #: ``generate(n, seed) -> (n, T, 75)`` joint-space motion of one action.
@@ -38,14 +41,15 @@ def generation_settings(
 
 def promp_generator(space: Space, demos: np.ndarray, settings: PrompSettings) -> Generator:
     """Samples of the ProMP fitted on ``demos`` ``(N, T, 75)`` encoded in ``space``, decoded
-    (thesis section 4.5: no conditioning, so every sample is a new motion)."""
+    (thesis section 4.5: no conditioning, so every sample is a new motion); the decoder's
+    random states drawn from the sample seed too (:func:`aepromp.spaces.reseeded`)."""
     promp = settings.fit(space.encode(demos))
     n_frames = demos.shape[1]
 
     def sample(n: int, seed: int) -> np.ndarray:
         generator = torch.Generator().manual_seed(seed)
         latent = promp.sample(n, n_frames, generator=generator).numpy()
-        return space.decode(latent)
+        return reseeded(space, seed).decode(latent)
 
     return sample
 
@@ -75,16 +79,20 @@ class FirstFrames:
         return self.mean + rng.standard_normal((n, len(self.mean))) @ factor.T
 
 
-def rollout_generator(space: Space, model: Any, start: FirstFrames, n_frames: int) -> Generator:
+def rollout_generator(
+    space: Space, model: Any, start: FirstFrames, n_frames: int, action: int | None = None
+) -> Generator:
     """LSTM-3LR generation: a first latent frame from ``start``, then ``model``'s rollout of
-    ``n_frames - 1`` frames (:func:`aepromp.models.baselines.rollout`), decoded."""
+    ``n_frames - 1`` frames (:func:`aepromp.models.baselines.rollout`), decoded; an
+    action-conditioned ``model`` is given the class index ``action`` of every motion."""
 
     def sample(n: int, seed: int) -> np.ndarray:
         first = start.sample(n, np.random.default_rng(seed))[:, None]
+        conditions = {} if action is None else {"actions": torch.full((n,), action)}
         with torch.no_grad():
             observed = torch.as_tensor(first, dtype=torch.float32)
-            rest = model.predict(observed, n_frames - 1).numpy()
-        return space.decode(np.concatenate([first, rest], axis=1))
+            rest = model.predict(observed, n_frames - 1, **conditions).numpy()
+        return reseeded(space, seed).decode(np.concatenate([first, rest], axis=1))
 
     return sample
 
@@ -95,19 +103,34 @@ def generators(
     split: pd.DataFrame,
     promp: Mapping[str, Any],
     generation: Mapping[str, Any],
-    lstm3lr: Any = None,
+    learned: Mapping[str, Any] | None = None,
 ) -> dict[str, dict[str, Generator]]:
-    """Generator name (``space.name`` for the ProMP; ``lstm3lr`` when its trained model is
-    given) -> action -> :data:`Generator`."""
+    """Generator name -> action -> :data:`Generator`: ``space.name`` for the ProMP, and
+    each generation baseline (:data:`aepromp.models.registry.GENERATION_BASELINES`:
+    ``lstm3lr``, ``lstm3lr_action``) of ``learned`` (method -> trained baseline; the other
+    methods, the prediction-only GRU, are not generators). The baselines start from the
+    same :class:`FirstFrames` of each action; ``lstm3lr_action`` is told the action's
+    class index in its ``config.actions``."""
     demos = motions_by_action(trajectories, split, "demos")
     settings = generation_settings(promp, generation, space.name)
     out = {space.name: {a: promp_generator(space, d, settings) for a, d in demos.items()}}
-    if lstm3lr is not None:
-        train = motions_by_action(trajectories, split, "train")
-        n_frames = next(iter(demos.values())).shape[1]
-        out["lstm3lr"] = {
-            action: rollout_generator(space, lstm3lr, FirstFrames.of(space.encode(x)), n_frames)
-            for action, x in train.items() if action in demos
+    baselines = {m: model for m, model in (learned or {}).items() if m in GENERATION_BASELINES}
+    if not baselines:
+        return out
+    train = motions_by_action(trajectories, split, "train")
+    n_frames = next(iter(demos.values())).shape[1]
+    starts = {action: FirstFrames.of(space.encode(x)) for action, x in train.items()
+              if action in demos}  # fmt: skip
+    for method in GENERATION_BASELINES:
+        if method not in baselines:
+            continue
+        model = baselines[method]
+        conditioned = method in ACTION_CONDITIONED
+        indices = model.config.action_indices(list(starts)) if conditioned else None
+        out[method] = {
+            action: rollout_generator(space, model, start, n_frames,
+                                      None if indices is None else int(indices[i]))
+            for i, (action, start) in enumerate(starts.items())
         }  # fmt: skip
     return out
 

@@ -23,7 +23,11 @@ frame whose y axis (index 1) points up along the spine:
 - :func:`mean_speed`: mean joint speed (m/s), how much the motion moves (thesis section 4.5
   finds the VAEs' generated motion "more static");
 - :func:`seated_share`: share of frames whose pelvis height above the lower foot
-  (:func:`pelvis_heights`) is below a fraction of the leg length (:func:`leg_length`).
+  (:func:`pelvis_heights`) is below a fraction of the leg length (:func:`leg_length`);
+- :func:`nearest_motion_distance`: for each motion the MPJPE to its nearest reference motion
+  (:func:`nearest_other_motion_distance` within one set, leaving the motion itself out), a
+  measure of novelty against memorisation;
+- :func:`range_of_motion`: mean diagonal of the bounding box that each joint sweeps (m).
 
 Bones are those of :data:`aepromp.skeleton.BONES`. Every function raises ``ValueError`` on
 wrong shapes, too few samples or frames, and non-finite values.
@@ -36,9 +40,10 @@ import numpy as np
 from ..skeleton import BONES, JOINT, N_JOINTS
 
 #: The quality metrics of generated motion (``aepromp.generation``), in table and figure order.
-METRICS: tuple[str, ...] = ("fid", "accuracy", "diversity", "multimodality",
-                            "bone_length_deviation", "jerk", "mean_speed",
-                            "seated_share")  # fmt: skip
+METRICS: tuple[str, ...] = ("fid", "kid", "kid_se", "precision", "recall", "density", "coverage",
+                            "accuracy", "diversity", "multimodality", "bone_length_deviation",
+                            "jerk", "mean_speed", "range_of_motion", "seated_share",
+                            "nearest_demo", "nearest_test", "demo_ratio")  # fmt: skip
 
 N_BONES = len(BONES)
 _PARENTS, _CHILDREN = (np.array(side) for side in zip(*BONES, strict=True))
@@ -357,3 +362,94 @@ def seated_share(joints: np.ndarray, leg: float, ratio: float) -> float:
     if not 0.0 < ratio <= 1.0:
         raise ValueError(f"ratio must be in (0, 1], got {ratio}")
     return float(np.mean(heights < ratio * leg))
+
+
+# --- checks shared with aepromp.generation.distribution ------------------------------------------
+
+
+def checked_features(features: np.ndarray, name: str) -> np.ndarray:
+    """``features`` as a finite float64 (n, d) array with n >= 2 and d >= 1; ValueError naming
+    ``name`` otherwise (the check of every feature-space metric here)."""
+    return _features(features, name)
+
+
+# --- nearest motions and range of motion ---------------------------------------------------------
+
+#: Size (bytes) of the temporary arrays of :func:`nearest_motion_distance`: small enough to
+#: stay in cache (measured fastest at a few MB).
+_CHUNK_BYTES = 4 * 2**20
+
+
+def _motion_set(motions: np.ndarray, name: str) -> np.ndarray:
+    """``motions`` as a finite float64 (N, T, 25, 3) array with N >= 1 and T >= 1."""
+    motions = np.asarray(motions, dtype=np.float64)
+    shape = motions.shape
+    if len(shape) != 4 or shape[2:] != (N_JOINTS, 3) or shape[0] < 1 or shape[1] < 1:
+        raise ValueError(
+            f"{name} must have shape (N, T, {N_JOINTS}, 3) with N, T >= 1, got {shape}"
+        )
+    _check_finite(motions, name)
+    return motions
+
+
+def _motion_distances(motions: np.ndarray, references: np.ndarray) -> np.ndarray:
+    """(N, M) MPJPE between checked motions (N, T, 25, 3) and references (M, T, 25, 3).
+
+    Coordinates first, (N, 3, T * 25), so that each step works on contiguous rows; in chunks
+    of motions whose (chunk, M, T * 25) temporaries hold about ``_CHUNK_BYTES`` each.
+    """
+    a, b = (np.ascontiguousarray(x.reshape(len(x), -1, 3).transpose(0, 2, 1))
+            for x in (motions, references))  # fmt: skip
+    chunk = max(1, _CHUNK_BYTES // (b.shape[0] * b.shape[2] * 8))
+    out = np.empty((len(a), len(b)))
+    for start in range(0, len(a), chunk):
+        part = a[start : start + chunk, None]
+        squares = np.square(part[:, :, 0] - b[None, :, 0])
+        for axis in (1, 2):
+            difference = part[:, :, axis] - b[None, :, axis]
+            squares += np.square(difference, out=difference)
+        out[start : start + chunk] = np.sqrt(squares, out=squares).mean(axis=-1)
+    return out
+
+
+def nearest_motion_distance(motions: np.ndarray, references: np.ndarray) -> np.ndarray:
+    """(N,) distance (m) of each of the motions (N, T, 25, 3) to its nearest motion among the
+    references (M, T, 25, 3) (joint positions in metres, the same T). The distance of two
+    motions is their MPJPE: the mean over frames and joints of the Euclidean distance
+    between corresponding joints. 0 for a copy of a reference; every joint offset by a
+    vector v gives |v|. Generated motion against the training data: near 0 is memorised.
+    Compare real motion with itself by :func:`nearest_other_motion_distance`, not here
+    (each motion would find itself at distance 0).
+    """
+    motions = _motion_set(motions, "motions")
+    references = _motion_set(references, "references")
+    if motions.shape[1:] != references.shape[1:]:
+        raise ValueError(
+            f"motions and references must have the same (T, {N_JOINTS}, 3) shape, got"
+            f" {motions.shape[1:]} and {references.shape[1:]}"
+        )
+    return _motion_distances(motions, references).min(axis=1)
+
+
+def nearest_other_motion_distance(motions: np.ndarray) -> np.ndarray:
+    """(N,) leave-one-out :func:`nearest_motion_distance` of motions (N, T, 25, 3), N >= 2,
+    against the same set: each motion's MPJPE to its nearest *other* motion (its own index
+    left out, so 0 only for an identical duplicate). The reference value of real motion
+    for :func:`nearest_motion_distance` of generated motion against the real set.
+    """
+    motions = _motion_set(motions, "motions")
+    if len(motions) < 2:
+        raise ValueError(f"motions needs at least 2 motions, got {len(motions)}")
+    distances = _motion_distances(motions, motions)
+    np.fill_diagonal(distances, np.inf)
+    return distances.min(axis=1)
+
+
+def range_of_motion(joints: np.ndarray) -> float:
+    """Range of motion (m): the mean over motions and joints of the norm of the range
+    (max - min over frames, per coordinate) of the joint's position, i.e. the diagonal of
+    the box the joint sweeps, joints (N, T, 25, 3) or (T, 25, 3). 0 for a static motion; one
+    joint moving along a 1 m segment (the rest still) gives 1 / 25.
+    """
+    joints = _motions(joints)
+    return float(np.linalg.norm(np.ptp(joints, axis=1), axis=-1).mean())

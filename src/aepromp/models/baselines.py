@@ -1,6 +1,7 @@
-"""Learned prediction baselines in an autoencoder's latent space (thesis section 4.4.4).
+"""Learned baselines in an autoencoder's latent space: of prediction (thesis section 4.4.4)
+and generation (section 4.5).
 
-Both predict the next latent frame from the frames so far, are trained with teacher forcing
+All predict the next latent frame from the frames so far, are trained with teacher forcing
 (the true frame is the next input) and predict by feeding their own outputs back
 (:func:`rollout`):
 
@@ -12,11 +13,16 @@ Both predict the next latent frame from the frames so far, are trained with teac
   recurrent neural networks" (CVPR 2017): one GRU layer whose linear output is added to
   the input frame, so it predicts the velocity; with zero output weights it is the zero
   velocity baseline.
+- ``lstm3lr_action``: LSTM-3LR whose input at every step is the latent frame concatenated
+  with the one-hot of the action (not in the thesis, whose LSTM-3LR has no action input, so
+  that an action classifier recognises its generated motion at chance by construction; ours,
+  a generation baseline that knows which action to make). Its ``predict`` and
+  ``next_frame_loss`` take the actions as class indices into ``config.actions``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,7 +30,7 @@ import torch
 from torch import Tensor, nn
 
 from .autoencoders import positive_int
-from .registry import BASELINES
+from .registry import ACTION_CONDITIONED, BASELINES
 from .store import load_module, save_module
 
 #: ``step(frames (B, t, L), state) -> (next frames (B, t, L), state)``.
@@ -34,52 +40,118 @@ Step = Callable[[Tensor, object], tuple[Tensor, object]]
 @dataclass(frozen=True)
 class BaselineConfig:
     """A learned baseline: ``method`` (one of :data:`BASELINES`), the ``latent`` size of
-    its space, the ``hidden`` size and the number of recurrent ``layers``."""
+    its space, the ``hidden`` size and the number of recurrent ``layers``; for an
+    action-conditioned method (:data:`ACTION_CONDITIONED`) the action ids ``actions`` in
+    class-index order (at least one, unique; a list, as read from JSON, is stored as a
+    tuple), for the others none. ``n_actions`` is their number (0: unconditioned)."""
 
     method: str
     latent: int
     hidden: int = 128
     layers: int = 3
+    actions: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.method not in BASELINES:
             raise ValueError(f"method must be one of {BASELINES}, got {self.method!r}")
         for name in ("latent", "hidden", "layers"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
+        actions = self.actions
+        if isinstance(actions, str) or not isinstance(actions, Sequence):
+            raise ValueError(f"actions must be a sequence of action ids, got {actions!r}")
+        actions = tuple(actions)
+        if not all(isinstance(action, str) and action for action in actions):
+            raise ValueError(f"actions must be non-empty strings, got {actions!r}")
+        if len(set(actions)) != len(actions):
+            raise ValueError(f"actions must be unique, got {actions!r}")
+        conditioned = self.method in ACTION_CONDITIONED
+        if conditioned and not actions:
+            raise ValueError(f"method {self.method!r} is action-conditioned: actions must name"
+                             " its actions in class-index order, got none")  # fmt: skip
+        if not conditioned and actions:
+            raise ValueError(f"method {self.method!r} has no action input: actions must be"
+                             f" empty, got {actions!r}")  # fmt: skip
+        object.__setattr__(self, "actions", actions)
+
+    @property
+    def n_actions(self) -> int:
+        """The number of actions of the one-hot input (0: the method has none)."""
+        return len(self.actions)
+
+    def action_indices(self, actions: Sequence[str]) -> Tensor:
+        """The class indices ``(B,)`` (long) of the action ids ``actions``."""
+        index = {action: i for i, action in enumerate(self.actions)}
+        missing = sorted(set(actions) - set(index))
+        if missing:
+            raise ValueError(f"{self.method} was trained on the actions {list(self.actions)},"
+                             f" not on {missing}")  # fmt: skip
+        return torch.tensor([index[action] for action in actions], dtype=torch.long)
 
 
 class NextFramePredictor(nn.Module):
-    """A recurrent network over latent frames whose output at step t predicts frame t + 1."""
+    """A recurrent network over latent frames whose output at step t predicts frame t + 1;
+    with ``config.n_actions`` its input at every step is the frame and the action's one-hot.
+
+    ``actions`` (of :meth:`forward`, :meth:`next_frame_loss`, :meth:`predict`): the class
+    indices ``(B,)`` (long, into ``config.actions``) of the trajectories; required by an
+    action-conditioned baseline, rejected by the others (``ValueError``)."""
 
     def __init__(self, config: BaselineConfig, cell: type[nn.RNNBase], residual: bool) -> None:
         super().__init__()
         self.config = config
         self.residual = residual
-        self.rnn = cell(config.latent, config.hidden, num_layers=config.layers, batch_first=True)
+        n_input = config.latent + config.n_actions
+        self.rnn = cell(n_input, config.hidden, num_layers=config.layers, batch_first=True)
         self.head = nn.Linear(config.hidden, config.latent)
 
-    def forward(self, frames: Tensor, state: object = None) -> tuple[Tensor, object]:
+    def forward(
+        self, frames: Tensor, state: object = None, actions: Tensor | None = None
+    ) -> tuple[Tensor, object]:
         """The predicted next frames ``(B, t, L)`` of ``frames`` ``(B, t, L)``, and the state."""
-        hidden, state = self.rnn(frames, state)
+        hidden, state = self.rnn(self._inputs(frames, actions), state)
         out = self.head(hidden)
         return (frames + out if self.residual else out), state
 
-    def next_frame_loss(self, frames: Tensor) -> Tensor:
+    def _inputs(self, frames: Tensor, actions: Tensor | None) -> Tensor:
+        """``frames``, with the one-hot of ``actions`` appended to every frame if conditioned."""
+        method, n_actions = self.config.method, self.config.n_actions
+        if not n_actions:
+            if actions is not None:
+                raise ValueError(f"{method} has no action input; got actions")
+            return frames
+        if actions is None:
+            raise ValueError(f"{method} is action-conditioned: give the actions (B,) as class"
+                             f" indices into {list(self.config.actions)}")  # fmt: skip
+        if actions.shape != frames.shape[:1] or actions.dtype != torch.long:
+            raise ValueError(f"actions must be a ({len(frames)},) long tensor of class indices,"
+                             f" got {actions.dtype} of shape {tuple(actions.shape)}")  # fmt: skip
+        if len(actions) and not 0 <= int(actions.min()) <= int(actions.max()) < n_actions:
+            raise ValueError(f"actions must be class indices in [0, {n_actions}), got"
+                             f" [{int(actions.min())}, {int(actions.max())}]")  # fmt: skip
+        one_hot = nn.functional.one_hot(actions, n_actions).to(frames.dtype)
+        return torch.cat([frames, one_hot[:, None].expand(-1, frames.shape[1], -1)], dim=-1)
+
+    def next_frame_loss(self, frames: Tensor, actions: Tensor | None = None) -> Tensor:
         """The teacher-forced loss of ``frames`` ``(B, T, L)``: the MSE of the predictions
-        of frames ``1..T-1``, each from the true frames before it."""
-        predicted, _ = self(frames[:, :-1])
+        of frames ``1..T-1``, each from the true frames before it (and the actions)."""
+        predicted, _ = self(frames[:, :-1], None, actions)
         return torch.mean((predicted - frames[:, 1:]) ** 2)
 
     @torch.no_grad()
-    def next_frame_mse(self, frames: Tensor) -> float:
+    def next_frame_mse(self, frames: Tensor, actions: Tensor | None = None) -> float:
         """:meth:`next_frame_loss` of ``frames`` in eval mode, without gradients."""
         self.eval()
-        return float(self.next_frame_loss(frames))
+        return float(self.next_frame_loss(frames, actions))
 
     @torch.no_grad()
-    def predict(self, observed: Tensor, n_steps: int) -> Tensor:
-        """The ``n_steps`` frames after ``observed`` ``(B, k, L)``: :func:`rollout`."""
-        return rollout(self, observed, n_steps)
+    def predict(self, observed: Tensor, n_steps: int, actions: Tensor | None = None) -> Tensor:
+        """The ``n_steps`` frames after ``observed`` ``(B, k, L)``: :func:`rollout`, the
+        one-hot of ``actions`` fed at every step."""
+
+        def step(frames: Tensor, state: object) -> tuple[Tensor, object]:
+            return self(frames, state, actions)
+
+        return rollout(step, observed, n_steps)
 
 
 def rollout(step: Step, observed: Tensor, n_steps: int) -> Tensor:
@@ -101,7 +173,7 @@ def rollout(step: Step, observed: Tensor, n_steps: int) -> Tensor:
 
 def build_baseline(config: BaselineConfig) -> NextFramePredictor:
     """A freshly initialised baseline (weights from torch's global RNG)."""
-    if config.method == "lstm3lr":
+    if config.method in ("lstm3lr", "lstm3lr_action"):
         return NextFramePredictor(config, nn.LSTM, residual=False)
     return NextFramePredictor(config, nn.GRU, residual=True)
 

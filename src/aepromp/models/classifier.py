@@ -5,8 +5,10 @@ classifier of Guo et al., "Action2Motion: Conditioned Generation of 3D Human Mot
 (ACM Multimedia 2020) and Petrovich et al., "Action-Conditioned 3D Human Motion Synthesis
 with Transformer VAE" (ACTOR, ICCV 2021): two GRU layers of 128 units, a 30-dimensional
 tanh feature layer on the top layer's final hidden state, then a linear layer to the class
-logits. Trained on real motion, its recognition accuracy on generated motion and the
-statistics of its features (FID, diversity, multimodality) measure how realistic and
+logits; optional dropout between the GRU layers and the joints' velocities beside their
+positions as the GRU's input (its training: :mod:`aepromp.classifier_training`). Trained on
+real motion, its recognition accuracy on generated motion and the statistics of its features
+(FID, KID, precision and recall, diversity, multimodality) measure how realistic and
 action-specific the generated motion is.
 """
 
@@ -31,14 +33,19 @@ CHUNK = 256
 class ClassifierConfig:
     """An action classifier: the class names ``actions`` in class-index order (at least
     two, unique; a list, as read from JSON, is stored as a tuple), the ``n_input``
-    coordinates per frame, the GRU's ``hidden`` size and ``layers``, and the size of the
-    tanh ``features`` layer."""
+    coordinates per frame, the GRU's ``hidden`` size and ``layers``, the size of the tanh
+    ``features`` layer, the ``dropout`` probability between GRU layers (in [0, 1); only
+    with ``layers > 1``) and the ``velocity_scale``: > 0 feeds the GRU, beside each frame's
+    coordinates, their difference to the previous frame times this factor (the frame rate:
+    velocities in m/s; 0 for the first frame), 0 the coordinates alone."""
 
     actions: tuple[str, ...]
     n_input: int = 75
     hidden: int = 128
     layers: int = 2
     features: int = 30
+    dropout: float = 0.0
+    velocity_scale: float = 0.0
 
     def __post_init__(self) -> None:
         actions = self.actions
@@ -54,6 +61,17 @@ class ClassifierConfig:
         object.__setattr__(self, "actions", actions)
         for name in ("n_input", "hidden", "layers", "features"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
+        dropout = self.dropout
+        if isinstance(dropout, bool) or not isinstance(dropout, int | float):
+            raise ValueError(f"dropout must be a number in [0, 1), got {dropout!r}")
+        if not 0.0 <= dropout < 1.0 or (dropout > 0 and self.layers == 1):
+            raise ValueError(f"dropout must be in [0, 1) and 0 with one layer, got {dropout!r}"
+                             f" with {self.layers} layer(s)")  # fmt: skip
+        object.__setattr__(self, "dropout", float(dropout))
+        scale = self.velocity_scale
+        if isinstance(scale, bool) or not isinstance(scale, int | float) or not scale >= 0:
+            raise ValueError(f"velocity_scale must be a number >= 0, got {scale!r}")
+        object.__setattr__(self, "velocity_scale", float(scale))
 
     @property
     def n_classes(self) -> int:
@@ -67,13 +85,19 @@ class ActionClassifier(nn.Module):
     def __init__(self, config: ClassifierConfig) -> None:
         super().__init__()
         self.config = config
-        self.rnn = nn.GRU(config.n_input, config.hidden, num_layers=config.layers, batch_first=True)
+        n_rnn = config.n_input * (2 if config.velocity_scale > 0 else 1)
+        self.rnn = nn.GRU(n_rnn, config.hidden, num_layers=config.layers, batch_first=True,
+                          dropout=config.dropout)  # fmt: skip
         self.embed = nn.Linear(config.hidden, config.features)
         self.head = nn.Linear(config.features, config.n_classes)
 
     def features(self, x: Tensor) -> Tensor:
         """The features ``(B, features)`` in (-1, 1) of trajectories ``x`` ``(B, T, n_input)``:
-        tanh of a linear map of the top GRU layer's final hidden state."""
+        tanh of a linear map of the top GRU layer's final hidden state (the GRU reads the
+        coordinates and, with a ``velocity_scale``, their scaled frame differences)."""
+        if self.config.velocity_scale > 0:
+            velocity = torch.diff(x, dim=1, prepend=x[:, :1]) * self.config.velocity_scale
+            x = torch.cat([x, velocity], dim=-1)
         _, state = self.rnn(x)
         return torch.tanh(self.embed(state[-1]))
 
@@ -109,6 +133,15 @@ def predicted_labels(model: ActionClassifier, joints: np.ndarray, chunk: int = C
     """The predicted class indices ``(N,)`` (int64) of trajectories ``joints``
     ``(N, T, n_input)``: the arg max of the logits."""
     return _apply(model, model, joints, chunk).argmax(dim=1).numpy().astype(np.int64)
+
+
+@torch.no_grad()
+def feature_labels(model: ActionClassifier, features: np.ndarray) -> np.ndarray:
+    """The predicted class indices ``(N,)`` (int64) of trajectories whose
+    :func:`classifier_features` are ``features`` ``(N, features)``: the same as
+    :func:`predicted_labels` of the trajectories, without running the GRU again."""
+    logits = model.head(torch.as_tensor(features, dtype=torch.float32))
+    return logits.argmax(dim=1).numpy().astype(np.int64)
 
 
 @torch.no_grad()

@@ -1,7 +1,7 @@
 """The models of the pipeline by id: the autoencoders of thesis figure 3.1 in the thesis'
-order, their decoder initial states, and the learned prediction baselines (thesis section
-4.4.4). A leaf without torch, so that Snakemake can read it while it parses the workflow;
-the display names are :mod:`aepromp.names`."""
+order, their decoder initial states, and the learned baselines of prediction (thesis section
+4.4.4) and generation (section 4.5). A leaf without torch, so that Snakemake can read it
+while it parses the workflow; the display names are :mod:`aepromp.names`."""
 
 from __future__ import annotations
 
@@ -18,4 +18,13 @@ RECURRENT_DECODERS: tuple[str, ...] = ("rnn", "lstm", "lstm_vae")
 #: The initial state of a decoder without state.
 STATELESS: str = "zeros"
 #: The learned next-frame baselines (:mod:`aepromp.models.baselines`).
-BASELINES: tuple[str, ...] = ("lstm3lr", "gru")
+BASELINES: tuple[str, ...] = ("lstm3lr", "gru", "lstm3lr_action")
+#: The baselines whose input at every step is also the one-hot of the action (not in the
+#: thesis: a generation baseline that knows which action to make).
+ACTION_CONDITIONED: tuple[str, ...] = ("lstm3lr_action",)
+#: The baselines of the prediction protocol (thesis section 4.4.4): the unconditioned ones,
+#: whose predictor sees the observed frames only.
+PREDICTION_BASELINES: tuple[str, ...] = tuple(b for b in BASELINES if b not in ACTION_CONDITIONED)
+#: The baselines that generate motion from a random first latent frame (thesis section 4.5:
+#: LSTM-3LR; and its action-conditioned variant).
+GENERATION_BASELINES: tuple[str, ...] = ("lstm3lr", "lstm3lr_action")

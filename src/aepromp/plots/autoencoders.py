@@ -21,10 +21,10 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..grid import RUN_SETTINGS
+from ..intervals import BOOT_SEED
 from ..models.registry import INIT_STATES
 from ..names import MODEL_NAMES, count_range, count_text, model_label, ordered
 from .style import (
-    BOOT_SEED,
     THESIS_KL_FACTOR,
     annotated_heatmap,
     interval_text,

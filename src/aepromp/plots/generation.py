@@ -6,7 +6,8 @@ The rows come selected (:mod:`aepromp.figures.select`); these functions check an
 A generator is a pair (``model``, ``space``): an autoencoder model id in both for a ProMP
 fitted in that autoencoder's latent space (AE-ProMP), ``joint`` in both for the joint-space
 ProMP, ``lstm3lr`` and the autoencoder model id for the LSTM-3LR baseline (generating from a
-random first latent frame) and ``real`` in both for real test motion. Their names and order
+random first latent frame; ``lstm3lr_action`` for its variant told the action) and ``real``
+in both for real test motion. Their names and order
 are :func:`aepromp.names.generator_label` and :func:`aepromp.names.generator_order`.
 
 ``generation`` has one row per generator x ``seed`` (the autoencoder's; 0 for the joint space
@@ -28,6 +29,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import FuncFormatter
 
+from ..actions import action_label
 from ..generation.metrics import METRICS
 from ..names import (
     METRIC_BETTER,
@@ -52,12 +54,17 @@ from .style import (
 )
 
 #: Metrics drawn on a log x axis if all their values are positive.
-LOG_METRICS: tuple[str, ...] = ("fid", "jerk")
+LOG_METRICS: tuple[str, ...] = ("fid", "kid", "jerk")
 #: Drawing order of the dashed real-motion line: above the grid (0.5 with seaborn's
 #: ``axes.axisbelow``), which would hide it on a grid value, and below the dots (1).
 REFERENCE_ZORDER = 0.9
-#: Metric panels per row of the quality figure (8 metrics: two rows of 4).
-QUALITY_COLUMNS = 4
+#: The metrics of :func:`fig_generation_magnitude`.
+MAGNITUDE_METRICS: tuple[str, ...] = ("mean_speed", "range_of_motion")
+#: Metric panels per row of the quality figure.
+QUALITY_COLUMNS = 6
+#: Metrics of the table the quality figure leaves out (KID's standard error: the spread of
+#: the KID is drawn over the seeds).
+NOT_DRAWN: tuple[str, ...] = ("kid_se",)
 # Columns that identify one point of the quality figure.
 _QUALITY_ID = ("model", "space", "seed", "generation_seed", "metric")
 
@@ -115,19 +122,17 @@ def example_strips(rows: pd.DataFrame) -> list[PoseStrip]:
 # ---------------------------------------------------------------- generation quality
 
 
-def _quality_rows(rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
+def _quality_rows(rows: pd.DataFrame, what: str) -> tuple[pd.DataFrame, int]:
     """The ``rows`` with a finite value (``generator`` labelled) and the number left out
     for a value that is not finite."""
-    what = "fig_generation_quality"
     GENERATION.require(rows)
     if rows.empty:
         raise ValueError(f"{what}: no generation rows")
-    _check_one_action(rows, what, "all")
     rows = with_generator(rows.assign(value=rows["value"].astype(float)))
     finite = rows[np.isfinite(rows["value"])]
     if finite.empty:
-        raise ValueError(f"{what}: no generation rows of action 'all' with a finite value")
-    check_unique(finite, _QUALITY_ID, what)
+        raise ValueError(f"{what}: no generation rows with a finite value")
+    check_unique(finite, [*_QUALITY_ID, "action"], what)
     return finite, len(rows) - len(finite)
 
 
@@ -158,36 +163,28 @@ def _quality_legend(fig: Figure, interval: str, real: bool) -> None:
                frameon=False)  # fmt: skip
 
 
-def fig_generation_quality(rows: pd.DataFrame) -> Figure:
-    """The generators side by side on the quality metrics of the whole test set.
-
-    ``rows``: the ``generation`` rows of action ``all``
-    (:func:`aepromp.figures.select.generation_rows`). One panel per metric
-    (:data:`~aepromp.generation.metrics.METRICS` order, those present; rows of
-    :data:`QUALITY_COLUMNS` panels, the generators labelled on the left panel of each), one
-    row per generator (y, :func:`aepromp.names.generator_order`). Per AE seed and generation
-    seed a dot, the mean as a diamond with the interval of
-    :func:`aepromp.plots.style.seed_interval` (95 % bootstrap CI, min-max below three
-    values); the mean of real motion as a dashed vertical line. FID and jerk on a log x axis
-    if all their values are positive. Titles say which direction is better; the figure's
-    title counts the values left out for not being finite.
-    """
-    rows, n_dropped = _quality_rows(rows)
+def _generator_panels(
+    rows: pd.DataFrame, panels: list[tuple[str, str]], columns: int, what: str
+) -> tuple[Figure, str]:
+    """One panel per (metric, action) of ``panels``, one row per generator (y,
+    :func:`aepromp.names.generator_order`): per AE seed and generation seed a dot, the mean
+    as a diamond with the interval of :func:`aepromp.intervals.seed_interval`, the mean of
+    real motion as a dashed vertical line; ``columns`` panels per row. Returns the figure
+    and a note of the values left out for not being finite (for its title)."""
+    rows, n_dropped = _quality_rows(rows, what)
     real = rows[rows["model"] == "real"]
     generated = rows[rows["model"] != "real"]
     if generated.empty:
-        raise ValueError("fig_generation_quality: only real-motion rows, no generator")
+        raise ValueError(f"{what}: only real-motion rows, no generator")
     generators = _generators(generated)
     labels = [generator_label(*g) for g in generators]
     palette = generator_palette(generators)
-    metrics = ordered(rows["metric"], METRICS)
-    fig, axes = panel_grid(len(metrics), 2.5, 0.75 + 0.3 * len(labels),
-                           max_columns=QUALITY_COLUMNS, extra_height=0.8,
-                           sharey=True)  # fmt: skip
-    for ax, metric in zip(axes, metrics, strict=True):
-        part = generated[generated["metric"] == metric]
+    fig, axes = panel_grid(len(panels), 2.5, 0.75 + 0.3 * len(labels), max_columns=columns,
+                           extra_height=0.8, sharey=True)  # fmt: skip
+    for ax, (metric, action) in zip(axes, panels, strict=True):
+        part = generated[(generated["metric"] == metric) & (generated["action"] == action)]
         seed_points(ax, part, "value", labels, "generator", labels, palette, y="generator")
-        reference = real.loc[real["metric"] == metric, "value"]
+        reference = real.loc[(real["metric"] == metric) & (real["action"] == action), "value"]
         if len(reference):
             ax.axvline(reference.mean(), color=GROUND_TRUTH_COLOR, ls="--", lw=1,
                        zorder=REFERENCE_ZORDER)  # fmt: skip
@@ -197,12 +194,47 @@ def fig_generation_quality(rows: pd.DataFrame) -> Figure:
             _log_x(ax)
         better = METRIC_BETTER.get(metric)
         title = METRIC_NAMES.get(metric, metric)
+        title = title if action == "all" else f"{action_label(action)}: {title}"
         ax.set_title(f"{title}\n({better})" if better else title, fontsize=8)
         ax.set_xlabel("")
         ax.set_ylabel("")
         ax.tick_params(which="both", labelsize=MIN_FONT_PT)
-    counts = generated.groupby(["generator", "metric"]).size()
+    counts = generated.groupby(["generator", "metric", "action"]).size()
     _quality_legend(fig, interval_text(counts), not real.empty)
     note = f"; {n_dropped} non-finite value(s) left out" if n_dropped else ""
+    return fig, note
+
+
+def fig_generation_quality(rows: pd.DataFrame) -> Figure:
+    """The generators side by side on the quality metrics of the whole test set.
+
+    ``rows``: the ``generation`` rows of action ``all``
+    (:func:`aepromp.figures.select.generation_rows`). One panel per metric
+    (:data:`~aepromp.generation.metrics.METRICS` order, those present but
+    :data:`NOT_DRAWN`; rows of :data:`QUALITY_COLUMNS` panels) drawn by
+    :func:`_generator_panels`; FID, KID and jerk on a log x axis if all their values are
+    positive. Titles say which direction is better; the figure's title counts the values
+    left out for not being finite.
+    """
+    what = "fig_generation_quality"
+    GENERATION.require(rows)
+    if not rows.empty:
+        _check_one_action(rows, what, "all")
+    metrics = [m for m in ordered(rows["metric"], METRICS) if m not in NOT_DRAWN]
+    fig, note = _generator_panels(rows, [(m, "all") for m in metrics], QUALITY_COLUMNS, what)
     fig.suptitle(f"Quality of the generated motion (all actions{note})", fontsize=10)
+    return fig
+
+
+def fig_generation_magnitude(rows: pd.DataFrame) -> Figure:
+    """How much the generated motion moves, per action: mean joint speed and range of
+    motion (:data:`MAGNITUDE_METRICS`, rows) of every action and of all (columns), drawn by
+    :func:`_generator_panels` against real motion's (thesis section 4.5: the VAEs "more
+    static", the linear decoders "more conservative in how far they move")."""
+    what = "fig_generation_magnitude"
+    actions = sorted(set(rows["action"]) - {"all"}) + ["all"]
+    panels = [(metric, action) for metric in MAGNITUDE_METRICS for action in actions]
+    fig, note = _generator_panels(rows[rows["metric"].isin(MAGNITUDE_METRICS)], panels,
+                                  len(actions), what)  # fmt: skip
+    fig.suptitle(f"How far the generated motion moves{note}", fontsize=10)
     return fig

@@ -34,6 +34,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
 from ..grid import RUN_SETTINGS
+from ..intervals import BOOT_SEED
 from ..names import (
     METHOD_NAMES,
     SPACE_NAMES,
@@ -53,7 +54,6 @@ from .estimates import (
     with_estimates,
 )
 from .style import (
-    BOOT_SEED,
     MIN_FONT_PT,
     THESIS_KL_FACTOR,
     hue_palette,

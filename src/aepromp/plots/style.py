@@ -17,9 +17,9 @@ from matplotlib.collections import QuadMesh
 from matplotlib.colors import Colormap, Normalize
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from seaborn.algorithms import bootstrap
 from seaborn.utils import relative_luminance
 
+from ..intervals import MIN_SEEDS_FOR_CI, seed_interval
 from ..names import (
     METHOD_NAMES,
     MODEL_NAMES,
@@ -33,10 +33,6 @@ from ..names import (
 
 #: The smallest text of a figure (pt): every label, tick and annotation is at least this.
 MIN_FONT_PT = 7.0
-#: Seed of seaborn's bootstrap for the 95 % confidence intervals (deterministic figures).
-BOOT_SEED = 0
-#: Fewer seeds than this get a min-max interval instead of a bootstrap CI.
-MIN_SEEDS_FOR_CI = 3
 #: KL factor the thesis keeps for later experiments (section 4.3.3), marked on KL axes.
 THESIS_KL_FACTOR = 1e-6
 #: Colour of observed poses, and of the ground truth and real motion.
@@ -74,7 +70,7 @@ def method_palette(methods: Sequence[str]) -> dict[str, tuple]:
 def generator_palette(generators: Iterable[tuple[str, str]]) -> dict[str, object]:
     """A colour per generator label (in display order): real motion black, the others the
     colorblind palette in turn, then its dark variant (20 distinct colours: the default
-    config has 11 generators)."""
+    config has 15 generators)."""
     colours = sns.color_palette("colorblind", 10) + sns.color_palette("dark", 10)
     generated = [g for g in generator_order(generators) if generator_kind(g[0]) != "real"]
     palette = {generator_label(*g): colours[i % len(colours)] for i, g in enumerate(generated)}
@@ -87,17 +83,6 @@ def hue_palette(values: Sequence[str], name: str = "colorblind") -> dict[str, tu
 
 
 # ---------------------------------------------------------------- intervals over seeds
-
-
-def seed_interval(values: Sequence[float]) -> tuple[float, float]:
-    """Interval of a mean over seeds: the 95 % bootstrap CI (seed :data:`BOOT_SEED`) from
-    :data:`MIN_SEEDS_FOR_CI` seeds on, the min-max range below."""
-    values = np.asarray(values, dtype=float)
-    if len(values) < MIN_SEEDS_FOR_CI:
-        return float(values.min()), float(values.max())
-    means = bootstrap(values, func=np.mean, n_boot=1000, seed=BOOT_SEED)
-    low, high = np.percentile(means, [2.5, 97.5])
-    return float(low), float(high)
 
 
 def interval_text(seeds_per_point: pd.Series) -> str:

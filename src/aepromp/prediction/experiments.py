@@ -30,6 +30,7 @@ from .cases import Case, encode_cases
 from .predictors import (
     VELOCITY_BASELINES,
     Predictor,
+    check_prediction_baselines,
     learned_predictor,
     promp_predictor,
     promp_samples,
@@ -376,8 +377,10 @@ def baseline_table(
     epochs: int | None = None,
 ) -> pd.DataFrame:
     """The baselines' rows of one space (``aepromp predict-baselines``, experiment "main"):
-    the velocity baselines and the ``learned`` ones (method -> trained model), keyed by
-    :func:`with_keys`, with their split-conformal intervals from the calibration cases."""
+    the velocity baselines and the ``learned`` ones (method -> trained model, of
+    :data:`aepromp.models.registry.PREDICTION_BASELINES`), keyed by :func:`with_keys`, with
+    their split-conformal intervals from the calibration cases."""
+    check_prediction_baselines(learned)
     ids, tensor = trajectory_tensor(trajectories)
     fractions = prediction["observed"]
     cases = encode_cases(space, ids, tensor, split, fractions)

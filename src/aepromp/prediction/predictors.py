@@ -8,12 +8,13 @@ predictors of :mod:`aepromp.models.baselines` rolled out from the observation.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
 import torch
 
+from ..models.registry import PREDICTION_BASELINES
 from ..promp import ProMP
 
 #: ``(B, k, D)`` observed latent frames -> ``(B, T - k, D)`` predicted latent frames.
@@ -94,6 +95,16 @@ def learned_predictor(model: Any, n_frames: int) -> Predictor:
         return model.predict(frames, n_frames - observed.shape[1]).numpy().astype(np.float64)
 
     return predict_rollout
+
+
+def check_prediction_baselines(learned: Mapping[str, Any]) -> None:
+    """Raise ``ValueError`` unless every method of ``learned`` (method -> trained model) is
+    one of :data:`aepromp.models.registry.PREDICTION_BASELINES` (the action-conditioned
+    LSTM-3LR is a generation baseline: a predictor sees the observed frames only)."""
+    others = sorted(set(learned) - set(PREDICTION_BASELINES))
+    if others:
+        raise ValueError(f"{others} are not prediction baselines (those are"
+                         f" {list(PREDICTION_BASELINES)}): they need the action")  # fmt: skip
 
 
 #: The velocity baselines: method name -> predictor of a trajectory length.
