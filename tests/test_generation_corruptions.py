@@ -167,9 +167,11 @@ def test_time_warp_is_a_monotone_sine_warp_with_fixed_endpoints() -> None:
         np.testing.assert_allclose(
             amplitude, amplitude[:, :1].repeat(amplitude.shape[1], 1), atol=1e-9
         )
-        assert np.abs(amplitude).max() <= strength and np.abs(amplitude).max() > 0.5 * strength
+        # every motion warped by the full strength, faster first or slower first
+        np.testing.assert_allclose(np.abs(amplitude), strength, atol=1e-9)
         bumps.append(amplitude[:, 0] / strength)
     np.testing.assert_allclose(bumps, [bumps[0]] * len(bumps), atol=1e-9)
+    assert set(np.sign(bumps[0]).tolist()) == {-1.0, 1.0}
 
 
 def test_time_warp_interpolates_between_frames_so_bones_can_only_shrink() -> None:

@@ -142,7 +142,8 @@ def joint_noise(motion: np.ndarray, strength: float, rng: np.random.Generator) -
 
 def warp(frames: int, strength: float, amplitudes: np.ndarray) -> np.ndarray:
     """(n, frames) warped times in [0, 1] of the uniform grid u:
-    ``tau(u) = u + strength * a * sin(pi u) / pi``, one amplitude a in [-1, 1] per motion.
+    ``tau(u) = u + strength * a * sin(pi u) / pi``, one amplitude a in [-1, 1] per motion
+    (:func:`time_warp`: +1 or -1).
     ``tau(0) = 0``, ``tau(1) = 1`` and ``tau'(u) = 1 + strength * a * cos(pi u)`` lies in
     ``[1 - strength, 1 + strength]``: strictly increasing for strength < 1, the playback
     rate changed by at most the fraction ``strength``."""
@@ -164,13 +165,15 @@ def resample(motion: np.ndarray, tau: np.ndarray) -> np.ndarray:
 
 
 def time_warp(motion: np.ndarray, strength: float, rng: np.random.Generator) -> np.ndarray:
-    """Each motion replayed along its own random monotone time warp (:func:`warp`, amplitude
-    uniform in [-1, 1]) with fixed first and last frames, linearly interpolated
-    (:func:`resample`); ``strength`` in [0, 1) bounds the change of the playback rate."""
+    """Each motion replayed along a monotone time warp (:func:`warp`) with fixed first and
+    last frames, linearly interpolated (:func:`resample`): at the start faster and at the
+    end slower, or the other way round (a random sign per motion); ``strength`` in [0, 1)
+    is the largest change of the playback rate, the same for every motion (a random
+    amplitude in [-1, 1] made the weak warps of some seeds' draws indistinguishable)."""
     motion, strength = _motion(motion), RATE.check(strength, "time_warp")
     if strength == 0:
         return motion
-    amplitudes = rng.uniform(-1.0, 1.0, size=motion.shape[0])
+    amplitudes = rng.choice([-1.0, 1.0], size=motion.shape[0])
     return resample(motion, warp(motion.shape[1], strength, amplitudes))
 
 

@@ -131,7 +131,9 @@ class MotionSet:
                       for f in fields(cls)})  # fmt: skip
 
 
-def _motion_set(motion: np.ndarray, action: str, classifier: Any, reference: Reference):
+def _motion_set(
+    motion: np.ndarray, action: str, classifier: Any, reference: Reference
+) -> MotionSet:
     """The :class:`MotionSet` of ``motion`` ``(n, T, 75)`` of ``action``."""
     joints = joint_positions(motion)
     features = classifier_features(classifier, motion)
