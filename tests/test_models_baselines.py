@@ -112,15 +112,15 @@ def test_an_unconditioned_baseline_rejects_actions_and_the_conditioned_one_requi
             model.next_frame_loss(frames, actions)
         assert model.predict(frames, 3).shape == (2, 3, 3)
     model = conditioned()
-    with pytest.raises(ValueError, match=r"action-conditioned: give the actions \(B,\)"):
+    with pytest.raises(ValueError, match=r"actions: lstm3lr_action is action-conditioned; give"):
         model.predict(frames, 3)
     with pytest.raises(ValueError, match="action-conditioned"):
         model.next_frame_loss(frames)
-    with pytest.raises(ValueError, match=r"\(2,\) long tensor"):
+    with pytest.raises(ValueError, match=r"\(2,\) integer class indices"):
         model.predict(frames, 3, actions=torch.tensor([0, 1, 2]))
-    with pytest.raises(ValueError, match=r"\(2,\) long tensor"):
+    with pytest.raises(ValueError, match=r"\(2,\) integer class indices"):
         model.predict(frames, 3, actions=torch.tensor([0.0, 1.0]))
-    with pytest.raises(ValueError, match=r"class indices in \[0, 3\)"):
+    with pytest.raises(ValueError, match=r"must lie in \[0, 3\)"):
         model.predict(frames, 3, actions=torch.tensor([0, 3]))
 
 

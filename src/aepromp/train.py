@@ -349,9 +349,9 @@ def train_baseline(
     check_data("validation", validation, config.latent)
     if latent.shape[1] < 2:
         raise ValueError("latent trajectories need at least 2 frames to learn the next one")
-    labels = _baseline_labels("actions", actions, len(latent), config)
-    held_out_labels = _baseline_labels("validation_actions", validation_actions,
-                                       len(validation), config)  # fmt: skip
+    labels = config.checked_indices(actions, len(latent))
+    held_out_labels = config.checked_indices(validation_actions, len(validation),
+                                            "validation_actions")  # fmt: skip
     with torch_threads(train_cfg.threads):
         model, optimizer, generator = seeded_start(lambda: build_baseline(config), train_cfg)
         data, held_out = (torch.as_tensor(x, dtype=torch.float32) for x in (latent, validation))
@@ -365,28 +365,6 @@ def train_baseline(
         seconds = time.perf_counter() - start
     metrics = _tidy([_rows("val_mse", history["val_mse"].min()), _rows("seconds", seconds)])
     return TrainResult(model=model.eval(), history=history, metrics=metrics, seconds=seconds)
-
-
-def _baseline_labels(
-    name: str, labels: np.ndarray | None, n: int, config: BaselineConfig
-) -> torch.Tensor | None:
-    """``labels`` as a long tensor if ``config`` is action-conditioned and they are ``n``
-    class indices into its actions; None if it is not and they are None."""
-    if not config.n_actions:
-        if labels is not None:
-            raise ValueError(f"{name}: {config.method} has no action input; give no actions")
-        return None
-    if labels is None:
-        raise ValueError(f"{name}: {config.method} is action-conditioned; give the class index"
-                         f" into {list(config.actions)} of every trajectory")  # fmt: skip
-    labels = np.asarray(labels)
-    if labels.shape != (n,) or not np.issubdtype(labels.dtype, np.integer):
-        raise ValueError(f"{name} must be ({n},) integer class indices, one per trajectory,"
-                         f" got {labels.dtype} of shape {labels.shape}")  # fmt: skip
-    if n and not 0 <= labels.min() <= labels.max() < config.n_actions:
-        raise ValueError(f"{name} must lie in [0, {config.n_actions}), got values in"
-                         f" [{labels.min()}, {labels.max()}]")  # fmt: skip
-    return torch.as_tensor(labels, dtype=torch.long)
 
 
 def _teacher_forced_epoch(

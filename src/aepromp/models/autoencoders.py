@@ -42,6 +42,7 @@ and the tables downstream are deterministic. The linear decoders have no state: 
 from __future__ import annotations
 
 import numbers
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -117,6 +118,19 @@ def positive_int(name: str, value: object) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
         raise ValueError(f"{name} must be a positive integer, got {value!r}")
     return int(value)
+
+
+def action_names(actions: object, what: str = "action ids") -> tuple[str, ...]:
+    """``actions`` as a tuple if it is a sequence of unique non-empty strings (a list, as
+    read from JSON, too), else ValueError saying it must be a sequence of ``what``."""
+    if isinstance(actions, str) or not isinstance(actions, Sequence):
+        raise ValueError(f"actions must be a sequence of {what}, got {actions!r}")
+    actions = tuple(actions)
+    if not all(isinstance(action, str) and action for action in actions):
+        raise ValueError(f"actions must be non-empty strings, got {actions!r}")
+    if len(set(actions)) != len(actions):
+        raise ValueError(f"actions must be unique, got {actions!r}")
+    return actions
 
 
 @dataclass

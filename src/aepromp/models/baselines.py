@@ -29,7 +29,7 @@ from pathlib import Path
 import torch
 from torch import Tensor, nn
 
-from .autoencoders import positive_int
+from .autoencoders import action_names, positive_int
 from .registry import ACTION_CONDITIONED, BASELINES
 from .store import load_module, save_module
 
@@ -56,14 +56,7 @@ class BaselineConfig:
             raise ValueError(f"method must be one of {BASELINES}, got {self.method!r}")
         for name in ("latent", "hidden", "layers"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
-        actions = self.actions
-        if isinstance(actions, str) or not isinstance(actions, Sequence):
-            raise ValueError(f"actions must be a sequence of action ids, got {actions!r}")
-        actions = tuple(actions)
-        if not all(isinstance(action, str) and action for action in actions):
-            raise ValueError(f"actions must be non-empty strings, got {actions!r}")
-        if len(set(actions)) != len(actions):
-            raise ValueError(f"actions must be unique, got {actions!r}")
+        actions = action_names(self.actions)
         conditioned = self.method in ACTION_CONDITIONED
         if conditioned and not actions:
             raise ValueError(f"method {self.method!r} is action-conditioned: actions must name"
@@ -77,6 +70,27 @@ class BaselineConfig:
     def n_actions(self) -> int:
         """The number of actions of the one-hot input (0: the method has none)."""
         return len(self.actions)
+
+    def checked_indices(self, actions: object, n: int, name: str = "actions") -> Tensor | None:
+        """``actions`` (``n`` integer class indices into :attr:`actions`: a tensor or an
+        array) as a long tensor if the method is action-conditioned; None if it is not and
+        they are None; else ValueError naming ``name``."""
+        if not self.n_actions:
+            if actions is not None:
+                raise ValueError(f"{name}: {self.method} has no action input; give no actions")
+            return None
+        if actions is None:
+            raise ValueError(f"{name}: {self.method} is action-conditioned; give the class index"
+                             f" into {list(self.actions)} of every trajectory")  # fmt: skip
+        indices = torch.as_tensor(actions)
+        if tuple(indices.shape) != (n,) or indices.dtype.is_floating_point or indices.dtype in (
+            torch.bool, torch.complex64, torch.complex128):  # fmt: skip
+            raise ValueError(f"{name} must be ({n},) integer class indices, one per trajectory,"
+                             f" got {indices.dtype} of shape {tuple(indices.shape)}")  # fmt: skip
+        if n and not 0 <= int(indices.min()) <= int(indices.max()) < self.n_actions:
+            raise ValueError(f"{name} must lie in [0, {self.n_actions}), got values in"
+                             f" [{int(indices.min())}, {int(indices.max())}]")  # fmt: skip
+        return indices.long()
 
     def action_indices(self, actions: Sequence[str]) -> Tensor:
         """The class indices ``(B,)`` (long) of the action ids ``actions``."""
@@ -113,22 +127,12 @@ class NextFramePredictor(nn.Module):
         return (frames + out if self.residual else out), state
 
     def _inputs(self, frames: Tensor, actions: Tensor | None) -> Tensor:
-        """``frames``, with the one-hot of ``actions`` appended to every frame if conditioned."""
-        method, n_actions = self.config.method, self.config.n_actions
-        if not n_actions:
-            if actions is not None:
-                raise ValueError(f"{method} has no action input; got actions")
+        """``frames``, with the one-hot of ``actions`` appended to every frame if conditioned
+        (:meth:`BaselineConfig.checked_indices`)."""
+        indices = self.config.checked_indices(actions, len(frames))
+        if indices is None:
             return frames
-        if actions is None:
-            raise ValueError(f"{method} is action-conditioned: give the actions (B,) as class"
-                             f" indices into {list(self.config.actions)}")  # fmt: skip
-        if actions.shape != frames.shape[:1] or actions.dtype != torch.long:
-            raise ValueError(f"actions must be a ({len(frames)},) long tensor of class indices,"
-                             f" got {actions.dtype} of shape {tuple(actions.shape)}")  # fmt: skip
-        if len(actions) and not 0 <= int(actions.min()) <= int(actions.max()) < n_actions:
-            raise ValueError(f"actions must be class indices in [0, {n_actions}), got"
-                             f" [{int(actions.min())}, {int(actions.max())}]")  # fmt: skip
-        one_hot = nn.functional.one_hot(actions, n_actions).to(frames.dtype)
+        one_hot = nn.functional.one_hot(indices, self.config.n_actions).to(frames.dtype)
         return torch.cat([frames, one_hot[:, None].expand(-1, frames.shape[1], -1)], dim=-1)
 
     def next_frame_loss(self, frames: Tensor, actions: Tensor | None = None) -> Tensor:

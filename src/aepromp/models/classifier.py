@@ -14,7 +14,7 @@ action-specific the generated motion is.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,7 +22,7 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from .autoencoders import positive_int
+from .autoencoders import action_names, positive_int
 from .store import load_module, save_module
 
 #: Trajectories per forward pass of :func:`classifier_features` / :func:`predicted_labels`.
@@ -48,16 +48,9 @@ class ClassifierConfig:
     velocity_scale: float = 0.0
 
     def __post_init__(self) -> None:
-        actions = self.actions
-        if isinstance(actions, str) or not isinstance(actions, Sequence):
-            raise ValueError(f"actions must be a sequence of class names, got {actions!r}")
-        actions = tuple(actions)
-        if not all(isinstance(action, str) and action for action in actions):
-            raise ValueError(f"actions must be non-empty strings, got {actions!r}")
+        actions = action_names(self.actions, "class names")
         if len(actions) < 2:
             raise ValueError(f"actions must name at least 2 classes, got {actions!r}")
-        if len(set(actions)) != len(actions):
-            raise ValueError(f"actions must be unique, got {actions!r}")
         object.__setattr__(self, "actions", actions)
         for name in ("n_input", "hidden", "layers", "features"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
