@@ -112,15 +112,17 @@ prediction:
     # Cholesky factor per setting (most of the joint-space sweep's time), and a cell already
     # averages over the ~1,800 predictions of its actions and fractions. Not in the thesis.
     n_samples: 1
-    basis: [gaussian, vonmises]
+    # the thesis' figure 4.7 sweeps Gaussian bases (4.4.1; von Mises it rejected by trial and
+    # error, 4.5); config/paper.yaml sweeps both (the default run's budget: 136 s of jobs)
+    basis: [gaussian]
     n_basis: [3, 5, 7, 10, 15, 25, 35, 50]
     width: [1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2, 5.0e-2, 0.1]
   timing: # figure 4.8: medians of single (and batched) predictions, one thread
     seed: 0 # AE seed of the timed models
     warmup: 50
-    # medians of 100 calls (300 before the ProMP's full path, conditioning and sampling on
-    # every call, was timed beside the cached map: the job's time stays about the same)
-    repeats: 100
+    # medians of 60 calls (100 before the generation evaluation of issue 18 needed the time;
+    # the medians of 60 and 100 calls differ by less than the calls' spread)
+    repeats: 60
     reference_repeats: 3 # movement_primitives' frame-by-frame conditioning takes seconds
   pictures: # figures 4.14-4.17: one test sample of the action in figures.actions
     seed: 0 # AE seed of the main-setting models shown (the KL models: autoencoders.grid_seed)
@@ -157,8 +159,8 @@ generation:
     # not Guo et al.'s training (theirs has no held-out set; trained to 1.000 accuracy the tanh
     # features saturate): stopped early on the cross-entropy of split.validation_performers,
     # label smoothing and dropout between the GRU layers; the test split is never used
-    max_epochs: 60
-    patience: 8
+    max_epochs: 40 # at 40 the validation loss has flattened (default data: best epoch ~48 of 60, within 1 %)
+    patience: 5
     label_smoothing: 0.1
     dropout: 0.2
     # the GRU reads each frame's joint velocities (m/s: frame differences x 30) beside the
@@ -193,7 +195,9 @@ threads:
 
 autoencoders:
   # Sized for a 2-core machine (see README); config/paper.yaml has the thesis-scale grid.
-  epochs: 30 # Adam; epochs and learning rate are not in the thesis (paper.yaml: 100)
+  # Adam; epochs and learning rate are not in the thesis (paper.yaml: 100). 24 (30 before issue
+  # 18): the grid is 60 % of the run, and the budget had to pay for the generation evaluation
+  epochs: 24
   lr: 0.001
   threads: 1 # torch threads per job: `--cores 2` trains two models side by side
   # the history's test MSE every 5 epochs and at the last (not in the thesis: a learning curve
@@ -207,7 +211,7 @@ autoencoders:
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden: # figure 4.2
     models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
-    latent: [2, 8, 16, 20]
+    latent: [2, 8, 16] # (20 before issue 18, for the budget; paper.yaml: 2 ... 20)
     hidden: [30, 60, 90]
   batch_seq: # figure 4.3
     models: [rnn, lstm, linear]

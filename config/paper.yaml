@@ -77,3 +77,7 @@ autoencoders:
     n_trajectories: 30
   init_state:
     models: [rnn, lstm, lstm_vae]
+
+prediction:
+  sweep: # figure 4.7 with both basis functions of thesis section 2 (the default: Gaussian only)
+    basis: [gaussian, vonmises]
