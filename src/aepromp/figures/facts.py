@@ -356,7 +356,7 @@ def separation_text(rows: pd.DataFrame, metric: str, lower: bool) -> str:
     if tied.empty:
         return text + "; separated from every other generator"
     order = generator_order(zip(tied["model"], tied["space"], strict=True))
-    return text + "; not separated from it: " + ", ".join(generator_label(*g) for g in order)
+    return text + "; not separated from it: " + "; ".join(generator_label(*g) for g in order)
 
 
 def generation_quality_facts(rows: pd.DataFrame, accuracy: pd.DataFrame) -> dict[str, Any]:
