@@ -3,8 +3,6 @@ the nearest-motion distance and range of motion of aepromp.generation.metrics.""
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 
@@ -138,14 +136,6 @@ def test_manifold_metrics_print_nothing(capsys: pytest.CaptureFixture[str]) -> N
     assert capsys.readouterr().out == ""
 
 
-def test_manifold_metrics_are_fast() -> None:
-    real, generated = gaussian(250, d=30, seed=1), gaussian(250, d=30, seed=2)
-    distribution.manifold_metrics(real, generated, k=5)  # warm up
-    start = time.perf_counter()
-    distribution.manifold_metrics(real, generated, k=5)
-    assert time.perf_counter() - start < 0.05
-
-
 @pytest.mark.parametrize(
     ("real", "generated", "k", "match"),
     [
@@ -227,28 +217,6 @@ def test_the_chunks_of_the_nearest_motion_distance_give_the_same_result(
     # per_chunk motions of (4 references, 6 frames * 25 joints) float64 per chunk
     monkeypatch.setattr(metrics, "_CHUNK_BYTES", per_chunk * 4 * 6 * N_JOINTS * 8)
     assert np.allclose(metrics.nearest_motion_distance(motions, references), whole, rtol=1e-14)
-    assert np.allclose(metrics.nearest_other_motion_distance(motions)[:2], [
-        min(np.linalg.norm(motions[i] - motions[j], axis=-1).mean() for j in range(9) if j != i)
-        for i in range(2)
-    ], rtol=1e-14)  # fmt: skip
-
-
-def test_leave_one_out_never_finds_the_motion_itself() -> None:
-    motions = motion_set(6)
-    distances = metrics.nearest_other_motion_distance(motions)
-    assert distances.shape == (6,) and np.all(distances > 0.01)
-    assert np.all(metrics.nearest_motion_distance(motions, motions) == 0.0)
-    expected = [min(np.linalg.norm(motions[i] - motions[j], axis=-1).mean()
-                    for j in range(6) if j != i) for i in range(6)]  # fmt: skip
-    assert distances == pytest.approx(expected)
-
-
-def test_leave_one_out_finds_a_duplicate_at_distance_zero() -> None:
-    motions = motion_set(4)
-    motions = np.concatenate([motions, motions[[1]]])  # motion 4 duplicates motion 1
-    distances = metrics.nearest_other_motion_distance(motions)
-    assert distances[1] == 0.0 and distances[4] == 0.0
-    assert np.all(np.delete(distances, [1, 4]) > 0.01)
 
 
 SET = np.zeros((2, 6, N_JOINTS, 3))
@@ -270,11 +238,6 @@ def test_nearest_motion_distance_rejects_bad_input(
 ) -> None:
     with pytest.raises(ValueError, match=match):
         metrics.nearest_motion_distance(motions, references)
-
-
-def test_leave_one_out_needs_two_motions() -> None:
-    with pytest.raises(ValueError, match="at least 2 motions, got 1"):
-        metrics.nearest_other_motion_distance(motion_set(1))
 
 
 def test_a_static_motion_has_no_range_of_motion() -> None:

@@ -24,9 +24,8 @@ frame whose y axis (index 1) points up along the spine:
   finds the VAEs' generated motion "more static");
 - :func:`seated_share`: share of frames whose pelvis height above the lower foot
   (:func:`pelvis_heights`) is below a fraction of the leg length (:func:`leg_length`);
-- :func:`nearest_motion_distance`: for each motion the MPJPE to its nearest reference motion
-  (:func:`nearest_other_motion_distance` within one set, leaving the motion itself out), a
-  measure of novelty against memorisation;
+- :func:`nearest_motion_distance`: for each motion the MPJPE to its nearest reference motion,
+  a measure of novelty against memorisation;
 - :func:`range_of_motion`: mean diagonal of the bounding box that each joint sweeps (m).
 
 Bones are those of :data:`aepromp.skeleton.BONES`. Every function raises ``ValueError`` on
@@ -418,8 +417,6 @@ def nearest_motion_distance(motions: np.ndarray, references: np.ndarray) -> np.n
     motions is their MPJPE: the mean over frames and joints of the Euclidean distance
     between corresponding joints. 0 for a copy of a reference; every joint offset by a
     vector v gives |v|. Generated motion against the training data: near 0 is memorised.
-    Compare real motion with itself by :func:`nearest_other_motion_distance`, not here
-    (each motion would find itself at distance 0).
     """
     motions = _motion_set(motions, "motions")
     references = _motion_set(references, "references")
@@ -429,20 +426,6 @@ def nearest_motion_distance(motions: np.ndarray, references: np.ndarray) -> np.n
             f" {motions.shape[1:]} and {references.shape[1:]}"
         )
     return _motion_distances(motions, references).min(axis=1)
-
-
-def nearest_other_motion_distance(motions: np.ndarray) -> np.ndarray:
-    """(N,) leave-one-out :func:`nearest_motion_distance` of motions (N, T, 25, 3), N >= 2,
-    against the same set: each motion's MPJPE to its nearest *other* motion (its own index
-    left out, so 0 only for an identical duplicate). The reference value of real motion
-    for :func:`nearest_motion_distance` of generated motion against the real set.
-    """
-    motions = _motion_set(motions, "motions")
-    if len(motions) < 2:
-        raise ValueError(f"motions needs at least 2 motions, got {len(motions)}")
-    distances = _motion_distances(motions, motions)
-    np.fill_diagonal(distances, np.inf)
-    return distances.min(axis=1)
 
 
 def range_of_motion(joints: np.ndarray) -> float:
