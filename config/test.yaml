@@ -8,8 +8,8 @@ data:
 
 synthetic:
   seed: 7
-  n_performers: 8 # test performers 3, 6, 7, 8: two per half of the generation reference
-  n_replications: 2 # enough test motion of every action in each half (the generation metrics)
+  n_performers: 12 # test performers 3, 6-12: four per half of the generation reference
+  n_replications: 1
   cameras: [1, 2]
   keep_fraction: 1.0
   fault_rate: 0.05
@@ -46,7 +46,7 @@ prediction:
   n_samples: 3
   sweep:
     seed: 0
-    basis: [gaussian, vonmises]
+    basis: [gaussian, vonmises] # both, as config/paper.yaml (the default: Gaussian only)
     n_basis: [5, 25]
     width: [1.0e-3, 5.0e-2]
   timing:
@@ -65,7 +65,7 @@ generation:
   n_samples: 8
   seeds: [0, 1]
   nearest_k: 2
-  classifier: {hidden: 32, layers: 2, features: 30, max_epochs: 40, patience: 8,
+  classifier: {hidden: 32, layers: 2, features: 30, max_epochs: 10, patience: 3,
                label_smoothing: 0.1, dropout: 0.2, velocity_scale: 30, lr: 0.003,
                batch_size: 8, seed: 0}
   timing: {seed: 0, warmup: 2, repeats: 5}

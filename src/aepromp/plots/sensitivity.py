@@ -66,6 +66,6 @@ def fig_metric_sensitivity(rows: pd.DataFrame, responses: pd.DataFrame) -> Figur
                           fontsize=MIN_FONT_PT)  # fmt: skip
             ax.set_xlabel(CORRUPTIONS[corruption].label if metric == metrics[-1] else "",
                           fontsize=MIN_FONT_PT)  # fmt: skip
-            ax.tick_params(labelsize=MIN_FONT_PT - 1)
+            ax.tick_params(labelsize=MIN_FONT_PT)
     fig.suptitle("Response of the quality metrics to corrupted real test motion", fontsize=10)
     return fig
