@@ -64,7 +64,7 @@ prediction:
 generation:
   n_samples: 8
   seeds: [0, 1]
-  nearest_k: 2
+  nearest_k: 1 # every set needs nearest_k + 2 motions per action; a half has 3 at least
   classifier: {hidden: 32, layers: 2, features: 30, max_epochs: 10, patience: 3,
                label_smoothing: 0.1, dropout: 0.2, velocity_scale: 30, lr: 0.003,
                batch_size: 8, seed: 0}

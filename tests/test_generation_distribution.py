@@ -131,6 +131,11 @@ def test_manifold_metrics_are_those_of_the_reference_code() -> None:
     assert values["coverage"] == pytest.approx((between.min(axis=1) < radii).mean())
 
 
+def test_the_smallest_sets_the_reference_code_accepts_are_accepted() -> None:
+    values = distribution.manifold_metrics(gaussian(4), gaussian(4, seed=1), k=2)
+    assert set(values) == {"precision", "recall", "density", "coverage"}
+
+
 def test_manifold_metrics_print_nothing(capsys: pytest.CaptureFixture[str]) -> None:
     distribution.manifold_metrics(gaussian(20), gaussian(20, seed=1), k=2)
     assert capsys.readouterr().out == ""
@@ -142,8 +147,8 @@ def test_manifold_metrics_print_nothing(capsys: pytest.CaptureFixture[str]) -> N
         (np.zeros(10), np.zeros((10, 2)), 2, "real must be a 2-D"),
         (np.zeros((10, 2)), np.zeros((10, 2, 1)), 2, "generated must be a 2-D"),
         (np.zeros((10, 2)), np.zeros((10, 3)), 2, "same feature dimension, got 2 and 3"),
-        (np.zeros((3, 2)), np.zeros((10, 2)), 3, "real needs at least 4 samples, got 3"),
-        (np.zeros((10, 2)), np.zeros((5, 2)), 5, "generated needs at least 6 samples, got 5"),
+        (np.zeros((3, 2)), np.zeros((10, 2)), 2, "real needs at least 4 samples, got 3"),
+        (np.zeros((10, 2)), np.zeros((6, 2)), 5, "generated needs at least 7 samples, got 6"),
         (np.full((10, 2), np.nan), np.zeros((10, 2)), 2, "real must be finite"),
         (np.zeros((10, 2)), np.full((10, 2), np.inf), 2, "generated must be finite"),
         (np.zeros((10, 2)), np.zeros((10, 2)), 0, "k must be an integer >= 1, got 0"),

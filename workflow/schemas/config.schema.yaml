@@ -424,8 +424,8 @@ properties:
       multimodality_pairs: {type: integer, minimum: 1}
       nearest_k:
         description: >-
-          neighbours of precision, recall, density and coverage; every action needs more test
-          motions in each half of the test performers
+          neighbours of precision, recall, density and coverage; every action needs at least
+          nearest_k + 2 test motions in each half of the test performers
         type: integer
         minimum: 1
       fps: {type: number, exclusiveMinimum: 0}

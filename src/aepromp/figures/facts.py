@@ -412,7 +412,7 @@ def sensitivity_facts(rows: pd.DataFrame, responses: pd.DataFrame) -> dict[str, 
         "checked": len(responses),
         "failing": (f"{len(failing)} of the {len(responses)} expected responses are not "
                     f"monotone: {named}") if len(failing) else
-                   f"all {len(responses)} expected responses are monotone",
+                   f"All {len(responses)} expected responses are monotone",
     }  # fmt: skip
 
 

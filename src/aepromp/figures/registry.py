@@ -356,7 +356,7 @@ FIGURES: dict[str, FigureSpec] = {
             "that should respond to a corruption and the direction, stated before measuring "
             "(aepromp.generation.sensitivity.EXPECTED); green panels respond monotonically "
             "(paired with the uncorrupted value of the same seed, up to the intervals, and "
-            "beyond zero at the strongest corruption), red ones do not: {failing}.",
+            "beyond zero at the strongest corruption), red ones do not. {failing}.",
         ),
         FigureSpec(
             "fig_calibration", "fig_prediction_calibration", SECTION_PREDICTION, ("prediction",),

@@ -96,8 +96,8 @@ def _nearest_k(k: int) -> int:
 
 def manifold_metrics(real: np.ndarray, generated: np.ndarray, k: int) -> dict[str, float]:
     """Precision, recall (Kynkaanniemi et al., NeurIPS 2019), density and coverage (Naeem et
-    al., ICML 2020) of the feature sets real (m, d) and generated (n, d), each with more than
-    ``k`` samples, from the balls around each sample reaching its k-th nearest neighbour of
+    al., ICML 2020) of the feature sets real (m, d) and generated (n, d), each with at least
+    ``k + 2`` samples, from the balls around each sample reaching its k-th nearest neighbour of
     the same set (Naeem et al. recommend k = 5):
 
     - precision: share of generated samples inside some real ball;
@@ -111,7 +111,9 @@ def manifold_metrics(real: np.ndarray, generated: np.ndarray, k: int) -> dict[st
     Returns the keys of :data:`MANIFOLD_METRICS` as floats.
     """
     k = _nearest_k(k)
-    real, generated = _feature_pair(real, generated, min_samples=k + 1)
+    # the reference code's k-th neighbour distance leaves the sample itself in and reads the
+    # (k + 1)-th smallest distance of its row: a set needs at least k + 2 samples
+    real, generated = _feature_pair(real, generated, min_samples=k + 2)
     # imported here: prdc imports scikit-learn (about 0.8 s), which only this metric needs
     import joblib
     import prdc

@@ -83,7 +83,7 @@ def real_halves(
     if small:
         raise ValueError(f"the test motion of actions {', '.join(sorted(small))} in a half of the"
                          f" test performers is too small: the generation metrics need at least"
-                         f" {MIN_HALF} (and more than generation.nearest_k) per action and half;"
+                         f" {MIN_HALF} (and generation.nearest_k + 2) per action and half;"
                          " add test performers (split.train_performers) or recordings")  # fmt: skip
     train = np.concatenate([joint_positions(x) for x in
                             motions_by_action(trajectories, split, "train").values()])  # fmt: skip
