@@ -52,17 +52,20 @@ def sensitivity_table(
     """The ``metric_sensitivity`` rows: per generation seed, corruption and strength the
     quality metrics (over all actions) of the measured half of the real test motion,
     corrupted with a generator of the seed, corruption and strength, against the
-    reference half."""
+    reference half. Strength 0 leaves the motion as it is, so its rows are measured once
+    per seed and shared by every corruption."""
     demos = motions_by_action(trajectories, split, "demos")
     rows = []
     for seed in generation["seeds"]:
         reference, measured = real_halves(classifier, trajectories, split, seed)
+        uncorrupted = quality_rows(measured, classifier, reference, generation, seed)
         for name, corruption in CORRUPTIONS.items():
             for strength in corruption.strengths:
                 # the same draws at every strength (paired): only the strength grows
                 rng = np.random.default_rng(stream_seed(seed, "corrupt", name))
-                motion = corrupt(name, strength, measured, demos, rng)
-                part = quality_rows(motion, classifier, reference, generation, seed)
+                part = uncorrupted if strength == 0 else quality_rows(
+                    corrupt(name, strength, measured, demos, rng), classifier, reference,
+                    generation, seed)  # fmt: skip
                 rows.append(part[part["action"] == ALL].drop(columns="action").assign(
                     corruption=name, strength=float(strength), generation_seed=seed))  # fmt: skip
     return METRIC_SENSITIVITY.conform(pd.concat(rows, ignore_index=True))
