@@ -242,6 +242,27 @@ def test_pathwise_posterior_samples_have_the_posterior_mean_and_covariance(prior
     assert not np.allclose(ref_C, H @ Sigma @ H.T, rtol=0.1)  # the observations do inform
 
 
+@pytest.mark.parametrize("frames", [[1, 6], list(range(8))])  # k < and k > n_basis
+def test_variance_of_a_low_rank_prior_and_posterior_without_the_full_covariance(frames):
+    """The marginal variances from the diagonal blocks alone (no ``K x K`` matrix formed)
+    are those of the dense prior and of the dense posterior of eq. 2.15 (``ref_posterior``)."""
+    D, n_basis, T, noise = 3, 5, 10, 1e-2
+    _, mu, Sigma = _fitted_prior(D, n_basis, T)  # the same fit, its covariance formed
+    prior = ProMP(n_basis, 3e-2, shrinkage=0.2).fit(smooth_demos(12, T, D, seed=21))
+    obs = np.random.default_rng(24).normal(size=(len(frames), D))
+    post = prior.condition(obs, frames=frames, noise=noise)
+    prior_var, post_var = np64(prior.variance(T)), np64(post.variance(T))
+    assert prior._cov is None and post._cov is None  # neither formed Sigma_w
+    basis = ref_basis(T, n_basis, 3e-2, "gaussian")
+    H = ref_H(basis, D)
+    _, ref_cov = ref_posterior(mu, Sigma, ref_H(basis[frames], D), obs.reshape(-1), noise)
+    np.testing.assert_allclose(prior_var, np.diag(H @ Sigma @ H.T).reshape(T, D), rtol=1e-10)
+    np.testing.assert_allclose(post_var, np.diag(H @ ref_cov @ H.T).reshape(T, D), rtol=1e-8,
+                               atol=1e-12)  # fmt: skip
+    np.testing.assert_allclose(post_var, np64(post.variance(T)), rtol=0)  # the same again
+    np.testing.assert_allclose(np.diag(np64(post.cov(T))).reshape(T, D), post_var, rtol=1e-10)
+
+
 # ----------------------------------------------------------------------------- 6. periodicity
 @pytest.mark.parametrize("width", [1e-3, 0.05, 0.5])
 @pytest.mark.parametrize("T", [10, 50])

@@ -204,13 +204,26 @@ class LowRankInnovation:
         a sum of two positive semi-definite terms, without the cancellation of
         ``Sigma - Sigma H^T S^-1 H Sigma``. Cost ``O(K^2 N)``.
         """
+        q, x = self._posterior_parts()
+        return torch.block_diag(*[self.iso * q] * self.n_dims) + x.T @ x
+
+    def posterior_diagonal_blocks(self) -> torch.Tensor:
+        """The ``D`` diagonal blocks of :meth:`posterior_cov`, ``(D, n_basis, n_basis)``:
+        ``s Q + X_d X_d^T`` with ``X_d`` the rows of dimension ``d`` of ``X``. Cost
+        ``O(D n_basis^2 N)``: the marginal variances need no ``K x K`` matrix."""
+        q, x = self._posterior_parts()
+        per_dim = x.reshape(x.shape[0], self.n_dims, -1).permute(1, 2, 0)  # (D, n_basis, N)
+        return self.iso * q + per_dim @ per_dim.transpose(-1, -2)
+
+    def _posterior_parts(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """``Q`` ``(n_basis, n_basis)`` and ``X^T = L_C^-1 ((I_D kron Q) F)^T`` ``(N, K)``
+        of :meth:`posterior_cov`."""
         lam, vecs = torch.linalg.eigh(self.design.T @ self.design)
         shrink = 1.0 / (1.0 + self.iso * lam.clamp_min(0.0) / self.noise)
         q = (vecs * shrink) @ vecs.T
         n_basis = q.shape[0]
         slope = (q @ self.factor.reshape(self.n_dims, n_basis, -1)).reshape(self.factor.shape)
-        x = torch.linalg.solve_triangular(self.cap_factor, slope.T, upper=False)
-        return torch.block_diag(*[self.iso * q] * self.n_dims) + x.T @ x
+        return q, torch.linalg.solve_triangular(self.cap_factor, slope.T, upper=False)
 
 
 def compress(

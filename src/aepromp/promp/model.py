@@ -356,9 +356,7 @@ class ProMP:
         with ``noise`` (a variance, or one per dimension ``(D,)``) the observation term of
         eq. 2.13 is added, ``Psi_t^T Sigma_w Psi_t + Sigma_y``."""
         phi = self._basis(T)
-        blocks = self._cov_blocks()
-        diagonal = blocks[torch.arange(self.n_dims), :, torch.arange(self.n_dims), :]
-        return torch.einsum("ti,dij,tj->td", phi, diagonal, phi) + self._noise(noise)
+        return torch.einsum("ti,dij,tj->td", phi, self._diagonal_blocks(), phi) + self._noise(noise)
 
     def cov(self, T: int | None = None) -> torch.Tensor:
         """Full trajectory covariance ``(T D, T D)``, time-major (index ``t * D + d``)."""
@@ -466,6 +464,21 @@ class ProMP:
         if self._mean is None:
             raise ValueError("this ProMP has no weight distribution yet: call fit(demos) first")
         return self._mean
+
+    def _diagonal_blocks(self) -> torch.Tensor:
+        """``Sigma_w``'s ``D`` diagonal blocks ``(D, n_basis, n_basis)``, the only part of it
+        that :meth:`variance` needs; of a low-rank prior or a posterior not yet formed
+        without forming the ``K x K`` matrix (the calibration grid asks for thousands)."""
+        self._fitted()
+        if self._cov is None and isinstance(self._pending, LowRankInnovation):
+            return self._pending.posterior_diagonal_blocks()
+        if self._cov is None and self._lowrank is not None:
+            factor, iso = self._lowrank
+            per_dim = factor.reshape(self.n_dims, self.n_basis, -1)
+            eye = torch.eye(self.n_basis, dtype=factor.dtype, device=factor.device)
+            return per_dim @ per_dim.transpose(-1, -2) + iso * eye
+        blocks = self._cov_blocks()
+        return blocks[torch.arange(self.n_dims), :, torch.arange(self.n_dims), :]
 
     def _cov_blocks(self) -> torch.Tensor:
         """``Sigma_w`` as ``(D, n_basis, D, n_basis)`` blocks."""
