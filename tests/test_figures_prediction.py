@@ -268,3 +268,36 @@ def test_pictures_draw_the_strips_of_the_figure():
     assert drawn.facts["n_frames"] == N_FRAMES
     with pytest.raises(ValueError, match="no rows of figure fig4_15"):
         fp.pictures(inputs("fig4_15", prediction_pictures=rows), ["lstm_vae@kl"])
+
+
+# ---------------------------------------------------------------- the rows a figure reads
+
+
+def test_the_plot_command_reads_only_the_declared_rows_and_draws_the_same(tmp_path):
+    from aepromp.figures.draw import figure_reads, read_tables
+    from aepromp.tables import PREDICTION, write_table
+
+    horizon = prediction_table(metric="mse_frame")
+    others = [prediction_table(metric="mse"), prediction_table("kl", metric="mse_frame"),
+              prediction_table(metric="mse_frame", estimate="sample")]  # fmt: skip
+    table = pd.concat([horizon, *others], ignore_index=True)
+    write_table(table, tmp_path / "prediction.parquet", PREDICTION)
+    reads = figure_reads("fig_prediction_horizon")
+    assert reads == {"prediction": {"experiment": "main", "metric": "mse_frame",
+                                    "estimate": "mean"}}  # fmt: skip
+    read = read_tables({"prediction": tmp_path / "prediction.parquet"}, reads)["prediction"]
+    assert len(read) == len(horizon) < len(table)
+    assert set(zip(read["experiment"], read["metric"], read["estimate"], strict=True)) == {
+        ("main", "mse_frame", "mean")}  # fmt: skip
+    whole = draw_figure("fig_prediction_horizon", {"prediction": table}, {})[1]
+    assert draw_figure("fig_prediction_horizon", {"prediction": read}, {})[1] == whole
+    assert figure_reads("fig4_8") == {}  # the timing table: every row
+
+
+def test_a_declared_selection_that_leaves_nothing_names_it():
+    with pytest.raises(
+        ValueError,
+        match="fig_sharpness: no prediction rows with estimate "
+        "'predictive' among the rows with experiment 'main'",
+    ):
+        fp.sharpness(inputs("fig_sharpness", prediction=prediction_table()))

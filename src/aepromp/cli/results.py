@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .. import layout
 from ..claims import CLAIM_TABLES, claims_table, read_claim_tables
-from ..figures.draw import draw_figure, read_tables
+from ..figures.draw import draw_figure, figure_reads, read_tables
 from ..figures.registry import FIGURES
 from ..figures.select import example_rows
 from ..plots import save_figure
@@ -40,7 +40,8 @@ def _plot_arguments(p: argparse.ArgumentParser) -> None:
 @command(COMMANDS, "plot", "draw one figure of the registry and write its caption",
          _plot_arguments)  # fmt: skip
 def plot(args: argparse.Namespace) -> None:
-    figure, caption = draw_figure(args.figure, read_tables(dict(args.tables)), args.settings)
+    tables = read_tables(dict(args.tables), figure_reads(args.figure))
+    figure, caption = draw_figure(args.figure, tables, args.settings)
     save_figure(figure, args.out, args.dpi)
     Path(args.caption).write_text(caption + "\n", encoding="utf-8")
     log.info("%s: %s", args.figure, caption)

@@ -88,7 +88,20 @@ def _placeholder(
     return fig, reason
 
 
-def read_tables(paths: Mapping[str, str | Path]) -> dict[str, pd.DataFrame]:
+def figure_reads(figure_id: str) -> dict[str, Mapping[str, object]]:
+    """The rows that figure ``figure_id`` reads of its tables: table -> column -> value
+    (declared by :func:`aepromp.figures.select.reads`; a table not named: every row)."""
+    return dict(getattr(draw_function(FIGURES[figure_id]), "reads", {}))
+
+
+def read_tables(
+    paths: Mapping[str, str | Path], rows: Mapping[str, Mapping[str, object]] | None = None
+) -> dict[str, pd.DataFrame]:
     """The tables named in ``paths`` (name -> Parquet file), each checked against its
-    schema."""
-    return {name: read_table(path, SCHEMAS[name]) for name, path in paths.items()}
+    schema; of a table named in ``rows`` (:func:`figure_reads`) only the rows whose columns
+    equal its values (the prediction table has millions of rows, a figure reads a few)."""
+    rows = rows or {}
+    return {
+        name: read_table(path, SCHEMAS[name], where={c: [v] for c, v in rows.get(name, {}).items()})
+        for name, path in paths.items()
+    }

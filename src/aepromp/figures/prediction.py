@@ -18,7 +18,7 @@ from ..plots.sweep import fig4_7_basis_sweep
 from ..plots.timing import fig4_8_timing
 from . import facts
 from .draw import Drawn, FigureInputs
-from .select import action_half, picture_rows, prediction_rows
+from .select import action_half, picture_rows, prediction_rows, reads
 
 #: Prediction times the thesis measured (section 4.4.2), drawn as reference marks (s).
 THESIS_PREDICTION_SECONDS = {"thesis: joint-space ProMP": 5.0, "thesis: AE-ProMP": 0.1}
@@ -36,33 +36,37 @@ def _compared(inputs: FigureInputs, **conditions: object) -> pd.DataFrame:
     return rows[rows["estimate"].isin(list(ESTIMATES))]
 
 
+@reads("prediction", experiment="basis_sweep", metric="mse", method="promp")
 def basis_sweep(inputs: FigureInputs) -> Drawn:
     """Thesis figure 4.7."""
-    rows = _compared(inputs, experiment="basis_sweep", metric="mse", method="promp")
+    rows = _compared(inputs)
     return Drawn(fig4_7_basis_sweep(rows), facts.comparison_facts(rows, ["estimate"]))
 
 
+@reads("prediction", experiment="main", metric="mse", method="promp")
 def per_action(inputs: FigureInputs) -> Drawn:
     """Thesis figure 4.9."""
-    rows = _compared(inputs, experiment="main", metric="mse", method="promp")
+    rows = _compared(inputs)
     return Drawn(plots.fig4_9_prediction(rows),
                  facts.comparison_facts(rows, ["space", "estimate"]))  # fmt: skip
 
 
+@reads("prediction", experiment="kl", metric="mse", method="promp")
 def kl(inputs: FigureInputs, model: str) -> Drawn:
     """Thesis figures 4.12 (``model`` lstm_vae) and 4.13 (lstm_vae_linear)."""
-    rows = _compared(inputs, experiment="kl", metric="mse", method="promp", space=model)
+    rows = _compared(inputs, space=model)
     return Drawn(plots.fig_kl_prediction(rows, model),
                  facts.comparison_facts(rows, ["kl_factor", "estimate"]))  # fmt: skip
 
 
+@reads("prediction", experiment="main", metric="mse")
 def comparison(
     inputs: FigureInputs, spaces: Sequence[str], per_action: bool, half: int | None
 ) -> Drawn:
     """Thesis figures 4.10, 4.11 (``per_action`` False) and A.4-A.7: the methods in
     ``spaces``, for the first (``half`` 0) or the second (1) half of the actions (None:
     all)."""
-    rows = _compared(inputs, experiment="main", metric="mse")
+    rows = _compared(inputs)
     rows = action_half(rows[rows["space"].isin(spaces)], half)
     if rows.empty:
         raise ValueError(f"{inputs.figure}: no main mse rows of the spaces {list(spaces)}")
@@ -70,28 +74,32 @@ def comparison(
     return Drawn(figure, facts.comparison_facts(rows, ["method", "estimate"], SAME_AUTOENCODER))
 
 
+@reads("prediction", experiment="main", metric="mse_frame", estimate="mean")
 def horizon(inputs: FigureInputs) -> Drawn:
     """The prediction MSE per predicted frame."""
-    rows = _rows(inputs, experiment="main", metric="mse_frame", estimate="mean")
+    rows = _rows(inputs)
     return Drawn(plots.fig_prediction_horizon(rows), facts.prediction_facts(rows))
 
 
+@reads("prediction", experiment="main", estimate="predictive")
 def calibration(inputs: FigureInputs) -> Drawn:
     """The calibration of the ProMP's raw predictive distribution (variant ``raw``)."""
-    rows = _rows(inputs, experiment="main", estimate="predictive")
-    promp = _rows(inputs, experiment="main", estimate="predictive", method="promp", variant="raw")
+    rows = _rows(inputs)
+    promp = _rows(inputs, method="promp", variant="raw")
     return Drawn(calibration_plots.fig_calibration(promp), facts.calibration_facts(promp, rows))
 
 
+@reads("prediction", experiment="main", estimate="predictive", method="promp")
 def reliability(inputs: FigureInputs) -> Drawn:
     """The reliability diagram of the ProMP's predictive distributions (every variant)."""
-    promp = _rows(inputs, experiment="main", estimate="predictive", method="promp")
+    promp = _rows(inputs)
     return Drawn(calibration_plots.fig_reliability(promp), facts.reliability_facts(promp))
 
 
+@reads("prediction", experiment="main", estimate="predictive")
 def sharpness(inputs: FigureInputs) -> Drawn:
     """Width against coverage of every method's 95 % predictive intervals."""
-    rows = _rows(inputs, experiment="main", estimate="predictive")
+    rows = _rows(inputs)
     return Drawn(calibration_plots.fig_sharpness(rows), facts.sharpness_facts(rows))
 
 

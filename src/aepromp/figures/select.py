@@ -9,7 +9,10 @@ it and the values present.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import functools
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -24,6 +27,9 @@ from ..tables import (
     PREDICTION,
     PREDICTION_PICTURES,
 )
+
+if TYPE_CHECKING:
+    from .draw import FigureInputs
 
 #: The generators that have no autoencoder seed (their rows belong to every AE seed).
 SEEDLESS_GENERATORS: tuple[str, ...] = ("joint", "real")
@@ -45,6 +51,24 @@ def matching(table: pd.DataFrame, what: str, name: str, **conditions: object) ->
         chosen.append(f"{column} {value!r}")
         rows = matched
     return rows
+
+
+def reads(table: str, **conditions: object) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Declare that a draw function reads only the rows of ``table`` whose columns equal
+    ``conditions``: the wrapped function gets those rows (:func:`matching`, its errors), and
+    its ``reads`` attribute (``{table: conditions}``) lets the ``plot`` command read no
+    other rows from the file (:func:`aepromp.figures.draw.read_tables`)."""
+
+    def declare(draw: Callable[..., Any]) -> Callable[..., Any]:
+        @functools.wraps(draw)
+        def filtered(inputs: FigureInputs, *args: object, **kwargs: object) -> Any:
+            rows = matching(inputs.tables[table], inputs.figure, table, **conditions)
+            return draw(replace(inputs, tables={**inputs.tables, table: rows}), *args, **kwargs)
+
+        filtered.reads = {table: conditions}  # type: ignore[attr-defined]
+        return filtered
+
+    return declare
 
 
 # ---------------------------------------------------------------- autoencoders

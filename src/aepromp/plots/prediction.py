@@ -398,6 +398,8 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     rows = with_labels(rows)
     ok = ok_rows(rows, what)
     ok = ok.assign(horizon=(ok["frame"] - ok["observed"] + 1).astype(int))
+    # only what the lines draw: the masks below then copy four columns, not the table's 30
+    ok = ok[["observed_fraction", "horizon", "value", "Space", "Method", "space", "method"]]
     methods = ordered(rows["method"], list(METHOD_NAMES))
     first = "promp" if "promp" in methods else methods[0]
     spaces = ordered(ok.loc[ok["method"] == first, "space"], list(SPACE_NAMES))
