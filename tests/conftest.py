@@ -23,6 +23,15 @@ from aepromp.arguments import SpaceFiles, Strip, TrainingRun
 from aepromp.skeleton import BONES, JOINT_NAMES, N_JOINTS
 
 ROOT = Path(__file__).resolve().parents[1]
+#: The xdist group of tests/test_pipeline.py: the longest tests (one Snakemake run of
+#: config/test.yaml), run first so that the other worker runs the unit tests beside them.
+PIPELINE_GROUP = "pipeline"
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """The tests of :data:`PIPELINE_GROUP` first, the others in their order."""
+    items.sort(key=lambda item: item.get_closest_marker("xdist_group") is None)
+
 
 # ---------------------------------------------------------------- test skeletons
 

@@ -22,10 +22,14 @@ from aepromp.grid import RUN_PARAMS, unique_runs, with_decoder_state
 from aepromp.plots import LEGIBILITY_KEY, REFERENCE_DPI, legibility_problems
 from aepromp.prediction.experiments import UNCALIBRATED
 from aepromp.tables import COORD_COLUMNS, read_provenance, table_differences
+from conftest import PIPELINE_GROUP
 from shipped import shipped_config
 from workflow_runs import copy_workflow, run_ok, snakemake
 
 ROOT = Path(__file__).resolve().parents[1]
+#: One worker of pytest-xdist runs this module (its tests share one Snakemake run), first
+#: (tests/conftest.py), while the other runs the unit tests.
+pytestmark = pytest.mark.xdist_group(PIPELINE_GROUP)
 #: The tables of the data stages, and every table of the run.
 DATA_TABLES = [*map(layout.data_table, layout.DATA_TABLES),
                *map(layout.result_table, ["filter_summary", "data_realism"])]  # fmt: skip
