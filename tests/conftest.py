@@ -10,7 +10,9 @@ its baselines, the classifier and generation. The test modules of :mod:`aepromp.
 
 from __future__ import annotations
 
+import functools
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -28,9 +30,27 @@ ROOT = Path(__file__).resolve().parents[1]
 PIPELINE_GROUP = "pipeline"
 
 
+#: The niceness a pytest-xdist worker takes on once it runs a unit test: the pipeline's
+#: Snakemake jobs, started by the other worker, get the CPU first (the pipeline is the
+#: suite's longest path; the unit tests fill the CPU it leaves and finish with both workers).
+UNIT_TEST_NICENESS = 10
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """The tests of :data:`PIPELINE_GROUP` first, the others in their order."""
     items.sort(key=lambda item: item.get_closest_marker("xdist_group") is None)
+
+
+@functools.cache
+def _yield_the_cpu() -> None:
+    os.nice(UNIT_TEST_NICENESS)
+
+
+@pytest.fixture(autouse=True)
+def _unit_tests_yield_to_the_pipeline(request: pytest.FixtureRequest) -> None:
+    """Under pytest-xdist, lower this worker's priority before its first unit test."""
+    if "PYTEST_XDIST_WORKER" in os.environ and not request.node.get_closest_marker("xdist_group"):
+        _yield_the_cpu()
 
 
 # ---------------------------------------------------------------- test skeletons

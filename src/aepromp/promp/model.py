@@ -466,9 +466,8 @@ class ProMP:
         return self._mean
 
     def _diagonal_blocks(self) -> torch.Tensor:
-        """``Sigma_w``'s ``D`` diagonal blocks ``(D, n_basis, n_basis)``, the only part of it
-        that :meth:`variance` needs; of a low-rank prior or a posterior not yet formed
-        without forming the ``K x K`` matrix (the calibration grid asks for thousands)."""
+        """``Sigma_w``'s diagonal blocks ``(D, n_basis, n_basis)``, all that :meth:`variance`
+        needs: of a low-rank prior or pending posterior without the ``K x K`` matrix."""
         self._fitted()
         if self._cov is None and isinstance(self._pending, LowRankInnovation):
             return self._pending.posterior_diagonal_blocks()
