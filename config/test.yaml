@@ -53,7 +53,7 @@ prediction:
     seed: 0
     warmup: 2
     repeats: 5
-    reference_repeats: 1
+    reference_repeats: 0 # movement_primitives' conditioning: 15 of CI's seconds (tests/test_reference.py)
   pictures:
     seed: 0
     observed: 0.08

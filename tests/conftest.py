@@ -36,9 +36,19 @@ PIPELINE_GROUP = "pipeline"
 UNIT_TEST_NICENESS = 10
 
 
+#: The xdist group of the test modules of the command line (``test_cli_*.py``): one worker
+#: builds the command-line chain of the session fixtures below, not both.
+CLI_GROUP = "cli"
+
+
+def _group(item: pytest.Item) -> str | None:
+    marker = item.get_closest_marker("xdist_group")
+    return marker.args[0] if marker else None
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """The tests of :data:`PIPELINE_GROUP` first, the others in their order."""
-    items.sort(key=lambda item: item.get_closest_marker("xdist_group") is None)
+    items.sort(key=lambda item: _group(item) != PIPELINE_GROUP)
 
 
 @functools.cache
@@ -49,7 +59,7 @@ def _yield_the_cpu() -> None:
 @pytest.fixture(autouse=True)
 def _unit_tests_yield_to_the_pipeline(request: pytest.FixtureRequest) -> None:
     """Under pytest-xdist, lower this worker's priority before its first unit test."""
-    if "PYTEST_XDIST_WORKER" in os.environ and not request.node.get_closest_marker("xdist_group"):
+    if "PYTEST_XDIST_WORKER" in os.environ and _group(request.node) != PIPELINE_GROUP:
         _yield_the_cpu()
 
 

@@ -5,10 +5,14 @@ from __future__ import annotations
 import json
 
 import pandas as pd
+import pytest
 
 from aepromp.models.autoencoders import load_model
 from aepromp.tables import AE_GRID, AE_HISTORY, AE_LATENT2D, AE_METRICS, AE_RUNS
-from conftest import LATENT2D_RUN, RUN, Files
+from conftest import CLI_GROUP, LATENT2D_RUN, RUN, Files
+
+#: the command-line chain of the session fixtures is built once, on one worker
+pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 
 
 def test_train_ae_writes_the_model_beside_its_config_and_tables_of_its_run(cli_ae: Files):

@@ -18,8 +18,11 @@ from aepromp.tables import (
     TRAJECTORIES,
     read_provenance,
 )
-from conftest import ACTIONS, Files
+from conftest import ACTIONS, CLI_GROUP, Files
 from conftest import SPLIT as SPLIT_SETTINGS
+
+#: the command-line chain of the session fixtures is built once, on one worker
+pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 
 
 def read(files: Files, name: str, schema) -> pd.DataFrame:

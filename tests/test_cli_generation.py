@@ -4,6 +4,7 @@ fixture), and ``aepromp generate``."""
 from __future__ import annotations
 
 import pandas as pd
+import pytest
 from PIL import Image
 
 from aepromp import cli
@@ -18,7 +19,10 @@ from aepromp.tables import (
     GENERATION_TIMING,
     METRIC_SENSITIVITY,
 )
-from conftest import ACTIONS, ROOT, Files, run
+from conftest import ACTIONS, CLI_GROUP, ROOT, Files, run
+
+#: the command-line chain of the session fixtures is built once, on one worker
+pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 
 
 def test_the_classifier_knows_the_actions(cli_generation: Files):

@@ -16,8 +16,11 @@ from aepromp.tables import (
     PREDICTION_TIMING,
     PROMP_NOISE,
 )
-from conftest import ACTIONS, BASELINES, RUN, Files, as_json
+from conftest import ACTIONS, BASELINES, CLI_GROUP, RUN, Files, as_json
 from conftest import PREDICTION as PREDICTION_SETTINGS
+
+#: the command-line chain of the session fixtures is built once, on one worker
+pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 
 
 def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_prediction: Files):

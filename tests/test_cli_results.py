@@ -6,11 +6,15 @@ import json
 import shutil
 
 import pandas as pd
+import pytest
 from PIL import Image
 
 from aepromp import cli
 from aepromp.plots import LEGIBILITY_KEY
-from conftest import Files, run
+from conftest import CLI_GROUP, Files, run
+
+#: the command-line chain of the session fixtures is built once, on one worker
+pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 
 
 def test_plot_draws_a_figure_and_writes_its_caption(cli_generation: Files, tmp_path):

@@ -302,7 +302,8 @@ def prediction_timing_facts(timing: pd.DataFrame) -> dict[str, Any]:
             "movement_primitives' frame-by-frame conditioning (the thesis' way) is drawn as "
             "a reference"
             if len(reference)
-            else "movement_primitives is not installed: no reference row"
+            else "no reference row (movement_primitives is not installed, or "
+            "prediction.timing.reference_repeats is 0)"
         ),
     }
 
