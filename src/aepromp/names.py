@@ -21,6 +21,9 @@ MODEL_NAMES: dict[str, str] = {
     "lstm_vae": "LSTM VAE",
     "lstm_ae_linear": "LSTM AE Linear",
     "lstm_vae_linear": "LSTM VAE Linear",
+    "nlpca": "NLPCA",
+    "graph": "Graph AE",
+    "graph_fk": "Graph AE (FK)",
 }
 #: Spaces in display order (the joint space first, then the autoencoders) and their names.
 SPACE_NAMES: dict[str, str] = {"joint": "Joint space", **MODEL_NAMES}

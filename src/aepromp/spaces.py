@@ -81,12 +81,17 @@ def encode(model: Any, trajectories: np.ndarray) -> np.ndarray:
         return model.encode(torch.as_tensor(trajectories, dtype=torch.float32)).numpy()
 
 
-def decode(model: Any, latent: np.ndarray, generator: torch.Generator | None) -> np.ndarray:
+def decode(
+    model: Any, latent: np.ndarray, generator: torch.Generator | None,
+    bone_lengths: np.ndarray | None = None,
+) -> np.ndarray:  # fmt: skip
     """Joint-space trajectories ``(N, T, 75)`` float32 of latent trajectories ``(N, T, latent)``
     by an :class:`aepromp.models.Autoencoder`, a random decoder state drawn with
-    ``generator`` (None: torch's global RNG)."""
+    ``generator`` (None: torch's global RNG); an FK decoder's ``bone_lengths`` (None: the
+    training motion's)."""
     with torch.no_grad():
-        return model.decode(torch.as_tensor(latent, dtype=torch.float32), generator).numpy()
+        z = torch.as_tensor(latent, dtype=torch.float32)
+        return model.decode(z, generator, bone_lengths).numpy()
 
 
 def decode_generator(seed: int, model: str) -> torch.Generator:
@@ -124,6 +129,9 @@ class LatentSpace:
 
     model: Any  # aepromp.models.Autoencoder
     seed: int
+    #: the bone lengths ``(24,)`` an FK decoder gives (:func:`with_bones`; None: the
+    #: training motion's)
+    bone_lengths: np.ndarray | None = None
 
     @property
     def name(self) -> str:
@@ -134,7 +142,18 @@ class LatentSpace:
 
     def decode(self, latent: np.ndarray) -> np.ndarray:
         generator = decode_generator(self.seed, self.name)
-        return decode(self.model, latent, generator).astype(np.float64)
+        return decode(self.model, latent, generator, self.bone_lengths).astype(np.float64)
+
+
+def with_bones(space: JointSpace | LatentSpace, demos: np.ndarray) -> JointSpace | LatentSpace:
+    """``space`` whose FK decoder (``graph_fk``) gives the bones the mean lengths of the
+    joint-space ``demos`` ``(N, T, 75)`` (an action's demonstrations, for the motions
+    generated from them); other spaces are returned as they are."""
+    if not isinstance(space, LatentSpace) or not space.model.places_bones:
+        return space
+    from .models.skeletal import bone_lengths
+
+    return replace(space, bone_lengths=bone_lengths(demos).numpy().mean(axis=0))
 
 
 def reseeded(space: JointSpace | LatentSpace, seed: int) -> JointSpace | LatentSpace:

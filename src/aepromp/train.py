@@ -301,6 +301,7 @@ def _fit(
     progress: bool | None,
 ) -> TrainResult:
     model, optimizer, generator = seeded_start(lambda: build_autoencoder(model_cfg), train_cfg)
+    model.fit_skeleton(train)
     data = torch.as_tensor(train, dtype=torch.float32)
     show = sys.stderr.isatty() if progress is None else progress
     history = []

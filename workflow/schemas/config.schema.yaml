@@ -13,7 +13,7 @@ $defs:
     minimum: 0
   model_name:
     type: string
-    enum: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+    enum: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear, nlpca, graph, graph_fk]
   model_list:
     type: array
     items: {$ref: "#/$defs/model_name"}

@@ -23,7 +23,7 @@ import pandas as pd
 import torch
 
 from ..models.registry import ACTION_CONDITIONED, GENERATION_BASELINES
-from ..spaces import PrompSettings, Space, reseeded
+from ..spaces import PrompSettings, Space, reseeded, with_bones
 from ..split import motions_by_action
 
 #: ``generate(n, seed) -> (n, T, 75)`` joint-space motion of one action.
@@ -42,8 +42,11 @@ def generation_settings(
 def promp_generator(space: Space, demos: np.ndarray, settings: PrompSettings) -> Generator:
     """Samples of the ProMP fitted on ``demos`` ``(N, T, 75)`` encoded in ``space``, decoded
     (thesis section 4.5: no conditioning, so every sample is a new motion); the decoder's
-    random states drawn from the sample seed too (:func:`aepromp.spaces.reseeded`)."""
+    random states drawn from the sample seed too (:func:`aepromp.spaces.reseeded`); an FK
+    decoder gives the bones the demonstrations' mean lengths (:func:`aepromp.spaces.
+    with_bones`)."""
     promp = settings.fit(space.encode(demos))
+    space = with_bones(space, demos)
     n_frames = demos.shape[1]
 
     def sample(n: int, seed: int) -> np.ndarray:

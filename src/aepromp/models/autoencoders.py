@@ -1,7 +1,8 @@
 """Frame-wise autoencoders of skeleton trajectories (Baierl 2020, chapter 3, fig. 3.1).
 
 Every model maps a batch of trajectories ``(B, T, n_input)`` to one latent vector per frame
-``(B, T, latent)`` and back to ``(B, T, n_input)``. The six architectures of fig. 3.1:
+``(B, T, latent)`` and back to ``(B, T, n_input)``. The six architectures of fig. 3.1, and three
+of the thesis' future work:
 
 ==================  ==========================================  =================
 name                encoder                                     decoder
@@ -12,7 +13,13 @@ name                encoder                                     decoder
 ``lstm_vae``        LSTM + mean / log-variance heads (3.1c)     LSTM + head
 ``lstm_ae_linear``  LSTM + linear head (3.1d)                   linear model
 ``lstm_vae_linear`` LSTM + mean / log-variance heads (3.1e)     linear model
+``nlpca``           nonlinear PCA (thesis 6.3, ours)            nonlinear PCA
+``graph``           linear model                                skeleton graph (6.2)
+``graph_fk``        linear model                                graph + FK head
 ==================  ==========================================  =================
+
+The last three are not the thesis' models but its future work (chapter 6), built here:
+:func:`nlpca_model` and :mod:`aepromp.models.skeletal`.
 
 A *linear model* is ``Linear(in, hidden) -> LeakyReLU -> Linear(hidden, out)`` applied frame
 by frame (chapter 3). The variational encoders parameterise ``q(z_t | x_{1:t}) =
@@ -51,6 +58,7 @@ import torch
 from torch import Tensor, nn
 
 from .registry import AUTOENCODERS, INIT_STATES, STATELESS
+from .skeletal import GraphDecoder, bone_lengths
 from .store import load_module, save_module
 
 #: (encoder kind, decoder kind) of every model; kinds are "linear", "rnn", "lstm", "vae".
@@ -61,8 +69,14 @@ _ARCHITECTURES: dict[str, tuple[str, str]] = {
     "lstm_vae": ("vae", "lstm"),
     "lstm_ae_linear": ("lstm", "linear"),
     "lstm_vae_linear": ("vae", "linear"),
+    # not in the thesis: its future work (chapter 6; aepromp.models.skeletal)
+    "nlpca": ("nlpca", "nlpca"),
+    "graph": ("linear", "graph"),
+    "graph_fk": ("linear", "graph_fk"),
 }
 _RECURRENT: dict[str, type[nn.RNNBase]] = {"rnn": nn.RNN, "lstm": nn.LSTM}
+#: The skeleton-graph decoders (aepromp.models.skeletal): plain, and with the FK head.
+_SKELETAL = ("graph", "graph_fk")
 
 #: Seed of the posterior samples that ``encode`` averages when no generator is given.
 DEFAULT_ENCODE_SEED = 0
@@ -148,12 +162,26 @@ def linear_model(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
     return nn.Sequential(nn.Linear(n_in, hidden), nn.LeakyReLU(), nn.Linear(hidden, n_out))
 
 
-class LinearEncoder(nn.Module):
-    """Frame-by-frame encoder of the linear AE (fig. 3.1a); returns ``(z, None)``."""
+def nlpca_model(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
+    """One side of nonlinear PCA (thesis section 6.3: "adds a nonlinear layer to the encoder
+    and decoder networks of a linear AE"; Scholz and Vigario 2002 use tanh): the linear
+    model with a second tanh layer, ``Linear -> tanh -> Linear -> tanh -> Linear``; the
+    bottleneck stays linear."""
+    return nn.Sequential(nn.Linear(n_in, hidden), nn.Tanh(), nn.Linear(hidden, hidden),
+                         nn.Tanh(), nn.Linear(hidden, n_out))  # fmt: skip
 
-    def __init__(self, n_input: int, hidden: int, latent: int) -> None:
+
+#: The frame-by-frame kinds of encoder and decoder and the builder of their networks.
+_PER_FRAME = {"linear": linear_model, "nlpca": nlpca_model}
+
+
+class LinearEncoder(nn.Module):
+    """Frame-by-frame encoder of the linear AE (fig. 3.1a; ``net`` built by
+    :func:`linear_model`, or :func:`nlpca_model`); returns ``(z, None)``."""
+
+    def __init__(self, n_input: int, hidden: int, latent: int, net=linear_model) -> None:
         super().__init__()
-        self.net = linear_model(n_input, hidden, latent)
+        self.net = net(n_input, hidden, latent)
 
     def forward(self, x: Tensor) -> tuple[Tensor, None]:
         return self.net(x), None
@@ -179,12 +207,13 @@ class RecurrentEncoder(nn.Module):
 
 
 class LinearDecoder(nn.Module):
-    """Frame-by-frame decoder of the linear AE (fig. 3.1a, d, e); it has no state and draws
-    nothing (``generator`` is accepted for the interface of :class:`RecurrentDecoder`)."""
+    """Frame-by-frame decoder of the linear AE (fig. 3.1a, d, e; ``net`` as for
+    :class:`LinearEncoder`); it has no state and draws nothing (``generator`` is accepted
+    for the interface of :class:`RecurrentDecoder`)."""
 
-    def __init__(self, latent: int, hidden: int, n_output: int) -> None:
+    def __init__(self, latent: int, hidden: int, n_output: int, net=linear_model) -> None:
         super().__init__()
-        self.net = linear_model(latent, hidden, n_output)
+        self.net = net(latent, hidden, n_output)
 
     def forward(self, z: Tensor, generator: torch.Generator | None = None) -> Tensor:
         return self.net(z)
@@ -265,6 +294,18 @@ class Autoencoder(nn.Module):
         self.encoder = _build_encoder(config)
         self.decoder = _build_decoder(config)
 
+    @property
+    def places_bones(self) -> bool:
+        """Whether the decoder gives every bone a length (the FK head, ``graph_fk``)."""
+        return isinstance(self.decoder, GraphDecoder) and self.decoder.fk
+
+    def fit_skeleton(self, trajectories: np.ndarray) -> None:
+        """Give a forward-kinematic decoder (``graph_fk``) the mean bone lengths of the
+        training ``trajectories`` ``(N, T, 75)``, its bone lengths when none are passed; the
+        other decoders have none."""
+        if self.places_bones:
+            self.decoder.set_bone_lengths(bone_lengths(trajectories).mean(dim=0))
+
     def posterior(self, x: Tensor | np.ndarray) -> tuple[Tensor, Tensor | None]:
         """Encoder output: ``(mu, logvar)`` for VAEs, ``(z, None)`` otherwise."""
         return self.encoder(self._as_batch(x, self.config.n_input))
@@ -307,10 +348,20 @@ class Autoencoder(nn.Module):
         return (mu + torch.exp(0.5 * logvar) * eps).mean(dim=0)
 
     @torch.no_grad()
-    def decode(self, z: Tensor | np.ndarray, generator: torch.Generator | None = None) -> Tensor:
+    def decode(
+        self, z: Tensor | np.ndarray, generator: torch.Generator | None = None,
+        bone_lengths: Tensor | np.ndarray | None = None,
+    ) -> Tensor:  # fmt: skip
         """Joint-space trajectories ``(B, T, n_input)`` of latent trajectories; a random
-        initial state is drawn with ``generator`` (None: torch's global RNG)."""
-        return self.decoder(self._as_batch(z, self.config.latent), generator)
+        initial state is drawn with ``generator`` (None: torch's global RNG). ``bone_lengths``
+        ``(B, 24)`` or ``(24,)``: those of an FK decoder (:attr:`places_bones`; None: the
+        training motion's); the other decoders take none."""
+        z = self._as_batch(z, self.config.latent)
+        if bone_lengths is None:
+            return self.decoder(z, generator)
+        if not self.places_bones:
+            raise ValueError(f"the {self.config.model} decoder places no bones: give no lengths")
+        return self.decoder(z, generator, torch.as_tensor(bone_lengths, dtype=torch.float32))
 
     def reconstruct(
         self, x: Tensor | np.ndarray, generator: torch.Generator | None = None
@@ -332,16 +383,18 @@ class Autoencoder(nn.Module):
 
 def _build_encoder(cfg: AEConfig) -> nn.Module:
     kind = _ARCHITECTURES[cfg.model][0]
-    if kind == "linear":
-        return LinearEncoder(cfg.n_input, cfg.hidden, cfg.latent)
+    if kind in _PER_FRAME:
+        return LinearEncoder(cfg.n_input, cfg.hidden, cfg.latent, _PER_FRAME[kind])
     cell = "lstm" if kind == "vae" else kind
     return RecurrentEncoder(cell, cfg.n_input, cfg.hidden, cfg.latent, variational=kind == "vae")
 
 
 def _build_decoder(cfg: AEConfig) -> nn.Module:
     kind = _ARCHITECTURES[cfg.model][1]
-    if kind == "linear":
-        return LinearDecoder(cfg.latent, cfg.hidden, cfg.n_input)
+    if kind in _PER_FRAME:
+        return LinearDecoder(cfg.latent, cfg.hidden, cfg.n_input, _PER_FRAME[kind])
+    if kind in _SKELETAL:
+        return GraphDecoder(cfg.latent, cfg.hidden, cfg.n_input, fk=kind == "graph_fk")
     return RecurrentDecoder(kind, cfg.latent, cfg.hidden, cfg.n_input, cfg.init_state)
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 #: The autoencoder architectures (:mod:`aepromp.models.autoencoders`).
 AUTOENCODERS: tuple[str, ...] = (
     "linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear",
+    *("nlpca", "graph", "graph_fk"),  # the thesis' future work (chapter 6), not its models
 )  # fmt: skip
 #: Initial states of a recurrent decoder: a new draw from N(0, I) on every decode
 #: (``random``, the thesis' decoders, sections 4.3 and 4.4.8), zeros, or computed from the
