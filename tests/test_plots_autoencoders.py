@@ -123,7 +123,7 @@ def _seed_mean(grid: pd.DataFrame, model: str, x: str, y: str) -> np.ndarray:
 @pytest.mark.parametrize(
     ("func", "fixture", "x", "y", "n_panels"),
     [
-        (ae.fig4_2_latent_hidden, "grid_latent_hidden", "latent", "hidden", 6),
+        (ae.fig4_2_latent_hidden, "grid_latent_hidden", "latent", "hidden", len(MODEL_NAMES)),
         (ae.fig4_3_batch_seq, "grid_batch_seq", "seq_len", "batch_size", 3),
     ],
 )
