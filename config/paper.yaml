@@ -58,7 +58,9 @@ autoencoders:
   lr: 0.001
   threads: 1
   grid_seed: 0
-  models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
+  # the thesis' six, and three of its future work (chapter 6; aepromp.models.skeletal): not
+  # in the default config, whose 30-minute budget they do not fit yet (issue 19)
+  models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear, nlpca, graph, graph_fk]
   seeds: [0, 1, 2, 3, 4]
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden: # figure 4.2: latent 2..20, hidden 30..90
