@@ -141,3 +141,19 @@ def test_motion_generated_in_the_fk_space_has_the_demonstrations_bone_lengths():
     expected = bone_lengths(demos).mean(0).numpy()
     np.testing.assert_allclose(lengths, np.broadcast_to(expected, lengths.shape), rtol=1e-5)
     assert not np.allclose(expected, bone_lengths(_motion(seed=6)).mean(0).numpy(), rtol=0.05)
+
+
+def test_a_prediction_in_the_fk_space_keeps_the_observed_frames_bone_lengths():
+    from aepromp.prediction.predictors import zero_velocity
+    from aepromp.prediction.protocol import predict
+    from aepromp.spaces import LatentSpace
+
+    ae = build_autoencoder(AEConfig("graph_fk", latent=4, hidden=8))
+    ae.fit_skeleton(_motion(seed=8))
+    scale = np.array([0.9, 1.0, 1.15], dtype=np.float32)[:, None, None]  # three performers
+    trajectories = _motion(3, seed=9) * scale
+    joints = predict(LatentSpace(ae.eval(), seed=0), zero_velocity(12), trajectories, 4).joints
+    for trajectory in range(3):
+        lengths = bone_lengths(joints[trajectory].reshape(-1, 1, 75)).numpy()
+        expected = bone_lengths(trajectories[trajectory : trajectory + 1, :4]).numpy()
+        np.testing.assert_allclose(lengths, np.broadcast_to(expected, lengths.shape), rtol=1e-5)

@@ -129,8 +129,8 @@ class LatentSpace:
 
     model: Any  # aepromp.models.Autoencoder
     seed: int
-    #: the bone lengths ``(24,)`` an FK decoder gives (:func:`with_bones`; None: the
-    #: training motion's)
+    #: the bone lengths an FK decoder gives, ``(24,)`` or one row per decoded trajectory
+    #: ``(N, 24)`` (:func:`with_bones`; None: the training motion's)
     bone_lengths: np.ndarray | None = None
 
     @property
@@ -145,15 +145,20 @@ class LatentSpace:
         return decode(self.model, latent, generator, self.bone_lengths).astype(np.float64)
 
 
-def with_bones(space: JointSpace | LatentSpace, demos: np.ndarray) -> JointSpace | LatentSpace:
-    """``space`` whose FK decoder (``graph_fk``) gives the bones the mean lengths of the
-    joint-space ``demos`` ``(N, T, 75)`` (an action's demonstrations, for the motions
-    generated from them); other spaces are returned as they are."""
+def with_bones(
+    space: JointSpace | LatentSpace, joints: np.ndarray, per_trajectory: bool
+) -> JointSpace | LatentSpace:
+    """``space`` whose FK decoder (``graph_fk``) gives the bones the lengths measured on the
+    joint-space ``joints`` ``(N, T, 75)``: each trajectory its own (``per_trajectory``: a
+    prediction keeps those of its observed frames) or their mean (an action's
+    demonstrations, for the motions generated from them). Other spaces are returned as
+    they are."""
     if not isinstance(space, LatentSpace) or not space.model.places_bones:
         return space
     from .models.skeletal import bone_lengths
 
-    return replace(space, bone_lengths=bone_lengths(demos).numpy().mean(axis=0))
+    lengths = bone_lengths(joints).numpy()
+    return replace(space, bone_lengths=lengths if per_trajectory else lengths.mean(axis=0))
 
 
 def reseeded(space: JointSpace | LatentSpace, seed: int) -> JointSpace | LatentSpace:

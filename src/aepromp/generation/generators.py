@@ -46,7 +46,7 @@ def promp_generator(space: Space, demos: np.ndarray, settings: PrompSettings) ->
     decoder gives the bones the demonstrations' mean lengths (:func:`aepromp.spaces.
     with_bones`)."""
     promp = settings.fit(space.encode(demos))
-    space = with_bones(space, demos)
+    space = with_bones(space, demos, per_trajectory=False)
     n_frames = demos.shape[1]
 
     def sample(n: int, seed: int) -> np.ndarray:

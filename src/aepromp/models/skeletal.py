@@ -21,10 +21,11 @@ frame's joints, ``(B, T, latent) -> (B, T, 75)`` (joint-major x, y, z):
 
 The forward-kinematic head (``fk=True``) keeps only the bone vectors' directions and gives
 every bone its length (the thesis' "stretching of an arm to perform a throwing motion",
-section 6.2): from ``bone_lengths`` passed to :meth:`GraphDecoder.forward` (generation: the
-mean lengths of the action's demonstrations, :func:`aepromp.spaces.with_bones`), else the
-training motion's mean lengths (:meth:`GraphDecoder.set_bone_lengths`, which training
-calls). Bone lengths are then exact by construction.
+section 6.2): from ``bone_lengths`` passed to :meth:`GraphDecoder.forward` (prediction: each
+trajectory's observed frames'; generation: the mean of the action's demonstrations;
+:func:`aepromp.spaces.with_bones`), else the training motion's mean lengths
+(:meth:`GraphDecoder.set_bone_lengths`, which training calls). Bone lengths are then exact
+by construction.
 """
 
 from __future__ import annotations

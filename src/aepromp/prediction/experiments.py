@@ -81,7 +81,7 @@ def evaluate_promp(
         promp = settings.fit(case.demos)
         for k, observed in case.observed.items():
             predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
-            prediction = complete(space, observed, predicted)
+            prediction = complete(space, observed, predicted, truth[:, :k])
             scores = score(prediction, truth, case.truth, k, divergence_m)
             parts.append(score_rows(batch, k, "mean", settings, scores, latent_metric=latent))
             if not latent:  # the joint-space posterior gives each coordinate a variance
@@ -208,7 +208,8 @@ def evaluate_predictor(
         batch, n_frames = case.batch, case.batch.trajectories.shape[1]
         predict_frames = predictor(n_frames)
         for k, observed in case.observed.items():
-            prediction = complete(space, observed, predict_frames(observed))
+            prediction = complete(space, observed, predict_frames(observed),
+                                  batch.trajectories[:, :k])  # fmt: skip
             scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
             tested[batch.action, k] = Gaussian(prediction.joints[:, k:], np.ones(1), scores.status)
             parts.append(score_rows(batch, k, "mean", None, scores, latent_metric=latent))
@@ -233,7 +234,8 @@ def _point_predictive(
     if part == "test":
         return tested[case.batch.action, k]
     observed, n_frames = case.observed[k], case.truth.shape[1]
-    joints = complete(space, observed, predictor(n_frames)(observed)).joints
+    seen = case.batch.trajectories[:, :k]
+    joints = complete(space, observed, predictor(n_frames)(observed), seen).joints
     return Gaussian(joints[:, k:], np.ones(1), prediction_status(joints, divergence_m))
 
 
@@ -299,8 +301,9 @@ def _sweep_rows(
             else:
                 n_frames = batch.trajectories.shape[1]
                 predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
-                scores = score(complete(space, observed, predicted), batch.trajectories,
-                               case.truth, k, sampling.divergence_m)  # fmt: skip
+                prediction = complete(space, observed, predicted, batch.trajectories[:, :k])
+                scores = score(prediction, batch.trajectories, case.truth, k,
+                               sampling.divergence_m)  # fmt: skip
     except ValueError as error:
         return failed_rows(batch, k, settings, error, estimate, latent_metric=latent)
     return score_rows(batch, k, estimate, settings, scores, latent_metric=latent,

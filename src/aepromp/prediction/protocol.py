@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..spaces import Space
+from ..spaces import Space, with_bones
 from .predictors import Predictor
 
 
@@ -27,21 +27,26 @@ class Prediction:
     joints: np.ndarray
 
 
-def complete(space: Space, observed: np.ndarray, predicted: np.ndarray) -> Prediction:
+def complete(
+    space: Space, observed: np.ndarray, predicted: np.ndarray, seen: np.ndarray
+) -> Prediction:
     """Decode observed latent frames ``(B, k, D)`` followed by predicted ``(B, T - k, D)``
-    as one sequence, so that a recurrent decoder is warmed up on the observation."""
+    as one sequence, so that a recurrent decoder is warmed up on the observation; ``seen``
+    ``(B, k, 75)``: the observed frames in joint space, whose bone lengths an FK decoder
+    keeps (:func:`aepromp.spaces.with_bones`)."""
     latent = np.concatenate([observed, predicted], axis=1)
-    return Prediction(latent, space.decode(latent))
+    return Prediction(latent, with_bones(space, seen, per_trajectory=True).decode(latent))
 
 
 def predict(space: Space, predictor: Predictor, trajectories: np.ndarray, k: int) -> Prediction:
     """Encode the first ``k`` frames of ``trajectories`` ``(B, T, 75)``, continue them
     with ``predictor`` and decode observed + predicted frames (:func:`complete`).
 
-    Only the observed frames are encoded: the predictor sees nothing of the future.
+    Only the observed frames are encoded: the predictor sees nothing of the future (an FK
+    decoder keeps their bone lengths).
     """
     observed = space.encode(trajectories[:, :k])
-    return complete(space, observed, predictor(observed))
+    return complete(space, observed, predictor(observed), trajectories[:, :k])
 
 
 def prediction_status(joints: np.ndarray, divergence_m: float) -> np.ndarray:
@@ -109,7 +114,7 @@ def sample_scores(
     k = observed.shape[1]
     repeated = np.repeat(observed, n_samples, axis=0)
     flat = samples.reshape(n * n_samples, *samples.shape[2:])
-    decoded = complete(space, repeated, flat)
+    decoded = complete(space, repeated, flat, np.repeat(trajectories[:, :k], n_samples, axis=0))
     scores = score(
         decoded,
         np.repeat(trajectories, n_samples, axis=0),

@@ -185,8 +185,9 @@ def model_predictive(
     draws = posterior.sample(sampling.n_samples, n_frames, torch.Generator().manual_seed(seed),
                              noise=model.observation_noise(promp)).numpy()[:, :, k:]  # fmt: skip
     n, n_samples = draws.shape[:2]
+    seen = np.repeat(case.batch.trajectories[:, :k], n_samples, axis=0)
     decoded = complete(space, np.repeat(observed, n_samples, axis=0),
-                       draws.reshape(n * n_samples, *draws.shape[2:])).joints  # fmt: skip
+                       draws.reshape(n * n_samples, *draws.shape[2:]), seen).joints  # fmt: skip
     status = first_problem(prediction_status(decoded, sampling.divergence_m).reshape(n, n_samples))
     decoded = decoded.reshape(n, n_samples, *decoded.shape[1:])[:, :, k:]
     with np.errstate(invalid="ignore", over="ignore"):
