@@ -49,7 +49,7 @@ and the tables downstream are deterministic. The linear decoders have no state: 
 from __future__ import annotations
 
 import numbers
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -157,6 +157,10 @@ class AEOutput:
     logvar: Tensor | None = None
 
 
+#: Builds a frame-by-frame network ``(n_in, hidden, n_out) -> module``.
+NetBuilder = Callable[[int, int, int], nn.Module]
+
+
 def linear_model(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
     """The thesis' "linear model": two linear layers with a leaky ReLU between (chapter 3)."""
     return nn.Sequential(nn.Linear(n_in, hidden), nn.LeakyReLU(), nn.Linear(hidden, n_out))
@@ -172,14 +176,14 @@ def nlpca_model(n_in: int, hidden: int, n_out: int) -> nn.Sequential:
 
 
 #: The frame-by-frame kinds of encoder and decoder and the builder of their networks.
-_PER_FRAME = {"linear": linear_model, "nlpca": nlpca_model}
+_PER_FRAME: dict[str, NetBuilder] = {"linear": linear_model, "nlpca": nlpca_model}
 
 
 class LinearEncoder(nn.Module):
     """Frame-by-frame encoder of the linear AE (fig. 3.1a; ``net`` built by
     :func:`linear_model`, or :func:`nlpca_model`); returns ``(z, None)``."""
 
-    def __init__(self, n_input: int, hidden: int, latent: int, net=linear_model) -> None:
+    def __init__(self, n_input: int, hidden: int, latent: int, net: NetBuilder = linear_model):
         super().__init__()
         self.net = net(n_input, hidden, latent)
 
@@ -211,7 +215,7 @@ class LinearDecoder(nn.Module):
     :class:`LinearEncoder`); it has no state and draws nothing (``generator`` is accepted
     for the interface of :class:`RecurrentDecoder`)."""
 
-    def __init__(self, latent: int, hidden: int, n_output: int, net=linear_model) -> None:
+    def __init__(self, latent: int, hidden: int, n_output: int, net: NetBuilder = linear_model):
         super().__init__()
         self.net = net(latent, hidden, n_output)
 
