@@ -414,8 +414,9 @@ FIGURES: dict[str, FigureSpec] = {
             "Not a thesis figure: prediction MSE (m², posterior mean) of each predicted frame "
             "against its distance from the last observed frame, per space ({spaces}; {seeds}), "
             "after observing {fractions} of the frames; mean over actions, test trajectories "
-            "and seeds with a 95 % bootstrap band. The motion-prediction literature reports "
-            "this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
+            "and seeds with a 95 % band (mean +- 1.96 standard errors: hundreds of values per "
+            "point, where a bootstrap band is the same). The motion-prediction literature "
+            "reports this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
         ),
         FigureSpec(
             "claims", "fig_claims", "Claims of the thesis", ("claims",), "claims.claims",

@@ -34,7 +34,6 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
 from ..grid import RUN_SETTINGS
-from ..intervals import BOOT_SEED
 from ..names import (
     METHOD_NAMES,
     SPACE_NAMES,
@@ -386,7 +385,9 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     ``rows``: the ``main`` rows of metric ``mse_frame`` and one estimate. One column of
     panels per observed fraction, x the horizon t - k + 1 (and milliseconds at ``fps`` on
     the top axis), lines through the mean of the ok values over test trajectories, actions
-    and seeds with seaborn's 95 % bootstrap band (seed :data:`BOOT_SEED`), log y. The first
+    and seeds with a 95 % band of 1.96 standard errors (hundreds of values per point: the
+    normal band, where seaborn's bootstrap of every point took most of the figure's 50 s), log
+    y. The first
     row has one line per space of the ProMP; when there are other methods, a second row
     compares every method (one line each) in the spaces where all of them ran (pooled).
     """
@@ -419,7 +420,7 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
         for ax, fraction in zip(axes, fractions, strict=True):
             sns.lineplot(data=drawn[drawn["observed_fraction"] == fraction], x="horizon",
                          y="value", hue=hue, hue_order=list(palette), palette=palette,
-                         estimator="mean", errorbar=("ci", 95), seed=BOOT_SEED, ax=ax,
+                         estimator="mean", errorbar=("se", 1.96), ax=ax,
                          legend="auto" if ax is axes[-1] else False)  # fmt: skip
             top = ax.secondary_xaxis(
                 "top", functions=(lambda h: h * 1000 / fps, lambda ms: ms * fps / 1000)
@@ -434,5 +435,5 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
                         title_fontsize=8)  # fmt: skip
     log_if_wide(grid.flat, ok["value"], ratio=1)
     fig.suptitle("MSE per predicted frame (mean over test trajectories, actions and seeds; "
-                 "95 % bootstrap band)", fontsize=9)  # fmt: skip
+                 "95 % band: 1.96 standard errors)", fontsize=9)  # fmt: skip
     return fig
