@@ -83,7 +83,7 @@ class GraphDecoder(nn.Module):
         if n_output != 3 * N_JOINTS:
             raise ValueError(f"a skeleton decoder outputs {3 * N_JOINTS} coordinates, "
                              f"got n_output={n_output}")  # fmt: skip
-        self.hidden, self.fk = hidden, fk
+        self.fk = fk
         self.lift = nn.Linear(latent, N_JOINTS * hidden)
         self.convolutions = nn.ModuleList(nn.Linear(hidden, hidden) for _ in range(GRAPH_LAYERS))
         self.head = nn.Linear(hidden, 3)
