@@ -188,6 +188,7 @@ figures:
     fig4_19: A007 # throw, taking a selfie, salute: the generated motions
     fig4_20: A032
     fig4_21: A038
+    fig_future_throw: A007 # throw: the future work's generated motion (the stretched arm, 6.2)
 
 threads:
   synthesize: 2
@@ -209,6 +210,17 @@ autoencoders:
   # main: thesis 4.3.5; init_state random: the recurrent decoders draw a new N(0, I) initial state
   # on every decode (thesis 4.3.2, 4.4.8; N(0, I) is not in the thesis); linear decoders: zeros
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
+  # the thesis' future work (chapters 5, 6; aepromp.models.registry.FUTURE_WORK), not its
+  # models: at the main setting, every seed, predicted with calibration and generated; the
+  # report's "Future work" section (the thesis' figures show its six)
+  future:
+    models: [nlpca, graph, graph_fk, lstm_vae_action, linear_adv]
+  # linear_adv: the linear AE's training, then its decoder fine-tuned against a discriminator
+  # of real and generated motion (aepromp.adversarial; thesis 6.1 names the idea only, every
+  # value is ours, chosen before any result: a few epochs at a tenth of the AE's learning
+  # rate, the generator loss weighted to the order of the reconstruction MSE's gradient)
+  adversarial: {epochs: 5, batch_size: 16, lr: 1.0e-4, weight: 1.0e-3, hidden: 32,
+                velocity_scale: 30, n_basis: 7, width: 0.05}
   latent_hidden: # figure 4.2
     models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
     latent: [2, 8, 16] # (20 before issue 18, for the budget; paper.yaml: 2 ... 20)

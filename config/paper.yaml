@@ -58,10 +58,12 @@ autoencoders:
   lr: 0.001
   threads: 1
   grid_seed: 0
-  # the thesis' six, and three of its future work (chapter 6; aepromp.models.skeletal): not
-  # in the default config, whose 30-minute budget they do not fit yet (issue 19)
-  models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear, nlpca, graph, graph_fk]
+  models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1, 2, 3, 4]
+  future: # the thesis' future work (chapters 5, 6), as in the default config
+    models: [nlpca, graph, graph_fk, lstm_vae_action, linear_adv]
+  adversarial: {epochs: 10, batch_size: 16, lr: 1.0e-4, weight: 1.0e-3, hidden: 64,
+                velocity_scale: 30, n_basis: 7, width: 0.05}
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden: # figure 4.2: latent 2..20, hidden 30..90
     models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]

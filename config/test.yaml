@@ -85,6 +85,10 @@ autoencoders:
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1]
+  future: # one seed: the CI budget (the default config: every seed of the main models)
+    models: [nlpca, graph, graph_fk, lstm_vae_action, linear_adv]
+    seeds: [0]
+  adversarial: {epochs: 1, batch_size: 8, hidden: 8}
   main: {latent: 4, hidden: 8, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   latent_hidden:
     models: [linear, lstm]

@@ -6,16 +6,24 @@ import numpy as np
 import torch
 
 from aepromp.models.autoencoders import AEConfig, Autoencoder, build_autoencoder
-from aepromp.models.registry import AUTOENCODERS, RECURRENT_DECODERS
+from aepromp.models.registry import AUTOENCODERS, PER_ACTION, RECURRENT_DECODERS
 
 # ---------------------------------------------------------------- the autoencoders
 
 B, T, LATENT, HIDDEN = 3, 20, 4, 8
+#: The actions of a model of one autoencoder per action (its tests: test_models_routed.py).
+MEMBER_ACTIONS = ("A001", "A007")
+
+
+def ae_config(model: str, **settings: object) -> AEConfig:
+    """``AEConfig(model, **settings)``, with :data:`MEMBER_ACTIONS` for a per-action model."""
+    return AEConfig(model, actions=MEMBER_ACTIONS if model in PER_ACTION else (), **settings)
+
 
 #: Every model at its thesis setting (recurrent decoders: the random state) and the
 #: recurrent decoders from the zeros and the learned state.
-CONFIGS = [AEConfig(m, latent=LATENT, hidden=HIDDEN) for m in AUTOENCODERS] + [
-    AEConfig(m, latent=LATENT, hidden=HIDDEN, init_state=state)
+CONFIGS = [ae_config(m, latent=LATENT, hidden=HIDDEN) for m in AUTOENCODERS] + [
+    ae_config(m, latent=LATENT, hidden=HIDDEN, init_state=state)
     for state in ("zeros", "learned")
     for m in RECURRENT_DECODERS
 ]
@@ -38,8 +46,11 @@ def generator(seed: int) -> torch.Generator:
 
 
 def build(cfg: AEConfig, seed: int = 0) -> Autoencoder:
+    """A fresh model of ``cfg``; of a per-action model its first action's autoencoder (an
+    ordinary one of the same configuration)."""
     torch.manual_seed(seed)
-    return build_autoencoder(cfg).eval()
+    model = build_autoencoder(cfg).eval()
+    return model.member(cfg.actions[0]) if cfg.actions else model
 
 
 # ---------------------------------------------------------------- the action classifier

@@ -163,6 +163,31 @@ def generation_pairs(e, metric, bigger):
         lambda m, s: effect(e, s) if m in bigger else 1.0, metric, models)}  # fmt: skip
 
 
+def future_generation(e, metric, thesis, future):
+    """The thesis model's ``metric`` ``e`` times the future models' (1)."""
+    return {"generation": generation_table(lambda m, s: effect(e, s), metric, (thesis,)),
+            "generation_future": generation_table(lambda m, s: 1.0, metric, future)}  # fmt: skip
+
+
+def future_nlpca(e):
+    """The main runs of :func:`main_case` (the linear AE's errors 1) and NLPCA's errors
+    1 / ``e``."""
+    main = main_case(e)
+    future = ae_tables([("future", {"model": "nlpca", "seed": s},
+                         {"mse": 1 / effect(e, s), "mse_first": 1 / effect(e, s)})
+                        for s in SEEDS])  # fmt: skip
+    return {name: pd.concat([main[name], future[name]], ignore_index=True) for name in main}
+
+
+def future_action_vae(e):
+    """The shared LSTM VAE's error 1 (as in :func:`lstm_vae_pair`), the per-action VAEs'
+    1 / ``e``."""
+    shared = prediction_table(groups(["lstm_vae"], ["promp"]), lambda r: 1.0)
+    own = prediction_table(groups(["lstm_vae_action"], ["promp"]),
+                           lambda r: 1 / effect(e, unit(r)), experiment="future")  # fmt: skip
+    return {"prediction": pd.concat([shared, own], ignore_index=True)}
+
+
 #: The claims measured on the main autoencoder runs.
 MAIN_CLAIMS = ("ae_linear_lowest", "ae_lstm_ae_linear_next", "ae_lstm_first_frames",
                "gen_linear_first_frame", "ae_decode_spread")  # fmt: skip
@@ -211,6 +236,11 @@ CASES = {
     "gen_vae_static": lambda e: generation_pairs(e, "mean_speed", ("lstm", "lstm_ae_linear")),
     "gen_linear_stretch": lambda e: generation_pairs(
         e, "bone_length_deviation", ("lstm_ae_linear", "lstm_vae_linear")),
+    "future_action_vae": future_action_vae,
+    "future_adversarial_fid": lambda e: future_generation(e, "fid", "linear", ("linear_adv",)),
+    "future_graph_bones": lambda e: future_generation(e, "bone_length_deviation", "linear",
+                                                      ("graph", "graph_fk")),
+    "future_nlpca": future_nlpca,
     "gen_linear_conservative": lambda e: {"generation": pd.concat([
         generation_table(lambda m, s: 1 / effect(e, s), "range_of_motion",
                          ("linear", "lstm_ae_linear")),

@@ -46,6 +46,7 @@ def test_experiments_have_the_configured_sizes(name: str) -> None:
     lh, bs, kl = cfg["latent_hidden"], cfg["batch_seq"], cfg["kl"]
     assert sizes == {
         "main": len(cfg["models"]) * len(cfg["seeds"]),
+        "future": len(cfg["future"]["models"]) * len(cfg["future"].get("seeds", cfg["seeds"])),
         "latent_hidden": len(lh["models"]) * len(lh["latent"]) * len(lh["hidden"]),
         "batch_seq": len(bs["models"]) * len(bs["batch_size"]) * len(bs["seq_len"]),
         "kl": len(kl["models"]) * len(kl["kl_factor"]) * len(cfg["seeds"]),

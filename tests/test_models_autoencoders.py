@@ -20,13 +20,14 @@ from model_helpers import (
     LATENT,
     B,
     T,
+    ae_config,
     build,
     config_id,
     generator,
     smooth_trajectories,
 )
 
-VARIATIONAL = ("lstm_vae", "lstm_vae_linear")
+VARIATIONAL = ("lstm_vae", "lstm_vae_linear", "lstm_vae_action")
 
 
 @pytest.fixture(scope="module")
@@ -71,7 +72,7 @@ def test_deterministic(cfg: AEConfig, x: torch.Tensor) -> None:
 
 @pytest.mark.parametrize("model_name", RECURRENT_DECODERS)
 def test_random_state_is_a_new_normal_draw_on_every_decode(model_name: str) -> None:
-    model = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN))
+    model = build(ae_config(model_name, latent=LATENT, hidden=HIDDEN))
     assert model.config.init_state == "random"  # the thesis setting is the default
     x, z = smooth_trajectories(), torch.randn(B, T, LATENT, generator=generator(0))
     state = model.decoder.initial_state(z, generator(5))
@@ -99,9 +100,9 @@ def test_random_state_is_a_new_normal_draw_on_every_decode(model_name: str) -> N
 
 @pytest.mark.parametrize(
     "cfg",
-    [AEConfig(m, latent=LATENT, hidden=HIDDEN, init_state=s)
+    [ae_config(m, latent=LATENT, hidden=HIDDEN, init_state=s)
      for m in RECURRENT_DECODERS for s in ("zeros", "learned")]
-    + [AEConfig(m, latent=LATENT, hidden=HIDDEN) for m in AUTOENCODERS
+    + [ae_config(m, latent=LATENT, hidden=HIDDEN) for m in AUTOENCODERS
        if m not in RECURRENT_DECODERS],
     ids=config_id,
 )  # fmt: skip
@@ -114,13 +115,13 @@ def test_a_decoder_without_random_state_decodes_the_same_every_time(cfg: AEConfi
 
 
 def test_the_default_state_is_the_thesis_one() -> None:
-    states = {m: AEConfig(m).init_state for m in AUTOENCODERS}
+    states = {m: ae_config(m).init_state for m in AUTOENCODERS}
     assert states == {m: "random" if m in RECURRENT_DECODERS else "zeros" for m in AUTOENCODERS}
 
 
 @pytest.mark.parametrize("model_name", VARIATIONAL)
 def test_vae_kl_matches_closed_form(model_name: str, x: torch.Tensor) -> None:
-    model = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN))
+    model = build(ae_config(model_name, latent=LATENT, hidden=HIDDEN))
     mu, logvar = model.posterior(x)
     prior = torch.distributions.Normal(torch.zeros_like(mu), torch.ones_like(mu))
     posterior = torch.distributions.Normal(mu, torch.exp(0.5 * logvar))
@@ -136,7 +137,7 @@ def test_vae_kl_matches_closed_form(model_name: str, x: torch.Tensor) -> None:
 
 @pytest.mark.parametrize("model_name", VARIATIONAL)
 def test_vae_encode_averages_posterior_samples(model_name: str, x: torch.Tensor) -> None:
-    cfg = AEConfig(model_name, latent=LATENT, hidden=HIDDEN)
+    cfg = ae_config(model_name, latent=LATENT, hidden=HIDDEN)
     model = build(cfg)
     mu, logvar = model.posterior(x)
     std = torch.exp(0.5 * logvar)
@@ -162,8 +163,8 @@ def test_learned_init_state_depends_on_first_latent_frame(model_name: str) -> No
     later[:, 1:] += 1.0
     first = z.clone()
     first[:, 0] += 1.0
-    learned = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN, init_state="learned"))
-    zeros = build(AEConfig(model_name, latent=LATENT, hidden=HIDDEN, init_state="zeros"))
+    learned = build(ae_config(model_name, latent=LATENT, hidden=HIDDEN, init_state="learned"))
+    zeros = build(ae_config(model_name, latent=LATENT, hidden=HIDDEN, init_state="zeros"))
     n_states = 2 if "lstm" in model_name else 1
     state = learned.decoder.initial_state(z)
     assert len(state) == n_states

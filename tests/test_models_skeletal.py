@@ -11,7 +11,7 @@ from aepromp.models.autoencoders import AEConfig, build_autoencoder, load_model,
 from aepromp.models.skeletal import (
     GraphDecoder,
     ancestor_matrix,
-    bone_lengths,
+    mean_bone_lengths,
     normalised_adjacency,
 )
 from aepromp.skeleton import BONES, JOINT, N_JOINTS
@@ -88,17 +88,17 @@ def test_a_joint_is_its_parent_plus_its_bone():
 def test_the_fk_head_gives_every_bone_its_length_exactly():
     ae = build_autoencoder(AEConfig("graph_fk", latent=4, hidden=8))
     x = _motion()
-    untrained = bone_lengths(ae.decode(ae.encode(x)).reshape(-1, 1, 75)).numpy()
+    untrained = mean_bone_lengths(ae.decode(ae.encode(x)).reshape(-1, 1, 75)).numpy()
     np.testing.assert_allclose(untrained, 1.0, rtol=1e-5)  # until training sets them
     ae.fit_skeleton(x)
     frames = ae.decode(ae.encode(x)).numpy()
-    per_frame = bone_lengths(frames.reshape(-1, 1, 75)).numpy()  # every frame on its own
-    np.testing.assert_allclose(per_frame, np.broadcast_to(bone_lengths(x).mean(0), per_frame.shape),
-                               rtol=1e-5)  # fmt: skip
+    per_frame = mean_bone_lengths(frames.reshape(-1, 1, 75)).numpy()  # every frame on its own
+    expected = np.broadcast_to(mean_bone_lengths(x).mean(0), per_frame.shape)
+    np.testing.assert_allclose(per_frame, expected, rtol=1e-5)
     given = torch.rand(6, len(BONES), generator=torch.Generator().manual_seed(2)) + 0.05
     placed = ae.decoder(ae.encode(x), bone_lengths=given).detach().numpy()
     for trajectory in range(6):
-        lengths = bone_lengths(placed[trajectory].reshape(-1, 1, 75)).numpy()
+        lengths = mean_bone_lengths(placed[trajectory].reshape(-1, 1, 75)).numpy()
         np.testing.assert_allclose(lengths, np.broadcast_to(given[trajectory], lengths.shape),
                                    rtol=1e-5)  # fmt: skip
 
@@ -127,7 +127,7 @@ def test_future_models_train_deterministically_per_seed(model):
     assert last < first
 
 
-def test_motion_generated_in_the_fk_space_has_the_demonstrations_bone_lengths():
+def test_motion_generated_in_the_fk_space_has_the_demonstrations_mean_bone_lengths():
     from aepromp.generation.generators import promp_generator
     from aepromp.spaces import LatentSpace, PrompSettings
 
@@ -137,13 +137,13 @@ def test_motion_generated_in_the_fk_space_has_the_demonstrations_bone_lengths():
     settings = PrompSettings(basis="gaussian", n_basis=5, width=0.05, noise=1e-6,
                              shrinkage=1e-3, ridge=1e-6)  # fmt: skip
     motion = promp_generator(LatentSpace(ae.eval(), seed=0), demos, settings)(3, 0)
-    lengths = bone_lengths(motion.reshape(-1, 1, 75)).numpy()
-    expected = bone_lengths(demos).mean(0).numpy()
+    lengths = mean_bone_lengths(motion.reshape(-1, 1, 75)).numpy()
+    expected = mean_bone_lengths(demos).mean(0).numpy()
     np.testing.assert_allclose(lengths, np.broadcast_to(expected, lengths.shape), rtol=1e-5)
-    assert not np.allclose(expected, bone_lengths(_motion(seed=6)).mean(0).numpy(), rtol=0.05)
+    assert not np.allclose(expected, mean_bone_lengths(_motion(seed=6)).mean(0).numpy(), rtol=0.05)
 
 
-def test_a_prediction_in_the_fk_space_keeps_the_observed_frames_bone_lengths():
+def test_a_prediction_in_the_fk_space_keeps_the_observed_frames_mean_bone_lengths():
     from aepromp.prediction.predictors import zero_velocity
     from aepromp.prediction.protocol import predict
     from aepromp.spaces import LatentSpace
@@ -154,6 +154,6 @@ def test_a_prediction_in_the_fk_space_keeps_the_observed_frames_bone_lengths():
     trajectories = _motion(3, seed=9) * scale
     joints = predict(LatentSpace(ae.eval(), seed=0), zero_velocity(12), trajectories, 4).joints
     for trajectory in range(3):
-        lengths = bone_lengths(joints[trajectory].reshape(-1, 1, 75)).numpy()
-        expected = bone_lengths(trajectories[trajectory : trajectory + 1, :4]).numpy()
+        lengths = mean_bone_lengths(joints[trajectory].reshape(-1, 1, 75)).numpy()
+        expected = mean_bone_lengths(trajectories[trajectory : trajectory + 1, :4]).numpy()
         np.testing.assert_allclose(lengths, np.broadcast_to(expected, lengths.shape), rtol=1e-5)

@@ -13,7 +13,7 @@ import torch
 from aepromp.models.autoencoders import AEConfig, build_autoencoder, load_model, save_model
 from aepromp.models.baselines import BaselineConfig, build_baseline
 from aepromp.models.store import config_path, load_module, save_module
-from model_helpers import CONFIGS, build, config_id, generator, smooth_trajectories
+from model_helpers import CONFIGS, config_id, generator, smooth_trajectories
 
 
 @pytest.fixture(scope="module")
@@ -24,12 +24,15 @@ def x() -> torch.Tensor:
 
 @pytest.mark.parametrize("cfg", CONFIGS, ids=config_id)
 def test_save_load_round_trip(cfg: AEConfig, x: torch.Tensor, tmp_path) -> None:
-    model = build(cfg)
-    save_model(model, tmp_path / "ae" / "model.pt")
+    torch.manual_seed(0)
+    saved = build_autoencoder(cfg).eval()
+    save_model(saved, tmp_path / "ae" / "model.pt")
     assert {p.name for p in (tmp_path / "ae").iterdir()} == {"model.pt", "model.json"}
     loaded = load_model(tmp_path / "ae" / "model.pt")
     assert loaded.config == cfg
     assert not loaded.training
+    # a per-action model: compare the models of its first action
+    model, loaded = (m.member(cfg.actions[0]) if cfg.actions else m for m in (saved, loaded))
     assert torch.equal(loaded.encode(x), model.encode(x))
     z = model.encode(x)
     assert torch.equal(loaded.decode(z, generator(0)), model.decode(z, generator(0)))

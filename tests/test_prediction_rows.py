@@ -22,5 +22,10 @@ def test_keys_and_experiment_labels() -> None:
     counts = labelled.groupby(["experiment", "space"]).size().to_dict()
     assert counts == {("kl", "lstm_vae"): len(rows), ("main", "joint"): len(rows),
                       ("main", "lstm_vae"): len(rows)}  # fmt: skip
-    with pytest.raises(ValueError, match="runs that no experiment uses"):
+    with pytest.raises(ValueError, match=r"runs that none of the experiments \['main'\] uses"):
         label_experiments(ae, runs.assign(seed=1), ["main"])
+    # a run of an experiment that is not listed would lose its rows: refused, not dropped
+    future = runs.assign(experiment="future")
+    with pytest.raises(ValueError, match=r"none of the experiments \['main', 'kl'\]"):
+        label_experiments(ae, future, ["main", "kl"])
+    assert set(label_experiments(ae, future, ["main", "kl", "future"])["experiment"]) == {"future"}

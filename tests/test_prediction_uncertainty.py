@@ -81,7 +81,7 @@ def test_the_model_variant_covers_a_known_promp_at_its_nominal_rates() -> None:
     grid = NoiseGrid(shrinkage=(1e-3,), noise_scale=(0.25, 0.5, 1.0, 2.0, 4.0))
     model, choices = choose_noise(calibration, SETTINGS, grid)
     assert model.noise_scale == 1.0 and choices["chosen"].sum() == 1
-    sampling = ModelSampling(0, 0, 1e9, decoder_variance(space, data))
+    sampling = ModelSampling(0, 0, 1e9, decoder_variance(calibration))
     rows = evaluate_promp(space, cases, SETTINGS, n_samples=0, seed=0, divergence_m=1e9,
                           uncertainty=Uncertainty(calibration, model, sampling))  # fmt: skip
     means = rows[rows["estimate"] == "predictive"].groupby(["variant", "metric"])["value"].mean()
@@ -146,8 +146,10 @@ def test_pooled_bands_leave_out_what_is_not_ok() -> None:
 
 
 def test_decoder_variance_is_zero_in_joint_space() -> None:
-    x = np.random.default_rng(0).normal(size=(4, 5, 75))
-    np.testing.assert_array_equal(decoder_variance(JointSpace(), x), np.zeros(75))
+    ids, split = split_of(PARTS)
+    x = np.random.default_rng(0).normal(size=(len(ids), 5, 75))
+    cases = encode_cases(JointSpace(), ids, x, split, [0.4], part="calibration")
+    np.testing.assert_array_equal(decoder_variance(cases), np.zeros(75))
 
 
 def test_a_method_without_an_ok_calibration_prediction_is_uncalibrated_not_a_stop() -> None:

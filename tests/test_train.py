@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 import torch
 
+from aepromp.baseline_training import train_baseline, train_latent_baseline
 from aepromp.models.autoencoders import (
     AEConfig,
     Autoencoder,
@@ -27,8 +28,6 @@ from aepromp.train import (
     evaluate,
     train_ae_run,
     train_autoencoder,
-    train_baseline,
-    train_latent_baseline,
 )
 
 T = 20

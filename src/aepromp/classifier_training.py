@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 import torch
+from torch.nn import functional as nn_functional
 
 from .early_stopping import EarlyStopping, fit_early_stopping
 from .models.classifier import (
@@ -28,7 +29,14 @@ from .models.classifier import (
     classifier_features,
     predicted_labels,
 )
-from .train import TrainConfig, TrainResult, check_data, index_batches, seeded_start, torch_threads
+from .train import (
+    TrainConfig,
+    TrainResult,
+    check_data,
+    optimised_epoch,
+    seeded_start,
+    torch_threads,
+)
 
 #: A tanh feature with ``|f|`` above this counts as saturated (:func:`accuracy_rows`).
 SATURATED = 0.99
@@ -134,15 +142,14 @@ def _classifier_epoch(
     """One pass over ``data``; returns the sample-weighted mean of the batches' smoothed
     cross-entropy."""
     model.train()
-    loss_sum = 0.0
-    for index in index_batches(len(data), batch_size, generator):
-        loss = torch.nn.functional.cross_entropy(model(data[index]), targets[index],
-                                                 label_smoothing=label_smoothing)  # fmt: skip
-        optimizer.zero_grad()
-        loss.backward()
-        optimizer.step()
-        loss_sum += len(index) * loss.item()
-    return loss_sum / len(data)
+    smoothing = {"label_smoothing": label_smoothing}
+    return optimised_epoch(
+        len(data),
+        batch_size,
+        generator,
+        optimizer,
+        lambda i: nn_functional.cross_entropy(model(data[i]), targets[i], **smoothing),
+    )
 
 
 def classifier_config(

@@ -1,7 +1,8 @@
 """The autoencoder experiments of thesis section 4.3 as a table of training runs.
 
-Every experiment (figures 4.2-4.6, A.2, A.3, the init-state comparison, and the main
-models used downstream) is a set of runs that vary some hyper-parameters around the
+Every experiment (figures 4.2-4.6, A.2, A.3, the init-state comparison, the main
+models used downstream, and the models of the thesis' future work at the main setting,
+experiment "future") is a set of runs that vary some hyper-parameters around the
 main setting (hidden 60, latent 16, batch 10, sequence length 50, KL factor 1e-6;
 thesis section 4.3.5). A run that several experiments share is trained once: the
 Snakemake grid is the set of unique runs (:func:`unique_runs`), and
@@ -40,6 +41,9 @@ def experiment_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
 
     for model, run_seed in itertools.product(cfg["models"], cfg["seeds"]):
         add("main", model=model, seed=run_seed)
+    future = cfg["future"]
+    for model, run_seed in itertools.product(future["models"], future.get("seeds", cfg["seeds"])):
+        add("future", model=model, seed=run_seed)
     grid = cfg["latent_hidden"]
     for model, latent, hidden in itertools.product(grid["models"], grid["latent"], grid["hidden"]):
         add("latent_hidden", model=model, latent=latent, hidden=hidden)

@@ -34,7 +34,8 @@ DATA_TABLES = ("samples", "frames", "filter_report", "dropped_bodies", "kept", "
 RESULT_TABLES = ("filter_summary", "data_realism", "ae_grid", "ae_runs", "ae_latent2d",
                  "prediction", "promp_noise", "prediction_timing", "prediction_pictures",
                  "generation", "metric_sensitivity", "generation_timing",
-                 "generation_examples", "claims")  # fmt: skip
+                 "generation_examples", "generation_future", "generation_future_examples",
+                 "claims")  # fmt: skip
 
 
 def _table(folder: str, name: str, names: tuple[str, ...]) -> str:

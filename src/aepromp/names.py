@@ -24,6 +24,8 @@ MODEL_NAMES: dict[str, str] = {
     "nlpca": "NLPCA",
     "graph": "Graph AE",
     "graph_fk": "Graph AE (FK)",
+    "lstm_vae_action": "LSTM VAE per action",
+    "linear_adv": "Linear AE (adversarial)",
 }
 #: Spaces in display order (the joint space first, then the autoencoders) and their names.
 SPACE_NAMES: dict[str, str] = {"joint": "Joint space", **MODEL_NAMES}

@@ -48,7 +48,7 @@ import pandas as pd
 
 from .actions import action_name
 from .frames import bodies_by_sample
-from .skeleton import BONES, JOINT, N_JOINTS, NOT_TRACKED
+from .skeleton import BONES, JOINT, N_JOINTS, NOT_TRACKED, bone_lengths
 from .tables import COORD_COLUMNS, STATE_COLUMNS
 
 #: The statistics, in table order (see the module docstring for their definitions).
@@ -116,17 +116,18 @@ def _median(values: np.ndarray) -> float:
     return float(np.median(values)) if values.size else float("nan")
 
 
-def bone_lengths(joints: np.ndarray, tracking: np.ndarray) -> np.ndarray:
-    """(n, 24) lengths (m) of the bones of :data:`BONES`; NaN where a joint has state 0."""
+def tracked_bone_lengths(joints: np.ndarray, tracking: np.ndarray) -> np.ndarray:
+    """(n, 24) lengths (m) of the bones of :data:`BONES` (:func:`aepromp.skeleton.
+    bone_lengths`); NaN where a joint has state 0."""
     observed = np.asarray(tracking) != NOT_TRACKED
     parents, children = np.array(BONES).T
-    lengths = np.linalg.norm(joints[:, children] - joints[:, parents], axis=-1)
+    lengths = bone_lengths(joints)
     return np.where(observed[:, parents] & observed[:, children], lengths, np.nan)
 
 
 def _bone_spread(joints: np.ndarray, tracking: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per-bone standard deviation and mean length (m) of the bones seen in 2+ frames."""
-    lengths = bone_lengths(joints, tracking)
+    lengths = tracked_bone_lengths(joints, tracking)
     seen = np.isfinite(lengths).sum(axis=0) >= 2
     lengths = lengths[:, seen]
     return np.nanstd(lengths, axis=0), np.nanmean(lengths, axis=0)

@@ -7,6 +7,8 @@ joint ``i`` here is joint ``i + 1`` of the release's 1-based numbering. "Left" a
 
 from __future__ import annotations
 
+import numpy as np
+
 JOINT_NAMES: tuple[str, ...] = (
     "spine_base",  # 1
     "spine_mid",  # 2
@@ -68,6 +70,16 @@ BONES: tuple[tuple[int, int], ...] = tuple(
         ("ankle_right", "foot_right"),
     )
 )
+
+
+def bone_lengths(points: np.ndarray) -> np.ndarray:
+    """Lengths (m) of the 24 bones of :data:`BONES` of every pose: joints ``(..., 25, 3)``
+    -> ``(..., 24)`` of their dtype, in :data:`BONES` order (the one computation of the
+    package: the generation metrics, the realism statistics and the FK decoder's lengths)."""
+    points = np.asarray(points)
+    parents, children = np.array(BONES).T
+    return np.linalg.norm(points[..., children, :] - points[..., parents, :], axis=-1)
+
 
 #: Kinect joint tracking states as written in ``.skeleton`` files.
 NOT_TRACKED, INFERRED, TRACKED = 0, 1, 2

@@ -155,10 +155,19 @@ def with_bones(
     they are."""
     if not isinstance(space, LatentSpace) or not space.model.places_bones:
         return space
-    from .models.skeletal import bone_lengths
+    from .models.skeletal import mean_bone_lengths
 
-    lengths = bone_lengths(joints).numpy()
+    lengths = mean_bone_lengths(joints).numpy()
     return replace(space, bone_lengths=lengths if per_trajectory else lengths.mean(axis=0))
+
+
+def for_action(space: JointSpace | LatentSpace, action: str) -> JointSpace | LatentSpace:
+    """The space of ``action``'s motion: for a model of one autoencoder per action
+    (:class:`aepromp.models.routed.PerAction`) the latent space of the action's own
+    autoencoder (same name and seed); every other space is that of all actions."""
+    if not isinstance(space, LatentSpace) or not hasattr(space.model, "member"):
+        return space
+    return replace(space, model=space.model.member(action))
 
 
 def reseeded(space: JointSpace | LatentSpace, seed: int) -> JointSpace | LatentSpace:

@@ -178,6 +178,10 @@ GENERATION = Schema("generation", {
     **_QUALITY, "mean": "float64", "ci_low": "float64", "ci_high": "float64",
     "n_values": "int64",
 })  # fmt: skip
+#: The generation and its examples of the thesis' future work (experiment "future" of
+#: :mod:`aepromp.grid`): the rows of ``generation`` and ``generation_examples``, kept apart so
+#: that the thesis' figures and claims show its own generators.
+GENERATION_FUTURE = Schema("generation_future", GENERATION.columns)
 #: The quality metrics of graded corruptions of real test motion (all actions).
 METRIC_SENSITIVITY = Schema("metric_sensitivity", {
     "corruption": "str", "strength": "float64", "generation_seed": "int64", "metric": "str",
@@ -197,6 +201,7 @@ GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
     "frame": "int64", **_coordinates(),
 })  # fmt: skip
+GENERATION_FUTURE_EXAMPLES = Schema("generation_future_examples", GENERATION_EXAMPLES.columns)
 
 #: Every schema by table name.
 SCHEMAS: dict[str, Schema] = {
@@ -207,7 +212,8 @@ SCHEMAS: dict[str, Schema] = {
         AE_LATENT2D, PREDICTION, PROMP_NOISE, PREDICTION_TIMING, PREDICTION_PICTURES,
         BASELINE_HISTORY,
         CLASSIFIER_HISTORY, CLASSIFIER_ACCURACY, GENERATION_PART, GENERATION,
-        METRIC_SENSITIVITY, GENERATION_TIMING, GENERATION_EXAMPLES, CLAIMS,
+        METRIC_SENSITIVITY, GENERATION_TIMING, GENERATION_EXAMPLES, GENERATION_FUTURE,
+        GENERATION_FUTURE_EXAMPLES, CLAIMS,
     )
 }  # fmt: skip
 
@@ -264,6 +270,12 @@ def read_table(
         except ValueError as error:
             raise ValueError(f"{path}: {error}") from None
     return table
+
+
+def condition_values(value: object) -> list[object]:
+    """The values a row condition allows (a ``where`` of :func:`read_table`, a condition of
+    :func:`aepromp.figures.select.matching`): those of a tuple, else ``value`` alone."""
+    return list(value) if isinstance(value, tuple) else [value]
 
 
 def read_concat(paths: Sequence[str | Path], schema: Schema) -> pd.DataFrame:

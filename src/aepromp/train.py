@@ -10,6 +10,11 @@ identical weights and metrics on the same machine and thread count.
 Evaluation reconstructs full sequences deterministically, ``decode(encode(x))`` (for the
 VAEs ``encode`` averages posterior samples, chapter 3; a random decoder state comes from
 :func:`aepromp.spaces.decode_generator` of the run's seed), and reports errors in joint space.
+
+The thesis' future work trains here too: a model of one autoencoder per action trains each on
+its action's motion (:func:`train_per_action`), an adversarial one is fine-tuned after its
+epochs (:mod:`aepromp.adversarial`). The learned baselines train in
+:mod:`aepromp.baseline_training`, the action classifier in :mod:`aepromp.classifier_training`.
 """
 
 from __future__ import annotations
@@ -22,21 +27,23 @@ import sys
 import time
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
 import torch
 from tqdm.auto import tqdm
 
-from aepromp.early_stopping import EarlyStopping, fit_early_stopping
-from aepromp.models.autoencoders import AEConfig, Autoencoder, build_autoencoder, positive_int
-from aepromp.models.baselines import BaselineConfig, NextFramePredictor, build_baseline
-from aepromp.models.classifier import ActionClassifier
-from aepromp.models.registry import ACTION_CONDITIONED
+from aepromp.models.autoencoders import AEConfig, Autoencoder, positive_int
+from aepromp.models.registry import ADVERSARIAL, PER_ACTION
 from aepromp.skeleton import JOINT_NAMES
-from aepromp.spaces import decode_generator, decode_spread, encode
-from aepromp.tables import AE_HISTORY, AE_METRICS, BASELINE_HISTORY, RUN_COLUMNS
+from aepromp.spaces import decode_generator, decode_spread
+from aepromp.split import motions_by_action, split_tensors
+from aepromp.tables import AE_HISTORY, AE_METRICS, RUN_COLUMNS
+
+if TYPE_CHECKING:
+    from aepromp.models.baselines import NextFramePredictor
+    from aepromp.models.classifier import ActionClassifier
 
 logger = logging.getLogger("aepromp.train")
 
@@ -103,6 +110,23 @@ def index_batches(n: int, batch_size: int, generator: torch.Generator) -> Iterat
         yield order[start : start + batch_size]
 
 
+def optimised_epoch(
+    n: int, batch_size: int, generator: torch.Generator, optimizer: torch.optim.Optimizer,
+    loss_of: Callable[[torch.Tensor], torch.Tensor],
+) -> float:  # fmt: skip
+    """One pass over ``n`` samples in the shuffled mini-batches of :func:`index_batches`: per
+    batch, one ``optimizer`` step on ``loss_of(indices)``; returns the sample-weighted mean
+    of the batches' losses."""
+    total = 0.0
+    for index in index_batches(n, batch_size, generator):
+        loss = loss_of(index)
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        total += len(index) * loss.item()
+    return total / n
+
+
 def _batches(
     data: torch.Tensor, batch_size: int, seq_len: int, generator: torch.Generator
 ) -> Iterator[torch.Tensor]:
@@ -148,7 +172,7 @@ def _squared_errors(model: Autoencoder, data: np.ndarray, seed: int) -> np.ndarr
     return (recon.cpu().numpy().astype(np.float64) - np.asarray(data, dtype=np.float64)) ** 2
 
 
-def _rows(
+def metric_rows(
     metric: str,
     values: np.ndarray | float,
     *,
@@ -162,7 +186,7 @@ def _rows(
     return pd.DataFrame({"metric": metric, "frame": frames, "joint": joints, "value": values})
 
 
-def _tidy(parts: list[pd.DataFrame]) -> pd.DataFrame:
+def tidy(parts: list[pd.DataFrame]) -> pd.DataFrame:
     table = pd.concat(parts, ignore_index=True)
     table["metric"] = table["metric"].astype("string")
     return table[list(METRIC_COLUMNS)]
@@ -193,15 +217,15 @@ def evaluate(model: Autoencoder, data: np.ndarray, n_first: int = 5, seed: int =
     if per_joint.shape[2] != len(JOINT_NAMES):
         raise ValueError(f"data must hold {len(JOINT_NAMES)} joints x 3 coordinates")
     rmse_mm = 1000.0 * np.sqrt(per_joint.mean(axis=(0, 1, 3)))
-    return _tidy(
+    return tidy(
         [
-            _rows("mse", err.mean()),
-            _rows("mse_first", err[:, :n_first].mean()),
-            _rows("mse_rest", err[:, n_first:].mean()),
-            _rows("rmse_mm", rmse_mm, joint=list(JOINT_NAMES)),
-            _rows("rmse_mm", rmse_mm.mean()),
-            _rows("mse_frame", err.mean(axis=(0, 2)), frame=list(range(n_frames))),
-            _rows("decode_spread", decode_spread(model, data, seed)),
+            metric_rows("mse", err.mean()),
+            metric_rows("mse_first", err[:, :n_first].mean()),
+            metric_rows("mse_rest", err[:, n_first:].mean()),
+            metric_rows("rmse_mm", rmse_mm, joint=list(JOINT_NAMES)),
+            metric_rows("rmse_mm", rmse_mm.mean()),
+            metric_rows("mse_frame", err.mean(axis=(0, 2)), frame=list(range(n_frames))),
+            metric_rows("decode_spread", decode_spread(model, data, seed)),
         ]
     )
 
@@ -227,10 +251,13 @@ def train_autoencoder(
     *,
     test_every: int = 1,
     progress: bool | None = None,
+    fine_tune: FineTune | None = None,
 ) -> TrainResult:
     """Train a fresh ``model_cfg`` autoencoder on ``train``, evaluating on ``test``: the
     history's ``test_mse`` after every ``test_every``-th and the last epoch (null between; a
-    learning curve, nothing is chosen by it); ``seconds`` count the training alone.
+    learning curve, nothing is chosen by it); ``seconds`` count the training alone. After
+    the epochs, ``fine_tune`` (if given) changes the model in place, and the metrics are
+    those of the fine-tuned model (its time counted in ``seconds``, not in the history).
 
     ``progress=None`` shows a tqdm bar only when stderr is a terminal; every epoch is also
     logged to ``aepromp.train`` at INFO level. Sets torch's thread count to
@@ -241,30 +268,161 @@ def train_autoencoder(
     if train_cfg.seq_len > train.shape[1]:
         raise ValueError(f"seq_len={train_cfg.seq_len} exceeds the {train.shape[1]} data frames")
     test_every = positive_int("test_every", test_every)
+    if model_cfg.model in PER_ACTION:
+        raise ValueError(f"{model_cfg.model} is one model per action: train it with"
+                         " train_per_action")  # fmt: skip
     with torch_threads(train_cfg.threads):
-        return _fit(model_cfg, train_cfg, train, test, test_every, progress)
+        return _fit(model_cfg, train_cfg, train, test, test_every, progress, fine_tune)
+
+
+#: Changes a trained autoencoder in place after its epochs (:mod:`aepromp.adversarial`).
+FineTune = Callable[[Autoencoder], None]
+
+
+def train_run(
+    run: Mapping[str, Any], settings: Mapping[str, Any], trajectories: pd.DataFrame,
+    split: pd.DataFrame, threads: int = 1,
+) -> TrainResult:  # fmt: skip
+    """The autoencoder run ``run`` on the ``trajectories`` and ``split`` tables
+    (``aepromp train-ae``): :func:`train_ae_run` on the training and test split, or per
+    action for a model of one autoencoder per action
+    (:data:`aepromp.models.registry.PER_ACTION`)."""
+    if run["model"] in PER_ACTION:
+        train, test = (motions_by_action(trajectories, split, part) for part in ("train", "test"))
+        return train_ae_run(run, settings, train, test, threads)
+    train_x, test_x = split_tensors(trajectories, split)
+    adversarial = run["model"] in ADVERSARIAL
+    by_action = motions_by_action(trajectories, split, "train") if adversarial else None
+    return train_ae_run(run, settings, train_x, test_x, threads, by_action=by_action)
 
 
 def train_ae_run(
-    run: Mapping[str, Any], settings: Mapping[str, Any], train: np.ndarray, test: np.ndarray,
-    threads: int = 1,
+    run: Mapping[str, Any], settings: Mapping[str, Any],
+    train: np.ndarray | Mapping[str, np.ndarray], test: np.ndarray | Mapping[str, np.ndarray],
+    threads: int = 1, *, by_action: Mapping[str, np.ndarray] | None = None,
 ) -> TrainResult:  # fmt: skip
     """The autoencoder run ``run`` (the parameters of :data:`aepromp.grid.RUN_PARAMS`)
     trained with ``settings`` (``epochs``, ``lr``, ``test_every`` of the ``autoencoders``
-    config); its metrics and history carry the run's parameters (the metrics its epochs)."""
+    config, and ``adversarial`` for an adversarial model); its metrics and history carry
+    the run's parameters (the metrics its epochs).
+
+    ``train`` and ``test`` are ``(N, T, 75)`` arrays, or for a model of one autoencoder per
+    action (:data:`aepromp.models.registry.PER_ACTION`) action -> array
+    (:func:`train_per_action`). An adversarial model
+    (:data:`aepromp.models.registry.ADVERSARIAL`) needs ``by_action``, the training motion
+    by action, whose ProMPs generate the motion its discriminator sees."""
     missing = sorted({"epochs", "lr", "test_every"} - set(settings))
     if missing:
         raise ValueError(f"the training settings lack {missing} (keys of the autoencoders config)")
-    model_cfg = AEConfig(**{key: run[key] for key in ("model", "latent", "hidden", "init_state")})
+    per_action = run["model"] in PER_ACTION
+    if per_action != isinstance(train, Mapping) or per_action != isinstance(test, Mapping):
+        need = "action -> array" if per_action else "arrays"
+        raise ValueError(f"model {run['model']} trains on {need} of train and test motion")
+    actions = tuple(train) if isinstance(train, Mapping) else ()
+    model_cfg = AEConfig(**{key: run[key] for key in ("model", "latent", "hidden", "init_state")},
+                         actions=actions)  # fmt: skip
     train_cfg = TrainConfig(
         epochs=settings["epochs"], lr=settings["lr"], batch_size=run["batch_size"],
         seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"], threads=threads,
     )  # fmt: skip
-    logger.info("training %s on %d trajectories, testing on %d", model_cfg, len(train), len(test))
-    result = train_autoencoder(model_cfg, train_cfg, train, test, test_every=settings["test_every"])
+    logger.info("training %s on %d trajectories, testing on %d", model_cfg, _count(train),
+                _count(test))  # fmt: skip
+    if isinstance(train, Mapping) and isinstance(test, Mapping):
+        result = train_per_action(model_cfg, train_cfg, train, test,
+                                  test_every=settings["test_every"])  # fmt: skip
+    else:
+        result = train_autoencoder(model_cfg, train_cfg, train, test,
+                                   test_every=settings["test_every"],
+                                   fine_tune=_fine_tune(run, settings, by_action))  # fmt: skip
     metrics = AE_METRICS.conform(result.metrics.assign(**run, epochs=train_cfg.epochs))
     history = AE_HISTORY.conform(result.history.assign(**run))
     return TrainResult(result.model, history, metrics, result.seconds)
+
+
+def _count(data: np.ndarray | Mapping[str, np.ndarray]) -> int:
+    return sum(map(len, data.values())) if isinstance(data, Mapping) else len(data)
+
+
+def _fine_tune(
+    run: Mapping[str, Any], settings: Mapping[str, Any],
+    by_action: Mapping[str, np.ndarray] | None,
+) -> FineTune | None:  # fmt: skip
+    """The adversarial fine-tuning of an adversarial ``run`` (None for the others)."""
+    if run["model"] not in ADVERSARIAL:
+        return None
+    if by_action is None or "adversarial" not in settings:
+        raise ValueError(f"model {run['model']} is fine-tuned adversarially: give the training"
+                         " motion by action and the autoencoders.adversarial settings")  # fmt: skip
+    from .adversarial import AdversarialConfig, fine_tune
+
+    config = AdversarialConfig.of(settings["adversarial"])
+    return lambda model: fine_tune(model, by_action, config, seed=int(run["seed"]))
+
+
+def train_per_action(
+    model_cfg: AEConfig, train_cfg: TrainConfig, train: Mapping[str, np.ndarray],
+    test: Mapping[str, np.ndarray], *, test_every: int = 1, progress: bool | None = None,
+) -> TrainResult:  # fmt: skip
+    """One autoencoder per action of ``model_cfg.actions`` (:class:`aepromp.models.routed.
+    PerAction`), each trained like :func:`train_autoencoder` with ``train_cfg`` (its seed
+    too) on its action's ``train`` trajectories and evaluated on its ``test`` ones. The
+    history and metrics are those of all actions pooled (:func:`pooled_result`)."""
+    from .models.routed import PerAction
+
+    if set(train) != set(model_cfg.actions) or set(test) != set(model_cfg.actions):
+        raise ValueError(f"train and test must hold the motion of the actions"
+                         f" {model_cfg.actions}, got {sorted(train)} and"
+                         f" {sorted(test)}")  # fmt: skip
+    results = {}
+    with torch_threads(train_cfg.threads):
+        for action in model_cfg.actions:
+            check_data(f"train[{action}]", train[action], model_cfg.n_input)
+            check_data(f"test[{action}]", test[action], model_cfg.n_input)
+            results[action] = _fit(model_cfg, train_cfg, train[action], test[action],
+                                   positive_int("test_every", test_every), progress)  # fmt: skip
+    model = PerAction({action: result.model for action, result in results.items()})
+    n_train = {action: len(train[action]) for action in results}
+    n_test = {action: len(test[action]) for action in results}
+    history, metrics = pooled_result(results, n_train, n_test)
+    seconds = float(sum(result.seconds for result in results.values()))
+    return TrainResult(model.eval(), history, metrics, seconds)
+
+
+def pooled_result(
+    results: Mapping[str, TrainResult], n_train: Mapping[str, int], n_test: Mapping[str, int]
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The history and metrics of all actions of per-action ``results`` pooled, exactly as
+    if one model had been evaluated on all trajectories (``n_train`` and ``n_test``: the
+    actions' counts of training and test trajectories, all of the same length): means
+    weighted by the counts, root mean squares pooled as squares, seconds summed."""
+    actions = list(results)
+    test_w = np.array([n_test[a] for a in actions], dtype=np.float64)
+    train_w = np.array([n_train[a] for a in actions], dtype=np.float64)
+    test_w, train_w = test_w / test_w.sum(), train_w / train_w.sum()
+    histories = [results[a].history for a in actions]
+    history = histories[0][["epoch"]].copy()
+
+    def stacked(column: str) -> np.ndarray:
+        return np.stack([h[column].to_numpy(dtype=np.float64) for h in histories], axis=1)
+
+    for column in ("train_loss", "train_mse", "train_kl"):
+        history[column] = stacked(column) @ train_w
+    history["seconds"] = stacked("seconds").sum(axis=1)
+    history["test_mse"] = stacked("test_mse") @ test_w
+    # every action's metrics have the same rows in the same order (one evaluate each)
+    table = results[actions[0]].metrics.drop(columns="value").reset_index(drop=True)
+    values = np.stack([results[a].metrics["value"].to_numpy() for a in actions], axis=1)
+    metric = table["metric"].to_numpy(dtype=str)
+    weights = np.where((metric == "train_mse")[:, None], train_w, test_w)
+    pooled = (values * weights).sum(axis=1)
+    squares = np.isin(metric, ["rmse_mm", "decode_spread"])
+    pooled[squares] = np.sqrt((values[squares] ** 2 * weights[squares]).sum(axis=1))
+    pooled[metric == "seconds"] = values[metric == "seconds"].sum(axis=1)
+    table["value"] = pooled
+    rmse = table["metric"] == "rmse_mm"
+    table.loc[rmse & table["joint"].isna(), "value"] = table.loc[rmse & table["joint"].notna(),
+                                                                "value"].mean()  # fmt: skip
+    return history[list(HISTORY_COLUMNS)], tidy([table])
 
 
 @contextlib.contextmanager
@@ -299,8 +457,9 @@ def _fit(
     test: np.ndarray,
     test_every: int,
     progress: bool | None,
+    fine_tune: FineTune | None = None,
 ) -> TrainResult:
-    model, optimizer, generator = seeded_start(lambda: build_autoencoder(model_cfg), train_cfg)
+    model, optimizer, generator = seeded_start(lambda: Autoencoder(model_cfg), train_cfg)
     model.fit_skeleton(train)
     data = torch.as_tensor(train, dtype=torch.float32)
     show = sys.stderr.isatty() if progress is None else progress
@@ -317,114 +476,18 @@ def _fit(
         epochs.set_postfix(loss=f"{row['train_loss']:.3g}", test_mse=f"{row['test_mse']:.3g}")
         _log_epoch(epoch, train_cfg, row)
     seconds = float(sum(row["seconds"] for row in history))
+    if fine_tune is not None:
+        tic = time.perf_counter()
+        fine_tune(model)
+        seconds += time.perf_counter() - tic
     if not all(math.isfinite(row["train_loss"]) for row in history):
         logger.warning("non-finite training loss for %s", model_cfg.model)
-    metrics = _tidy(
+    metrics = tidy(
         [
             evaluate(model, test, seed=train_cfg.seed),
-            _rows("train_mse", reconstruction_mse(model, train, train_cfg.seed)),
-            _rows("seconds", seconds),
+            metric_rows("train_mse", reconstruction_mse(model, train, train_cfg.seed)),
+            metric_rows("seconds", seconds),
         ]
     )
     table = pd.DataFrame(history, columns=list(HISTORY_COLUMNS))
     return TrainResult(model=model.eval(), history=table, metrics=metrics, seconds=seconds)
-
-
-def train_baseline(
-    config: BaselineConfig, train_cfg: TrainConfig, latent: np.ndarray, validation: np.ndarray,
-    patience: int, *, actions: np.ndarray | None = None,
-    validation_actions: np.ndarray | None = None, progress: bool | None = None,
-) -> TrainResult:  # fmt: skip
-    """Train a fresh next-frame predictor on latent trajectories ``(N, T, latent)`` with
-    teacher forcing: from the true frames ``0..t`` it predicts frame ``t + 1`` (MSE in the
-    latent space, Adam, shuffled mini-batches of whole sequences; ``seq_len`` and
-    ``kl_factor`` of ``train_cfg`` are not used), stopped early on the same loss of the
-    ``validation`` trajectories (:mod:`aepromp.early_stopping`; at most ``train_cfg.epochs``
-    epochs). Deterministic for ``train_cfg.seed``. ``metrics``: the kept ``val_mse``, ``seconds``.
-
-    An action-conditioned ``config`` (``config.n_actions``) needs the class indices into
-    ``config.actions`` of every trajectory, ``actions`` ``(N,)`` and ``validation_actions``
-    ``(M,)``; the others take none. The batches are the same either way.
-    """
-    check_data("latent", latent, config.latent)
-    check_data("validation", validation, config.latent)
-    if latent.shape[1] < 2:
-        raise ValueError("latent trajectories need at least 2 frames to learn the next one")
-    labels = config.checked_indices(actions, len(latent))
-    held_out_labels = config.checked_indices(validation_actions, len(validation),
-                                            "validation_actions")  # fmt: skip
-    with torch_threads(train_cfg.threads):
-        model, optimizer, generator = seeded_start(lambda: build_baseline(config), train_cfg)
-        data, held_out = (torch.as_tensor(x, dtype=torch.float32) for x in (latent, validation))
-        start = time.perf_counter()
-        history = fit_early_stopping(
-            model, lambda: _teacher_forced_epoch(model, optimizer, data, labels,
-                                                 train_cfg.batch_size, generator),
-            lambda: model.next_frame_mse(held_out, held_out_labels),
-            EarlyStopping(train_cfg.epochs, patience), desc=config.method, progress=progress,
-        )  # fmt: skip
-        seconds = time.perf_counter() - start
-    metrics = _tidy([_rows("val_mse", history["val_mse"].min()), _rows("seconds", seconds)])
-    return TrainResult(model=model.eval(), history=history, metrics=metrics, seconds=seconds)
-
-
-def _teacher_forced_epoch(
-    model: NextFramePredictor, optimizer: torch.optim.Optimizer, data: torch.Tensor,
-    labels: torch.Tensor | None, batch_size: int, generator: torch.Generator,
-) -> float:  # fmt: skip
-    """One pass over ``data`` (with the class indices ``labels`` of an action-conditioned
-    model); returns the sample-weighted mean next-frame MSE."""
-    model.train()
-    total = 0.0
-    # whole sequences: the batches of _batches without crops, the same draws of generator
-    for index in index_batches(len(data), batch_size, generator):
-        batch = data[index]
-        loss = model.next_frame_loss(batch, None if labels is None else labels[index])
-        optimizer.zero_grad()
-        loss.backward()
-        optimizer.step()
-        total += len(batch) * loss.item()
-    return total / len(data)
-
-
-def train_latent_baseline(
-    method: str, autoencoder: Autoencoder, train: np.ndarray, validation: np.ndarray,
-    settings: Mapping[str, Any], run: Mapping[str, Any], threads: int = 1, *,
-    train_actions: np.ndarray | None = None, validation_actions: np.ndarray | None = None,
-) -> TrainResult:  # fmt: skip
-    """A learned baseline (``settings``: the ``baselines`` config section) trained in the
-    latent space of the frozen ``autoencoder`` of the run ``run`` on its encodings of the
-    ``(N, T, 75)`` training trajectories (all actions pooled) and stopped early on those of
-    the ``validation`` trajectories, seeded with the run's seed; its history carries the
-    method and the run's parameters.
-
-    An action-conditioned ``method`` (:data:`aepromp.models.registry.ACTION_CONDITIONED`)
-    needs the action ids of the trajectories, ``train_actions`` ``(N,)`` and
-    ``validation_actions`` ``(M,)`` (:func:`aepromp.split.baseline_sets`); its class order,
-    stored in its config, is the sorted actions of both (the training split's). The others
-    take none."""
-    latent = encode(autoencoder, train)
-    conditioned = method in ACTION_CONDITIONED
-    if conditioned and (train_actions is None or validation_actions is None):
-        raise ValueError(f"{method} is action-conditioned: give train_actions and"
-                         " validation_actions, the action id of every trajectory")  # fmt: skip
-    if not conditioned and (train_actions is not None or validation_actions is not None):
-        raise ValueError(f"{method} has no action input: give no train_actions or"
-                         " validation_actions")  # fmt: skip
-    order: tuple[str, ...] = ()
-    labels: list[np.ndarray | None] = [None, None]
-    if conditioned:
-        given = [np.asarray(train_actions).astype(str), np.asarray(validation_actions).astype(str)]
-        order = tuple(sorted(set(given[0]) | set(given[1])))
-        labels = [np.searchsorted(np.array(order), a).astype(np.int64) for a in given]
-    config = BaselineConfig(method=method, latent=latent.shape[-1], actions=order,
-                            **settings[method])  # fmt: skip
-    train_cfg = TrainConfig(
-        epochs=settings["max_epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
-        seq_len=latent.shape[1], seed=run["seed"], threads=threads,
-    )  # fmt: skip
-    result = train_baseline(config, train_cfg, latent, encode(autoencoder, validation),
-                            settings["patience"], actions=labels[0],
-                            validation_actions=labels[1])  # fmt: skip
-    history = BASELINE_HISTORY.conform(result.history.assign(method=method, **run))
-    return TrainResult(result.model, history, result.metrics, result.seconds)

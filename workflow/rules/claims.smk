@@ -8,6 +8,7 @@ rule check_claims:
         prediction=rules.gather_prediction.output[0],
         prediction_timing=rules.time_prediction.output[0],
         generation=rules.gather_generation.output.quality,
+        generation_future=rules.gather_generation_future.output.quality,
         generation_timing=rules.time_generation.output[0],
     output:
         report(
@@ -22,5 +23,6 @@ rule check_claims:
     shell:
         "aepromp claims --ae-grid {input.ae_grid} --ae-runs {input.ae_runs}"
         " --prediction {input.prediction} --prediction-timing {input.prediction_timing}"
-        " --generation {input.generation} --generation-timing {input.generation_timing}"
+        " --generation {input.generation} --generation-future {input.generation_future}"
+        " --generation-timing {input.generation_timing}"
         " --out {output} 2> {log}"

@@ -59,8 +59,12 @@ AE_BATCHES = run_batches(_AE_CFG)
 AE_FILES = ("model.pt", "model.json", "metrics.parquet", "history.parquet")
 #: The main runs: the baselines are trained and predicted, and generation runs, in their spaces.
 MAIN_RUNS = Paramspace(runs_of(_AE_CFG, ["main"]))
-#: Autoencoder runs whose spaces the prediction protocol runs in: the main models and the KL grid.
-PREDICTION_RUNS = Paramspace(runs_of(_AE_CFG, ["main", "kl"]))
+#: The runs of the thesis' future work (autoencoders.future): predicted with calibration and
+#: generated like the main runs, into tables of their own for generation.
+FUTURE_RUNS = Paramspace(runs_of(_AE_CFG, ["future"]))
+#: Autoencoder runs whose spaces the prediction protocol runs in: the main models, the KL grid
+#: and the future work.
+PREDICTION_RUNS = Paramspace(runs_of(_AE_CFG, ["main", "kl", "future"]))
 #: The main models of the basis sweep's and the timings' seeds.
 SWEEP_RUNS = Paramspace(
     runs_of(_AE_CFG, ["main"], seed=config["prediction"]["sweep"]["seed"])
@@ -117,7 +121,13 @@ def get_final_outputs():
         *map(layout.result_table, ["filter_summary", "data_realism", "ae_grid"]),
         *map(
             layout.result_table,
-            ["prediction", "generation", "metric_sensitivity", "claims"],
+            [
+                "prediction",
+                "generation",
+                "generation_future",
+                "metric_sensitivity",
+                "claims",
+            ],
         ),
         *generation_gifs(),
         *[layout.figure(name) for name in wanted_figures(config)],
@@ -149,16 +159,18 @@ def get_run(wildcards):
     return json.dumps({name: wildcards[name] for name in RUN_PARAMS})
 
 
-_MAIN_RUN_DIRS = set(MAIN_RUNS.instance_patterns)
+_CALIBRATED_RUN_DIRS = {*MAIN_RUNS.instance_patterns, *FUTURE_RUNS.instance_patterns}
 
 
 def noise_options(wildcards, output):
     """`aepromp predict`'s noise-model options of an AE run: its candidates' file, and
-    --calibrate (the noise model, the model and conformal variants) for the main runs only,
-    whose predictive distributions the figures and claims judge (the KL grid's are not).
+    --calibrate (the noise model, the model and conformal variants) for the main and future
+    runs, whose predictive distributions the figures and claims judge (the KL grid's are not).
     """
-    main = PREDICTION_RUNS.wildcard_pattern.format(**wildcards) in _MAIN_RUN_DIRS
-    return f"--noise-out {output.noise}" + (" --calibrate" if main else "")
+    run = PREDICTION_RUNS.wildcard_pattern.format(**wildcards)
+    return f"--noise-out {output.noise}" + (
+        " --calibrate" if run in _CALIBRATED_RUN_DIRS else ""
+    )
 
 
 def training_runs(batch):
@@ -175,7 +187,9 @@ def training_runs(batch):
 
 
 def train_settings():
-    return json.dumps({k: _AE_CFG[k] for k in ("epochs", "lr", "test_every")})
+    return json.dumps(
+        {k: _AE_CFG[k] for k in ("epochs", "lr", "test_every", "adversarial")}
+    )
 
 
 def get_run_model(run):
@@ -271,9 +285,13 @@ def generation_gifs():
     ]
 
 
-def generation_parts(name):
-    """The `name` (quality or examples) tables of every generation job."""
-    spaces = [*MAIN_RUNS.instance_patterns, "joint", "real"]
+def generation_parts(name, future=False):
+    """The `name` (quality or examples) tables of every generation job of the thesis'
+    generators (the main runs, the joint space, real motion), or of its future work."""
+    if future:
+        spaces = FUTURE_RUNS.instance_patterns
+    else:
+        spaces = [*MAIN_RUNS.instance_patterns, "joint", "real"]
     return [layout.generation_part(space, name) for space in spaces]
 
 

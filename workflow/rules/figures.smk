@@ -18,6 +18,8 @@ FIGURE_TABLES = {
     "metric_sensitivity": rules.metric_sensitivity.output[0],
     "generation_timing": rules.time_generation.output[0],
     "generation_examples": rules.gather_generation.output.examples,
+    "generation_future": rules.gather_generation_future.output.quality,
+    "generation_future_examples": rules.gather_generation_future.output.examples,
     "claims": rules.check_claims.output[0],
 }
 

@@ -1,5 +1,5 @@
-# Motion generation (thesis section 4.5): sampled ProMPs in every main-setting AE space and the
-# joint space, LSTM-3LR (and, ours, LSTM-3LR with the action's one-hot input) from a random
+# Motion generation (thesis section 4.5): sampled ProMPs in every main-setting AE space (and
+# those of the future work, gathered apart) and the joint space, LSTM-3LR (and, ours, LSTM-3LR with the action's one-hot input) from a random
 # first frame, measured with an action classifier's features (aepromp.generation); timing,
 # examples and GIFs.
 
@@ -104,9 +104,25 @@ rule gather_generation:
         layout.log("gather_generation"),
     resources:
         **RESOURCES["small"],
+    params:
+        tables="",
     shell:
-        "aepromp gather-generation --quality {input.quality} --examples {input.examples}"
-        " --out {output.quality} --out-examples {output.examples} 2> {log}"
+        "aepromp gather-generation {params.tables} --quality {input.quality}"
+        " --examples {input.examples} --out {output.quality}"
+        " --out-examples {output.examples} 2> {log}"
+
+
+use rule gather_generation as gather_generation_future with:
+    input:
+        quality=generation_parts("quality", future=True),
+        examples=generation_parts("examples", future=True),
+    output:
+        quality=layout.result_table("generation_future"),
+        examples=layout.result_table("generation_future_examples"),
+    log:
+        layout.log("gather_generation_future"),
+    params:
+        tables="--future",
 
 
 rule metric_sensitivity:

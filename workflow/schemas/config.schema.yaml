@@ -13,7 +13,7 @@ $defs:
     minimum: 0
   model_name:
     type: string
-    enum: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear, nlpca, graph, graph_fk]
+    enum: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear, nlpca, graph, graph_fk, lstm_vae_action, linear_adv]
   model_list:
     type: array
     items: {$ref: "#/$defs/model_name"}
@@ -213,6 +213,42 @@ properties:
         items: {$ref: "#/$defs/seed"}
         minItems: 1
         uniqueItems: true
+      future:
+        description: >-
+          The models of the thesis' future work (chapters 5 and 6; aepromp.models.registry.FUTURE_WORK)
+          at the main setting, every seed: trained, predicted (with calibration) and generated
+          like the main models, shown in the report's "Future work" section (experiment future)
+        type: object
+        additionalProperties: false
+        default: {models: []}
+        required: [models]
+        properties:
+          models:
+            type: array
+            items: {type: string, enum: [nlpca, graph, graph_fk, lstm_vae_action, linear_adv]}
+            uniqueItems: true
+          seeds:
+            description: Their seeds (default, and for a fair comparison with the main models, autoencoders.seeds)
+            type: array
+            items: {$ref: "#/$defs/seed"}
+            minItems: 1
+            uniqueItems: true
+      adversarial:
+        description: >-
+          The adversarial fine-tuning of linear_adv's decoder after its training (aepromp.adversarial;
+          thesis 6.1 names the idea, not a setting: all values ours)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          epochs: {type: integer, minimum: 1, default: 5}
+          batch_size: {type: integer, minimum: 1, default: 16}
+          lr: {type: number, exclusiveMinimum: 0, default: 1.0e-4}
+          weight: {type: number, minimum: 0, default: 1.0e-3, description: "of the generator loss beside the reconstruction MSE"}
+          hidden: {type: integer, minimum: 1, default: 32, description: "discriminator GRU units"}
+          velocity_scale: {type: number, minimum: 0, default: 30}
+          n_basis: {type: integer, minimum: 1, default: 7, description: "Gaussian bases of the ProMPs that G samples (thesis 4.5's generation ProMP)"}
+          width: {type: number, exclusiveMinimum: 0, default: 0.05}
       main:
         description: The main setting (thesis section 4.3.5)
         type: object

@@ -7,7 +7,8 @@ shows it. :func:`claims_table` measures each and gives its verdict by the one ru
 :mod:`aepromp.claims.rule` (the range over the AE seeds, or over the grid cells or spaces
 where an experiment has one seed). The claims are grouped by the tables they read:
 :mod:`~aepromp.claims.autoencoders`, :mod:`~aepromp.claims.prediction`,
-:mod:`~aepromp.claims.generation`.
+:mod:`~aepromp.claims.generation`; last those of the thesis' future work
+(:mod:`~aepromp.claims.future`).
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ import pandas as pd
 
 from ..tables import CLAIMS as CLAIMS_SCHEMA
 from ..tables import SCHEMAS, read_table
-from . import autoencoders, generation, prediction
+from . import autoencoders, future, generation, prediction
 from .rows import PREDICTION_COLUMNS, PREDICTION_METRIC
 from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
 
@@ -39,12 +40,14 @@ def _section_key(claim: Claim) -> tuple[int, ...]:
 CLAIMS: dict[str, Claim] = {
     claim.id: claim
     for claim in sorted(
-        (*autoencoders.CLAIMS, *prediction.CLAIMS, *generation.CLAIMS), key=_section_key
+        (*autoencoders.CLAIMS, *prediction.CLAIMS, *generation.CLAIMS, *future.CLAIMS),
+        key=_section_key,
     )
 }
 #: The tables the claims read.
 CLAIM_TABLES: tuple[str, ...] = ("ae_grid", "ae_runs", "prediction", "prediction_timing",
-                                 "generation", "generation_timing")  # fmt: skip
+                                 "generation", "generation_future",
+                                 "generation_timing")  # fmt: skip
 #: The rows and columns of the tables that the claims read, where not all (``where`` and
 #: ``columns`` of :func:`aepromp.tables.read_table`): of the prediction table only the error
 #: rows and the columns the claims compare (a fifth of the default run's table).

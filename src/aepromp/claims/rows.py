@@ -172,12 +172,15 @@ def generation_seconds(tables: Tables) -> pd.Series:
     return rows.groupby(["model", "space"])["seconds"].mean()
 
 
-def generation_values(tables: Tables, metric: str, models: Sequence[str]) -> pd.DataFrame:
+def generation_values(
+    tables: Tables, metric: str, models: Sequence[str], name: str = "generation"
+) -> pd.DataFrame:
     """``metric`` of the generated motion of all actions (``action`` all) of ``models`` (their
-    AE-ProMPs), mean over the generation seeds, as a table of AE seeds x models."""
-    rows = table(tables, "generation", ["model", "space", "seed", "generation_seed", "action",
-                                        "metric", "value"])  # fmt: skip
-    rows = metric_rows(rows, "generation", [metric])
+    AE-ProMPs) in the table ``name`` (``generation``, or ``generation_future``), mean over
+    the generation seeds, as a table of AE seeds x models."""
+    rows = table(tables, name, ["model", "space", "seed", "generation_seed", "action",
+                                "metric", "value"])  # fmt: skip
+    rows = metric_rows(rows, name, [metric])
     rows = rows[(rows["action"] == "all") & (rows["model"] == rows["space"])]
     rows = having(rows, "model", models, f"the generated {metric} rows")
     means = rows.groupby(["seed", "model"])["value"].mean()

@@ -25,6 +25,8 @@ from ..tables import (
     CLASSIFIER_HISTORY,
     GENERATION,
     GENERATION_EXAMPLES,
+    GENERATION_FUTURE,
+    GENERATION_FUTURE_EXAMPLES,
     GENERATION_PART,
     GENERATION_TIMING,
     METRIC_SENSITIVITY,
@@ -112,19 +114,31 @@ def evaluate_generation(args: argparse.Namespace) -> None:
 
 
 def _gather_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--quality", nargs="+", required=True, help="quality rows of every job")
-    p.add_argument("--examples", nargs="+", required=True, help="examples of every job")
+    p.add_argument("--quality", nargs="*", required=True,
+                   help="quality rows of every job (none: empty tables)")  # fmt: skip
+    p.add_argument("--examples", nargs="*", required=True, help="examples of every job")
     p.add_argument("--out", required=True, help="output: generation.parquet")
     p.add_argument("--out-examples", required=True, help="output: generation_examples.parquet")
+    p.add_argument(
+        "--future",
+        action="store_true",
+        help="the tables of the thesis' future work (generation_future*.parquet)",
+    )
 
 
 @command(COMMANDS, "gather-generation", "the generation tables of all generators",
          _gather_arguments)  # fmt: skip
 def gather_generation(args: argparse.Namespace) -> None:
-    quality = with_intervals(read_concat(args.quality, GENERATION_PART))
-    examples = read_concat(args.examples, GENERATION_EXAMPLES)
-    for rows, out, schema in ((quality, args.out, GENERATION),
-                              (examples, args.out_examples, GENERATION_EXAMPLES)):  # fmt: skip
+    if bool(args.quality) != bool(args.examples):
+        raise SystemExit("gather-generation: give the quality and the examples of the same jobs")
+    quality = (with_intervals(read_concat(args.quality, GENERATION_PART)) if args.quality
+               else GENERATION.empty())  # fmt: skip
+    examples = (read_concat(args.examples, GENERATION_EXAMPLES) if args.examples
+                else GENERATION_EXAMPLES.empty())  # fmt: skip
+    schemas = ((GENERATION_FUTURE, GENERATION_FUTURE_EXAMPLES) if args.future
+               else (GENERATION, GENERATION_EXAMPLES))  # fmt: skip
+    for rows, out, schema in ((quality, args.out, schemas[0]),
+                              (examples, args.out_examples, schemas[1])):  # fmt: skip
         write_table(rows, out, schema, step="gather_generation")
         log.info("%s: %d rows of %d files", out, len(rows), len(args.quality))
 

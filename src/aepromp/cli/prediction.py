@@ -9,13 +9,14 @@ import logging
 import torch
 
 from ..arguments import Strip
+from ..baseline_training import train_latent_baseline
 from ..grid import typed_run
 from ..models.autoencoders import load_model
 from ..models.baselines import save_baseline
 from ..models.registry import ACTION_CONDITIONED, BASELINES
 from ..prediction.experiments import baseline_table, prediction_table
 from ..prediction.pictures import pictures_table
-from ..prediction.rows import label_experiments
+from ..prediction.rows import PREDICTION_EXPERIMENTS, label_experiments
 from ..spaces import load_space, load_space_files
 from ..split import baseline_sets
 from ..tables import (
@@ -32,7 +33,6 @@ from ..tables import (
     write_table,
 )
 from ..timing import prediction_timing_table
-from ..train import train_latent_baseline
 from .options import (
     Command,
     add_data,
@@ -173,7 +173,7 @@ def _gather_arguments(p: argparse.ArgumentParser) -> None:
 @command(COMMANDS, "gather-prediction", "the prediction table of all spaces", _gather_arguments)
 def gather_prediction(args: argparse.Namespace) -> None:
     rows = label_experiments(read_concat(args.rows, PREDICTION), read_table(args.runs, AE_RUNS),
-                             ["main", "kl"])  # fmt: skip
+                             PREDICTION_EXPERIMENTS)  # fmt: skip
     write_table(rows, args.out, PREDICTION, step="gather_prediction")
     log.info("prediction table: %d rows of %d files", len(rows), len(args.rows))
     if bool(args.noise) != bool(args.noise_out):

@@ -13,7 +13,7 @@ import pandas as pd
 
 from ..actions import action_name
 from ..names import join
-from ..tables import SCHEMAS, read_table
+from ..tables import SCHEMAS, condition_values, read_table
 from .registry import FIGURES, FigureSpec
 
 if TYPE_CHECKING:
@@ -101,7 +101,7 @@ def read_tables(
     schema; of a table named in ``rows`` (:func:`figure_reads`) only the rows whose columns
     equal its values (the prediction table has millions of rows, a figure reads a few)."""
     rows = rows or {}
-    return {
-        name: read_table(path, SCHEMAS[name], where={c: [v] for c, v in rows.get(name, {}).items()})
-        for name, path in paths.items()
-    }
+    wanted = {name: {c: condition_values(v) for c, v in rows.get(name, {}).items()}
+              for name in paths}  # fmt: skip
+    return {name: read_table(path, SCHEMAS[name], where=wanted[name])
+            for name, path in paths.items()}  # fmt: skip

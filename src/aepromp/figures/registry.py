@@ -26,17 +26,19 @@ from ..actions import action_slug
 from .spec import (
     SECTION_AUTOENCODERS,
     SECTION_DATA,
+    SECTION_FUTURE,
     SECTION_GENERATION,
     SECTION_PREDICTION,
     FigureSpec,
     comparison_spec,
+    future_specs,
     generation_picture_spec,
     latent2d_spec,
     picture_spec,
 )
 
-__all__ = ["FIGURES", "SECTION_AUTOENCODERS", "SECTION_DATA", "SECTION_GENERATION",
-           "SECTION_PREDICTION", "FigureSpec", "figure_action", "figure_file",
+__all__ = ["FIGURES", "SECTION_AUTOENCODERS", "SECTION_DATA", "SECTION_FUTURE",
+           "SECTION_GENERATION", "SECTION_PREDICTION", "FigureSpec", "figure_action", "figure_file",
            "figure_settings", "wanted_figures"]  # fmt: skip
 
 
@@ -418,6 +420,7 @@ FIGURES: dict[str, FigureSpec] = {
             "point, where a bootstrap band is the same). The motion-prediction literature "
             "reports this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
         ),
+        *future_specs(),
         FigureSpec(
             "claims", "fig_claims", "Claims of the thesis", ("claims",), "claims.claims",
             "The {n_claims} thesis claims checked (claims.parquet): mean [range] over the units "
@@ -468,13 +471,16 @@ def figure_settings(spec: FigureSpec, config: Mapping[str, Any]) -> dict[str, An
 def wanted_figures(config: Mapping[str, Any]) -> list[str]:
     """File names (without ``.png``) of the figures ``rule all`` builds: every figure but
     the single-action ones whose action is not configured or not among ``data.actions``,
-    and those that need more actions than configured."""
+    those that need more actions than configured, and those of the future work when
+    ``autoencoders.future.models`` is empty."""
     wanted = []
     for spec in FIGURES.values():
         action = figure_action(spec, config)
         if spec.single_action and action not in config["data"]["actions"]:
             continue
         if len(config["data"]["actions"]) < spec.min_actions:
+            continue
+        if spec.section == SECTION_FUTURE and not config["autoencoders"]["future"]["models"]:
             continue
         wanted.append(str(figure_file(spec, config)))
     return wanted

@@ -26,6 +26,7 @@ from ..tables import (
     GENERATION_EXAMPLES,
     PREDICTION,
     PREDICTION_PICTURES,
+    condition_values,
 )
 
 if TYPE_CHECKING:
@@ -37,11 +38,11 @@ SEEDLESS_GENERATORS: tuple[str, ...] = ("joint", "real")
 
 def matching(table: pd.DataFrame, what: str, name: str, **conditions: object) -> pd.DataFrame:
     """The rows of ``table`` (named ``name``) whose columns equal ``conditions`` (applied
-    in order); ValueError naming the first condition that leaves no row and the values
-    present."""
+    in order; a tuple: one of its values); ValueError naming the first condition that
+    leaves no row and the values present."""
     rows, chosen = table, []
     for column, value in conditions.items():
-        matched = rows[rows[column].isin([value])]
+        matched = rows[rows[column].isin(condition_values(value))]
         if matched.empty:
             present = sorted(rows[column].dropna().astype(str).unique())
             among = f" among the rows with {', '.join(chosen)}" if chosen else ""

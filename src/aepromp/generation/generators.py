@@ -23,7 +23,7 @@ import pandas as pd
 import torch
 
 from ..models.registry import ACTION_CONDITIONED, GENERATION_BASELINES
-from ..spaces import PrompSettings, Space, reseeded, with_bones
+from ..spaces import PrompSettings, Space, for_action, reseeded, with_bones
 from ..split import motions_by_action
 
 #: ``generate(n, seed) -> (n, T, 75)`` joint-space motion of one action.
@@ -113,17 +113,19 @@ def generators(
     ``lstm3lr``, ``lstm3lr_action``) of ``learned`` (method -> trained baseline; the other
     methods, the prediction-only GRU, are not generators). The baselines start from the
     same :class:`FirstFrames` of each action; ``lstm3lr_action`` is told the action's
-    class index in its ``config.actions``."""
+    class index in its ``config.actions``. Each action's motion is made in its space
+    (:func:`aepromp.spaces.for_action`)."""
     demos = motions_by_action(trajectories, split, "demos")
     settings = generation_settings(promp, generation, space.name)
-    out = {space.name: {a: promp_generator(space, d, settings) for a, d in demos.items()}}
+    out = {space.name: {a: promp_generator(for_action(space, a), d, settings)
+                        for a, d in demos.items()}}  # fmt: skip
     baselines = {m: model for m, model in (learned or {}).items() if m in GENERATION_BASELINES}
     if not baselines:
         return out
     train = motions_by_action(trajectories, split, "train")
     n_frames = next(iter(demos.values())).shape[1]
-    starts = {action: FirstFrames.of(space.encode(x)) for action, x in train.items()
-              if action in demos}  # fmt: skip
+    starts = {action: FirstFrames.of(for_action(space, action).encode(x))
+              for action, x in train.items() if action in demos}  # fmt: skip
     for method in GENERATION_BASELINES:
         if method not in baselines:
             continue
@@ -131,7 +133,7 @@ def generators(
         conditioned = method in ACTION_CONDITIONED
         indices = model.config.action_indices(list(starts)) if conditioned else None
         out[method] = {
-            action: rollout_generator(space, model, start, n_frames,
+            action: rollout_generator(for_action(space, action), model, start, n_frames,
                                       None if indices is None else int(indices[i]))
             for i, (action, start) in enumerate(starts.items())
         }  # fmt: skip
@@ -155,4 +157,4 @@ def sample_action(
         raise ValueError(f"action {action} has no ProMP demonstrations; the split has "
                          f"{', '.join(demos)}")  # fmt: skip
     settings = generation_settings(promp, generation, space.name)
-    return promp_generator(space, demos[action], settings)(n, seed)
+    return promp_generator(for_action(space, action), demos[action], settings)(n, seed)

@@ -37,6 +37,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..skeleton import BONES, JOINT, N_JOINTS
+from ..skeleton import bone_lengths as skeleton_bone_lengths
 
 #: The quality metrics of generated motion (``aepromp.generation``), in table and figure order.
 METRICS: tuple[str, ...] = ("fid", "kid", "kid_se", "precision", "recall", "density", "coverage",
@@ -266,10 +267,9 @@ def multimodality(
 
 def bone_lengths(joints: np.ndarray) -> np.ndarray:
     """Lengths (m) of the 24 bones of :data:`aepromp.skeleton.BONES` (Kinect v2 topology,
-    Shahroudy et al., CVPR 2016): joints (..., T, 25, 3) -> (..., T, 24), in BONES order.
-    Any leading shape (..., 25, 3) is accepted."""
-    joints = _skeletons(joints)
-    return np.linalg.norm(joints[..., _CHILDREN, :] - joints[..., _PARENTS, :], axis=-1)
+    Shahroudy et al., CVPR 2016): joints (..., T, 25, 3) -> (..., T, 24), in BONES order
+    (:func:`aepromp.skeleton.bone_lengths` of finite, checked joints)."""
+    return skeleton_bone_lengths(_skeletons(joints))
 
 
 def reference_bone_lengths(joints: np.ndarray) -> np.ndarray:

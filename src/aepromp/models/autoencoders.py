@@ -16,10 +16,14 @@ name                encoder                                     decoder
 ``nlpca``           nonlinear PCA (thesis 6.3, ours)            nonlinear PCA
 ``graph``           linear model                                skeleton graph (6.2)
 ``graph_fk``        linear model                                graph + FK head
+``lstm_vae_action`` one LSTM VAE per action (chapter 5)         its action's VAE
+``linear_adv``      linear model                                linear, adversarial
 ==================  ==========================================  =================
 
-The last three are not the thesis' models but its future work (chapter 6), built here:
-:func:`nlpca_model` and :mod:`aepromp.models.skeletal`.
+The last five are not the thesis' models but its future work (chapters 5 and 6), built here:
+:func:`nlpca_model`, :mod:`aepromp.models.skeletal`, :mod:`aepromp.models.routed` (one
+model per action, each trained on its action's motion only) and :mod:`aepromp.adversarial`
+(the linear AE's training, then its decoder fine-tuned against a discriminator).
 
 A *linear model* is ``Linear(in, hidden) -> LeakyReLU -> Linear(hidden, out)`` applied frame
 by frame (chapter 3). The variational encoders parameterise ``q(z_t | x_{1:t}) =
@@ -57,8 +61,8 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from .registry import AUTOENCODERS, INIT_STATES, STATELESS
-from .skeletal import GraphDecoder, bone_lengths
+from .registry import AUTOENCODERS, INIT_STATES, PER_ACTION, STATELESS
+from .skeletal import GraphDecoder, mean_bone_lengths
 from .store import load_module, save_module
 
 #: (encoder kind, decoder kind) of every model; kinds are "linear", "rnn", "lstm", "vae".
@@ -73,6 +77,9 @@ _ARCHITECTURES: dict[str, tuple[str, str]] = {
     "nlpca": ("nlpca", "nlpca"),
     "graph": ("linear", "graph"),
     "graph_fk": ("linear", "graph_fk"),
+    # one LSTM VAE per action (aepromp.models.routed); the linear AE fine-tuned adversarially
+    "lstm_vae_action": ("vae", "lstm"),
+    "linear_adv": ("linear", "linear"),
 }
 _RECURRENT: dict[str, type[nn.RNNBase]] = {"rnn": nn.RNN, "lstm": nn.LSTM}
 #: The skeleton-graph decoders (aepromp.models.skeletal): plain, and with the FK head.
@@ -90,7 +97,8 @@ class AEConfig:
     ``Autoencoder.encode`` of the variational models (10 in the thesis, chapter 3). Integer
     fields accept numpy integers (e.g. from a pandas row) and are stored as ``int``.
     ``init_state`` None is the thesis setting: ``"random"`` for a recurrent decoder,
-    ``"zeros"`` (no state) for a linear one.
+    ``"zeros"`` (no state) for a linear one. ``actions``: the actions of a model that is one
+    autoencoder per action (:data:`aepromp.models.registry.PER_ACTION`), none for the others.
     """
 
     model: str
@@ -99,10 +107,20 @@ class AEConfig:
     n_input: int = 75
     init_state: str | None = None
     vae_samples: int = 10
+    actions: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.model not in AUTOENCODERS:
             raise ValueError(f"model must be one of {AUTOENCODERS}, got {self.model!r}")
+        actions = action_names(self.actions) if self.actions else ()
+        object.__setattr__(self, "actions", actions)
+        if (self.model in PER_ACTION) != bool(actions):
+            need = (
+                "needs the actions it has a model for"
+                if self.model in PER_ACTION
+                else ("is one model for all actions: give no actions")
+            )
+            raise ValueError(f"model {self.model!r} {need}, got actions={self.actions!r}")
         for name in ("latent", "hidden", "n_input", "vae_samples"):
             object.__setattr__(self, name, positive_int(name, getattr(self, name)))
         if self.init_state is None:
@@ -308,7 +326,7 @@ class Autoencoder(nn.Module):
         training ``trajectories`` ``(N, T, 75)``, its bone lengths when none are passed; the
         other decoders have none."""
         if self.places_bones:
-            self.decoder.set_bone_lengths(bone_lengths(trajectories).mean(dim=0))
+            self.decoder.set_bone_lengths(mean_bone_lengths(trajectories).mean(dim=0))
 
     def posterior(self, x: Tensor | np.ndarray) -> tuple[Tensor, Tensor | None]:
         """Encoder output: ``(mu, logvar)`` for VAEs, ``(z, None)`` otherwise."""
@@ -403,9 +421,15 @@ def _build_decoder(cfg: AEConfig) -> nn.Module:
 
 
 def build_autoencoder(cfg: AEConfig) -> Autoencoder:
-    """A freshly initialised autoencoder (weights from torch's global RNG)."""
+    """A freshly initialised autoencoder (weights from torch's global RNG); for a model of
+    :data:`aepromp.models.registry.PER_ACTION` one per action
+    (:class:`aepromp.models.routed.PerAction`)."""
     if not isinstance(cfg, AEConfig):
         raise ValueError(f"cfg must be an AEConfig, got {type(cfg).__name__}")
+    if cfg.model in PER_ACTION:
+        from .routed import PerAction
+
+        return PerAction({action: Autoencoder(cfg) for action in cfg.actions})
     return Autoencoder(cfg)
 
 

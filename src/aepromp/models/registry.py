@@ -5,17 +5,27 @@ while it parses the workflow; the display names are :mod:`aepromp.names`."""
 
 from __future__ import annotations
 
+#: The thesis' future work (chapters 5 and 6), not its models: nonlinear PCA, the skeleton-graph
+#: decoder (with a forward-kinematic head), one LSTM VAE per action, and the linear AE with
+#: its decoder fine-tuned adversarially.
+FUTURE_WORK: tuple[str, ...] = ("nlpca", "graph", "graph_fk", "lstm_vae_action", "linear_adv")
 #: The autoencoder architectures (:mod:`aepromp.models.autoencoders`).
 AUTOENCODERS: tuple[str, ...] = (
     "linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear",
-    *("nlpca", "graph", "graph_fk"),  # the thesis' future work (chapter 6), not its models
+    *FUTURE_WORK,
 )  # fmt: skip
 #: Initial states of a recurrent decoder: a new draw from N(0, I) on every decode
 #: (``random``, the thesis' decoders, sections 4.3 and 4.4.8), zeros, or computed from the
 #: first latent frame. A linear decoder has no state: its runs say ``zeros``.
 INIT_STATES: tuple[str, ...] = ("random", "zeros", "learned")
 #: The autoencoders whose decoder is recurrent (an RNN or LSTM; thesis figure 3.1).
-RECURRENT_DECODERS: tuple[str, ...] = ("rnn", "lstm", "lstm_vae")
+RECURRENT_DECODERS: tuple[str, ...] = ("rnn", "lstm", "lstm_vae", "lstm_vae_action")
+#: The autoencoders that are one model per action (:mod:`aepromp.models.routed`): each
+#: action's motion is encoded and decoded by its own (thesis chapter 5).
+PER_ACTION: tuple[str, ...] = ("lstm_vae_action",)
+#: The autoencoders whose decoder is fine-tuned adversarially after the usual training
+#: (:mod:`aepromp.adversarial`; thesis section 6.1).
+ADVERSARIAL: tuple[str, ...] = ("linear_adv",)
 #: The initial state of a decoder without state.
 STATELESS: str = "zeros"
 #: The learned next-frame baselines (:mod:`aepromp.models.baselines`).

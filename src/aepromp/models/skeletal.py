@@ -34,7 +34,7 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from ..skeleton import BONES, N_JOINTS
+from ..skeleton import BONES, N_JOINTS, bone_lengths
 
 #: Graph convolutions of the decoder.
 GRAPH_LAYERS = 2
@@ -66,13 +66,12 @@ def ancestor_matrix() -> Tensor:
     return matrix
 
 
-def bone_lengths(joints: np.ndarray | Tensor) -> Tensor:
+def mean_bone_lengths(joints: np.ndarray | Tensor) -> Tensor:
     """Mean length of each of the 24 bones over the frames of every trajectory:
-    ``(B, T, 75) -> (B, 24)`` (float32)."""
-    x = torch.as_tensor(joints, dtype=torch.float32)
-    points = x.reshape(*x.shape[:-1], N_JOINTS, 3)
-    parents, children = (torch.tensor(side) for side in zip(*BONES, strict=True))
-    return (points[..., children, :] - points[..., parents, :]).norm(dim=-1).mean(dim=-2)
+    ``(B, T, 75) -> (B, 24)`` float32 (:func:`aepromp.skeleton.bone_lengths`)."""
+    x = np.asarray(joints.detach() if isinstance(joints, Tensor) else joints)
+    per_frame = bone_lengths(x.reshape(*x.shape[:-1], N_JOINTS, 3))
+    return torch.as_tensor(per_frame.mean(axis=-2), dtype=torch.float32)
 
 
 class GraphDecoder(nn.Module):

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..spaces import Space
+from ..spaces import Space, for_action
 
 
 @dataclass(frozen=True)
@@ -71,13 +71,16 @@ def observed_frames(fractions: Sequence[float], n_frames: int) -> list[int]:
 @dataclass(frozen=True)
 class Case:
     """One action in a space: its encoded demonstrations ``(N, T, D)``, its test ``batch``,
-    the batch's encoding ``truth`` ``(B, T, D)`` and, per number of observed frames ``k``,
-    the encoding of only those frames ``(B, k, D)``."""
+    the batch's encoding ``truth`` ``(B, T, D)``, per number of observed frames ``k`` the
+    encoding of only those frames ``(B, k, D)``, and the ``space`` that encoded them and
+    decodes the action's predictions (:func:`aepromp.spaces.for_action`: the action's own
+    for a model of one autoencoder per action)."""
 
     demos: np.ndarray
     batch: Batch
     truth: np.ndarray
     observed: dict[int, np.ndarray]
+    space: Space
 
 
 def encode_cases(
@@ -93,6 +96,8 @@ def encode_cases(
     cases = []
     for demos, batch in action_batches(sample_ids, trajectories, split, part):
         ks = observed_frames(fractions, batch.trajectories.shape[1])
-        observed = {k: space.encode(batch.trajectories[:, :k]) for k in ks}
-        cases.append(Case(space.encode(demos), batch, space.encode(batch.trajectories), observed))
+        own = for_action(space, batch.action)
+        observed = {k: own.encode(batch.trajectories[:, :k]) for k in ks}
+        truth = own.encode(batch.trajectories)
+        cases.append(Case(own.encode(demos), batch, truth, observed, own))
     return cases

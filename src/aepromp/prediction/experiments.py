@@ -81,7 +81,7 @@ def evaluate_promp(
         promp = settings.fit(case.demos)
         for k, observed in case.observed.items():
             predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
-            prediction = complete(space, observed, predicted, truth[:, :k])
+            prediction = complete(case.space, observed, predicted, truth[:, :k])
             scores = score(prediction, truth, case.truth, k, divergence_m)
             parts.append(score_rows(batch, k, "mean", settings, scores, latent_metric=latent))
             if not latent:  # the joint-space posterior gives each coordinate a variance
@@ -186,7 +186,7 @@ def _sampled(
     generator = torch.Generator().manual_seed(stream_seed(sampling.seed, int(batch.action[1:]), k))
     draws = promp_samples(promp, case.observed[k], batch.trajectories.shape[1], noise,
                           sampling.n_samples, generator)  # fmt: skip
-    return sample_scores(space, case.observed[k], draws, batch.trajectories, case.truth,
+    return sample_scores(case.space, case.observed[k], draws, batch.trajectories, case.truth,
                          sampling.divergence_m)  # fmt: skip
 
 
@@ -208,7 +208,7 @@ def evaluate_predictor(
         batch, n_frames = case.batch, case.batch.trajectories.shape[1]
         predict_frames = predictor(n_frames)
         for k, observed in case.observed.items():
-            prediction = complete(space, observed, predict_frames(observed),
+            prediction = complete(case.space, observed, predict_frames(observed),
                                   batch.trajectories[:, :k])  # fmt: skip
             scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
             tested[batch.action, k] = Gaussian(prediction.joints[:, k:], np.ones(1), scores.status)
@@ -235,7 +235,7 @@ def _point_predictive(
         return tested[case.batch.action, k]
     observed, n_frames = case.observed[k], case.truth.shape[1]
     seen = case.batch.trajectories[:, :k]
-    joints = complete(space, observed, predictor(n_frames)(observed), seen).joints
+    joints = complete(case.space, observed, predictor(n_frames)(observed), seen).joints
     return Gaussian(joints[:, k:], np.ones(1), prediction_status(joints, divergence_m))
 
 
@@ -301,7 +301,7 @@ def _sweep_rows(
             else:
                 n_frames = batch.trajectories.shape[1]
                 predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
-                prediction = complete(space, observed, predicted, batch.trajectories[:, :k])
+                prediction = complete(case.space, observed, predicted, batch.trajectories[:, :k])
                 scores = score(prediction, batch.trajectories, case.truth, k,
                                sampling.divergence_m)  # fmt: skip
     except ValueError as error:
@@ -361,7 +361,7 @@ def promp_uncertainty(
     """The calibration cases of ``space``, the noise model chosen on them for the observed
     fractions of ``prediction`` and how its latent-space distribution is sampled."""
     cases = encode_cases(space, ids, tensor, split, prediction["observed"], part="calibration")
-    decoder = decoder_variance(space, np.concatenate([case.batch.trajectories for case in cases]))
+    decoder = decoder_variance(cases)
     grid = NoiseGrid(**{key: tuple(values) for key, values in prediction["calibration"].items()})
     model, choices = choose_noise(cases, settings, grid)
     sampling = ModelSampling(prediction["n_samples"], prediction["seed"],

@@ -95,7 +95,7 @@ def band_radius(
     given the first ``k`` frames of ``batch``'s one trajectory: ``z_0.975`` times the RMS of
     the joint's three coordinate standard deviations; NaN for the observed frames."""
     encoded = space.encode(batch.trajectories)
-    case = Case(space.encode(demos), batch, encoded, {k: encoded[:, :k]})
+    case = Case(space.encode(demos), batch, encoded, {k: encoded[:, :k]}, space)
     model = uncertainty.model
     gaussian = model_predictive(space, model, model.fit(case.demos), case, k,
                                 uncertainty.sampling, "picture")  # fmt: skip

@@ -154,6 +154,11 @@ def noise_choice_keys(
     return PROMP_NOISE.conform(pd.concat([front, choices.reset_index(drop=True)], axis=1))
 
 
+#: The experiments of ``ae_runs`` whose runs the prediction protocol runs in (the rows of
+#: the basis sweep carry their experiment already).
+PREDICTION_EXPERIMENTS: tuple[str, ...] = ("main", "kl", "future")
+
+
 def label_experiments(
     rows: pd.DataFrame, runs: pd.DataFrame, experiments: Sequence[str]
 ) -> pd.DataFrame:
@@ -168,8 +173,10 @@ def label_experiments(
             continue
         chosen = experiment_rows(unlabelled.drop(columns="experiment"), used, experiment)
         parts.append(chosen.assign(experiment=experiment)[list(rows.columns)])
-    nowhere = unlabelled.merge(runs[list(RUN_PARAMS)].drop_duplicates(), how="left",
-                               on=list(RUN_PARAMS), indicator=True)  # fmt: skip
+    used = runs.loc[runs["experiment"].isin(list(experiments)), list(RUN_PARAMS)]
+    nowhere = unlabelled.merge(used.drop_duplicates(), how="left", on=list(RUN_PARAMS),
+                               indicator=True)  # fmt: skip
     if (nowhere["_merge"] == "left_only").any():
-        raise ValueError("prediction rows of autoencoder runs that no experiment uses")
+        raise ValueError(f"prediction rows of autoencoder runs that none of the experiments"
+                         f" {list(experiments)} uses")  # fmt: skip
     return PREDICTION.conform(pd.concat(parts, ignore_index=True))

@@ -143,14 +143,19 @@ def _held_out_nll(model: NoiseModel, cases: Sequence[Case]) -> float:
     return value if math.isfinite(value) else math.inf
 
 
-def decoder_variance(space: Space, trajectories: np.ndarray) -> np.ndarray:
+def decoder_variance(cases: Sequence[Case]) -> np.ndarray:
     """The decoder's reconstruction error per joint coordinate ``(75,)`` (m^2): the mean
-    squared error of ``decode(encode(x))`` over ``trajectories`` ``(N, T, 75)`` and frames
-    (0 in joint space)."""
-    if isinstance(space, JointSpace):
-        return np.zeros(trajectories.shape[-1])
-    error = space.decode(space.encode(trajectories)) - trajectories
-    return np.mean(error**2, axis=(0, 1))
+    squared error of ``decode(encode(x))`` over the trajectories of the cases' batches and
+    their frames (0 in joint space). Cases of one space are encoded and decoded together;
+    those of a model of one autoencoder per action each in its action's space."""
+    if len({id(case.space) for case in cases}) == 1:
+        groups = [(cases[0].space, np.concatenate([case.batch.trajectories for case in cases]))]
+    else:
+        groups = [(case.space, case.batch.trajectories) for case in cases]
+    if isinstance(groups[0][0], JointSpace):
+        return np.zeros(groups[0][1].shape[-1])
+    squares = [(space.decode(space.encode(x)) - x) ** 2 for space, x in groups]
+    return np.mean(np.concatenate(squares), axis=(0, 1))
 
 
 @dataclass(frozen=True)
@@ -186,7 +191,7 @@ def model_predictive(
                              noise=model.observation_noise(promp)).numpy()[:, :, k:]  # fmt: skip
     n, n_samples = draws.shape[:2]
     seen = np.repeat(case.batch.trajectories[:, :k], n_samples, axis=0)
-    decoded = complete(space, np.repeat(observed, n_samples, axis=0),
+    decoded = complete(case.space, np.repeat(observed, n_samples, axis=0),
                        draws.reshape(n * n_samples, *draws.shape[2:]), seen).joints  # fmt: skip
     status = first_problem(prediction_status(decoded, sampling.divergence_m).reshape(n, n_samples))
     decoded = decoded.reshape(n, n_samples, *decoded.shape[1:])[:, :, k:]
