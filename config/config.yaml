@@ -201,6 +201,9 @@ autoencoders:
   epochs: 24
   lr: 0.001
   threads: 1 # torch threads per job: `--cores 2` trains two models side by side
+  # training runs per train_ae job (schema default 5): every job starts Python and torch
+  # (about 3 s); the results do not depend on it
+  runs_per_job: 10
   # the history's test MSE every 5 epochs and at the last (not in the thesis: a learning curve
   # only, nothing is chosen by it; every epoch would cost a quarter of the grid's training time)
   test_every: 5
@@ -211,10 +214,13 @@ autoencoders:
   # on every decode (thesis 4.3.2, 4.4.8; N(0, I) is not in the thesis); linear decoders: zeros
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   # the thesis' future work (chapters 5, 6; aepromp.models.registry.FUTURE_WORK), not its
-  # models: at the main setting, every seed, predicted with calibration and generated; the
-  # report's "Future work" section (the thesis' figures show its six)
+  # models: at the main setting, predicted with calibration and generated; the report's
+  # "Future work" section (the thesis' figures show its six). Two of the three seeds: at three
+  # they cost 770 of the default run's job-seconds (6.4 min; the graph decoders 480 of them),
+  # which the 30-minute budget does not have; config/paper.yaml runs them at every seed
   future:
     models: [nlpca, graph, graph_fk, lstm_vae_action, linear_adv]
+    seeds: [0, 1]
   # linear_adv: the linear AE's training, then its decoder fine-tuned against a discriminator
   # of real and generated motion (aepromp.adversarial; thesis 6.1 names the idea only, every
   # value is ours, chosen before any result: a few epochs at a tenth of the AE's learning

@@ -8,8 +8,8 @@ import pytest
 import torch
 
 from aepromp.adversarial import AdversarialConfig, discriminator, fine_tune
+from aepromp.ae_runs import train_ae_run
 from aepromp.models.autoencoders import AEConfig, build_autoencoder
-from aepromp.train import train_ae_run
 from conftest import pose
 
 RUN = {"model": "linear_adv", "latent": 3, "hidden": 8, "batch_size": 4, "seq_len": 10,

@@ -8,11 +8,12 @@ import pandas as pd
 import pytest
 import torch
 
+from aepromp.ae_runs import train_per_action
 from aepromp.models.autoencoders import AEConfig, build_autoencoder, load_model, save_model
 from aepromp.models.routed import PerAction
 from aepromp.prediction.cases import encode_cases
 from aepromp.spaces import JointSpace, LatentSpace, decode_generator, for_action
-from aepromp.train import TrainConfig, train_autoencoder, train_per_action
+from aepromp.train import TrainConfig, train_autoencoder
 from conftest import pose
 
 ACTIONS = ("A001", "A007")

@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 import torch
 
+from aepromp.ae_runs import train_ae_run
 from aepromp.baseline_training import train_baseline, train_latent_baseline
 from aepromp.models.autoencoders import (
     AEConfig,
@@ -26,7 +27,6 @@ from aepromp.train import (
     HISTORY_COLUMNS,
     TrainConfig,
     evaluate,
-    train_ae_run,
     train_autoencoder,
 )
 

@@ -11,10 +11,9 @@ Evaluation reconstructs full sequences deterministically, ``decode(encode(x))`` 
 VAEs ``encode`` averages posterior samples, chapter 3; a random decoder state comes from
 :func:`aepromp.spaces.decode_generator` of the run's seed), and reports errors in joint space.
 
-The thesis' future work trains here too: a model of one autoencoder per action trains each on
-its action's motion (:func:`train_per_action`), an adversarial one is fine-tuned after its
-epochs (:mod:`aepromp.adversarial`). The learned baselines train in
-:mod:`aepromp.baseline_training`, the action classifier in :mod:`aepromp.classifier_training`.
+A run of the grid (its data, one model per action, adversarial fine-tuning) is
+:mod:`aepromp.ae_runs`; the learned baselines train in :mod:`aepromp.baseline_training`, the
+action classifier in :mod:`aepromp.classifier_training`.
 """
 
 from __future__ import annotations
@@ -25,9 +24,9 @@ import math
 import numbers
 import sys
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -35,11 +34,10 @@ import torch
 from tqdm.auto import tqdm
 
 from aepromp.models.autoencoders import AEConfig, Autoencoder, positive_int
-from aepromp.models.registry import ADVERSARIAL, PER_ACTION
+from aepromp.models.registry import PER_ACTION
 from aepromp.skeleton import JOINT_NAMES
 from aepromp.spaces import decode_generator, decode_spread
-from aepromp.split import motions_by_action, split_tensors
-from aepromp.tables import AE_HISTORY, AE_METRICS, RUN_COLUMNS
+from aepromp.tables import AE_HISTORY, RUN_COLUMNS
 
 if TYPE_CHECKING:
     from aepromp.models.baselines import NextFramePredictor
@@ -270,159 +268,13 @@ def train_autoencoder(
     test_every = positive_int("test_every", test_every)
     if model_cfg.model in PER_ACTION:
         raise ValueError(f"{model_cfg.model} is one model per action: train it with"
-                         " train_per_action")  # fmt: skip
+                         " aepromp.ae_runs.train_per_action")  # fmt: skip
     with torch_threads(train_cfg.threads):
-        return _fit(model_cfg, train_cfg, train, test, test_every, progress, fine_tune)
+        return fit_autoencoder(model_cfg, train_cfg, train, test, test_every, progress, fine_tune)
 
 
 #: Changes a trained autoencoder in place after its epochs (:mod:`aepromp.adversarial`).
 FineTune = Callable[[Autoencoder], None]
-
-
-def train_run(
-    run: Mapping[str, Any], settings: Mapping[str, Any], trajectories: pd.DataFrame,
-    split: pd.DataFrame, threads: int = 1,
-) -> TrainResult:  # fmt: skip
-    """The autoencoder run ``run`` on the ``trajectories`` and ``split`` tables
-    (``aepromp train-ae``): :func:`train_ae_run` on the training and test split, or per
-    action for a model of one autoencoder per action
-    (:data:`aepromp.models.registry.PER_ACTION`)."""
-    if run["model"] in PER_ACTION:
-        train, test = (motions_by_action(trajectories, split, part) for part in ("train", "test"))
-        return train_ae_run(run, settings, train, test, threads)
-    train_x, test_x = split_tensors(trajectories, split)
-    adversarial = run["model"] in ADVERSARIAL
-    by_action = motions_by_action(trajectories, split, "train") if adversarial else None
-    return train_ae_run(run, settings, train_x, test_x, threads, by_action=by_action)
-
-
-def train_ae_run(
-    run: Mapping[str, Any], settings: Mapping[str, Any],
-    train: np.ndarray | Mapping[str, np.ndarray], test: np.ndarray | Mapping[str, np.ndarray],
-    threads: int = 1, *, by_action: Mapping[str, np.ndarray] | None = None,
-) -> TrainResult:  # fmt: skip
-    """The autoencoder run ``run`` (the parameters of :data:`aepromp.grid.RUN_PARAMS`)
-    trained with ``settings`` (``epochs``, ``lr``, ``test_every`` of the ``autoencoders``
-    config, and ``adversarial`` for an adversarial model); its metrics and history carry
-    the run's parameters (the metrics its epochs).
-
-    ``train`` and ``test`` are ``(N, T, 75)`` arrays, or for a model of one autoencoder per
-    action (:data:`aepromp.models.registry.PER_ACTION`) action -> array
-    (:func:`train_per_action`). An adversarial model
-    (:data:`aepromp.models.registry.ADVERSARIAL`) needs ``by_action``, the training motion
-    by action, whose ProMPs generate the motion its discriminator sees."""
-    missing = sorted({"epochs", "lr", "test_every"} - set(settings))
-    if missing:
-        raise ValueError(f"the training settings lack {missing} (keys of the autoencoders config)")
-    per_action = run["model"] in PER_ACTION
-    if per_action != isinstance(train, Mapping) or per_action != isinstance(test, Mapping):
-        need = "action -> array" if per_action else "arrays"
-        raise ValueError(f"model {run['model']} trains on {need} of train and test motion")
-    actions = tuple(train) if isinstance(train, Mapping) else ()
-    model_cfg = AEConfig(**{key: run[key] for key in ("model", "latent", "hidden", "init_state")},
-                         actions=actions)  # fmt: skip
-    train_cfg = TrainConfig(
-        epochs=settings["epochs"], lr=settings["lr"], batch_size=run["batch_size"],
-        seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"], threads=threads,
-    )  # fmt: skip
-    logger.info("training %s on %d trajectories, testing on %d", model_cfg, _count(train),
-                _count(test))  # fmt: skip
-    if isinstance(train, Mapping) and isinstance(test, Mapping):
-        result = train_per_action(model_cfg, train_cfg, train, test,
-                                  test_every=settings["test_every"])  # fmt: skip
-    else:
-        result = train_autoencoder(model_cfg, train_cfg, train, test,
-                                   test_every=settings["test_every"],
-                                   fine_tune=_fine_tune(run, settings, by_action))  # fmt: skip
-    metrics = AE_METRICS.conform(result.metrics.assign(**run, epochs=train_cfg.epochs))
-    history = AE_HISTORY.conform(result.history.assign(**run))
-    return TrainResult(result.model, history, metrics, result.seconds)
-
-
-def _count(data: np.ndarray | Mapping[str, np.ndarray]) -> int:
-    return sum(map(len, data.values())) if isinstance(data, Mapping) else len(data)
-
-
-def _fine_tune(
-    run: Mapping[str, Any], settings: Mapping[str, Any],
-    by_action: Mapping[str, np.ndarray] | None,
-) -> FineTune | None:  # fmt: skip
-    """The adversarial fine-tuning of an adversarial ``run`` (None for the others)."""
-    if run["model"] not in ADVERSARIAL:
-        return None
-    if by_action is None or "adversarial" not in settings:
-        raise ValueError(f"model {run['model']} is fine-tuned adversarially: give the training"
-                         " motion by action and the autoencoders.adversarial settings")  # fmt: skip
-    from .adversarial import AdversarialConfig, fine_tune
-
-    config = AdversarialConfig.of(settings["adversarial"])
-    return lambda model: fine_tune(model, by_action, config, seed=int(run["seed"]))
-
-
-def train_per_action(
-    model_cfg: AEConfig, train_cfg: TrainConfig, train: Mapping[str, np.ndarray],
-    test: Mapping[str, np.ndarray], *, test_every: int = 1, progress: bool | None = None,
-) -> TrainResult:  # fmt: skip
-    """One autoencoder per action of ``model_cfg.actions`` (:class:`aepromp.models.routed.
-    PerAction`), each trained like :func:`train_autoencoder` with ``train_cfg`` (its seed
-    too) on its action's ``train`` trajectories and evaluated on its ``test`` ones. The
-    history and metrics are those of all actions pooled (:func:`pooled_result`)."""
-    from .models.routed import PerAction
-
-    if set(train) != set(model_cfg.actions) or set(test) != set(model_cfg.actions):
-        raise ValueError(f"train and test must hold the motion of the actions"
-                         f" {model_cfg.actions}, got {sorted(train)} and"
-                         f" {sorted(test)}")  # fmt: skip
-    results = {}
-    with torch_threads(train_cfg.threads):
-        for action in model_cfg.actions:
-            check_data(f"train[{action}]", train[action], model_cfg.n_input)
-            check_data(f"test[{action}]", test[action], model_cfg.n_input)
-            results[action] = _fit(model_cfg, train_cfg, train[action], test[action],
-                                   positive_int("test_every", test_every), progress)  # fmt: skip
-    model = PerAction({action: result.model for action, result in results.items()})
-    n_train = {action: len(train[action]) for action in results}
-    n_test = {action: len(test[action]) for action in results}
-    history, metrics = pooled_result(results, n_train, n_test)
-    seconds = float(sum(result.seconds for result in results.values()))
-    return TrainResult(model.eval(), history, metrics, seconds)
-
-
-def pooled_result(
-    results: Mapping[str, TrainResult], n_train: Mapping[str, int], n_test: Mapping[str, int]
-) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The history and metrics of all actions of per-action ``results`` pooled, exactly as
-    if one model had been evaluated on all trajectories (``n_train`` and ``n_test``: the
-    actions' counts of training and test trajectories, all of the same length): means
-    weighted by the counts, root mean squares pooled as squares, seconds summed."""
-    actions = list(results)
-    test_w = np.array([n_test[a] for a in actions], dtype=np.float64)
-    train_w = np.array([n_train[a] for a in actions], dtype=np.float64)
-    test_w, train_w = test_w / test_w.sum(), train_w / train_w.sum()
-    histories = [results[a].history for a in actions]
-    history = histories[0][["epoch"]].copy()
-
-    def stacked(column: str) -> np.ndarray:
-        return np.stack([h[column].to_numpy(dtype=np.float64) for h in histories], axis=1)
-
-    for column in ("train_loss", "train_mse", "train_kl"):
-        history[column] = stacked(column) @ train_w
-    history["seconds"] = stacked("seconds").sum(axis=1)
-    history["test_mse"] = stacked("test_mse") @ test_w
-    # every action's metrics have the same rows in the same order (one evaluate each)
-    table = results[actions[0]].metrics.drop(columns="value").reset_index(drop=True)
-    values = np.stack([results[a].metrics["value"].to_numpy() for a in actions], axis=1)
-    metric = table["metric"].to_numpy(dtype=str)
-    weights = np.where((metric == "train_mse")[:, None], train_w, test_w)
-    pooled = (values * weights).sum(axis=1)
-    squares = np.isin(metric, ["rmse_mm", "decode_spread"])
-    pooled[squares] = np.sqrt((values[squares] ** 2 * weights[squares]).sum(axis=1))
-    pooled[metric == "seconds"] = values[metric == "seconds"].sum(axis=1)
-    table["value"] = pooled
-    rmse = table["metric"] == "rmse_mm"
-    table.loc[rmse & table["joint"].isna(), "value"] = table.loc[rmse & table["joint"].notna(),
-                                                                "value"].mean()  # fmt: skip
-    return history[list(HISTORY_COLUMNS)], tidy([table])
 
 
 @contextlib.contextmanager
@@ -450,7 +302,7 @@ def seeded_start(
     return model, optimizer, generator
 
 
-def _fit(
+def fit_autoencoder(
     model_cfg: AEConfig,
     train_cfg: TrainConfig,
     train: np.ndarray,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import logging
 
+from ..ae_runs import TrainingSets, train_run
 from ..arguments import TrainingRun
 from ..grid import experiment_runs, typed_run
 from ..latent import latent2d_table
@@ -21,7 +22,6 @@ from ..tables import (
     read_table,
     write_table,
 )
-from ..train import train_run
 from .options import Command, add_data, add_threads, command, json_object, records
 
 log = logging.getLogger("aepromp")
@@ -39,11 +39,11 @@ def _train_ae_arguments(p: argparse.ArgumentParser) -> None:
 @command(COMMANDS, "train-ae", "train and evaluate autoencoder runs, one after the other",
          _train_ae_arguments)  # fmt: skip
 def train_ae(args: argparse.Namespace) -> None:
-    trajectories = read_table(args.trajectories, TRAJECTORIES)
-    split = read_table(args.split, SPLIT)
+    sets = TrainingSets.of(read_table(args.trajectories, TRAJECTORIES),
+                           read_table(args.split, SPLIT))  # fmt: skip
     for record in args.runs:
         run = typed_run(record.run)
-        result = train_run(run, args.settings, trajectories, split, args.threads)
+        result = train_run(run, args.settings, sets, args.threads)
         save_model(result.model, record.model)
         meta = {"step": "train_ae", "run": run, "settings": args.settings}
         write_table(result.metrics, record.metrics, AE_METRICS, **meta)

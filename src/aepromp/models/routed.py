@@ -4,7 +4,7 @@ its own).
 
 A :class:`PerAction` model holds one :class:`aepromp.models.autoencoders.Autoencoder` per
 action, all of the same configuration, each trained on its action's training motion only
-(:func:`aepromp.train.train_run`). Motion is encoded and decoded by the model of its action:
+(:func:`aepromp.ae_runs.train_run`). Motion is encoded and decoded by the model of its action:
 the prediction of an action and the motion generated for it live in that action's space
 (:func:`aepromp.spaces.for_action`). The model itself encodes nothing, since an array of
 trajectories does not say its action: its ``encode`` and ``decode`` raise.
