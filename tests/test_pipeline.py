@@ -92,8 +92,16 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     }
     noise = pd.read_parquet(pipeline_run / layout.result_table("promp_noise"))
     chosen = noise[noise["chosen"]]
-    assert sorted(chosen["space"]) == sorted(["joint", *[m for m in ae["models"] for _ in
-                                                         ae["seeds"]]])  # fmt: skip
+    future = ae["future"]["models"]
+    future_seeds = ae["future"].get("seeds", ae["seeds"])
+    calibrated = [*[m for m in ae["models"] for _ in ae["seeds"]],
+                  *[m for m in future for _ in future_seeds]]  # fmt: skip
+    assert sorted(chosen["space"]) == sorted(["joint", *calibrated])
+    # the future work's spaces: the protocol with all three variants of every seed
+    predicted = calibration[calibration["experiment"] == "future"]
+    assert set(zip(predicted["space"], predicted["seed"], predicted["variant"], strict=True)) == {
+        (m, s, v) for m in future for s in future_seeds for v in ("raw", "model", "conformal")
+    }
     main = main[main["method"] == "promp"]
     keys = set(zip(main["space"], main["seed"].fillna(-1), main["sample_id"], main["observed"],
                    main["estimate"], strict=True))  # fmt: skip
