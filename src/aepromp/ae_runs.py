@@ -94,7 +94,7 @@ def train_ae_run(
     )  # fmt: skip
     logger.info("training %s on %d trajectories, testing on %d", model_cfg, _count(train),
                 _count(test))  # fmt: skip
-    if isinstance(train, Mapping) and isinstance(test, Mapping):
+    if per_action:
         result = train_per_action(model_cfg, train_cfg, train, test,
                                   test_every=settings["test_every"])  # fmt: skip
     else:

@@ -23,8 +23,6 @@ class PerAction(nn.Module):
     Autoencoder`, which builds this model: not imported here), all of one ``AEConfig``
     whose ``actions`` are theirs, in that order."""
 
-    places_bones = False
-
     def __init__(self, members: Mapping[str, nn.Module]) -> None:
         super().__init__()
         configs = {member.config for member in members.values()}
@@ -42,9 +40,6 @@ class PerAction(nn.Module):
             raise ValueError(f"the {self.config.model} model has no autoencoder of action"
                              f" {action}; it has {', '.join(self.members)}")  # fmt: skip
         return self.members[action]
-
-    def fit_skeleton(self, trajectories: Any) -> None:
-        """Nothing to fit: the members' decoders place no bones."""
 
     def _unrouted(self, *args: Any, **kwargs: Any) -> Any:
         raise ValueError(f"the {self.config.model} model is one autoencoder per action: encode"
