@@ -13,6 +13,7 @@ include: "workflow/rules/data.smk"
 include: "workflow/rules/autoencoders.smk"
 include: "workflow/rules/prediction.smk"
 include: "workflow/rules/generation.smk"
+include: "workflow/rules/runs.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/figures.smk"
 

@@ -201,8 +201,8 @@ autoencoders:
   epochs: 24
   lr: 0.001
   threads: 1 # torch threads per job: `--cores 2` trains two models side by side
-  # training runs per train_ae job (schema default 5): every job starts Python and torch
-  # (about 3 s); the results do not depend on it
+  # runs per job of training, prediction and generation (schema default 5; workflow/rules/
+  # runs.smk): every job starts Python and torch (about 2-3 s); the results do not depend on it
   runs_per_job: 10
   # the history's test MSE every 5 epochs and at the last (not in the thesis: a learning curve
   # only, nothing is chosen by it; every epoch would cost a quarter of the grid's training time)

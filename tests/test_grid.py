@@ -18,6 +18,7 @@ from aepromp.grid import (
     generator_keys,
     picture_runs,
     run_batches,
+    runs_of,
     typed_run,
     unique_runs,
 )
@@ -85,14 +86,21 @@ def test_shared_runs_are_trained_once() -> None:
     assert {"main", "latent_hidden", "kl"} <= set(users)
 
 
-def test_snakemake_trains_runs_per_job_every_run_once(tmp_path: Path) -> None:
+def test_snakemake_runs_runs_per_job_of_each_per_run_step_once(tmp_path: Path) -> None:
     workdir = copy_workflow(tmp_path)
     result = run_ok(workdir, "--configfile=config/test.yaml", "-n", "--quiet", "rules")
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
     cfg = autoencoders("test.yaml")
-    jobs = {name for name in counts if name.startswith("train_ae_")}
-    assert len(jobs) == -(-len(unique_runs(cfg)) // cfg["runs_per_job"])
-    assert all(counts[name] == "1" for name in jobs) and int(counts["gather_ae"]) == 1
+    steps = {
+        "train_ae": len(unique_runs(cfg)),
+        "predict_ae": len(runs_of(cfg, ["main", "kl", "future"])),
+        "generate_ae": len(runs_of(cfg, ["main", "future"])),
+    }
+    for step, n_runs in steps.items():
+        jobs = {name for name in counts if re.fullmatch(rf"{step}_\d{{3}}", name)}
+        assert len(jobs) == -(-n_runs // cfg["runs_per_job"]) > 1, step
+        assert all(counts[name] == "1" for name in jobs)
+    assert int(counts["gather_ae"]) == 1
 
 
 def test_the_training_jobs_hold_every_run_once_in_order() -> None:

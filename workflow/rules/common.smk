@@ -5,6 +5,8 @@
 import json
 import os
 import shlex
+from dataclasses import dataclass
+from typing import Any, Callable
 
 import pandas as pd
 from snakemake.utils import Paramspace
@@ -22,8 +24,8 @@ from aepromp.figures.registry import (
     wanted_figures,
 )
 from aepromp.grid import (
-    RUN_PARAMS,
     generator_keys,
+    job_batches,
     picture_runs,
     run_batches,
     runs_of,
@@ -55,8 +57,14 @@ _AE_CFG = config["autoencoders"]
 AE_RUNS = Paramspace(unique_runs(_AE_CFG))
 AE_RUN_DIRS = list(AE_RUNS.instance_patterns)
 AE_BATCHES = run_batches(_AE_CFG)
-#: The files of one trained autoencoder run.
+#: The parameters (as strings, in RUN_PARAMS order) of every run directory.
+RUN_PARAMETERS = {
+    run: {name: str(value) for name, value in row.items()}
+    for run, row in zip(AE_RUN_DIRS, AE_RUNS.dataframe.to_dict("records"))
+}
+#: The files of one trained autoencoder run, and of one trained baseline.
 AE_FILES = ("model.pt", "model.json", "metrics.parquet", "history.parquet")
+BASELINE_FILES = ("model.pt", "model.json", "history.parquet")
 #: The main runs: the baselines are trained and predicted, and generation runs, in their spaces.
 MAIN_RUNS = Paramspace(runs_of(_AE_CFG, ["main"]))
 #: The runs of the thesis' future work (autoencoders.future): predicted with calibration and
@@ -78,19 +86,20 @@ GENERATION_TIMING_RUNS = Paramspace(
 #: (model, space) of every generator whose examples become GIFs, in figure order.
 GIF_GENERATORS = generator_keys(_AE_CFG["models"], config["baselines"]["models"])
 
-#: The Paramspace patterns of the per-run files.
-MAIN_RUN = MAIN_RUNS.wildcard_pattern
-PREDICTION_RUN = PREDICTION_RUNS.wildcard_pattern
-
 
 def settings(section):
     """A config section as a JSON string for an `aepromp ... --<section>` option."""
     return json.dumps(config[section], sort_keys=True)
 
 
+def section_arguments(*names):
+    """The config sections ``names`` as `aepromp` arguments: ``["--promp", "{...}", ...]``."""
+    return [part for name in names for part in (f"--{name}", settings(name))]
+
+
 def sections(*names):
     """The config sections ``names`` as `aepromp` options (``--promp '{...}' ...``)."""
-    return " ".join(f"--{name} {shlex.quote(settings(name))}" for name in names)
+    return shlex.join(section_arguments(*names))
 
 
 # ---------------------------------------------------------------- the data (data.smk)
@@ -154,35 +163,13 @@ def latent2d_actions():
     return sorted({a for a in actions if a in config["data"]["actions"]})
 
 
-def get_run(wildcards):
-    """The run's hyper-parameters (as strings) for `aepromp ... --run`."""
-    return json.dumps({name: wildcards[name] for name in RUN_PARAMS})
-
-
-_CALIBRATED_RUN_DIRS = {*MAIN_RUNS.instance_patterns, *FUTURE_RUNS.instance_patterns}
-
-
-def noise_options(wildcards, output):
-    """`aepromp predict`'s noise-model options of an AE run: its candidates' file, and
-    --calibrate (the noise model, the model and conformal variants) for the main and future
-    runs, whose predictive distributions the figures and claims judge (the KL grid's are not).
-    """
-    run = PREDICTION_RUNS.wildcard_pattern.format(**wildcards)
-    return f"--noise-out {output.noise}" + (
-        " --calibrate" if run in _CALIBRATED_RUN_DIRS else ""
-    )
-
-
 def training_runs(batch):
     """The TrainingRun records of the runs (positions in AE_RUNS) of one training job."""
-    runs = AE_RUNS.dataframe.reset_index(drop=True)
     records = []
     for i in batch:
-        params = {name: str(value) for name, value in runs.iloc[i].items()}
-        model, _, metrics, history = (
-            layout.ae_file(AE_RUN_DIRS[i], f) for f in AE_FILES
-        )
-        records.append(TrainingRun(params, model, metrics, history))
+        run = AE_RUN_DIRS[i]
+        model, _, metrics, history = (layout.ae_file(run, f) for f in AE_FILES)
+        records.append(TrainingRun(RUN_PARAMETERS[run], model, metrics, history))
     return arguments.dump(records)
 
 
@@ -201,32 +188,137 @@ def get_run_model(run):
     return layout.ae_file(AE_RUN_DIRS[int(hit.idxmax())], "model.pt")
 
 
+# ---------------------------------------------------------------- the per-run steps (runs.smk)
+
+#: The data that every per-run command reads.
+DATA_ARGUMENTS = [
+    "--trajectories",
+    layout.data_table("trajectories"),
+    "--split",
+    layout.data_table("split"),
+]
+#: The longest command line of a job (Linux takes at most 128 KiB in one argument).
+MAX_COMMAND_BYTES = 100_000
+
+
+@dataclass(frozen=True)
+class RunStep:
+    """One per-run step of prediction or generation (rules `name`_000, `name`_001, ...): an
+    `aepromp` command (`command`, its arguments) per item (a run directory, or a run and a
+    baseline method), reading the item's `inputs` and writing its `outputs`. A job holds
+    autoencoders.runs_per_job items, run one after the other by `aepromp each`: one Python
+    and torch start-up a job, not a run (each command seeds itself: the tables do not
+    depend on the batching)."""
+
+    name: str
+    items: list
+    inputs: Callable[[Any], list]
+    outputs: Callable[[Any], list]
+    command: Callable[[Any], list]
+    threads: int
+    resources: dict
+
+    def jobs(self):
+        """(job number, items) of every job of the step."""
+        return list(enumerate(job_batches(self.items, _AE_CFG)))
+
+    def job_inputs(self, batch):
+        """The files the items of a job read (with the data), once each."""
+        files = [f for item in batch for f in self.inputs(item)]
+        return list(dict.fromkeys([*files, *DATA_ARGUMENTS[1::2]]))
+
+    def job_outputs(self, batch):
+        return [f for item in batch for f in self.outputs(item)]
+
+    def job_commands(self, batch):
+        """The JSON list of the job's commands for `aepromp each`."""
+        commands = json.dumps([self.command(item) for item in batch])
+        if len(commands) > MAX_COMMAND_BYTES:
+            raise ValueError(
+                f"a {self.name} job's commands take {len(commands)} bytes, more than a"
+                f" command line holds: lower autoencoders.runs_per_job"
+                f" ({_AE_CFG['runs_per_job']})"
+            )
+        return commands
+
+
+def run_arguments(run):
+    """`--run` (the run's parameters) of an autoencoder run directory."""
+    return ["--run", json.dumps(RUN_PARAMETERS[run])]
+
+
+def ae_model(run):
+    return layout.ae_file(run, "model.pt")
+
+
 # ---------------------------------------------------------------- movement prediction (prediction.smk)
 
-
-def run_of(wildcards):
-    """The run directory part of the wildcards of a main run."""
-    return MAIN_RUN.format(**wildcards)
+_CALIBRATED_RUN_DIRS = {*MAIN_RUNS.instance_patterns, *FUTURE_RUNS.instance_patterns}
 
 
-def baseline_files(wildcards, methods):
-    """The trained baselines `methods` of a main run's space (none unless baselines.models
-    has it)."""
-    if wildcards.model not in config["baselines"]["models"]:
+def run_baselines(run, methods):
+    """{method: model.pt} of the trained baselines `methods` in the space of `run` (none
+    unless baselines.models has its model)."""
+    if RUN_PARAMETERS[run]["model"] not in config["baselines"]["models"]:
         return {}
-    return {m: layout.baseline_file(m, run_of(wildcards), "model.pt") for m in methods}
+    return {m: layout.baseline_file(m, run, "model.pt") for m in methods}
 
 
-def get_prediction_baselines(wildcards):
-    """The trained prediction baselines of a main run's space (PREDICTION_BASELINES: not the
+def space_arguments(run, methods):
+    """`--space` of a run: its autoencoder and its trained baselines `methods`."""
+    space = SpaceFiles(ae_model(run), run_baselines(run, methods))
+    return ["--space", arguments.dump_record(space)]
+
+
+def predict_command(run, sweep=False):
+    """`aepromp predict` in the space of an AE run: the protocol, with the noise model's
+    candidates and, for the main and future runs (whose predictive distributions the
+    figures and claims judge; the KL grid's are not), --calibrate; or the basis sweep.
+    """
+    out = layout.prediction_part(run, "sweep" if sweep else "promp")
+    command = ["predict", "--model", ae_model(run), *run_arguments(run)]
+    command += ["--epochs", str(_AE_CFG["epochs"]), *DATA_ARGUMENTS]
+    command += [*section_arguments("promp", "prediction"), "--out", out]
+    command += ["--threads", str(config["prediction"]["threads"])]
+    if sweep:
+        return [*command, "--sweep"]
+    calibrate = ["--calibrate"] if run in _CALIBRATED_RUN_DIRS else []
+    return [*command, "--noise-out", layout.prediction_part(run, "noise"), *calibrate]
+
+
+def baseline_outputs(item):
+    run, method = item
+    return [layout.baseline_file(method, run, f) for f in BASELINE_FILES]
+
+
+def train_baseline_command(item):
+    """`aepromp train-baseline` of a (run, method) of BASELINE_TRAINING."""
+    run, method = item
+    model, _, history = baseline_outputs(item)
+    command = ["train-baseline", "--method", method, "--model", ae_model(run)]
+    command += [
+        *run_arguments(run),
+        *DATA_ARGUMENTS,
+        "--settings",
+        settings("baselines"),
+    ]
+    command += ["--threads", str(config["baselines"]["threads"])]
+    return [*command, "--out", model, "--history", history]
+
+
+def predict_baselines_command(run):
+    """`aepromp predict-baselines` in the space of a main run (PREDICTION_BASELINES: not the
     action-conditioned LSTM-3LR, whose predictor would need the action)."""
-    return baseline_files(wildcards, PREDICTION_BASELINES)
-
-
-def space_argument(wildcards, input):
-    """`--space` of a main run: its autoencoder and the trained baselines among the inputs."""
-    baselines = {m: input[m] for m in BASELINES if m in input.keys()}
-    return shlex.quote(arguments.dump_record(SpaceFiles(input.model, baselines)))
+    command = ["predict-baselines", *space_arguments(run, PREDICTION_BASELINES)]
+    command += [
+        *run_arguments(run),
+        "--epochs",
+        str(_AE_CFG["epochs"]),
+        *DATA_ARGUMENTS,
+    ]
+    command += [*section_arguments("prediction")]
+    command += ["--threads", str(config["prediction"]["threads"])]
+    return [*command, "--out", layout.prediction_part(run, "baselines")]
 
 
 def picture_strips():
@@ -244,15 +336,8 @@ def timed_spaces(runs, methods):
     """The SpaceFiles of the joint space and the `runs` (a Paramspace), each with its trained
     baselines of `methods` where baselines.models has its model."""
     return [SpaceFiles(None, {})] + [
-        SpaceFiles(
-            layout.ae_file(run, "model.pt"),
-            {
-                m: layout.baseline_file(m, run, "model.pt")
-                for m in methods
-                if model in config["baselines"]["models"]
-            },
-        )
-        for run, model in zip(runs.instance_patterns, runs.dataframe["model"])
+        SpaceFiles(ae_model(run), run_baselines(run, methods))
+        for run in runs.instance_patterns
     ]
 
 
@@ -270,10 +355,20 @@ def model_files(records):
 # ---------------------------------------------------------------- motion generation (generation.smk)
 
 
-def get_generation_baselines(wildcards):
-    """The trained generation baselines of a main run's space (GENERATION_BASELINES:
-    LSTM-3LR and its action-conditioned variant), if baselines.models has it."""
-    return baseline_files(wildcards, GENERATION_BASELINES)
+def generation_outputs(run):
+    return [layout.generation_part(run, name) for name in ("quality", "examples")]
+
+
+def generate_command(run):
+    """`aepromp evaluate-generation` in the space of a main or future run, with its trained
+    generation baselines (GENERATION_BASELINES: LSTM-3LR and its action-conditioned
+    variant)."""
+    quality, examples = generation_outputs(run)
+    command = ["evaluate-generation", *space_arguments(run, GENERATION_BASELINES)]
+    command += [*run_arguments(run), "--classifier", layout.classifier_file("model.pt")]
+    command += [*DATA_ARGUMENTS, *section_arguments("promp", "generation")]
+    command += ["--threads", str(config["generation"]["threads"])]
+    return [*command, "--quality", quality, "--examples", examples]
 
 
 def generation_gifs():
@@ -301,3 +396,66 @@ def generation_parts(name, future=False):
 def get_table_arguments(wildcards, input):
     """The figure's tables as `aepromp plot` takes them: NAME=PATH ..."""
     return " ".join(f"{name}={path}" for name, path in input.items())
+
+
+# ---------------------------------------------------------------- the per-run steps, listed (runs.smk)
+
+#: (run, method) of every learned baseline: each method in the space of each main run whose
+#: model baselines.models has.
+BASELINE_TRAINING = [
+    (run, method)
+    for run in MAIN_RUNS.instance_patterns
+    if RUN_PARAMETERS[run]["model"] in config["baselines"]["models"]
+    for method in BASELINES
+]
+RUN_STEPS = [
+    RunStep(
+        "predict_ae",
+        PREDICTION_RUNS.instance_patterns,
+        lambda run: [ae_model(run)],
+        lambda run: [layout.prediction_part(run, p) for p in ("promp", "noise")],
+        predict_command,
+        config["prediction"]["threads"],
+        RESOURCES["small"],
+    ),
+    RunStep(
+        "sweep_ae",
+        SWEEP_RUNS.instance_patterns,
+        lambda run: [ae_model(run)],
+        lambda run: [layout.prediction_part(run, "sweep")],
+        lambda run: predict_command(run, sweep=True),
+        config["prediction"]["threads"],
+        RESOURCES["large"],
+    ),
+    RunStep(
+        "train_baseline",
+        BASELINE_TRAINING,
+        lambda item: [ae_model(item[0])],
+        baseline_outputs,
+        train_baseline_command,
+        config["baselines"]["threads"],
+        RESOURCES["train"],
+    ),
+    RunStep(
+        "predict_baselines",
+        MAIN_RUNS.instance_patterns,
+        lambda run: [ae_model(run), *run_baselines(run, PREDICTION_BASELINES).values()],
+        lambda run: [layout.prediction_part(run, "baselines")],
+        predict_baselines_command,
+        config["prediction"]["threads"],
+        RESOURCES["small"],
+    ),
+    RunStep(
+        "generate_ae",
+        [*MAIN_RUNS.instance_patterns, *FUTURE_RUNS.instance_patterns],
+        lambda run: [
+            ae_model(run),
+            *run_baselines(run, GENERATION_BASELINES).values(),
+            layout.classifier_file("model.pt"),
+        ],
+        generation_outputs,
+        generate_command,
+        config["generation"]["threads"],
+        RESOURCES["small"],
+    ),
+]

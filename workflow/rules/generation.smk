@@ -1,7 +1,8 @@
 # Motion generation (thesis section 4.5): sampled ProMPs in every main-setting AE space (and
-# those of the future work, gathered apart) and the joint space, LSTM-3LR (and, ours, LSTM-3LR with the action's one-hot input) from a random
-# first frame, measured with an action classifier's features (aepromp.generation); timing,
-# examples and GIFs.
+# those of the future work, gathered apart; their per-run jobs are in runs.smk) and the joint
+# space, LSTM-3LR (and, ours, LSTM-3LR with the action's one-hot input) from a random first
+# frame, measured with an action classifier's features (aepromp.generation); timing, examples
+# and GIFs.
 
 
 rule train_classifier:
@@ -26,34 +27,6 @@ rule train_classifier:
         "aepromp train-classifier --trajectories {input.trajectories} --split {input.split}"
         " --settings {params.settings:q} --threads {threads} --out {output.model}"
         " --history {output.history} --accuracy {output.accuracy} 2> {log}"
-
-
-rule generate_ae:
-    input:
-        unpack(get_generation_baselines),
-        model=layout.ae_file(MAIN_RUN, "model.pt"),
-        classifier=rules.train_classifier.output.model,
-        trajectories=rules.align_trim.output.trajectories,
-        split=rules.split.output[0],
-    output:
-        quality=layout.generation_part(MAIN_RUN, "quality"),
-        examples=layout.generation_part(MAIN_RUN, "examples"),
-    log:
-        layout.log("generate_ae", MAIN_RUN),
-    benchmark:
-        layout.benchmark("generate_ae", MAIN_RUN)
-    threads: config["generation"]["threads"]
-    resources:
-        **RESOURCES["small"],
-    params:
-        space=space_argument,
-        run=get_run,
-        settings=sections("promp", "generation"),
-    shell:
-        "aepromp evaluate-generation --space {params.space} --run {params.run:q}"
-        " --classifier {input.classifier} --trajectories {input.trajectories}"
-        " --split {input.split} {params.settings} --threads {threads}"
-        " --quality {output.quality} --examples {output.examples} 2> {log}"
 
 
 rule generate_joint:

@@ -1,52 +1,6 @@
 # Movement prediction (thesis section 4.4): the ProMP protocol in every space, the basis
 # sweep, the learned and velocity baselines, timing and the prediction pictures
-# (aepromp.prediction, aepromp.timing).
-
-
-wildcard_constraints:
-    method="|".join(BASELINES),
-
-
-rule predict_ae:
-    input:
-        model=layout.ae_file(PREDICTION_RUN, "model.pt"),
-        trajectories=rules.align_trim.output.trajectories,
-        split=rules.split.output[0],
-    output:
-        rows=layout.prediction_part(PREDICTION_RUN, "promp"),
-        noise=layout.prediction_part(PREDICTION_RUN, "noise"),
-    log:
-        layout.log("predict_ae", PREDICTION_RUN),
-    benchmark:
-        layout.benchmark("predict_ae", PREDICTION_RUN)
-    threads: config["prediction"]["threads"]
-    resources:
-        **RESOURCES["small"],
-    params:
-        run=get_run,
-        settings=sections("promp", "prediction"),
-        epochs=_AE_CFG["epochs"],
-        noise=noise_options,
-    shell:
-        "aepromp predict --model {input.model} --run {params.run:q} --epochs {params.epochs}"
-        " --trajectories {input.trajectories} --split {input.split} {params.settings}"
-        " --threads {threads} --out {output.rows} {params.noise} 2> {log}"
-
-
-use rule predict_ae as sweep_ae with:
-    output:
-        rows=layout.prediction_part(PREDICTION_RUN, "sweep"),
-    log:
-        layout.log("sweep_ae", PREDICTION_RUN),
-    benchmark:
-        layout.benchmark("sweep_ae", PREDICTION_RUN)
-    resources:
-        **RESOURCES["large"],
-    params:
-        run=get_run,
-        settings=sections("promp", "prediction") + " --sweep",
-        epochs=_AE_CFG["epochs"],
-        noise="",
+# (aepromp.prediction, aepromp.timing); the per-run steps in the AE spaces are in runs.smk.
 
 
 rule predict_joint:
@@ -164,59 +118,6 @@ rule time_prediction:
     shell:
         "aepromp time-prediction --spaces {params.spaces:q} --trajectories {input.trajectories}"
         " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
-
-
-rule train_baseline:
-    input:
-        model=layout.ae_file(MAIN_RUN, "model.pt"),
-        trajectories=rules.align_trim.output.trajectories,
-        split=rules.split.output[0],
-    output:
-        model=layout.baseline_file("{method}", MAIN_RUN, "model.pt"),
-        config=layout.baseline_file("{method}", MAIN_RUN, "model.json"),
-        history=layout.baseline_file("{method}", MAIN_RUN, "history.parquet"),
-    log:
-        layout.log("train_baseline", "{method}", MAIN_RUN),
-    benchmark:
-        layout.benchmark("train_baseline", "{method}", MAIN_RUN)
-    threads: config["baselines"]["threads"]
-    resources:
-        **RESOURCES["train"],
-    params:
-        run=get_run,
-        settings=settings("baselines"),
-    shell:
-        "aepromp train-baseline --method {wildcards.method} --model {input.model}"
-        " --run {params.run:q} --trajectories {input.trajectories} --split {input.split}"
-        " --settings {params.settings:q} --threads {threads} --out {output.model}"
-        " --history {output.history} 2> {log}"
-
-
-rule predict_baselines:
-    input:
-        unpack(get_prediction_baselines),
-        model=layout.ae_file(MAIN_RUN, "model.pt"),
-        trajectories=rules.align_trim.output.trajectories,
-        split=rules.split.output[0],
-    output:
-        layout.prediction_part(MAIN_RUN, "baselines"),
-    log:
-        layout.log("predict_baselines", MAIN_RUN),
-    benchmark:
-        layout.benchmark("predict_baselines", MAIN_RUN)
-    threads: config["prediction"]["threads"]
-    resources:
-        **RESOURCES["small"],
-    params:
-        space=space_argument,
-        run=get_run,
-        prediction=settings("prediction"),
-        epochs=_AE_CFG["epochs"],
-    shell:
-        "aepromp predict-baselines --space {params.space} --run {params.run:q}"
-        " --epochs {params.epochs} --trajectories {input.trajectories}"
-        " --split {input.split} --prediction {params.prediction:q} --threads {threads}"
-        " --out {output} 2> {log}"
 
 
 rule predict_joint_baselines:

@@ -199,9 +199,10 @@ properties:
         default: 5
       runs_per_job:
         description: >-
-          Training runs of one train_ae job (one process trains them one after the other, each
-          seeded on its own: the results do not depend on it); fewer jobs start Python and torch
-          fewer times
+          Autoencoder runs of one job of each per-run step (train_ae, and in workflow/rules/runs.smk
+          predict_ae, sweep_ae, train_baseline (runs x methods), predict_baselines, generate_ae):
+          one process works through them one after the other, each seeded on its own, so the
+          results do not depend on it; fewer jobs start Python and torch fewer times
         type: integer
         minimum: 1
         default: 5

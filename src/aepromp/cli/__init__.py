@@ -26,6 +26,7 @@ SECTIONS: dict[str, tuple[str, ...]] = {
                    "metric-sensitivity",
                    "time-generation", "generate"),
     "results": ("plot", "generation-gifs", "claims", "compare-runs"),
+    "batch": ("each",),
 }  # fmt: skip
 
 

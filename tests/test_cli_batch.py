@@ -1,0 +1,73 @@
+"""``aepromp each`` (:mod:`aepromp.cli.batch`): the commands of a batched Snakemake job, one
+after the other in one process."""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+import pytest
+
+from aepromp import cli
+from conftest import BASELINES, CLI_GROUP, PREDICTION, RUN, Files, as_json, data_arguments, shipped
+
+pytestmark = pytest.mark.xdist_group(CLI_GROUP)
+
+
+def _predict(files: Files, out: object, *extra: object) -> list[str]:
+    run_json = as_json({k: str(v) for k, v in RUN.items()})
+    argv = ["predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1,
+            *data_arguments(files), "--promp", as_json(shipped()["promp"]),
+            "--prediction", as_json(PREDICTION), "--out", out, *extra]  # fmt: skip
+    return [str(arg) for arg in argv]
+
+
+def test_each_writes_what_the_commands_write_one_by_one(cli_prediction: Files, tmp_path):
+    run_json = as_json({k: str(v) for k, v in RUN.items()})
+    commands = [
+        _predict(cli_prediction, tmp_path / "promp.parquet", "--calibrate",
+                 "--noise-out", tmp_path / "noise.parquet"),
+        [str(a) for a in ("train-baseline", "--method", "gru", "--model",
+                          cli_prediction["ae_model"], "--run", run_json,
+                          *data_arguments(cli_prediction), "--settings", as_json(BASELINES),
+                          "--out", tmp_path / "gru/model.pt",
+                          "--history", tmp_path / "gru/history.parquet")],
+        _predict(cli_prediction, tmp_path / "sweep.parquet", "--sweep"),
+    ]  # fmt: skip
+    assert cli.main(["each", json.dumps(commands)]) == 0
+    for name, path in [("promp", "promp"), ("noise", "noise"), ("sweep", "sweep"),
+                       ("gru_history", "gru/history")]:  # fmt: skip
+        expected = pd.read_parquet(cli_prediction[name])
+        got = pd.read_parquet(tmp_path / f"{path}.parquet")
+        if "seconds" in expected:  # wall time of the training
+            expected, got = expected.drop(columns="seconds"), got.drop(columns="seconds")
+        pd.testing.assert_frame_equal(got, expected, obj=name)
+
+
+def test_each_stops_at_the_first_failing_command_and_names_it(cli_data: Files, tmp_path,
+                                                              caplog) -> None:  # fmt: skip
+    missing = tmp_path / "absent.parquet"
+    commands = [
+        ["split", "--report", str(missing), "--trims", str(cli_data["trims"]),
+         "--settings", as_json(shipped()["split"]), "--out", str(tmp_path / "a.parquet")],
+        ["split", "--report", str(cli_data["report"]), "--trims", str(cli_data["trims"]),
+         "--settings", as_json(shipped()["split"]), "--out", str(tmp_path / "b.parquet")],
+    ]  # fmt: skip
+    assert cli.main(["each", json.dumps(commands)]) == 2
+    assert "each failed: command 1 of 2 failed: aepromp split --report" in caplog.text
+    assert str(missing) in caplog.text and not (tmp_path / "b.parquet").exists()
+
+
+@pytest.mark.parametrize(
+    ("commands", "message"),
+    [
+        ("{}", "expected a non-empty JSON list of commands"),
+        ("[]", "expected a non-empty JSON list of commands"),
+        ('[["split"], "plot"]', "command 2: expected a list of strings (name first)"),
+        ('[["each", "[]"]]', "command 1: each cannot run each"),
+    ],
+)
+def test_each_names_what_is_wrong_with_its_commands(commands, message, capsys) -> None:
+    with pytest.raises(SystemExit) as exit:
+        cli.main(["each", commands])
+    assert exit.value.code == 2 and message in capsys.readouterr().err
