@@ -156,40 +156,57 @@ class Files:
         return self.paths[name]
 
 
+def _action_part(files: Files, action: str, name: str) -> Path:
+    """``<name>/<action>.parquet``, named ``<name>_<action>`` among the files."""
+    return files.add(f"{name}_{action}", f"{name}/{action}.parquet")
+
+
+def data_chain(files: Files, skeletons: Path, missing: Path) -> None:
+    """The data commands from ingest to split on the .skeleton files of ``skeletons``, as the
+    pipeline runs them: filter and align-trim once per action, their parts gathered."""
+    config = shipped()
+    run("ingest", skeletons, "--actions", *ACTIONS, "--source", "synthetic",
+        "--samples", files.add("samples", "samples.parquet"),
+        "--frames", files.root / "frames/{action}.parquet")  # fmt: skip
+    settings = as_json({**config["filter"], "reference_frames": 5})
+    for action in ACTIONS:  # one filter and one align-trim job per action, as in the pipeline
+        part = functools.partial(_action_part, files, action)
+        run("filter", "--samples", files["samples"], "--action", action,
+            "--frames", part("frames"), "--missing-list", missing,
+            "--exclusions", ROOT / "config/exclusions.tsv", "--settings", settings,
+            "--report", part("report"), "--kept", part("kept"),
+            "--dropped-bodies", part("dropped"))  # fmt: skip
+        run("align-trim", "--kept", files[f"kept_{action}"],
+            "--settings", as_json(config["align_trim"]),
+            "--trajectories", part("trajectories"), "--trims", part("trims"))  # fmt: skip
+    run("gather-filter", "--samples", files["samples"], "--missing-list", missing,
+        "--settings", settings, "--reports", *(files[f"report_{a}"] for a in ACTIONS),
+        "--dropped-bodies", *(files[f"dropped_{a}"] for a in ACTIONS),
+        "--report", files.add("report", "filter_report.parquet"),
+        "--dropped-bodies-out", files.add("dropped", "dropped_bodies.parquet"),
+        "--summary", files.add("summary", "filter_summary.parquet"))  # fmt: skip
+    run("gather-parts", *(files[f"trajectories_{a}"] for a in ACTIONS), "--table", "trajectories",
+        "--by", "sample_id", "frame",
+        "--out", files.add("trajectories", "data/trajectories.parquet"))  # fmt: skip
+    run("gather-parts", *(files[f"trims_{a}"] for a in ACTIONS), "--table", "trims",
+        "--out", files.add("trims", "trims.parquet"))  # fmt: skip
+    run("split", "--report", files["report"], "--trims", files["trims"], "--settings",
+        as_json(SPLIT), "--out", files.add("split", "data/split.parquet"))  # fmt: skip
+
+
 @pytest.fixture(scope="session")
 def cli_data(tmp_path_factory: pytest.TempPathFactory) -> Files:
-    """The data commands: synthesize, ingest, filter, align-trim, split, data-realism."""
+    """The data commands: synthesize, ingest, filter and align-trim per action, gather-filter,
+    gather-parts, split, data-realism."""
     files = Files(tmp_path_factory.mktemp("cli"))
     config = shipped()
     skeletons = files.add("skeletons", "skeletons")
     run("synthesize", skeletons, "--settings", as_json(SYNTHETIC), "--actions", *ACTIONS,
         "--missing-list", files.add("missing", "missing.txt"),
         "--manifest", files.add("manifest", "manifest.parquet"))  # fmt: skip
-    run("ingest", skeletons, "--actions", *ACTIONS, "--source", "synthetic",
-        "--samples", files.add("samples", "samples.parquet"),
-        "--frames", files.add("frames", "frames.parquet"))  # fmt: skip
-    run("filter", "--samples", files["samples"], "--frames", files["frames"],
-        "--missing-list", files["missing"], "--exclusions", ROOT / "config/exclusions.tsv",
-        "--settings", as_json({**config["filter"], "reference_frames": 5}),
-        "--report", files.add("report", "filter_report.parquet"),
-        "--kept", files.add("kept", "kept.parquet"),
-        "--dropped-bodies", files.add("dropped", "dropped_bodies.parquet"),
-        "--summary", files.add("summary", "filter_summary.parquet"))  # fmt: skip
-    run("align-trim", "--kept", files["kept"], "--settings", as_json(config["align_trim"]),
-        "--trajectories", files.add("trajectories", "data/trajectories.parquet"),
-        "--trims", files.add("trims", "trims.parquet"))  # fmt: skip
-    run(
-        "split",
-        "--report",
-        files["report"],
-        "--trims",
-        files["trims"],
-        "--settings",
-        as_json(SPLIT),
-        "--out",
-        files.add("split", "data/split.parquet"),
-    )
-    run("data-realism", "--kept", files["kept"], "--report", files["report"],
+    data_chain(files, skeletons, files["missing"])
+    run("data-realism", "--kept", *(files[f"kept_{a}"] for a in ACTIONS),
+        "--report", files["report"],
         "--reference", as_json(config["realism"]["reference"]), "--fps", 30,
         "--out", files.add("realism", "data_realism.parquet"))  # fmt: skip
     return files

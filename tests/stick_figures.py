@@ -143,6 +143,13 @@ def sample_table() -> tuple[pd.DataFrame, pd.DataFrame, dict[str, str], dict[str
         ),
         "S001C001P003R001A001": ("parsed", "missing_skeleton", [body(41, to_camera(wave()))], ""),
         "S001C001P004R001A001": ("SkeletonFormatError: line 2: bad count", "parse_error", [], ""),
+        "S001C001P011R001A001": (
+            "duplicate: S001C001P011R001A001 (1).skeleton has the sample id of"
+            " S001C001P011R001A001.skeleton, which is kept",
+            "duplicate",
+            [body(111, to_camera(wave()))],
+            "",
+        ),
         "S001C001P005R001A001": ("parsed", "no_body", [], ""),
         "S001C001P006R001A001": ("parsed", "no_body", [body(61, furniture())], ""),
         "S001C001P007R001A038": (

@@ -43,12 +43,17 @@ def test_synthesize_writes_the_files_the_list_and_the_manifest_where_asked(cli_d
 
 def test_ingest_and_filter_keep_every_file_as_a_row(cli_data: Files):
     samples = read(cli_data, "samples", SAMPLES)
-    read(cli_data, "frames", FRAMES)
+    frames = {action: read(cli_data, f"frames_{action}", FRAMES) for action in ACTIONS}
+    for action, part in frames.items():  # each action's frames in its own part
+        assert {s[-4:] for s in part["sample_id"]} == {action}
+    parsed = samples.loc[samples["status"] == "parsed", "sample_id"]
+    assert set().union(*(set(part["sample_id"]) for part in frames.values())) <= set(parsed)
     report = read(cli_data, "report", FILTER_REPORT)
     assert report["sample_id"].tolist() == samples["sample_id"].tolist()
     summary = read(cli_data, "summary", FILTER_SUMMARY)
     assert summary["count"].sum() == len(samples)
-    assert read_provenance(cli_data["report"])["step"] == "filter"
+    assert read_provenance(cli_data["report"])["step"] == "gather_filter"
+    assert read_provenance(cli_data[f"report_{ACTIONS[0]}"])["action"] == ACTIONS[0]
 
 
 def test_align_trim_and_split_give_every_aligned_sample_a_split(cli_data: Files):
@@ -76,8 +81,11 @@ def test_data_realism_has_a_row_per_sample_and_statistic(cli_data: Files):
     [
         (["split", "--report", "x", "--trims", "y", "--settings", "[1]", "--out", "z"],
          "expected a JSON object"),
-        (["ingest", "/nonexistent", "--actions", "A007", "--samples", "s", "--frames", "f"],
+        (["ingest", "/nonexistent", "--actions", "A007", "--samples", "s",
+          "--frames", "f_{action}"],
          "ingest failed: skeleton directory /nonexistent does not exist"),
+        (["ingest", "/nonexistent", "--actions", "A007", "--samples", "s", "--frames", "f"],
+         "expected a path with {action} in it, got 'f'"),
     ],
 )  # fmt: skip
 def test_bad_arguments_are_one_clear_line(argv, message, capsys, caplog) -> None:

@@ -72,3 +72,43 @@ def test_exclusions_file(tmp_path: Path) -> None:
     path.write_text("sample_id\treason\nA007\tbad\n")
     with pytest.raises(ValueError, match=r"ex.tsv, line 2: expected a sample name"):
         read_exclusions(path)
+
+
+def test_a_second_file_of_a_sample_id_is_a_duplicate_row_naming_the_file_kept(tmp_path) -> None:
+    write(tmp_path, "S001C001P001R001A001", [body(1, np.arange(10))])
+    write(tmp_path, "S001C001P001R001A001 (1)", [body(2, np.arange(6))])  # a second download
+    write(tmp_path, "S001C001P002R001A001 (1)", [body(3, np.arange(8))])  # no exact name:
+    write(tmp_path, "S001C001P002R001A001 (2)", [body(4, np.arange(9))])  # the first is kept
+
+    samples, frames = ingest_directory(tmp_path, ["A001"], "ntu")
+
+    assert len(samples) == 4 and samples["path"].is_monotonic_increasing
+    status = dict(zip(samples["path"].map(lambda p: Path(p).name), samples["status"], strict=True))
+    assert status["S001C001P001R001A001.skeleton"] == "parsed"
+    assert status["S001C001P001R001A001 (1).skeleton"] == (
+        "duplicate: S001C001P001R001A001 (1).skeleton has the sample id of"
+        " S001C001P001R001A001.skeleton, which is kept"
+    )
+    assert status["S001C001P002R001A001 (1).skeleton"] == "parsed"
+    assert status["S001C001P002R001A001 (2).skeleton"].endswith(
+        "has the sample id of S001C001P002R001A001 (1).skeleton, which is kept"
+    )
+    assert frames.groupby("sample_id")["body_id"].unique().map(list).to_dict() == {
+        "S001C001P001R001A001": [1], "S001C001P002R001A001": [3],
+    }  # fmt: skip
+
+
+def test_ingest_gives_each_action_its_own_frames_one_action_at_a_time(tmp_path) -> None:
+    write(tmp_path, "S001C001P001R001A007", [body(1, np.arange(10))])
+    write(tmp_path, "S001C001P001R001A001", [body(2, np.arange(10))])
+    (tmp_path / "notes.skeleton").write_text("1\r\n0\r\n")
+    written = {}
+
+    samples, frames = ingest_directory(tmp_path, ["A001", "A007", "A023"], "ntu",
+                                       write_frames=written.__setitem__)  # fmt: skip
+
+    assert frames is None and list(written) == ["A001", "A007", "A023"]
+    assert {a: sorted(set(f["body_id"])) for a, f in written.items()} == {
+        "A001": [2], "A007": [1], "A023": []}  # fmt: skip
+    assert written["A023"].columns.tolist() == written["A001"].columns.tolist()
+    assert len(samples) == 3 and samples["status"].str.startswith("bad_name").sum() == 1

@@ -166,4 +166,4 @@ def test_summary_counts_per_action_and_status() -> None:
     assert throw["count"].to_dict() == {"action_misfit": 1, "kept": 1}
     assert set(throw["action_name"]) == {"throw"}
     a001 = summary.loc[summary["action"] == "A001", "status"].tolist()
-    assert a001 == ["missing_skeleton", "parse_error", "no_body"]
+    assert a001 == ["missing_skeleton", "parse_error", "duplicate", "no_body"]

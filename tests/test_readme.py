@@ -27,6 +27,7 @@ def table_rows() -> dict[str, str]:
 def declared() -> dict[str, str]:
     """Path -> schema name of the tables of results/data, results/tables and the manifest."""
     paths = {layout.data_table(name): name for name in layout.DATA_TABLES}
+    paths.update({layout.action_part(name, "<action>"): name for name in ("frames", "kept")})
     paths.update({layout.result_table(name): name for name in layout.RESULT_TABLES})
     paths[layout.synthetic_manifest()] = "manifest"
     return paths

@@ -29,8 +29,8 @@ CONFIG_SCHEMA = "workflow/schemas/config.schema.yaml"
 
 #: The tables of :data:`DATA` (the rest of the declared tables are in :data:`TABLES`, or per
 #: run).
-DATA_TABLES = ("samples", "frames", "filter_report", "dropped_bodies", "kept", "trajectories",
-               "trims", "split")  # fmt: skip
+DATA_TABLES = ("samples", "filter_report", "dropped_bodies", "trajectories", "trims",
+               "split")  # fmt: skip
 RESULT_TABLES = ("filter_summary", "data_realism", "ae_grid", "ae_runs", "ae_latent2d",
                  "prediction", "promp_noise", "prediction_timing", "prediction_pictures",
                  "generation", "metric_sensitivity", "generation_timing",
@@ -48,6 +48,20 @@ def data_table(name: str, folder: str = DATA) -> str:
     """``results/data/<name>.parquet``: a table of the data stages (:data:`DATA_TABLES`), or
     the same table in another ``folder``."""
     return _table(folder, name, DATA_TABLES)
+
+
+#: The data tables written once per action (:func:`action_part`): the frames of ingest, and
+#: the per-action jobs' parts of filter and align_trim, which gather into the tables of the
+#: same name (frames and kept stay partitioned).
+ACTION_TABLES = ("frames", "kept", "filter_report", "dropped_bodies", "trajectories", "trims")
+
+
+def action_part(name: str, action: str, folder: str = f"{DATA}/by_action") -> str:
+    """``results/data/by_action/<name>/<action>.parquet``: one action's part of the data
+    table ``name`` (:data:`ACTION_TABLES`), or the same part under another ``folder``."""
+    if name not in ACTION_TABLES:
+        raise ValueError(f"no per-action table {name!r}; those there: {', '.join(ACTION_TABLES)}")
+    return f"{folder}/{name}/{action}.parquet"
 
 
 def result_table(name: str) -> str:
@@ -134,11 +148,12 @@ def gif_dir(slug: str) -> str:
 
 
 def compared_tables(root: str | Path) -> list[str]:
-    """The tables of :data:`DATA` and :data:`TABLES` under the run directory ``root``, as
-    paths relative to it (what ``aepromp compare-runs`` compares)."""
+    """The tables of :data:`DATA` (with their per-action parts) and :data:`TABLES` under the
+    run directory ``root``, as paths relative to it (what ``aepromp compare-runs`` compares)."""
     root = Path(root)
-    return sorted(str(p.relative_to(root)) for folder in (DATA, TABLES)
-                  for p in (root / folder).glob("*.parquet"))  # fmt: skip
+    patterns = {DATA: ("*.parquet", "by_action/*/*.parquet"), TABLES: ("*.parquet",)}
+    return sorted(str(p.relative_to(root)) for folder, globs in patterns.items()
+                  for pattern in globs for p in (root / folder).glob(pattern))  # fmt: skip
 
 
 def log(*parts: str) -> str:

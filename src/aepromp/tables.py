@@ -285,6 +285,36 @@ def read_concat(paths: Sequence[str | Path], schema: Schema) -> pd.DataFrame:
     return pd.concat([read_table(path, schema) for path in paths], ignore_index=True)
 
 
+def gather_sorted(
+    paths: Sequence[str | Path],
+    out: str | Path,
+    schema: Schema,
+    by: Sequence[str],
+    **metadata: object,
+) -> int:
+    """Write the tables at ``paths`` (parts of one table of ``schema``, each written by
+    :func:`write_table`) as one table at ``out``, its rows sorted by the columns ``by``; the
+    number of rows. A part that lacks a column of ``schema`` is refused, naming the file.
+
+    In Arrow, without pandas: the peak memory is about twice the gathered table's, so that
+    the parts of all NTU RGB-D 120 actions gather within a few GB."""
+    if not paths:
+        raise ValueError(f"no tables to gather into {out}")
+    parts = [pq.read_table(path) for path in paths]
+    for path, part in zip(paths, parts, strict=True):
+        missing = [column for column in schema.columns if column not in part.column_names]
+        if missing:
+            raise ValueError(f"{path}: the {schema.name} table lacks column(s) {missing}")
+    table = pa.concat_tables(parts, promote_options="permissive")
+    table = table.sort_by([(column, "ascending") for column in by])
+    largest = max(parts, key=lambda part: part.num_rows)  # an empty part may lack types
+    schema_meta = dict(largest.schema.metadata or {})
+    schema_meta.update({k.encode(): v.encode() for k, v in provenance(**metadata).items()})
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    pq.write_table(table.replace_schema_metadata(schema_meta), out, compression="zstd")
+    return table.num_rows
+
+
 def read_provenance(path: str | Path) -> dict[str, object]:
     """The provenance metadata of a table written by :func:`write_table`."""
     meta = pq.read_schema(path).metadata or {}

@@ -9,7 +9,7 @@ for job, batch in enumerate(AE_BATCHES):
         name:
             f"train_ae_{job:03d}"
         input:
-            trajectories=rules.align_trim.output.trajectories,
+            trajectories=rules.gather_trajectories.output[0],
             split=rules.split.output[0],
         output:
             [layout.ae_file(AE_RUN_DIRS[i], name) for i in batch for name in AE_FILES],
@@ -49,7 +49,7 @@ rule gather_ae:
 rule encode_latent2d:
     input:
         models=latent2d_models(),
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         layout.result_table("ae_latent2d"),

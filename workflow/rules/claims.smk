@@ -18,6 +18,8 @@ rule check_claims:
         ),
     log:
         layout.log("check_claims"),
+    group:
+        "report"
     resources:
         **RESOURCES["large"],
     shell:

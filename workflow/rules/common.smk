@@ -123,6 +123,19 @@ def get_exclusions(wildcards):
     return config["data"]["exclusions"] or []
 
 
+#: The filter's settings: alignability is judged from the same reference frames that
+#: align_trim uses.
+FILTER_SETTINGS = json.dumps(
+    {**config["filter"], "reference_frames": config["align_trim"]["reference_frames"]},
+    sort_keys=True,
+)
+
+
+def action_parts(name):
+    """The per-action parts of the data table `name`, one per configured action."""
+    return [layout.action_part(name, action) for action in config["data"]["actions"]]
+
+
 def get_final_outputs():
     return [
         layout.data_table("trajectories"),

@@ -26,7 +26,7 @@ rule ingest:
         get_skeleton_dir,
     output:
         samples=layout.data_table("samples"),
-        frames=layout.data_table("frames"),
+        frames=[layout.action_part("frames", a) for a in config["data"]["actions"]],
     log:
         layout.log("ingest"),
     benchmark:
@@ -37,54 +37,73 @@ rule ingest:
     params:
         actions=config["data"]["actions"],
         source=config["data"]["source"],
+        frames=lambda wildcards: layout.action_part("frames", "{action}"),
     shell:
         "aepromp ingest {input:q} --actions {params.actions} --source {params.source}"
-        " --samples {output.samples} --frames {output.frames} --workers {threads} 2> {log}"
+        " --samples {output.samples} --frames {params.frames:q} --workers {threads} 2> {log}"
 
 
 rule filter:
     input:
         samples=rules.ingest.output.samples,
-        frames=rules.ingest.output.frames,
+        frames=layout.action_part("frames", "{action}"),
         missing=get_missing_list,
         exclusions=get_exclusions,
     output:
-        report=layout.data_table("filter_report"),
-        kept=layout.data_table("kept"),
-        dropped=layout.data_table("dropped_bodies"),
-        summary=layout.result_table("filter_summary"),
+        report=layout.action_part("filter_report", "{action}"),
+        kept=layout.action_part("kept", "{action}"),
+        dropped=layout.action_part("dropped_bodies", "{action}"),
     log:
-        layout.log("filter"),
+        layout.log("filter", "{action}"),
     benchmark:
-        layout.benchmark("filter")
+        layout.benchmark("filter", "{action}")
     resources:
         **RESOURCES["data"],
     params:
-        # alignability is judged from the same reference frames that align_trim uses
-        settings=json.dumps(
-            {
-                **config["filter"],
-                "reference_frames": config["align_trim"]["reference_frames"],
-            },
-            sort_keys=True,
-        ),
+        settings=FILTER_SETTINGS,
     shell:
-        "aepromp filter --samples {input.samples} --frames {input.frames}"
-        " --missing-list '{input.missing}' --exclusions '{input.exclusions}'"
-        " --settings {params.settings:q} --report {output.report} --kept {output.kept}"
-        " --dropped-bodies {output.dropped} --summary {output.summary} 2> {log}"
+        "aepromp filter --samples {input.samples} --action {wildcards.action}"
+        " --frames {input.frames} --missing-list '{input.missing}'"
+        " --exclusions '{input.exclusions}' --settings {params.settings:q}"
+        " --report {output.report} --kept {output.kept} --dropped-bodies {output.dropped}"
+        " 2> {log}"
+
+
+rule gather_filter:
+    input:
+        samples=rules.ingest.output.samples,
+        reports=action_parts("filter_report"),
+        dropped=action_parts("dropped_bodies"),
+        missing=get_missing_list,
+    output:
+        report=layout.data_table("filter_report"),
+        dropped=layout.data_table("dropped_bodies"),
+        summary=layout.result_table("filter_summary"),
+    log:
+        layout.log("gather_filter"),
+    benchmark:
+        layout.benchmark("gather_filter")
+    resources:
+        **RESOURCES["data"],
+    params:
+        settings=FILTER_SETTINGS,
+    shell:
+        "aepromp gather-filter --samples {input.samples} --reports {input.reports}"
+        " --dropped-bodies {input.dropped} --missing-list '{input.missing}'"
+        " --settings {params.settings:q} --report {output.report}"
+        " --dropped-bodies-out {output.dropped} --summary {output.summary} 2> {log}"
 
 
 rule align_trim:
     input:
         kept=rules.filter.output.kept,
     output:
-        trajectories=layout.data_table("trajectories"),
-        trims=layout.data_table("trims"),
+        trajectories=layout.action_part("trajectories", "{action}"),
+        trims=layout.action_part("trims", "{action}"),
     log:
-        layout.log("align_trim"),
+        layout.log("align_trim", "{action}"),
     benchmark:
-        layout.benchmark("align_trim")
+        layout.benchmark("align_trim", "{action}")
     resources:
         **RESOURCES["data"],
     params:
@@ -94,14 +113,49 @@ rule align_trim:
         " --trajectories {output.trajectories} --trims {output.trims} 2> {log}"
 
 
+rule gather_trajectories:
+    input:
+        action_parts("trajectories"),
+    output:
+        layout.data_table("trajectories"),
+    log:
+        layout.log("gather_trajectories"),
+    benchmark:
+        layout.benchmark("gather_trajectories")
+    resources:
+        **RESOURCES["data"],
+    params:
+        table="trajectories",
+        by="sample_id frame",
+    shell:
+        "aepromp gather-parts {input} --table {params.table} --by {params.by}"
+        " --out {output} 2> {log}"
+
+
+use rule gather_trajectories as gather_trims with:
+    input:
+        action_parts("trims"),
+    output:
+        layout.data_table("trims"),
+    log:
+        layout.log("gather_trims"),
+    benchmark:
+        layout.benchmark("gather_trims")
+    params:
+        table="trims",
+        by="sample_id",
+
+
 rule split:
     input:
-        report=rules.filter.output.report,
-        trims=rules.align_trim.output.trims,
+        report=rules.gather_filter.output.report,
+        trims=rules.gather_trims.output[0],
     output:
         layout.data_table("split"),
     log:
         layout.log("split"),
+    benchmark:
+        layout.benchmark("split")
     resources:
         **RESOURCES["small"],
     params:
@@ -114,8 +168,8 @@ rule split:
 
 rule measure_realism:
     input:
-        kept=rules.filter.output.kept,
-        report=rules.filter.output.report,
+        kept=action_parts("kept"),
+        report=rules.gather_filter.output.report,
     output:
         layout.result_table("data_realism"),
     log:

@@ -3,9 +3,9 @@
 
 #: The tables that figures read, by the names the registry uses.
 FIGURE_TABLES = {
-    "filter_summary": rules.filter.output.summary,
+    "filter_summary": rules.gather_filter.output.summary,
     "data_realism": rules.measure_realism.output[0],
-    "trajectories": rules.align_trim.output.trajectories,
+    "trajectories": rules.gather_trajectories.output[0],
     "split": rules.split.output[0],
     "ae_grid": rules.gather_ae.output.grid,
     "ae_runs": rules.gather_ae.output.runs,
@@ -43,6 +43,8 @@ for spec in FIGURES.values():
             caption=layout.caption(name),
         log:
             layout.log("figures", spec.id),
+        group:
+            "report"
         resources:
             **RESOURCES["small"],
         params:

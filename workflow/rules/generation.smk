@@ -7,7 +7,7 @@
 
 rule train_classifier:
     input:
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         model=layout.classifier_file("model.pt"),
@@ -18,6 +18,8 @@ rule train_classifier:
         layout.log("train_classifier"),
     benchmark:
         layout.benchmark("train_classifier")
+    group:
+        "references"
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["train"],
@@ -32,7 +34,7 @@ rule train_classifier:
 rule generate_joint:
     input:
         classifier=rules.train_classifier.output.model,
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         quality=layout.generation_part("joint", "quality"),
@@ -41,6 +43,8 @@ rule generate_joint:
         layout.log("generate_joint"),
     benchmark:
         layout.benchmark("generate_joint")
+    group:
+        "references"
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
@@ -101,7 +105,7 @@ use rule gather_generation as gather_generation_future with:
 rule metric_sensitivity:
     input:
         classifier=rules.train_classifier.output.model,
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         layout.result_table("metric_sensitivity"),
@@ -109,6 +113,8 @@ rule metric_sensitivity:
         layout.log("metric_sensitivity"),
     benchmark:
         layout.benchmark("metric_sensitivity")
+    group:
+        "references"
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
@@ -123,7 +129,7 @@ rule metric_sensitivity:
 rule time_generation:
     input:
         models=model_files(timed_spaces(GENERATION_TIMING_RUNS, GENERATION_BASELINES)),
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         layout.result_table("generation_timing"),
@@ -159,6 +165,8 @@ rule generation_gifs:
         ],
     log:
         layout.log("generation_gifs", "{slug}"),
+    group:
+        "report"
     resources:
         **RESOURCES["small"],
     params:

@@ -5,7 +5,7 @@
 
 rule predict_joint:
     input:
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         rows=layout.prediction_part("joint", "promp"),
@@ -14,6 +14,8 @@ rule predict_joint:
         layout.log("predict_joint"),
     benchmark:
         layout.benchmark("predict_joint")
+    group:
+        "joint"
     threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["large"],
@@ -79,7 +81,7 @@ rule gather_prediction:
 rule predict_pictures:
     input:
         models=model_files(picture_strips()),
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         layout.result_table("prediction_pictures"),
@@ -101,7 +103,7 @@ rule predict_pictures:
 rule time_prediction:
     input:
         models=model_files(timed_spaces(TIMING_RUNS, PREDICTION_BASELINES)),
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         layout.result_table("prediction_timing"),
@@ -122,12 +124,14 @@ rule time_prediction:
 
 rule predict_joint_baselines:
     input:
-        trajectories=rules.align_trim.output.trajectories,
+        trajectories=rules.gather_trajectories.output[0],
         split=rules.split.output[0],
     output:
         layout.prediction_part("joint", "baselines"),
     log:
         layout.log("predict_joint_baselines"),
+    group:
+        "joint"
     resources:
         **RESOURCES["small"],
     params:

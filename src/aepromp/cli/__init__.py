@@ -18,7 +18,8 @@ log = logging.getLogger("aepromp")
 
 #: The commands of each module ``aepromp.cli.<section>``, in the order of ``--help``.
 SECTIONS: dict[str, tuple[str, ...]] = {
-    "data": ("synthesize", "ingest", "filter", "align-trim", "split", "data-realism"),
+    "data": ("synthesize", "ingest", "filter", "gather-filter", "align-trim", "gather-parts",
+             "split", "data-realism"),
     "autoencoders": ("train-ae", "gather-ae", "encode-latent2d"),
     "prediction": ("predict", "train-baseline", "predict-baselines", "gather-prediction",
                    "predict-pictures", "time-prediction"),

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 STATUSES: tuple[str, ...] = (
     "missing_skeleton",
     "parse_error",
+    "duplicate",
     "no_body",
     "too_short",
     "untracked_joints",

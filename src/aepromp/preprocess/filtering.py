@@ -18,7 +18,8 @@ import numpy as np
 import pandas as pd
 
 from ..actions import ACTION_NAMES
-from ..frames import bodies_by_sample
+from ..frames import bodies_by_sample, empty_frames_table
+from ..ingest import DUPLICATE
 from ..ntu import Body
 from ..skeleton import JOINT
 from .align_trim import align, alignment_problem, fill_frame_gaps
@@ -180,12 +181,15 @@ def sample_status(
 ) -> SampleDecision:
     """Decide whether a sample is kept; the first failing check of :data:`STATUSES` wins.
 
-    ``ingest_status`` is "parsed" or the reader's error text; ``missing`` holds the
+    ``ingest_status`` is "parsed", ``duplicate: ...`` (:func:`aepromp.ingest.duplicate_row`)
+    or the reader's error text; ``missing`` holds the
     official missing-skeleton sample ids and ``exclusions`` maps manually excluded
     sample ids to the reason.
     """
     if sample_id in missing:
         return SampleDecision("missing_skeleton", "on the missing-skeleton list", None, ())
+    if ingest_status.startswith(f"{DUPLICATE}:"):
+        return SampleDecision(DUPLICATE, ingest_status.partition(": ")[2], None, ())
     if ingest_status != "parsed":
         return SampleDecision("parse_error", str(ingest_status), None, ())
     main, dropped_list = select_main_body(bodies, cfg)
@@ -253,9 +257,14 @@ def filter_samples(
     """
     require_columns(samples, ("sample_id", "action", "status"), "samples")
     require_columns(frames, ("sample_id", "body_id", "frame"), "frames")
-    duplicated = samples["sample_id"][samples["sample_id"].duplicated()]
+    named = samples.loc[~samples["status"].astype(str).str.startswith(f"{DUPLICATE}:"),
+                        "sample_id"]  # fmt: skip
+    duplicated = named[named.duplicated()]
     if len(duplicated):
-        raise ValueError(f"samples has duplicate sample_id values: {sorted(set(duplicated))}")
+        raise ValueError(
+            f"samples has duplicate sample_id values: {sorted(set(duplicated))} (aepromp"
+            f" ingest gives every file of a sample id but one the status {DUPLICATE!r})"
+        )
     bodies = bodies_by_sample(frames)
     missing = set(missing)
     decisions = [
@@ -326,27 +335,21 @@ def summarise_filter(report: pd.DataFrame) -> pd.DataFrame:
     return counts.astype({"count": np.int64}).reset_index(drop=True)
 
 
-@dataclass(frozen=True)
-class FilterTables:
-    """The outputs of the filter stage (:func:`filter_stage`)."""
-
-    report: pd.DataFrame
-    kept: pd.DataFrame
-    dropped_bodies: pd.DataFrame
-    summary: pd.DataFrame
-
-
-def filter_stage(
+def filter_action(
     samples: pd.DataFrame,
     frames: pd.DataFrame,
+    action: str,
     *,
     missing: Collection[str],
     exclusions: Mapping[str, str],
     cfg: FilterConfig,
-) -> FilterTables:
-    """The filter stage of the pipeline: :func:`filter_samples` and its
-    :func:`summarise_filter`; warns about exclusions that match no input sample and logs the
-    count of every status."""
+) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """The filter job of one ``action``: :func:`filter_samples` of its rows of ``samples``
+    and its ``frames`` (one action's part of the frames table), with the exclusions of its
+    samples; warns about those that match no input sample and logs the count of every
+    status."""
+    samples = samples[samples["action"] == action]
+    exclusions = {k: v for k, v in exclusions.items() if k.endswith(action)}
     unmatched = sorted(set(exclusions) - set(samples["sample_id"]))
     if unmatched:
         log.warning("%d exclusions match no input sample: %s", len(unmatched), unmatched)
@@ -354,5 +357,35 @@ def filter_stage(
         samples, frames, missing=missing, exclusions=exclusions, cfg=cfg
     )
     counts = report["status"].value_counts()
+    log.info("filter %s: %s", action, ", ".join(f"{k} {v}" for k, v in counts.items()))
+    return report, kept, dropped
+
+
+def gather_filter(
+    samples: pd.DataFrame,
+    reports: pd.DataFrame,
+    dropped_bodies: pd.DataFrame,
+    *,
+    missing: Collection[str],
+    cfg: FilterConfig,
+) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """The filter report of every file, its dropped bodies and its summary
+    (:func:`summarise_filter`) from the parts of the per-action jobs (``reports``,
+    ``dropped_bodies``: theirs one after another). The files of no action (their name is not
+    a sample name) are decided here; the report has the rows of ``samples`` in their order
+    and the dropped bodies follow it, as one filter job over all actions gives them."""
+    rest = samples[~samples["path"].isin(reports["path"])]
+    if len(rest):
+        decided, _, _ = filter_samples(rest, empty_frames_table(), missing=missing,
+                                       exclusions={}, cfg=cfg)  # fmt: skip
+        reports = pd.concat([reports, decided], ignore_index=True)
+    position = pd.Series(np.arange(len(samples)), index=samples["path"].astype(str))
+    report = reports.iloc[np.argsort(position[reports["path"].astype(str)].to_numpy(),
+                                     kind="stable")].reset_index(drop=True)  # fmt: skip
+    first = report.drop_duplicates("sample_id").reset_index(drop=True)
+    rank = pd.Series(first.index, index=first["sample_id"].astype(str))
+    order = np.argsort(rank[dropped_bodies["sample_id"].astype(str)].to_numpy(), kind="stable")
+    dropped = dropped_bodies.iloc[order].reset_index(drop=True)
+    counts = report["status"].value_counts()
     log.info("filter: %s", ", ".join(f"{k} {v}" for k, v in counts.items()))
-    return FilterTables(report, kept, dropped, summarise_filter(report))
+    return report, dropped, summarise_filter(report)

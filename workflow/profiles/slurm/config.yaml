@@ -9,5 +9,16 @@ jobs: 100
 latency-wait: 60
 printshellcmds: true
 show-failed-logs: true
+rerun-incomplete: true # as in the default profile: a crashed run's cut-off jobs are redone
 default-resources:
   slurm_partition: cpu
+# Small jobs go to the cluster together: the rules of a `group:` (the figures with the GIFs and
+# the claims, "report"; the joint space's prediction, "joint"; the classifier with the
+# generation references, "references") run as one cluster job per group, up to this many
+# unconnected jobs of a group in one (each cluster job starts its own Snakemake). The per-run
+# steps are batched in the workflow itself (autoencoders.runs_per_job); the data stages stay one
+# job per action, so that the actions spread over the cluster.
+group-components:
+  - report=1000
+  - joint=10
+  - references=10
