@@ -18,6 +18,10 @@ default-resources:
 # unconnected jobs of a group in one (each cluster job starts its own Snakemake). The per-run
 # steps are batched in the workflow itself (autoencoders.runs_per_job); the data stages stay one
 # job per action, so that the actions spread over the cluster.
+# The CPUs of one cluster node: a group job's jobs run at most this many side by side (layers
+# of parallel jobs beyond it are stacked in series, so that the group job fits on a node); with
+# an executor, Snakemake does not limit the cluster's jobs by it. Set it to your nodes' CPUs.
+cores: 2
 group-components:
   - report=1000
   - joint=10
