@@ -215,12 +215,10 @@ autoencoders:
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}
   # the thesis' future work (chapters 5, 6; aepromp.models.registry.FUTURE_WORK), not its
   # models: at the main setting, predicted with calibration and generated; the report's
-  # "Future work" section (the thesis' figures show its six). Two of the three seeds: at three
-  # they cost 770 of the default run's job-seconds (6.4 min; the graph decoders 480 of them),
-  # which the 30-minute budget does not have; config/paper.yaml runs them at every seed
+  # "Future work" section (the thesis' figures show its six). Every seed of the main setting
+  # (autoencoders.future.seeds may name fewer)
   future:
     models: [nlpca, graph, graph_fk, lstm_vae_action, linear_adv]
-    seeds: [0, 1]
   # linear_adv: the linear AE's training, then its decoder fine-tuned against a discriminator
   # of real and generated motion (aepromp.adversarial; thesis 6.1 names the idea only, every
   # value is ours, chosen before any result: a few epochs at a tenth of the AE's learning
