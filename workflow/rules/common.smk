@@ -203,12 +203,13 @@ def get_run_model(run):
 
 # ---------------------------------------------------------------- the per-run steps (runs.smk)
 
-#: The data that every per-run command reads.
+#: The data that every per-run command reads, and its options.
+DATA_FILES = {
+    "trajectories": layout.data_table("trajectories"),
+    "split": layout.data_table("split"),
+}
 DATA_ARGUMENTS = [
-    "--trajectories",
-    layout.data_table("trajectories"),
-    "--split",
-    layout.data_table("split"),
+    part for name, path in DATA_FILES.items() for part in (f"--{name}", path)
 ]
 #: The longest command line of a job (Linux takes at most 128 KiB in one argument).
 MAX_COMMAND_BYTES = 100_000
@@ -238,7 +239,7 @@ class RunStep:
     def job_inputs(self, batch):
         """The files the items of a job read (with the data), once each."""
         files = [f for item in batch for f in self.inputs(item)]
-        return list(dict.fromkeys([*files, *DATA_ARGUMENTS[1::2]]))
+        return list(dict.fromkeys([*files, *DATA_FILES.values()]))
 
     def job_outputs(self, batch):
         return [f for item in batch for f in self.outputs(item)]
