@@ -47,16 +47,8 @@ def skeleton_files(directory: str | Path, actions: Iterable[str]) -> list[Path]:
     if not directory.is_dir():
         raise FileNotFoundError(f"skeleton directory {directory} does not exist")
     wanted = set(actions)
-    files = []
-    for path in sorted(directory.glob("*.skeleton")):
-        try:
-            action = SampleName.parse(path.stem).action_id
-        except ValueError:
-            files.append(path)
-            continue
-        if action in wanted:
-            files.append(path)
-    return files
+    return [path for path in sorted(directory.glob("*.skeleton"))
+            if (action := file_action(path)) is None or action in wanted]  # fmt: skip
 
 
 def name_row(path: Path, source: str) -> dict[str, object]:
@@ -109,6 +101,11 @@ def duplicate_files(files: Sequence[Path]) -> dict[Path, Path]:
     return duplicates
 
 
+def is_duplicate(status: str) -> bool:
+    """Whether a samples row's ``status`` is that of :func:`duplicate_row`."""
+    return str(status).startswith(f"{DUPLICATE}:")
+
+
 def duplicate_row(path: Path, kept: Path, source: str) -> dict[str, object]:
     """The samples row of a file that repeats the sample id of ``kept``: status
     ``duplicate: ...`` naming the file kept (it is not parsed)."""
@@ -142,8 +139,13 @@ def ingest_by_action(
         )
     duplicates = duplicate_files(files)
     by_action: dict[str | None, list[Path]] = {}
+    repeats: dict[str | None, list[dict[str, object]]] = {}
     for path in files:
-        if path not in duplicates:
+        if path in duplicates:
+            repeats.setdefault(file_action(path), []).append(
+                duplicate_row(path, duplicates[path], source)
+            )
+        else:
             by_action.setdefault(file_action(path), []).append(path)
     order = [*actions, None]
     parsed = parallel_map(partial(ingest_file, source=source),
@@ -156,8 +158,7 @@ def ingest_by_action(
             row, frames = next(parsed)
             rows.append(row)
             parts.append(frames)
-        rows += [duplicate_row(path, kept, source) for path, kept in duplicates.items()
-                 if file_action(path) == action]  # fmt: skip
+        rows += repeats.get(action, [])
         progress.update(len(rows))
         samples = _typed_samples(pd.DataFrame(rows, columns=list(SAMPLE_COLUMNS)))
         yield action, samples, pd.concat(parts, ignore_index=True)

@@ -19,7 +19,7 @@ import pandas as pd
 
 from ..actions import ACTION_NAMES
 from ..frames import bodies_by_sample, empty_frames_table
-from ..ingest import DUPLICATE
+from ..ingest import DUPLICATE, is_duplicate
 from ..ntu import Body
 from ..skeleton import JOINT
 from .align_trim import align, alignment_problem, fill_frame_gaps
@@ -188,7 +188,7 @@ def sample_status(
     """
     if sample_id in missing:
         return SampleDecision("missing_skeleton", "on the missing-skeleton list", None, ())
-    if ingest_status.startswith(f"{DUPLICATE}:"):
+    if is_duplicate(ingest_status):
         return SampleDecision(DUPLICATE, ingest_status.partition(": ")[2], None, ())
     if ingest_status != "parsed":
         return SampleDecision("parse_error", str(ingest_status), None, ())
@@ -257,8 +257,7 @@ def filter_samples(
     """
     require_columns(samples, ("sample_id", "action", "status"), "samples")
     require_columns(frames, ("sample_id", "body_id", "frame"), "frames")
-    named = samples.loc[~samples["status"].astype(str).str.startswith(f"{DUPLICATE}:"),
-                        "sample_id"]  # fmt: skip
+    named = samples.loc[~samples["status"].map(is_duplicate), "sample_id"]
     duplicated = named[named.duplicated()]
     if len(duplicated):
         raise ValueError(
