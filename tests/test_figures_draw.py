@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import pytest
 
+from aepromp import realism
 from aepromp.figures.draw import draw_figure
 from aepromp.tables import COORD_COLUMNS
+from realism_helpers import REFERENCE, realism_inputs
 
 
 def test_a_figure_of_an_unconfigured_action_is_a_placeholder_that_says_why() -> None:
@@ -42,3 +45,21 @@ def test_captions_are_filled_from_the_settings_and_the_data(poses: int, n_frames
 def test_missing_tables_are_named() -> None:
     with pytest.raises(ValueError, match=r"reads the tables \['trajectories', 'split'\]"):
         draw_figure("figA_1", {"split": pd.DataFrame()}, {})
+
+
+def _pixels(figure) -> np.ndarray:
+    figure.canvas.draw()
+    pixels = np.asarray(figure.canvas.buffer_rgba()).copy()
+    plt.close(figure)
+    return pixels
+
+
+def test_a_figure_does_not_depend_on_what_the_process_drew_before() -> None:
+    """The realism figure's strip plots jitter their dots with NumPy's global random state;
+    drawn twice with that state moved on in between (as the figures before it in one
+    ``aepromp each`` job move it), the pixels are equal."""
+    kept, samples, _ = realism_inputs()
+    tables = {"data_realism": realism.realism_table(kept, samples, REFERENCE)}
+    first = _pixels(draw_figure("data_realism", tables, {})[0])
+    np.random.uniform(size=17)  # noqa: NPY002 (the global state that seaborn draws from)
+    assert np.array_equal(first, _pixels(draw_figure("data_realism", tables, {})[0]))

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
 import pandas as pd
 
 from ..actions import action_name
@@ -18,6 +19,11 @@ from .registry import FIGURES, FigureSpec
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
+
+#: The seed of NumPy's global random state before each figure: seaborn's strip-plot jitter
+#: draws from it, so without it a figure's pixels would change from run to run and with what
+#: the same process drew before (``aepromp each`` draws several figures in one process).
+JITTER_SEED = 0
 
 
 @dataclass(frozen=True)
@@ -53,7 +59,8 @@ def draw_figure(
     """The figure ``figure_id`` drawn from its ``tables`` and ``settings``, and its caption.
 
     A single-action figure whose action is not among ``settings["data.actions"]`` becomes
-    a placeholder whose caption says so.
+    a placeholder whose caption says so. NumPy's global random state is reset to
+    :data:`JITTER_SEED` first.
     """
     spec = FIGURES[figure_id]
     missing = sorted(set(spec.tables) - set(tables))
@@ -61,6 +68,7 @@ def draw_figure(
         raise ValueError(
             f"figure {figure_id} reads the tables {list(spec.tables)}; missing {missing}"
         )
+    np.random.seed(JITTER_SEED)  # noqa: NPY002 (the legacy global state is what seaborn draws from)
     action = settings.get("action") if spec.single_action else None
     if spec.single_action and action not in settings.get("data.actions", []):
         return _placeholder(spec, action, settings.get("data.actions", []))
