@@ -4,6 +4,7 @@ after the other in one process."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -42,6 +43,32 @@ def test_each_writes_what_the_commands_write_one_by_one(cli_prediction: Files, t
         if "seconds" in expected:  # wall time of the training
             expected, got = expected.drop(columns="seconds"), got.drop(columns="seconds")
         pd.testing.assert_frame_equal(got, expected, obj=name)
+
+
+def _report_commands(files: Files, out: Path) -> list[list[str]]:
+    """The realism figure (its strip plots jitter with NumPy's global random state), the
+    GIFs of an action, and the realism figure again."""
+
+    def realism(name: str) -> list[str]:
+        return ["plot", "data_realism", f"data_realism={files['realism']}", "--settings", "{}",
+                "--out", str(out / f"{name}.png"), "--caption", str(out / f"{name}.rst"),
+                "--dpi", "40"]  # fmt: skip
+
+    gifs = ["generation-gifs", "--examples", str(files["generation_examples"]), "--action",
+            "A038", "--seed", "0", "--dpi", "20", "--out-dir", str(out / "gifs")]  # fmt: skip
+    return [realism("realism"), gifs, realism("again")]
+
+
+def test_each_draws_what_the_commands_draw_one_by_one(cli_generation: Files, tmp_path):
+    alone, batched = tmp_path / "alone", tmp_path / "batched"
+    for command in _report_commands(cli_generation, alone):
+        assert cli.main(command) == 0
+    assert cli.main(["each", json.dumps(_report_commands(cli_generation, batched))]) == 0
+    files = sorted(p.relative_to(alone) for p in alone.rglob("*") if p.is_file())
+    assert len(files) == 2 * 2 + 5, files  # two figures with captions, five GIFs
+    for name in files:
+        assert (batched / name).read_bytes() == (alone / name).read_bytes(), name
+    assert (batched / "again.png").read_bytes() == (alone / "realism.png").read_bytes()
 
 
 def test_each_stops_at_the_first_failing_command_and_names_it(cli_data: Files, tmp_path,

@@ -75,17 +75,17 @@ def unique_runs(cfg: Mapping[str, Any]) -> pd.DataFrame:
     return runs_of(cfg)
 
 
-def job_batches(items: Sequence[Any], cfg: Mapping[str, Any]) -> list[list[Any]]:
-    """``items`` (runs, or the baselines of runs) in order, ``cfg["runs_per_job"]`` to a job:
-    one process works through a job's items one after the other."""
-    items, size = list(items), int(cfg["runs_per_job"])
+def job_batches(items: Sequence[Any], size: int) -> list[list[Any]]:
+    """``items`` (runs, the baselines of runs, figures) in order, ``size`` to a job: one
+    process works through a job's items one after the other."""
+    items, size = list(items), int(size)
     return [items[start : start + size] for start in range(0, len(items), size)]
 
 
 def run_batches(cfg: Mapping[str, Any]) -> list[list[int]]:
     """The positions in :func:`unique_runs` of the runs of each training job: consecutive
     runs (same model next to each other), ``cfg["runs_per_job"]`` at a time."""
-    return job_batches(range(len(unique_runs(cfg))), cfg)
+    return job_batches(range(len(unique_runs(cfg))), cfg["runs_per_job"])
 
 
 def runs_of(

@@ -18,8 +18,6 @@ rule check_claims:
         ),
     log:
         layout.log("check_claims"),
-    group:
-        "report"
     resources:
         **RESOURCES["large"],
     shell:

@@ -215,6 +215,22 @@ DATA_ARGUMENTS = [
 MAX_COMMAND_BYTES = 100_000
 
 
+def each_commands(step, commands, size_key):
+    """`commands` (each a list of strings) as the JSON list that `aepromp each` takes, for a
+    job of `step`; an error names the config key `size_key` (the items per job) if they do
+    not fit a command line."""
+    text = json.dumps(commands)
+    if len(text) > MAX_COMMAND_BYTES:
+        size = config
+        for part in size_key.split("."):
+            size = size[part]
+        raise ValueError(
+            f"a {step} job's commands take {len(text)} bytes, more than a command line"
+            f" holds: lower {size_key} ({size})"
+        )
+    return text
+
+
 @dataclass(frozen=True)
 class RunStep:
     """One per-run step of prediction or generation (rules `name`_000, `name`_001, ...): an
@@ -234,7 +250,7 @@ class RunStep:
 
     def jobs(self):
         """(job number, items) of every job of the step."""
-        return list(enumerate(job_batches(self.items, _AE_CFG)))
+        return list(enumerate(job_batches(self.items, _AE_CFG["runs_per_job"])))
 
     def job_inputs(self, batch):
         """The files the items of a job read (with the data), once each."""
@@ -246,14 +262,11 @@ class RunStep:
 
     def job_commands(self, batch):
         """The JSON list of the job's commands for `aepromp each`."""
-        commands = json.dumps([self.command(item) for item in batch])
-        if len(commands) > MAX_COMMAND_BYTES:
-            raise ValueError(
-                f"a {self.name} job's commands take {len(commands)} bytes, more than a"
-                f" command line holds: lower autoencoders.runs_per_job"
-                f" ({_AE_CFG['runs_per_job']})"
-            )
-        return commands
+        return each_commands(
+            self.name,
+            [self.command(item) for item in batch],
+            "autoencoders.runs_per_job",
+        )
 
 
 def run_arguments(run):
@@ -402,14 +415,6 @@ def generation_parts(name, future=False):
     else:
         spaces = [*MAIN_RUNS.instance_patterns, "joint", "real"]
     return [layout.generation_part(space, name) for space in spaces]
-
-
-# ---------------------------------------------------------------- the figures (figures.smk)
-
-
-def get_table_arguments(wildcards, input):
-    """The figure's tables as `aepromp plot` takes them: NAME=PATH ..."""
-    return " ".join(f"{name}={path}" for name, path in input.items())
 
 
 # ---------------------------------------------------------------- the per-run steps, listed (runs.smk)

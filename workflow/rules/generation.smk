@@ -18,8 +18,6 @@ rule train_classifier:
         layout.log("train_classifier"),
     benchmark:
         layout.benchmark("train_classifier")
-    group:
-        "references"
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["train"],
@@ -43,8 +41,6 @@ rule generate_joint:
         layout.log("generate_joint"),
     benchmark:
         layout.benchmark("generate_joint")
-    group:
-        "references"
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
@@ -113,8 +109,6 @@ rule metric_sensitivity:
         layout.log("metric_sensitivity"),
     benchmark:
         layout.benchmark("metric_sensitivity")
-    group:
-        "references"
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
@@ -148,34 +142,3 @@ rule time_generation:
     shell:
         "aepromp time-generation --spaces {params.spaces:q} --trajectories {input.trajectories}"
         " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
-
-
-rule generation_gifs:
-    input:
-        rules.gather_generation.output.examples,
-    output:
-        [
-            report(
-                layout.gif("{slug}", *key),
-                caption="../report/generation_gif.rst",
-                category=SECTION_GENERATION,
-                subcategory="{slug}",
-            )
-            for key in GIF_GENERATORS
-        ],
-    log:
-        layout.log("generation_gifs", "{slug}"),
-    group:
-        "report"
-    resources:
-        **RESOURCES["small"],
-    params:
-        action=lambda wildcards: {
-            action_slug(a): a for a in config["data"]["actions"]
-        }[wildcards.slug],
-        seed=config["generation"]["examples_seed"],
-        dpi=config["generation"]["gif_dpi"],
-        out_dir=lambda wildcards: layout.gif_dir(wildcards.slug),
-    shell:
-        "aepromp generation-gifs --examples {input} --action {params.action}"
-        " --seed {params.seed} --dpi {params.dpi} --out-dir {params.out_dir} 2> {log}"

@@ -14,8 +14,6 @@ rule predict_joint:
         layout.log("predict_joint"),
     benchmark:
         layout.benchmark("predict_joint")
-    group:
-        "joint"
     threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["large"],
@@ -130,8 +128,6 @@ rule predict_joint_baselines:
         layout.prediction_part("joint", "baselines"),
     log:
         layout.log("predict_joint_baselines"),
-    group:
-        "joint"
     resources:
         **RESOURCES["small"],
     params:

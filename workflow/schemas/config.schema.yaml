@@ -525,6 +525,15 @@ properties:
     properties:
       dpi: {type: integer, minimum: 30, maximum: 600, default: 150}
       poses_per_strip: {type: integer, minimum: 2, maximum: 30, default: 8}
+      per_job:
+        description: >-
+          Figures (or actions' GIFs) of one report section per job (workflow/rules/figures.smk):
+          one process draws them one after the other, each from the same random state, so the
+          figures do not depend on it; fewer jobs start Python and matplotlib fewer times, and
+          on a cluster far fewer jobs wait in the queue
+        type: integer
+        minimum: 1
+        default: 6
       actions:
         description: >-
           The action that each single-action figure shows (figure id -> action id); a figure

@@ -12,17 +12,10 @@ show-failed-logs: true
 rerun-incomplete: true # as in the default profile: a crashed run's cut-off jobs are redone
 default-resources:
   slurm_partition: cpu
-# Small jobs go to the cluster together: the rules of a `group:` (the figures with the GIFs and
-# the claims, "report"; the joint space's prediction, "joint"; the classifier with the
-# generation references, "references") run as one cluster job per group, up to this many
-# unconnected jobs of a group in one (each cluster job starts its own Snakemake). The per-run
-# steps are batched in the workflow itself (autoencoders.runs_per_job); the data stages stay one
-# job per action, so that the actions spread over the cluster.
-# The CPUs of one cluster node: a group job's jobs run at most this many side by side (layers
-# of parallel jobs beyond it are stacked in series, so that the group job fits on a node); with
-# an executor, Snakemake does not limit the cluster's jobs by it. Set it to your nodes' CPUs.
-cores: 2
-group-components:
-  - report=1000
-  - joint=10
-  - references=10
+# No groups, and no `group-components`: the workflow batches its small jobs itself
+# (autoencoders.runs_per_job runs, figures.per_job figures a job, run in one process by
+# `aepromp each`). The plugin runs a group job's jobs one after the other, each through its own
+# srun and Snakemake (snakemake-executor-plugin-slurm issue #469), while asking for the CPUs of
+# the group's widest layer; on the one-node cluster of workflow/scripts/slurm-local the groups of
+# the figures, the joint space and the references made the run slower, not faster (README,
+# "Running on a cluster"). The data stages are one job per action, so that the actions spread.
