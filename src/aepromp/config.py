@@ -37,10 +37,14 @@ def load_config(
     return validate_config(config, load_schema(schema))
 
 
+#: PyYAML's safe loader, the C one (LibYAML, ten times faster) where PyYAML has it.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def load_schema(path: str | Path) -> dict[str, Any]:
     """Read a YAML JSON-schema file."""
     with open(path, encoding="utf-8") as fh:
-        return yaml.safe_load(fh)
+        return yaml.load(fh, Loader=SAFE_LOADER)
 
 
 def validate_config(config: dict[str, Any], schema: Mapping[str, Any]) -> dict[str, Any]:

@@ -8,7 +8,6 @@ import shlex
 from dataclasses import dataclass
 from typing import Any, Callable
 
-import pandas as pd
 from snakemake.utils import Paramspace
 
 from aepromp import arguments, layout
@@ -61,6 +60,10 @@ AE_BATCHES = run_batches(_AE_CFG)
 RUN_PARAMETERS = {
     run: {name: str(value) for name, value in row.items()}
     for run, row in zip(AE_RUN_DIRS, AE_RUNS.dataframe.to_dict("records"))
+}
+#: The run directory of each run's parameters (sorted (name, string) pairs).
+_RUN_DIR_OF = {
+    tuple(sorted(parameters.items())): run for run, parameters in RUN_PARAMETERS.items()
 }
 #: The files of one trained autoencoder run, and of one trained baseline.
 AE_FILES = ("model.pt", "model.json", "metrics.parquet", "history.parquet")
@@ -193,12 +196,11 @@ def train_settings():
 
 
 def get_run_model(run):
-    """model.pt of the autoencoder run `run` (a dict of the run parameters)."""
-    runs = AE_RUNS.dataframe.reset_index(drop=True)
-    hit = (runs[list(run)] == pd.Series(run)).all(axis=1)
-    if not hit.any():
+    """model.pt of the autoencoder run `run` (a dict of all the run parameters)."""
+    key = tuple(sorted((name, str(value)) for name, value in run.items()))
+    if key not in _RUN_DIR_OF:
         raise ValueError(f"the autoencoder run {run} is not trained by the grid")
-    return layout.ae_file(AE_RUN_DIRS[int(hit.idxmax())], "model.pt")
+    return layout.ae_file(_RUN_DIR_OF[key], "model.pt")
 
 
 # ---------------------------------------------------------------- the per-run steps (runs.smk)
