@@ -7,9 +7,10 @@ link, under every action id ``A001`` ... ``A120`` whose number falls on its acti
 (ids 1, 6, 11, ... take the files of the first of the five actions, 2, 7, 12, ... those of
 the second, and so on): 120 x about 940 = about 113,000 files of the release's format and
 size, 1.6 GB on disk. The missing-skeleton list is renamed the same way. Snakemake then runs
-the data stages (ingest, filter and align_trim once per action, the gathers, split) on them
-with ``data.source: ntu``; the script prints the wall time and peak memory (Snakemake
-benchmarks, ``max_rss``) of every stage and the largest per-action job::
+the data stages (ingest, one job per action of filter then align_trim, the job that gathers
+the parts and splits) on them with ``data.source: ntu``; the script prints the wall time and
+peak memory (Snakemake benchmarks, ``max_rss``) of every stage and the largest per-action
+job::
 
     python benchmarks/release_rehearsal.py --workdir /tmp/rehearsal --cores 2
 """
@@ -34,8 +35,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SOURCE_ACTIONS = ("A001", "A007", "A023", "A032", "A038")
 N_ACTIONS = 120
 #: The rules of the data stages, in the order they run.
-STAGES = ("ingest", "filter", "gather_filter", "align_trim", "gather_trajectories",
-          "gather_trims", "split")  # fmt: skip
+STAGES = ("ingest", "filter_align", "gather_data")
 
 
 def snakemake(workdir: Path, cores: int, configfile: Path, *targets: str) -> float:

@@ -86,7 +86,7 @@ def test_shared_runs_are_trained_once() -> None:
     assert {"main", "latent_hidden", "kl"} <= set(users)
 
 
-def test_snakemake_runs_runs_per_job_of_each_per_run_step_once(tmp_path: Path) -> None:
+def test_snakemake_runs_runs_per_job_a_job_and_one_data_job_per_action(tmp_path: Path) -> None:
     workdir = copy_workflow(tmp_path)
     result = run_ok(workdir, "--configfile=config/test.yaml", "-n", "--quiet", "rules")
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
@@ -101,6 +101,7 @@ def test_snakemake_runs_runs_per_job_of_each_per_run_step_once(tmp_path: Path) -
         assert len(jobs) == -(-n_runs // cfg["runs_per_job"]) > 1, step
         assert all(counts[name] == "1" for name in jobs)
     assert int(counts["gather_ae"]) == 1
+    assert int(counts["filter_align"]) == len(shipped_config("test.yaml")["data"]["actions"])
 
 
 def test_the_training_jobs_hold_every_run_once_in_order() -> None:

@@ -9,8 +9,8 @@ for job, batch in enumerate(AE_BATCHES):
         name:
             f"train_ae_{job:03d}"
         input:
-            trajectories=rules.gather_trajectories.output[0],
-            split=rules.split.output[0],
+            trajectories=rules.gather_data.output.trajectories,
+            split=rules.gather_data.output.split,
         output:
             [layout.ae_file(AE_RUN_DIRS[i], name) for i in batch for name in AE_FILES],
         log:
@@ -49,8 +49,8 @@ rule gather_ae:
 rule encode_latent2d:
     input:
         models=latent2d_models(),
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         layout.result_table("ae_latent2d"),
     log:

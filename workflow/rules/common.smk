@@ -134,6 +134,79 @@ FILTER_SETTINGS = json.dumps(
 )
 
 
+def filter_align_commands(wildcards, input, output):
+    """The data job of one action: `aepromp filter` (its report, kept frames and dropped
+    bodies), then `aepromp align-trim` of the kept frames, in one `aepromp each`."""
+    filter_command = [
+        "filter",
+        "--samples",
+        input.samples,
+        "--action",
+        wildcards.action,
+    ]
+    filter_command += ["--frames", input.frames, "--missing-list", str(input.missing)]
+    filter_command += [
+        "--exclusions",
+        str(input.exclusions),
+        "--settings",
+        FILTER_SETTINGS,
+    ]
+    filter_command += ["--report", output.report, "--kept", output.kept]
+    align_command = [
+        "align-trim",
+        "--kept",
+        output.kept,
+        "--settings",
+        settings("align_trim"),
+    ]
+    align_command += ["--trajectories", output.trajectories, "--trims", output.trims]
+    return json.dumps(
+        [[*filter_command, "--dropped-bodies", output.dropped], align_command]
+    )
+
+
+def gather_data_commands(wildcards, input, output):
+    """The data tables from the actions' parts, in one `aepromp each`: the filter report,
+    dropped bodies and summary (`gather-filter`), the trajectories and trims
+    (`gather-parts`, in the order of one job over all actions), the split and the realism
+    statistics of the kept frames."""
+    missing = str(input.missing)
+    gather_filter = [
+        "gather-filter",
+        "--samples",
+        input.samples,
+        "--reports",
+        *input.reports,
+    ]
+    gather_filter += ["--dropped-bodies", *input.dropped, "--missing-list", missing]
+    gather_filter += ["--settings", FILTER_SETTINGS, "--report", output.report]
+    gather_filter += [
+        "--dropped-bodies-out",
+        output.dropped,
+        "--summary",
+        output.summary,
+    ]
+    trajectories = ["gather-parts", *input.trajectories, "--table", "trajectories"]
+    trajectories += ["--by", "sample_id", "frame", "--out", output.trajectories]
+    trims = ["gather-parts", *input.trims, "--table", "trims", "--by", "sample_id"]
+    split = ["split", "--report", output.report, "--trims", output.trims]
+    split += ["--settings", settings("split"), "--out", output.split]
+    realism = ["data-realism", "--kept", *input.kept, "--report", output.report]
+    realism += [
+        "--reference",
+        json.dumps(config["realism"]["reference"], sort_keys=True),
+    ]
+    realism += ["--fps", str(config["filter"]["fps"]), "--out", output.realism]
+    commands = [
+        gather_filter,
+        trajectories,
+        [*trims, "--out", output.trims],
+        split,
+        realism,
+    ]
+    return json.dumps(commands)
+
+
 def action_parts(name):
     """The per-action parts of the data table `name`, one per configured action."""
     return [layout.action_part(name, action) for action in config["data"]["actions"]]

@@ -43,7 +43,7 @@ rule ingest:
         " --samples {output.samples} --frames {params.frames:q} --workers {threads} 2> {log}"
 
 
-rule filter:
+rule filter_align:
     input:
         samples=rules.ingest.output.samples,
         frames=layout.action_part("frames", "{action}"),
@@ -53,132 +53,44 @@ rule filter:
         report=layout.action_part("filter_report", "{action}"),
         kept=layout.action_part("kept", "{action}"),
         dropped=layout.action_part("dropped_bodies", "{action}"),
+        trajectories=layout.action_part("trajectories", "{action}"),
+        trims=layout.action_part("trims", "{action}"),
     log:
-        layout.log("filter", "{action}"),
+        layout.log("filter_align", "{action}"),
     benchmark:
-        layout.benchmark("filter", "{action}")
+        layout.benchmark("filter_align", "{action}")
     resources:
         **RESOURCES["data"],
     params:
-        settings=FILTER_SETTINGS,
+        commands=filter_align_commands,
     shell:
-        "aepromp filter --samples {input.samples} --action {wildcards.action}"
-        " --frames {input.frames} --missing-list '{input.missing}'"
-        " --exclusions '{input.exclusions}' --settings {params.settings:q}"
-        " --report {output.report} --kept {output.kept} --dropped-bodies {output.dropped}"
-        " 2> {log}"
+        "aepromp each {params.commands:q} 2> {log}"
 
 
-rule gather_filter:
+rule gather_data:
     input:
         samples=rules.ingest.output.samples,
         reports=action_parts("filter_report"),
         dropped=action_parts("dropped_bodies"),
         missing=get_missing_list,
+        kept=action_parts("kept"),
+        trajectories=action_parts("trajectories"),
+        trims=action_parts("trims"),
     output:
         report=layout.data_table("filter_report"),
         dropped=layout.data_table("dropped_bodies"),
         summary=layout.result_table("filter_summary"),
+        trajectories=layout.data_table("trajectories"),
+        trims=layout.data_table("trims"),
+        split=layout.data_table("split"),
+        realism=layout.result_table("data_realism"),
     log:
-        layout.log("gather_filter"),
+        layout.log("gather_data"),
     benchmark:
-        layout.benchmark("gather_filter")
+        layout.benchmark("gather_data")
     resources:
         **RESOURCES["data"],
     params:
-        settings=FILTER_SETTINGS,
+        commands=gather_data_commands,
     shell:
-        "aepromp gather-filter --samples {input.samples} --reports {input.reports}"
-        " --dropped-bodies {input.dropped} --missing-list '{input.missing}'"
-        " --settings {params.settings:q} --report {output.report}"
-        " --dropped-bodies-out {output.dropped} --summary {output.summary} 2> {log}"
-
-
-rule align_trim:
-    input:
-        kept=rules.filter.output.kept,
-    output:
-        trajectories=layout.action_part("trajectories", "{action}"),
-        trims=layout.action_part("trims", "{action}"),
-    log:
-        layout.log("align_trim", "{action}"),
-    benchmark:
-        layout.benchmark("align_trim", "{action}")
-    resources:
-        **RESOURCES["data"],
-    params:
-        settings=settings("align_trim"),
-    shell:
-        "aepromp align-trim --kept {input.kept} --settings {params.settings:q}"
-        " --trajectories {output.trajectories} --trims {output.trims} 2> {log}"
-
-
-rule gather_trajectories:
-    input:
-        action_parts("trajectories"),
-    output:
-        layout.data_table("trajectories"),
-    log:
-        layout.log("gather_trajectories"),
-    benchmark:
-        layout.benchmark("gather_trajectories")
-    resources:
-        **RESOURCES["data"],
-    params:
-        table="trajectories",
-        by="sample_id frame",
-    shell:
-        "aepromp gather-parts {input} --table {params.table} --by {params.by}"
-        " --out {output} 2> {log}"
-
-
-use rule gather_trajectories as gather_trims with:
-    input:
-        action_parts("trims"),
-    output:
-        layout.data_table("trims"),
-    log:
-        layout.log("gather_trims"),
-    benchmark:
-        layout.benchmark("gather_trims")
-    params:
-        table="trims",
-        by="sample_id",
-
-
-rule split:
-    input:
-        report=rules.gather_filter.output.report,
-        trims=rules.gather_trims.output[0],
-    output:
-        layout.data_table("split"),
-    log:
-        layout.log("split"),
-    benchmark:
-        layout.benchmark("split")
-    resources:
-        **RESOURCES["small"],
-    params:
-        settings=settings("split"),
-    shell:
-        "aepromp split --report {input.report} --trims {input.trims}"
-        " --settings {params.settings:q}"
-        " --out {output} 2> {log}"
-
-
-rule measure_realism:
-    input:
-        kept=action_parts("kept"),
-        report=rules.gather_filter.output.report,
-    output:
-        layout.result_table("data_realism"),
-    log:
-        layout.log("measure_realism"),
-    resources:
-        **RESOURCES["small"],
-    params:
-        reference=json.dumps(config["realism"]["reference"], sort_keys=True),
-        fps=config["filter"]["fps"],
-    shell:
-        "aepromp data-realism --kept {input.kept} --report {input.report}"
-        " --reference {params.reference:q} --fps {params.fps} --out {output} 2> {log}"
+        "aepromp each {params.commands:q} 2> {log}"

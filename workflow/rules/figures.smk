@@ -9,10 +9,10 @@
 
 #: The tables that figures read, by the names the registry uses.
 FIGURE_TABLES = {
-    "filter_summary": rules.gather_filter.output.summary,
-    "data_realism": rules.measure_realism.output[0],
-    "trajectories": rules.gather_trajectories.output[0],
-    "split": rules.split.output[0],
+    "filter_summary": rules.gather_data.output.summary,
+    "data_realism": rules.gather_data.output.realism,
+    "trajectories": rules.gather_data.output.trajectories,
+    "split": rules.gather_data.output.split,
     "ae_grid": rules.gather_ae.output.grid,
     "ae_runs": rules.gather_ae.output.runs,
     "ae_latent2d": rules.encode_latent2d.output[0],

@@ -7,8 +7,8 @@
 
 rule train_classifier:
     input:
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         model=layout.classifier_file("model.pt"),
         config=layout.classifier_file("model.json"),
@@ -32,8 +32,8 @@ rule train_classifier:
 rule generate_joint:
     input:
         classifier=rules.train_classifier.output.model,
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         quality=layout.generation_part("joint", "quality"),
         examples=layout.generation_part("joint", "examples"),
@@ -101,8 +101,8 @@ use rule gather_generation as gather_generation_future with:
 rule metric_sensitivity:
     input:
         classifier=rules.train_classifier.output.model,
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         layout.result_table("metric_sensitivity"),
     log:
@@ -123,8 +123,8 @@ rule metric_sensitivity:
 rule time_generation:
     input:
         models=model_files(timed_spaces(GENERATION_TIMING_RUNS, GENERATION_BASELINES)),
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         layout.result_table("generation_timing"),
     log:

@@ -5,8 +5,8 @@
 
 rule predict_joint:
     input:
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         rows=layout.prediction_part("joint", "promp"),
         noise=layout.prediction_part("joint", "noise"),
@@ -79,8 +79,8 @@ rule gather_prediction:
 rule predict_pictures:
     input:
         models=model_files(picture_strips()),
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         layout.result_table("prediction_pictures"),
     log:
@@ -101,8 +101,8 @@ rule predict_pictures:
 rule time_prediction:
     input:
         models=model_files(timed_spaces(TIMING_RUNS, PREDICTION_BASELINES)),
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         layout.result_table("prediction_timing"),
     log:
@@ -122,8 +122,8 @@ rule time_prediction:
 
 rule predict_joint_baselines:
     input:
-        trajectories=rules.gather_trajectories.output[0],
-        split=rules.split.output[0],
+        trajectories=rules.gather_data.output.trajectories,
+        split=rules.gather_data.output.split,
     output:
         layout.prediction_part("joint", "baselines"),
     log:
