@@ -177,9 +177,9 @@ generation:
 figures:
   dpi: 150
   poses_per_strip: 8
-  # figures per job, of one report section (schema default 6; workflow/rules/figures.smk): every
+  # figures per job, of one report section (schema default 10; workflow/rules/figures.smk): every
   # job starts Python and matplotlib (about 2 s); the figures do not depend on it
-  per_job: 6
+  per_job: 10
   actions: # the action of each single-action figure (thesis choices)
     fig4_6: A038 # salute
     figA_2: A007 # throw

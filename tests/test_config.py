@@ -31,7 +31,7 @@ def test_defaults_are_filled() -> None:
     config = load("test.yaml")
     del config["figures"], config["filter"]["max_flatness"]
     validate_config(config, SCHEMA)
-    assert config["figures"] == {"dpi": 150, "poses_per_strip": 8, "per_job": 6, "actions": {}}
+    assert config["figures"] == {"dpi": 150, "poses_per_strip": 8, "per_job": 10, "actions": {}}
     assert config["filter"]["max_flatness"] == 2.0
 
 

@@ -533,7 +533,7 @@ properties:
           on a cluster far fewer jobs wait in the queue
         type: integer
         minimum: 1
-        default: 6
+        default: 10
       actions:
         description: >-
           The action that each single-action figure shows (figure id -> action id); a figure
