@@ -18,6 +18,9 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/figures.smk"
 
 
+# On a cluster the rules with `localrule: True` run on the host of the Snakemake process, not as
+# jobs: the gathers of the result tables, the claims check and the figures (seconds each, under
+# a GB on the default config; README, "Running on a cluster").
 localrules:
     all,
 

@@ -37,6 +37,9 @@ rule gather_ae:
         runs=layout.result_table("ae_runs"),
     log:
         layout.log("gather_ae"),
+    benchmark:
+        layout.benchmark("gather_ae")
+    localrule: True
     resources:
         **RESOURCES["small"],
     params:

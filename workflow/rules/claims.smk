@@ -18,6 +18,9 @@ rule check_claims:
         ),
     log:
         layout.log("check_claims"),
+    benchmark:
+        layout.benchmark("check_claims")
+    localrule: True
     resources:
         **RESOURCES["large"],
     shell:

@@ -131,6 +131,7 @@ for job, batch in enumerate(report_jobs(REPORT_ITEMS)):
             layout.log("figures", f"job{job:03d}"),
         benchmark:
             layout.benchmark("figures", f"job{job:03d}")
+        localrule: True
         resources:
             **RESOURCES["small"],
         params:

@@ -75,6 +75,9 @@ rule gather_generation:
         examples=layout.result_table("generation_examples"),
     log:
         layout.log("gather_generation"),
+    benchmark:
+        layout.benchmark("gather_generation")
+    localrule: True
     resources:
         **RESOURCES["small"],
     params:
@@ -94,6 +97,8 @@ use rule gather_generation as gather_generation_future with:
         examples=layout.result_table("generation_future_examples"),
     log:
         layout.log("gather_generation_future"),
+    benchmark:
+        layout.benchmark("gather_generation_future")
     params:
         tables="--future",
 

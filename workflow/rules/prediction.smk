@@ -69,6 +69,9 @@ rule gather_prediction:
         noise=layout.result_table("promp_noise"),
     log:
         layout.log("gather_prediction"),
+    benchmark:
+        layout.benchmark("gather_prediction")
+    localrule: True
     resources:
         **RESOURCES["small"],
     shell:
