@@ -99,6 +99,7 @@ use rule gather_generation as gather_generation_future with:
         layout.log("gather_generation_future"),
     benchmark:
         layout.benchmark("gather_generation_future")
+    localrule: True
     params:
         tables="--future",
 
