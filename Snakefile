@@ -19,8 +19,8 @@ include: "workflow/rules/figures.smk"
 
 
 # On a cluster the rules with `localrule: True` run on the host of the Snakemake process, not as
-# jobs: the gathers of the result tables, the claims check and the figures (seconds each, under
-# a GB on the default config; README, "Running on a cluster").
+# jobs: the embedded data's generator (the stand-in of a download), the gathers of the result
+# tables, the claims check and the figures (README, "Running on a cluster").
 localrules:
     all,
 

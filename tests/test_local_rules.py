@@ -1,6 +1,7 @@
 """The rules that a cluster run keeps on the host of the Snakemake process (``localrule:
-True``): the gathers of the result tables, the claims check and the figures, and nothing
-that trains, predicts, generates or times."""
+True``): the embedded data's generator (the stand-in of a download), the gathers of the
+result tables, the claims check and the figures, and nothing that trains, predicts,
+generates or times."""
 
 from __future__ import annotations
 
@@ -26,7 +27,7 @@ with SnakemakeApi(OutputSettings(quiet={"all"})) as api:
 """
 
 
-def test_the_result_gathers_the_claims_and_the_figures_are_local_rules(tmp_path: Path) -> None:
+def test_the_light_rules_are_local_and_nothing_heavier(tmp_path: Path) -> None:
     workdir = copy_workflow(tmp_path)
     result = subprocess.run([sys.executable, "-c", LOCAL_RULES], cwd=workdir,
                             capture_output=True, text=True, timeout=300, check=True)  # fmt: skip
@@ -34,4 +35,4 @@ def test_the_result_gathers_the_claims_and_the_figures_are_local_rules(tmp_path:
     figures = [name for name in local if name.startswith("figures_")]
     assert len(figures) > 1
     gathers = {"gather_ae", "gather_prediction", "gather_generation", "gather_generation_future"}
-    assert set(local) - set(figures) == {"all", "check_claims", *gathers}
+    assert set(local) - set(figures) == {"all", "synthesize", "check_claims", *gathers}

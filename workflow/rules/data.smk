@@ -9,6 +9,9 @@ rule synthesize:
         manifest=layout.synthetic_manifest(),
     log:
         layout.log("synthesize"),
+    benchmark:
+        layout.benchmark("synthesize")
+    localrule: True  # the stand-in of a download: it writes the input files
     threads: config["threads"]["synthesize"]
     resources:
         **RESOURCES["data"],
