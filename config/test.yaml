@@ -82,6 +82,9 @@ autoencoders:
   epochs: 2
   lr: 0.003
   threads: 1
+  # runs per job: a run of this config takes a fraction of a second, so 20 runs (the default
+  # config: 10 of its longer runs) keep a job's Python and torch start-up small beside its work
+  runs_per_job: 20
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
   seeds: [0, 1]

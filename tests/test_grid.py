@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 
 from aepromp.config import load_schema, validate_config
 from aepromp.figures.registry import FIGURES
@@ -86,11 +87,17 @@ def test_shared_runs_are_trained_once() -> None:
     assert {"main", "latent_hidden", "kl"} <= set(users)
 
 
-def test_snakemake_runs_runs_per_job_a_job_and_one_data_job_per_action(tmp_path: Path) -> None:
+@pytest.mark.parametrize("runs_per_job", [8, 20])
+def test_snakemake_runs_runs_per_job_a_job_and_one_data_job_per_action(
+    tmp_path: Path, runs_per_job: int
+) -> None:
+    config = shipped_config("test.yaml")
+    config["autoencoders"]["runs_per_job"] = runs_per_job
     workdir = copy_workflow(tmp_path)
-    result = run_ok(workdir, "--configfile=config/test.yaml", "-n", "--quiet", "rules")
+    (workdir / "config/batches.yaml").write_text(yaml.safe_dump(config))
+    result = run_ok(workdir, "--configfile=config/batches.yaml", "-n", "--quiet", "rules")
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
-    cfg = autoencoders("test.yaml")
+    cfg = {**autoencoders("test.yaml"), "runs_per_job": runs_per_job}
     steps = {
         "train_ae": len(unique_runs(cfg)),
         "predict_ae": len(runs_of(cfg, ["main", "kl", "future"])),
@@ -98,7 +105,7 @@ def test_snakemake_runs_runs_per_job_a_job_and_one_data_job_per_action(tmp_path:
     }
     for step, n_runs in steps.items():
         jobs = {name for name in counts if re.fullmatch(rf"{step}_\d{{3}}", name)}
-        assert len(jobs) == -(-n_runs // cfg["runs_per_job"]) > 1, step
+        assert len(jobs) == -(-n_runs // runs_per_job) >= 1, step
         assert all(counts[name] == "1" for name in jobs)
     assert int(counts["gather_ae"]) == 1
     assert int(counts["filter_align"]) == len(shipped_config("test.yaml")["data"]["actions"])
