@@ -215,3 +215,19 @@ def test_realism_table_checks_its_inputs(table_inputs) -> None:
     second_body = kept[kept["sample_id"] == samples["sample_id"].iloc[0]].assign(body_id=1)
     with pytest.raises(ValueError, match="several bodies"):
         realism.realism_table(pd.concat([kept, second_body]), samples, REFERENCE)
+
+
+def test_the_table_of_the_actions_parts_is_the_table_of_them_all(table_inputs) -> None:
+    """One part per action, read one at a time (a generator), as data-realism reads the kept
+    frames of every action: the same table as the frames at once; a sample in two parts is
+    an error."""
+    kept, samples, _ = table_inputs
+    action = kept["sample_id"].str[-4:]
+    assert action.nunique() > 1
+    parts = (kept[action == a] for a in sorted(action.unique(), reverse=True))
+    got = realism.realism_of_parts(parts, samples, REFERENCE)
+    pd.testing.assert_frame_equal(got, realism.realism_table(kept, samples, REFERENCE),
+                                  check_exact=True)  # fmt: skip
+    twice = kept[kept["sample_id"] == samples["sample_id"].iloc[0]]
+    with pytest.raises(ValueError, match="in more than one part"):
+        realism.realism_of_parts([kept, twice], samples, REFERENCE)

@@ -41,7 +41,7 @@ any frame, window or bone to average over is NaN.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -263,16 +263,53 @@ def realism_table(
     out: a performer who is not standing has no ``height_m`` row, and neither has any
     statistic without data to average (e.g. no five consecutive frames).
     """
+    return realism_of_parts([kept_frames], samples, reference, fps)
+
+
+def realism_of_parts(
+    parts: Iterable[pd.DataFrame],
+    samples: pd.DataFrame,
+    reference: Mapping[str, Sequence[float]],
+    fps: float = 30.0,
+) -> pd.DataFrame:
+    """:func:`realism_table` of the frames tables ``parts`` together. ``parts`` is gone
+    through once, so a caller can read one part at a time (the kept frames of one action:
+    all of NTU RGB-D 120 at once took 13 GB); a sample must lie in one part."""
     ranges = _reference_ranges(reference)
+    info = samples.drop_duplicates("sample_id").set_index("sample_id")[["action", "source"]]
+    rows: list[tuple] = []
+    seen: set[str] = set()
+    for part in parts:
+        rows += _sample_rows(part, info, ranges, fps, seen)
+    table = pd.DataFrame(rows, columns=list(_TABLE_COLUMNS))
+    table["_order"] = table["metric"].map({metric: i for i, metric in enumerate(METRICS)})
+    table = table.sort_values(["source", "action", "sample_id", "_order"], kind="stable")
+    text = dict.fromkeys(_TABLE_COLUMNS[:5], str)
+    numbers = dict.fromkeys(_TABLE_COLUMNS[5:], np.float64)
+    return table.drop(columns="_order").astype({**text, **numbers}).reset_index(drop=True)
+
+
+def _sample_rows(
+    kept_frames: pd.DataFrame,
+    info: pd.DataFrame,
+    ranges: Mapping[str, tuple[float, float]],
+    fps: float,
+    seen: set[str],
+) -> list[tuple]:
+    """The table rows of the samples of one frames table; their ids are added to ``seen``
+    (a sample already there, from an earlier part, is an error)."""
     required = ("sample_id", "body_id", "frame", *COORD_COLUMNS, *STATE_COLUMNS)
     absent = [column for column in required if column not in kept_frames.columns]
     if absent:
         raise ValueError(f"kept_frames lacks the columns {absent}")
-    info = samples.drop_duplicates("sample_id").set_index("sample_id")[["action", "source"]]
     bodies = bodies_by_sample(kept_frames)
     unknown = sorted(set(bodies) - set(info.index.astype(str)))
     if unknown:
         raise ValueError(f"samples has no row for the samples {unknown[:5]} of kept_frames")
+    again = sorted(seen & set(bodies))
+    if again:
+        raise ValueError(f"the samples {again[:5]} are in more than one part of kept_frames")
+    seen.update(bodies)
     rows = []
     for sample_id, sample_bodies in bodies.items():
         if len(sample_bodies) != 1:
@@ -285,9 +322,4 @@ def realism_table(
             for metric, value in statistics.items()
             if np.isfinite(value)
         ]
-    table = pd.DataFrame(rows, columns=list(_TABLE_COLUMNS))
-    table["_order"] = table["metric"].map({metric: i for i, metric in enumerate(METRICS)})
-    table = table.sort_values(["source", "action", "sample_id", "_order"], kind="stable")
-    text = dict.fromkeys(_TABLE_COLUMNS[:5], str)
-    numbers = dict.fromkeys(_TABLE_COLUMNS[5:], np.float64)
-    return table.drop(columns="_order").astype({**text, **numbers}).reset_index(drop=True)
+    return rows

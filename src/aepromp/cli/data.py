@@ -10,7 +10,7 @@ import logging
 from ..ingest import ingest_directory, read_exclusions, read_missing_list
 from ..preprocess import AlignTrimConfig, FilterConfig, align_trim_samples
 from ..preprocess.filtering import filter_action, gather_filter
-from ..realism import realism_table
+from ..realism import realism_of_parts
 from ..split import split_aligned_samples
 from ..synthetic import generate_dataset
 from ..tables import (
@@ -200,9 +200,12 @@ def _realism_arguments(p: argparse.ArgumentParser) -> None:
 
 @command(COMMANDS, "data-realism", "Kinect realism statistics per sample", _realism_arguments)
 def data_realism(args: argparse.Namespace) -> None:
-    kept = read_concat(args.kept, KEPT).sort_values(["sample_id", "frame"], kind="stable")
-    table = realism_table(
-        kept.reset_index(drop=True), read_table(args.report, FILTER_REPORT), args.reference,
-        args.fps,
-    )  # fmt: skip
+    parts = (
+        read_table(path, KEPT)
+        .sort_values(["sample_id", "frame"], kind="stable")
+        .reset_index(drop=True)
+        for path in args.kept
+    )  # one action's frames at a time
+    table = realism_of_parts(parts, read_table(args.report, FILTER_REPORT), args.reference,
+                             args.fps)  # fmt: skip
     write_table(table, args.out, DATA_REALISM, step="data_realism", reference=args.reference)
