@@ -19,5 +19,5 @@ default-resources:
 # the group's widest layer; on the one-node cluster of workflow/scripts/slurm-local the groups of
 # the figures, the joint space and the references made the run slower, not faster (README,
 # "Running on a cluster"). The data stages are one job per action, so that the actions spread.
-# The gathers of the result tables, the claims check and the figures are `localrule`s: they
-# run beside this Snakemake on the submitting host (at most --local-cores at a time).
+# The embedded data's generator, the gathers of the result tables, the claims check and the
+# figures are `localrule`s: they run beside this Snakemake on the submitting host.
