@@ -160,9 +160,8 @@ def filter_align_commands(wildcards, input, output):
         settings("align_trim"),
     ]
     align_command += ["--trajectories", output.trajectories, "--trims", output.trims]
-    return json.dumps(
-        [[*filter_command, "--dropped-bodies", output.dropped], align_command]
-    )
+    commands = [[*filter_command, "--dropped-bodies", output.dropped], align_command]
+    return json.dumps(commands)
 
 
 def gather_data_commands(wildcards, input, output):
@@ -204,7 +203,7 @@ def gather_data_commands(wildcards, input, output):
         split,
         realism,
     ]
-    return json.dumps(commands)
+    return each_commands("gather_data", commands, "the number of data.actions")
 
 
 def action_parts(name):
@@ -290,18 +289,15 @@ DATA_ARGUMENTS = [
 MAX_COMMAND_BYTES = 100_000
 
 
-def each_commands(step, commands, size_key):
+def each_commands(step, commands, lower):
     """`commands` (each a list of strings) as the JSON list that `aepromp each` takes, for a
-    job of `step`; an error names the config key `size_key` (the items per job) if they do
-    not fit a command line."""
+    job of `step`; if they do not fit a command line, an error says to lower `lower` (the
+    config key of the items per job, with its value)."""
     text = json.dumps(commands)
     if len(text) > MAX_COMMAND_BYTES:
-        size = config
-        for part in size_key.split("."):
-            size = size[part]
         raise ValueError(
             f"a {step} job's commands take {len(text)} bytes, more than a command line"
-            f" holds: lower {size_key} ({size})"
+            f" holds: lower {lower}"
         )
     return text
 
@@ -340,7 +336,7 @@ class RunStep:
         return each_commands(
             self.name,
             [self.command(item) for item in batch],
-            "autoencoders.runs_per_job",
+            f"autoencoders.runs_per_job ({_AE_CFG['runs_per_job']})",
         )
 
 

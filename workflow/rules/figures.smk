@@ -138,7 +138,7 @@ for job, batch in enumerate(report_jobs(REPORT_ITEMS)):
             commands=each_commands(
                 f"figures_{job:03d}",
                 [item.command for item in batch],
-                "figures.per_job",
+                f"figures.per_job ({config['figures']['per_job']})",
             ),
         shell:
             "aepromp each {params.commands:q} 2> {log}"
