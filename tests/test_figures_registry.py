@@ -8,7 +8,6 @@ import re
 from pathlib import Path
 
 import pytest
-import yaml
 
 from aepromp import cli
 from aepromp.figures.registry import (
@@ -19,7 +18,7 @@ from aepromp.figures.registry import (
     wanted_figures,
 )
 from shipped import shipped_config
-from workflow_runs import copy_workflow, run_ok
+from workflow_runs import copy_workflow_with_config, run_ok
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -73,8 +72,7 @@ def test_the_report_jobs_draw_every_figure_and_gif_once_a_section_at_a_time(
 ) -> None:
     config = shipped_config("test.yaml")
     config["figures"]["per_job"] = per_job
-    workdir = copy_workflow(tmp_path)
-    (workdir / "config/report.yaml").write_text(yaml.safe_dump(config))
+    workdir = copy_workflow_with_config(tmp_path, config, "report.yaml")
     jobs = _report_jobs(workdir, "config/report.yaml")
     figures = [c[1] for commands in jobs.values() for c in commands if c[0] == "plot"]
     gifs = [c[c.index("--action") + 1] for commands in jobs.values() for c in commands

@@ -9,7 +9,6 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-import yaml
 
 from aepromp.config import load_schema, validate_config
 from aepromp.figures.registry import FIGURES
@@ -25,7 +24,7 @@ from aepromp.grid import (
 )
 from aepromp.models.registry import INIT_STATES, RECURRENT_DECODERS, STATELESS
 from shipped import shipped_config
-from workflow_runs import copy_workflow, run_ok
+from workflow_runs import copy_workflow_with_config, run_ok
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -93,8 +92,7 @@ def test_snakemake_runs_runs_per_job_a_job_and_one_data_job_per_action(
 ) -> None:
     config = shipped_config("test.yaml")
     config["autoencoders"]["runs_per_job"] = runs_per_job
-    workdir = copy_workflow(tmp_path)
-    (workdir / "config/batches.yaml").write_text(yaml.safe_dump(config))
+    workdir = copy_workflow_with_config(tmp_path, config, "batches.yaml")
     result = run_ok(workdir, "--configfile=config/batches.yaml", "-n", "--quiet", "rules")
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
     cfg = {**autoencoders("test.yaml"), "runs_per_job": runs_per_job}

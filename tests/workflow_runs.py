@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import yaml
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -17,6 +19,14 @@ def copy_workflow(dest: Path) -> Path:
     for folder in ("workflow", "config"):
         shutil.copytree(ROOT / folder, dest / folder)
     return dest
+
+
+def copy_workflow_with_config(dest: Path, config: dict, name: str) -> Path:
+    """:func:`copy_workflow`, with ``config`` written as ``config/<name>`` (pass
+    ``--configfile=config/<name>``)."""
+    workdir = copy_workflow(dest)
+    (workdir / "config" / name).write_text(yaml.safe_dump(config))
+    return workdir
 
 
 def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
