@@ -21,7 +21,7 @@ import pytest
 import yaml
 
 from aepromp import arguments, cli
-from aepromp.arguments import SpaceFiles, Strip, TrainingRun
+from aepromp.arguments import BaselineTraining, SpaceFiles, Strip, TrainingRun
 from aepromp.skeleton import BONES, JOINT_NAMES, N_JOINTS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -266,10 +266,11 @@ def cli_prediction(cli_ae: Files) -> Files:
     baselines = {}
     for method in ("lstm3lr", "gru", "lstm3lr_action"):
         baselines[method] = str(files.add(method, f"baselines/{method}/model.pt"))
-        run("train-baseline", "--method", method, "--model", files["ae_model"], "--run",
-            run_json, *data_arguments(files), "--settings", as_json(BASELINES),
-            "--out", files[method], "--history",
-            files.add(f"{method}_history", f"baselines/{method}/history.parquet"))  # fmt: skip
+        history = files.add(f"{method}_history", f"baselines/{method}/history.parquet")
+        record = BaselineTraining(method, str(files["ae_model"]), json.loads(run_json),
+                                  baselines[method], str(history))  # fmt: skip
+        run("train-baseline", "--baselines", arguments.dump([record]), *data_arguments(files),
+            "--settings", as_json(BASELINES))  # fmt: skip
     # the prediction baselines (the action-conditioned LSTM-3LR generates only)
     space = SpaceFiles(str(files["ae_model"]), {m: baselines[m] for m in ("lstm3lr", "gru")})
     run("predict-baselines", "--space", arguments.dump_record(space), "--run", run_json,

@@ -9,7 +9,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from aepromp import cli
+from aepromp import arguments, cli
+from aepromp.arguments import BaselineTraining
 from conftest import BASELINES, CLI_GROUP, PREDICTION, RUN, Files, as_json, data_arguments, shipped
 
 pytestmark = pytest.mark.xdist_group(CLI_GROUP)
@@ -28,11 +29,10 @@ def test_each_writes_what_the_commands_write_one_by_one(cli_prediction: Files, t
     commands = [
         _predict(cli_prediction, tmp_path / "promp.parquet", "--calibrate",
                  "--noise-out", tmp_path / "noise.parquet"),
-        [str(a) for a in ("train-baseline", "--method", "gru", "--model",
-                          cli_prediction["ae_model"], "--run", run_json,
-                          *data_arguments(cli_prediction), "--settings", as_json(BASELINES),
-                          "--out", tmp_path / "gru/model.pt",
-                          "--history", tmp_path / "gru/history.parquet")],
+        [str(a) for a in ("train-baseline", "--baselines", arguments.dump([BaselineTraining(
+            "gru", str(cli_prediction["ae_model"]), json.loads(run_json),
+            str(tmp_path / "gru/model.pt"), str(tmp_path / "gru/history.parquet"))]),
+                          *data_arguments(cli_prediction), "--settings", as_json(BASELINES))],
         _predict(cli_prediction, tmp_path / "sweep.parquet", "--sweep"),
     ]  # fmt: skip
     assert cli.main(["each", json.dumps(commands)]) == 0

@@ -16,9 +16,12 @@ from aepromp.grid import (
     RUN_PARAMS,
     experiment_runs,
     generator_keys,
+    packed,
     picture_runs,
     run_batches,
     runs_of,
+    stack_key,
+    stacks,
     typed_run,
     unique_runs,
 )
@@ -97,23 +100,61 @@ def test_snakemake_runs_runs_per_job_a_job_and_one_data_job_per_action(
     counts = dict(re.findall(r"^(\w+)\s+(\d+)$", result.stdout, flags=re.MULTILINE))
     cfg = {**autoencoders("test.yaml"), "runs_per_job": runs_per_job}
     steps = {
-        "train_ae": len(unique_runs(cfg)),
-        "predict_ae": len(runs_of(cfg, ["main", "kl", "future"])),
-        "generate_ae": len(runs_of(cfg, ["main", "future"])),
+        "train_ae": len(run_batches(cfg)),
+        "predict_ae": -(-len(runs_of(cfg, ["main", "kl", "future"])) // runs_per_job),
+        "generate_ae": -(-len(runs_of(cfg, ["main", "future"])) // runs_per_job),
     }
-    for step, n_runs in steps.items():
+    for step, n_jobs in steps.items():
         jobs = {name for name in counts if re.fullmatch(rf"{step}_\d{{3}}", name)}
-        assert len(jobs) == -(-n_runs // runs_per_job) >= 1, step
+        assert len(jobs) == n_jobs >= 1, step
         assert all(counts[name] == "1" for name in jobs)
     assert int(counts["gather_ae"]) == 1
     assert int(counts["filter_align"]) == len(shipped_config("test.yaml")["data"]["actions"])
 
 
-def test_the_training_jobs_hold_every_run_once_in_order() -> None:
-    cfg = {**autoencoders("test.yaml"), "runs_per_job": 4}
+@pytest.mark.parametrize("config", ["test.yaml", "config.yaml"])
+def test_the_training_jobs_hold_every_run_once_and_whole_stacks(config: str) -> None:
+    cfg = {**autoencoders(config), "runs_per_job": 4}
     batches = run_batches(cfg)
-    assert [i for batch in batches for i in batch] == list(range(len(unique_runs(cfg))))
-    assert all(len(batch) == 4 for batch in batches[:-1]) and 1 <= len(batches[-1]) <= 4
+    runs = unique_runs(cfg).to_dict("records")
+    assert sorted(i for batch in batches for i in batch) == list(range(len(runs)))
+    assert all(1 <= len(batch) <= 4 for batch in batches)
+    # the runs of one shape train in stacks of two or more (but a shape of one run), and
+    # a job holds the whole of each stack of its runs
+    keys = [stack_key(run) for run in runs]
+    for key in {key for key in keys if key is not None}:
+        jobs = [[i for i in batch if keys[i] == key] for batch in batches]
+        sizes = [len(part) for part in jobs if part]
+        assert sum(sizes) == keys.count(key)
+        assert min(sizes) >= 2 or sizes == [1]
+
+
+def test_the_runs_of_a_shape_share_a_stack_key() -> None:
+    main = {"model": "lstm_vae", "latent": 16, "hidden": 60, "batch_size": 10, "seq_len": 50,
+            "kl_factor": 1e-6, "init_state": "random", "seed": 0}  # fmt: skip
+    key = stack_key(main)
+    # seeds, KL factors and the random or zero initial state: one stack
+    for change in ({"seed": 2}, {"kl_factor": 1.0}, {"init_state": "zeros"}):
+        assert stack_key({**main, **change}) == key
+    # another shape, a learned initial state (extra layers), another architecture: not
+    for change in ({"latent": 8}, {"hidden": 30}, {"batch_size": 5}, {"seq_len": 30},
+                   {"init_state": "learned"}, {"model": "lstm"}):  # fmt: skip
+        assert stack_key({**main, **change}) not in (key, None)
+    # the linear AE and its adversarial variant share an architecture
+    linear = {**main, "model": "linear", "init_state": "zeros"}
+    assert stack_key(linear) == stack_key({**linear, "model": "linear_adv"})
+    # one model per action, and the skeleton-graph decoders, train alone
+    for model in ("lstm_vae_action", "graph", "graph_fk"):
+        assert stack_key({**linear, "model": model}) is None
+
+
+def test_stacks_split_a_key_evenly_in_order_and_never_leave_one_run_over() -> None:
+    assert stacks(["a"] * 5, 10) == [[0, 1, 2, 3, 4]]
+    assert stacks(["a"] * 21, 10) == [list(range(0, 7)), list(range(7, 14)), list(range(14, 21))]
+    assert stacks(["a"] * 11, 10) == [list(range(0, 6)), list(range(6, 11))]
+    assert stacks(["a"] * 3, 2) == [[0, 1, 2]]  # not 2 + 1
+    assert stacks(["a", None, "b", "a", None], 10) == [[0, 3], [1], [2], [4]]
+    assert packed([[0, 3], [1], [2], [4]], 2) == [[0, 3], [1, 2], [4]]
 
 
 def test_typed_run_gives_the_wildcard_strings_their_types() -> None:

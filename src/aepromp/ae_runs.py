@@ -7,16 +7,18 @@ of a decoder after its epochs (thesis 6.1, :mod:`aepromp.adversarial`)."""
 from __future__ import annotations
 
 import logging
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from .grid import stack_key, stacks
 from .models.autoencoders import AEConfig, positive_int
 from .models.registry import ADVERSARIAL, PER_ACTION
 from .split import motions_by_action, split_tensors
+from .stacked_training import fit_autoencoders
 from .tables import AE_HISTORY, AE_METRICS
 from .train import (
     HISTORY_COLUMNS,
@@ -78,20 +80,12 @@ def train_ae_run(
     (:func:`train_per_action`). An adversarial model
     (:data:`aepromp.models.registry.ADVERSARIAL`) needs ``by_action``, the training motion
     by action, whose ProMPs generate the motion its discriminator sees."""
-    missing = sorted({"epochs", "lr", "test_every"} - set(settings))
-    if missing:
-        raise ValueError(f"the training settings lack {missing} (keys of the autoencoders config)")
     per_action = run["model"] in PER_ACTION
     if per_action != isinstance(train, Mapping) or per_action != isinstance(test, Mapping):
         need = "action -> array" if per_action else "arrays"
         raise ValueError(f"model {run['model']} trains on {need} of train and test motion")
     actions = tuple(train) if isinstance(train, Mapping) else ()
-    model_cfg = AEConfig(**{key: run[key] for key in ("model", "latent", "hidden", "init_state")},
-                         actions=actions)  # fmt: skip
-    train_cfg = TrainConfig(
-        epochs=settings["epochs"], lr=settings["lr"], batch_size=run["batch_size"],
-        seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"], threads=threads,
-    )  # fmt: skip
+    model_cfg, train_cfg = run_configs(run, settings, threads, actions)
     logger.info("training %s on %d trajectories, testing on %d", model_cfg, _count(train),
                 _count(test))  # fmt: skip
     if per_action:
@@ -101,9 +95,58 @@ def train_ae_run(
         result = train_autoencoder(model_cfg, train_cfg, train, test,
                                    test_every=settings["test_every"],
                                    fine_tune=_fine_tune(run, settings, by_action))  # fmt: skip
-    metrics = AE_METRICS.conform(result.metrics.assign(**run, epochs=train_cfg.epochs))
+    return with_run(result, run, train_cfg.epochs)
+
+
+def run_configs(
+    run: Mapping[str, Any], settings: Mapping[str, Any], threads: int = 1,
+    actions: tuple[str, ...] = (),
+) -> tuple[AEConfig, TrainConfig]:  # fmt: skip
+    """The architecture and training settings of the run ``run`` with ``settings`` (of
+    :func:`train_ae_run`)."""
+    missing = sorted({"epochs", "lr", "test_every"} - set(settings))
+    if missing:
+        raise ValueError(f"the training settings lack {missing} (keys of the autoencoders config)")
+    model_cfg = AEConfig(**{key: run[key] for key in ("model", "latent", "hidden", "init_state")},
+                         actions=actions)  # fmt: skip
+    train_cfg = TrainConfig(
+        epochs=settings["epochs"], lr=settings["lr"], batch_size=run["batch_size"],
+        seq_len=run["seq_len"], kl_factor=run["kl_factor"], seed=run["seed"], threads=threads,
+    )  # fmt: skip
+    return model_cfg, train_cfg
+
+
+def with_run(result: TrainResult, run: Mapping[str, Any], epochs: int) -> TrainResult:
+    """``result`` whose metrics and history carry the run's parameters (the metrics its
+    ``epochs`` too)."""
+    metrics = AE_METRICS.conform(result.metrics.assign(**run, epochs=epochs))
     history = AE_HISTORY.conform(result.history.assign(**run))
     return TrainResult(result.model, history, metrics, result.seconds)
+
+
+def train_runs(
+    runs: Sequence[Mapping[str, Any]], settings: Mapping[str, Any], sets: TrainingSets,
+    threads: int = 1,
+) -> Iterator[tuple[int, TrainResult]]:  # fmt: skip
+    """The runs of a training job (``aepromp train-ae``), as ``(position, result)`` when each
+    is done: the runs that share a :func:`aepromp.grid.stack_key` as one stacked model
+    (:func:`aepromp.stacked_training.fit_autoencoders`), the others alone
+    (:func:`train_run`)."""
+    for stack in stacks([stack_key(run) for run in runs], len(runs)):
+        if len(stack) == 1:
+            yield stack[0], train_run(runs[stack[0]], settings, sets, threads)
+            continue
+        members = [runs[i] for i in stack]
+        configs = [run_configs(run, settings, threads) for run in members]
+        logger.info("training %d runs of %s as one stack on %d trajectories, testing on %d",
+                    len(members), configs[0][0], len(sets.train), len(sets.test))  # fmt: skip
+        tunes = [_fine_tune(run, settings, sets.train_by_action) for run in members]
+        with torch_threads(threads):
+            results = fit_autoencoders([c[0] for c in configs], [c[1] for c in configs],
+                                       sets.train, sets.test, settings["test_every"],
+                                       fine_tunes=tunes)  # fmt: skip
+        for i, run, result in zip(stack, members, results, strict=True):
+            yield i, with_run(result, run, settings["epochs"])
 
 
 def _count(data: np.ndarray | Mapping[str, np.ndarray]) -> int:

@@ -40,6 +40,19 @@ class TrainingRun:
 
 
 @dataclass(frozen=True)
+class BaselineTraining:
+    """One learned baseline of a training job: its ``method``, the ``model.pt`` of the
+    autoencoder whose latent space it trains in (``autoencoder``) and that run's parameters
+    ``run``, and the files it writes: ``model`` (its ``model.pt``) and ``history``."""
+
+    method: str
+    autoencoder: str
+    run: dict[str, str]
+    model: str
+    history: str
+
+
+@dataclass(frozen=True)
 class Strip:
     """One strip of a prediction picture (thesis figures 4.14-4.17): the ``figure`` id and
     ``action`` it belongs to, its ``label`` and the ``model.pt`` of its autoencoder (None:

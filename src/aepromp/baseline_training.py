@@ -8,17 +8,19 @@ pieces (:class:`~aepromp.train.TrainConfig`, seeding, threads) are :mod:`aepromp
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 import torch
 
 from .early_stopping import EarlyStopping, fit_early_stopping
+from .grid import stacks
 from .models.autoencoders import Autoencoder
 from .models.baselines import BaselineConfig, NextFramePredictor, build_baseline
 from .models.registry import ACTION_CONDITIONED
 from .spaces import encode
+from .stacked_training import BaselineRun, fit_baselines
 from .tables import BASELINE_HISTORY
 from .train import (
     TrainConfig,
@@ -79,22 +81,21 @@ def _teacher_forced_epoch(
     """One pass over ``data`` (with the class indices ``labels`` of an action-conditioned
     model); returns the sample-weighted mean next-frame MSE."""
     model.train()
-    # whole sequences: the batches of _batches without crops, the same draws of generator
+    # whole sequences: the batches of shuffled_crops without crops, the same draws of generator
     return optimised_epoch(len(data), batch_size, generator, optimizer,
                            lambda i: model.next_frame_loss(data[i], None if labels is None
                                                            else labels[i]))  # fmt: skip
 
 
-def train_latent_baseline(
+def baseline_run(
     method: str, autoencoder: Autoencoder, train: np.ndarray, validation: np.ndarray,
     settings: Mapping[str, Any], run: Mapping[str, Any], threads: int = 1, *,
     train_actions: np.ndarray | None = None, validation_actions: np.ndarray | None = None,
-) -> TrainResult:  # fmt: skip
-    """A learned baseline (``settings``: the ``baselines`` config section) trained in the
-    latent space of the frozen ``autoencoder`` of the run ``run`` on its encodings of the
-    ``(N, T, 75)`` training trajectories (all actions pooled) and stopped early on those of
-    the ``validation`` trajectories, seeded with the run's seed; its history carries the
-    method and the run's parameters.
+) -> BaselineRun:  # fmt: skip
+    """What a learned baseline (``settings``: the ``baselines`` config section) trains on in
+    the latent space of the frozen ``autoencoder`` of the run ``run``: its encodings of the
+    ``(N, T, 75)`` training trajectories (all actions pooled) and of the ``validation``
+    trajectories it stops early on, seeded with the run's seed.
 
     An action-conditioned ``method`` (:data:`aepromp.models.registry.ACTION_CONDITIONED`)
     needs the action ids of the trajectories, ``train_actions`` ``(N,)`` and
@@ -121,8 +122,65 @@ def train_latent_baseline(
         epochs=settings["max_epochs"], lr=settings["lr"], batch_size=settings["batch_size"],
         seq_len=latent.shape[1], seed=run["seed"], threads=threads,
     )  # fmt: skip
-    result = train_baseline(config, train_cfg, latent, encode(autoencoder, validation),
-                            settings["patience"], actions=labels[0],
-                            validation_actions=labels[1])  # fmt: skip
-    history = BASELINE_HISTORY.conform(result.history.assign(method=method, **run))
-    return TrainResult(result.model, history, result.metrics, result.seconds)
+    held_out = encode(autoencoder, validation)
+    check_data("latent", latent, config.latent)
+    check_data("validation", held_out, config.latent)
+    return BaselineRun(config, train_cfg, latent, held_out,
+                       config.checked_indices(labels[0], len(latent)),
+                       config.checked_indices(labels[1], len(held_out), "validation_actions"),
+                       settings["patience"])  # fmt: skip
+
+
+def train_baselines(
+    runs: Sequence[BaselineRun], histories: Sequence[Mapping[str, Any]]
+) -> list[TrainResult]:
+    """The baselines ``runs``, those of one method together as one stacked model
+    (:func:`aepromp.stacked_training.fit_baselines`; a method's only run alone, by
+    :func:`train_baseline`); each history carries ``histories``' columns (the method and
+    the run's parameters)."""
+    results: list[TrainResult | None] = [None] * len(runs)
+    for stack in stacks([baseline_key(run) for run in runs], len(runs)):
+        members = [runs[i] for i in stack]
+        if len(members) == 1:
+            trained = [_train_alone(members[0])]
+        else:
+            with torch_threads(_same_threads(members)):
+                trained = fit_baselines(members)
+        for i, result in zip(stack, trained, strict=True):
+            history = BASELINE_HISTORY.conform(result.history.assign(**histories[i]))
+            results[i] = TrainResult(result.model, history, result.metrics, result.seconds)
+    return results
+
+
+def baseline_key(run: BaselineRun) -> tuple[Any, ...]:
+    """What the baselines of one stack share: the method and sizes, the data's shape, the
+    batch size, learning rate, epochs and patience."""
+    cfg = run.train_cfg
+    return (run.config, run.latent.shape, run.validation.shape, cfg.batch_size, cfg.lr,
+            cfg.epochs, run.patience)  # fmt: skip
+
+
+def _same_threads(runs: Sequence[BaselineRun]) -> int:
+    threads = {run.train_cfg.threads for run in runs}
+    if len(threads) != 1:
+        raise ValueError(
+            f"the baselines of a stack must train with one thread count, got {threads}"
+        )
+    return threads.pop()
+
+
+def _train_alone(run: BaselineRun) -> TrainResult:
+    return train_baseline(run.config, run.train_cfg, run.latent, run.validation, run.patience,
+                          actions=run.labels, validation_actions=run.validation_labels)  # fmt: skip
+
+
+def train_latent_baseline(
+    method: str, autoencoder: Autoencoder, train: np.ndarray, validation: np.ndarray,
+    settings: Mapping[str, Any], run: Mapping[str, Any], threads: int = 1, *,
+    train_actions: np.ndarray | None = None, validation_actions: np.ndarray | None = None,
+) -> TrainResult:  # fmt: skip
+    """One learned baseline of :func:`baseline_run`, trained alone; its history carries the
+    method and the run's parameters."""
+    labels = {"train_actions": train_actions, "validation_actions": validation_actions}
+    one = baseline_run(method, autoencoder, train, validation, settings, run, threads, **labels)
+    return train_baselines([one], [{"method": method, **run}])[0]

@@ -38,6 +38,47 @@ class EarlyStopping:
         object.__setattr__(self, "patience", positive_int("patience", self.patience))
 
 
+class BestEpoch:
+    """The history of a model trained under ``stopping`` so far: its epochs' rows, the epoch
+    of the lowest (strictly improved, finite) validation error ``val_name`` and a copy of the
+    model's weights then (:func:`fit_early_stopping`; the members of a stack keep one each,
+    :mod:`aepromp.stacked_training`)."""
+
+    def __init__(self, model: torch.nn.Module, stopping: EarlyStopping, val_name: str) -> None:
+        self.model, self.stopping, self.val_name = model, stopping, val_name
+        self.error, self.epoch = math.inf, 0
+        self.state = copy.deepcopy(model.state_dict())
+        self.rows: list[dict[str, float]] = []
+
+    def record(self, row: dict[str, float]) -> bool:
+        """Add an epoch's ``row`` (its ``epoch`` and errors; the model has that epoch's
+        weights); True when the training should stop (``patience`` epochs without a better
+        validation error, or ``max_epochs``)."""
+        self.rows.append(row)
+        if row[self.val_name] < self.error:
+            self.error, self.epoch = row[self.val_name], row["epoch"]
+            self.state = copy.deepcopy(self.model.state_dict())
+        stop = row["epoch"] - self.epoch >= self.stopping.patience
+        return stop or row["epoch"] >= self.stopping.max_epochs
+
+    def finish(self, desc: str) -> pd.DataFrame:
+        """Give the model the weights of the best epoch; the history with ``best_epoch`` (0
+        and the initial weights, with a warning, if no epoch gave a finite validation
+        error)."""
+        if self.epoch == 0:
+            logger.warning("%s: no epoch gave a finite validation error; initial weights kept",
+                           desc)  # fmt: skip
+        self.model.load_state_dict(self.state)
+        return pd.DataFrame(self.rows).assign(best_epoch=self.epoch)
+
+
+def log_epoch(best: BestEpoch, row: dict[str, float], train_name: str, desc: str = "") -> None:
+    """Log an epoch's ``row`` (training and validation error, seconds) of ``best``'s model."""
+    logger.info("%sepoch %d/%d %s %.6g %s %.6g best epoch %d (%.2fs)", desc, row["epoch"],
+                best.stopping.max_epochs, train_name, row[train_name], best.val_name,
+                row[best.val_name], best.epoch, row["seconds"])  # fmt: skip
+
+
 def fit_early_stopping(
     model: torch.nn.Module,
     train_epoch: Callable[[], float],
@@ -61,9 +102,7 @@ def fit_early_stopping(
     error).
     """
     train_name, val_name = names
-    best_error, best_epoch = math.inf, 0
-    best_state = copy.deepcopy(model.state_dict())
-    rows = []
+    best = BestEpoch(model, stopping, val_name)
     show = sys.stderr.isatty() if progress is None else progress
     bar = tqdm(range(1, stopping.max_epochs + 1), desc=desc, disable=not show)
     for epoch in bar:
@@ -71,18 +110,11 @@ def fit_early_stopping(
         row = {"epoch": epoch, train_name: train_epoch()}
         held_out = validation_error()
         row.update(held_out if isinstance(held_out, Mapping) else {val_name: held_out})
-        rows.append({**row, "seconds": time.perf_counter() - tic})
-        if row[val_name] < best_error:
-            best_error, best_epoch = row[val_name], epoch
-            best_state = copy.deepcopy(model.state_dict())
-        bar.set_postfix({val_name: f"{row[val_name]:.3g}", "best": best_epoch})
-        logger.info("epoch %d/%d %s %.6g %s %.6g best epoch %d (%.2fs)", epoch,
-                    stopping.max_epochs, train_name, row[train_name], val_name, row[val_name],
-                    best_epoch, rows[-1]["seconds"])  # fmt: skip
-        if epoch - best_epoch >= stopping.patience:
+        row["seconds"] = time.perf_counter() - tic
+        stop = best.record(row)
+        bar.set_postfix({val_name: f"{row[val_name]:.3g}", "best": best.epoch})
+        log_epoch(best, row, train_name)
+        if stop:
             break
     bar.close()
-    if best_epoch == 0:
-        logger.warning("%s: no epoch gave a finite validation error; initial weights kept", desc)
-    model.load_state_dict(best_state)
-    return pd.DataFrame(rows).assign(best_epoch=best_epoch)
+    return best.finish(desc)

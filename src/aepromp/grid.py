@@ -12,12 +12,21 @@ Snakemake grid is the set of unique runs (:func:`unique_runs`), and
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import pandas as pd
 
-from .models.registry import GENERATION_BASELINES, INIT_STATES, RECURRENT_DECODERS, STATELESS
+from .models.registry import (
+    ARCHITECTURES,
+    GENERATION_BASELINES,
+    INIT_STATES,
+    PER_ACTION,
+    RECURRENT_DECODERS,
+    STACKED_KINDS,
+    STATELESS,
+)
 from .names import model_label, number_text
 from .tables import AE_RUNS, RUN_COLUMNS
 
@@ -82,10 +91,56 @@ def job_batches(items: Sequence[Any], size: int) -> list[list[Any]]:
     return [items[start : start + size] for start in range(0, len(items), size)]
 
 
+def stack_key(run: Mapping[str, Any]) -> tuple[Any, ...] | None:
+    """What the runs that train as one stacked model share (:mod:`aepromp.stacked_training`),
+    None for a run that trains alone: the encoder and decoder kinds of its architecture
+    (:data:`aepromp.models.registry.ARCHITECTURES`; the linear AE and its adversarial
+    variant share theirs), its latent and hidden sizes, batch size and crop length, and
+    whether its decoder computes its initial state (extra layers). Seeds, KL factors and
+    random or zero initial states differ within a stack. A model of one autoencoder per
+    action, and an architecture outside :data:`~aepromp.models.registry.STACKED_KINDS`,
+    trains alone."""
+    kinds = ARCHITECTURES[run["model"]]
+    if run["model"] in PER_ACTION or not set(kinds) <= set(STACKED_KINDS):
+        return None
+    shape = tuple(int(run[name]) for name in ("latent", "hidden", "batch_size", "seq_len"))
+    return (*kinds, *shape, run["init_state"] == "learned")
+
+
+def stacks(keys: Sequence[Any], size: int) -> list[list[int]]:
+    """The positions of items with stacking ``keys`` (None: the item stands alone) in
+    stacks of at most ``size``: the items of one key together, in the order of their first
+    item, split into near-equal stacks of at least two (a key of one item, a stack of one)."""
+    groups: dict[Any, list[int]] = {}
+    for position, key in enumerate(keys):
+        groups.setdefault(("alone", position) if key is None else ("key", key), []).append(position)
+    parts = []
+    for members in groups.values():
+        n_parts = max(1, min(math.ceil(len(members) / size), len(members) // 2))
+        bounds = [round(i * len(members) / n_parts) for i in range(n_parts + 1)]
+        parts += [members[a:b] for a, b in itertools.pairwise(bounds)]
+    return parts
+
+
+def packed(parts: Sequence[Sequence[int]], size: int) -> list[list[int]]:
+    """Consecutive ``parts`` (stacks of positions) packed into jobs of at most ``size``
+    positions (a larger part fills a job of its own), in order."""
+    jobs: list[list[int]] = []
+    for part in parts:
+        if jobs and len(jobs[-1]) + len(part) <= size:
+            jobs[-1] += part
+        else:
+            jobs.append(list(part))
+    return jobs
+
+
 def run_batches(cfg: Mapping[str, Any]) -> list[list[int]]:
-    """The positions in :func:`unique_runs` of the runs of each training job: consecutive
-    runs (same model next to each other), ``cfg["runs_per_job"]`` at a time."""
-    return job_batches(range(len(unique_runs(cfg))), cfg["runs_per_job"])
+    """The positions in :func:`unique_runs` of the runs of each training job: whole stacks
+    of runs that train together (:func:`stack_key`, :func:`stacks`), packed in order up to
+    ``cfg["runs_per_job"]`` runs a job."""
+    runs = unique_runs(cfg).to_dict("records")
+    size = cfg["runs_per_job"]
+    return packed(stacks([stack_key(run) for run in runs], size), size)
 
 
 def runs_of(

@@ -125,7 +125,7 @@ def optimised_epoch(
     return total / n
 
 
-def _batches(
+def shuffled_crops(
     data: torch.Tensor, batch_size: int, seq_len: int, generator: torch.Generator
 ) -> Iterator[torch.Tensor]:
     """Shuffled mini-batches; every sample a random crop of ``seq_len`` frames if shorter."""
@@ -149,7 +149,7 @@ def _train_epoch(
     """One pass over ``data``; returns sample-weighted means of loss, MSE and KL."""
     model.train()
     sums = np.zeros(3)
-    for batch in _batches(data, cfg.batch_size, cfg.seq_len, generator):
+    for batch in shuffled_crops(data, cfg.batch_size, cfg.seq_len, generator):
         total, mse, kl = model.loss(batch, kl_factor=cfg.kl_factor)
         optimizer.zero_grad()
         total.backward()

@@ -11,7 +11,7 @@ from typing import Any, Callable
 from snakemake.utils import Paramspace
 
 from aepromp import arguments, layout
-from aepromp.arguments import SpaceFiles, Strip, TrainingRun
+from aepromp.arguments import BaselineTraining, SpaceFiles, Strip, TrainingRun
 from aepromp.actions import action_slug
 from aepromp.config import load_schema, validate_config
 from aepromp.figures.registry import (
@@ -25,9 +25,11 @@ from aepromp.figures.registry import (
 from aepromp.grid import (
     generator_keys,
     job_batches,
+    packed,
     picture_runs,
     run_batches,
     runs_of,
+    stacks,
     unique_runs,
 )
 from aepromp.models.registry import (
@@ -309,7 +311,9 @@ class RunStep:
     baseline method), reading the item's `inputs` and writing its `outputs`. A job holds
     autoencoders.runs_per_job items, run one after the other by `aepromp each`: one Python
     and torch start-up a job, not a run (each command seeds itself: the tables do not
-    depend on the batching)."""
+    depend on the batching). With a stacking `key`, the items of one key train together
+    (aepromp.stacked_training): a job holds whole stacks (aepromp.grid.stacks) and runs one
+    `command` of its items (a list)."""
 
     name: str
     items: list
@@ -318,10 +322,18 @@ class RunStep:
     command: Callable[[Any], list]
     threads: int
     resources: dict
+    key: Callable[[Any], Any] | None = None
 
     def jobs(self):
         """(job number, items) of every job of the step."""
-        return list(enumerate(job_batches(self.items, _AE_CFG["runs_per_job"])))
+        size = _AE_CFG["runs_per_job"]
+        if self.key is None:
+            return list(enumerate(job_batches(self.items, size)))
+        parts = stacks([self.key(item) for item in self.items], size)
+        return [
+            (job, [self.items[i] for i in positions])
+            for job, positions in enumerate(packed(parts, size))
+        ]
 
     def job_inputs(self, batch):
         """The files the items of a job read (with the data), once each."""
@@ -333,9 +345,10 @@ class RunStep:
 
     def job_commands(self, batch):
         """The JSON list of the job's commands for `aepromp each`."""
+        commands = [self.command(batch)] if self.key else map(self.command, batch)
         return each_commands(
             self.name,
-            [self.command(item) for item in batch],
+            list(commands),
             f"autoencoders.runs_per_job ({_AE_CFG['runs_per_job']})",
         )
 
@@ -389,19 +402,18 @@ def baseline_outputs(item):
     return [layout.baseline_file(method, run, f) for f in BASELINE_FILES]
 
 
-def train_baseline_command(item):
-    """`aepromp train-baseline` of a (run, method) of BASELINE_TRAINING."""
-    run, method = item
-    model, _, history = baseline_outputs(item)
-    command = ["train-baseline", "--method", method, "--model", ae_model(run)]
-    command += [
-        *run_arguments(run),
-        *DATA_ARGUMENTS,
-        "--settings",
-        settings("baselines"),
-    ]
-    command += ["--threads", str(config["baselines"]["threads"])]
-    return [*command, "--out", model, "--history", history]
+def train_baseline_command(items):
+    """`aepromp train-baseline` of (run, method) items of BASELINE_TRAINING, those of one
+    method trained together."""
+    records = []
+    for run, method in items:
+        model, _, history = baseline_outputs((run, method))
+        records.append(
+            BaselineTraining(method, ae_model(run), RUN_PARAMETERS[run], model, history)
+        )
+    command = ["train-baseline", "--baselines", arguments.dump(records), *DATA_ARGUMENTS]
+    command += ["--settings", settings("baselines")]
+    return [*command, "--threads", str(config["baselines"]["threads"])]
 
 
 def predict_baselines_command(run):
@@ -525,6 +537,7 @@ RUN_STEPS = [
         train_baseline_command,
         config["baselines"]["threads"],
         RESOURCES["train"],
+        key=lambda item: item[1],
     ),
     RunStep(
         "predict_baselines",

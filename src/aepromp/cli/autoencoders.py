@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import logging
 
-from ..ae_runs import TrainingSets, train_run
+from ..ae_runs import TrainingSets, train_runs
 from ..arguments import TrainingRun
 from ..grid import experiment_runs, typed_run
 from ..latent import latent2d_table
@@ -36,14 +36,14 @@ def _train_ae_arguments(p: argparse.ArgumentParser) -> None:
     add_threads(p)
 
 
-@command(COMMANDS, "train-ae", "train and evaluate autoencoder runs, one after the other",
+@command(COMMANDS, "train-ae", "train and evaluate autoencoder runs (those of one shape together)",
          _train_ae_arguments)  # fmt: skip
 def train_ae(args: argparse.Namespace) -> None:
     sets = TrainingSets.of(read_table(args.trajectories, TRAJECTORIES),
                            read_table(args.split, SPLIT))  # fmt: skip
-    for record in args.runs:
-        run = typed_run(record.run)
-        result = train_run(run, args.settings, sets, args.threads)
+    runs = [typed_run(record.run) for record in args.runs]
+    for i, result in train_runs(runs, args.settings, sets, args.threads):
+        record, run = args.runs[i], runs[i]
         save_model(result.model, record.model)
         meta = {"step": "train_ae", "run": run, "settings": args.settings}
         write_table(result.metrics, record.metrics, AE_METRICS, **meta)

@@ -8,12 +8,12 @@ import logging
 
 import torch
 
-from ..arguments import Strip
-from ..baseline_training import train_latent_baseline
+from ..arguments import BaselineTraining, Strip
+from ..baseline_training import baseline_run, train_baselines
 from ..grid import typed_run
 from ..models.autoencoders import load_model
 from ..models.baselines import save_baseline
-from ..models.registry import ACTION_CONDITIONED, BASELINES
+from ..models.registry import ACTION_CONDITIONED
 from ..prediction.experiments import baseline_table, prediction_table
 from ..prediction.pictures import pictures_table
 from ..prediction.rows import PREDICTION_EXPERIMENTS, label_experiments
@@ -99,38 +99,39 @@ def predict(args: argparse.Namespace) -> None:
 
 
 def _train_baseline_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--method", required=True, choices=list(BASELINES))
-    p.add_argument("--model", required=True, help="model.pt of the autoencoder run")
-    p.add_argument("--run", type=json_object, required=True, help="JSON: the run's parameters")
+    p.add_argument("--baselines", type=records(BaselineTraining), required=True,
+                   help="JSON: the baselines of this job (method, AE, run, files)")  # fmt: skip
     add_data(p)
     p.add_argument("--settings", type=json_object, required=True,
                    help="JSON: baselines config section")  # fmt: skip
     add_threads(p)
-    p.add_argument("--out", required=True, help="output: model.pt (model.json beside it)")
-    p.add_argument("--history", required=True, help="output: history.parquet")
 
 
 @command(COMMANDS, "train-baseline",
-         "train LSTM-3LR, GRU or the action-conditioned LSTM-3LR in an AE's latent space",
-         _train_baseline_arguments)  # fmt: skip
+         "train LSTM-3LR, GRU or the action-conditioned LSTM-3LR in AEs' latent spaces"
+         " (those of one method together)", _train_baseline_arguments)  # fmt: skip
 def train_baseline(args: argparse.Namespace) -> None:
-    run = typed_run(args.run)
     fit, validation, fit_actions, validation_actions = baseline_sets(
         read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT))  # fmt: skip
-    log.info("%s: %d training and %d validation trajectories", args.method, len(fit),
-             len(validation))  # fmt: skip
-    labels = {}
-    if args.method in ACTION_CONDITIONED:
-        labels = {"train_actions": fit_actions, "validation_actions": validation_actions}
-    result = train_latent_baseline(args.method, load_model(args.model), fit, validation,
-                                   args.settings, run, args.threads, **labels)  # fmt: skip
-    save_baseline(result.model, args.out)
-    meta = {"step": "train_baseline", "method": args.method, "run": args.run}
-    write_table(result.history, args.history, BASELINE_HISTORY, **meta)
-    history = result.history
-    log.info("%s in the space of %s: validation MSE %.3g at epoch %d (of %d run) in %.1f s",
-             args.method, run["model"], history["val_mse"].min(),
-             history["best_epoch"].iloc[0], len(history), result.seconds)  # fmt: skip
+    log.info("%d training and %d validation trajectories", len(fit), len(validation))
+    runs, keys = [], []
+    for record in args.baselines:
+        run = typed_run(record.run)
+        labels = {}
+        if record.method in ACTION_CONDITIONED:
+            labels = {"train_actions": fit_actions, "validation_actions": validation_actions}
+        runs.append(baseline_run(record.method, load_model(record.autoencoder), fit, validation,
+                                 args.settings, run, args.threads, **labels))  # fmt: skip
+        keys.append({"method": record.method, **run})
+    for record, key, result in zip(args.baselines, keys, train_baselines(runs, keys),
+                                   strict=True):  # fmt: skip
+        save_baseline(result.model, record.model)
+        meta = {"step": "train_baseline", "method": record.method, "run": record.run}
+        write_table(result.history, record.history, BASELINE_HISTORY, **meta)
+        history = result.history
+        log.info("%s in the space of %s: validation MSE %.3g at epoch %d (of %d run) in %.1f s",
+                 record.method, key["model"], history["val_mse"].min(),
+                 history["best_epoch"].iloc[0], len(history), result.seconds)  # fmt: skip
 
 
 def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:

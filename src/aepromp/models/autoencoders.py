@@ -61,26 +61,10 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from .registry import AUTOENCODERS, INIT_STATES, PER_ACTION, STATELESS
+from .registry import ARCHITECTURES, AUTOENCODERS, INIT_STATES, PER_ACTION, STATELESS
 from .skeletal import GraphDecoder, mean_bone_lengths
 from .store import load_module, save_module
 
-#: (encoder kind, decoder kind) of every model; kinds are "linear", "rnn", "lstm", "vae".
-_ARCHITECTURES: dict[str, tuple[str, str]] = {
-    "linear": ("linear", "linear"),
-    "rnn": ("rnn", "rnn"),
-    "lstm": ("lstm", "lstm"),
-    "lstm_vae": ("vae", "lstm"),
-    "lstm_ae_linear": ("lstm", "linear"),
-    "lstm_vae_linear": ("vae", "linear"),
-    # not in the thesis: its future work (chapter 6; aepromp.models.skeletal)
-    "nlpca": ("nlpca", "nlpca"),
-    "graph": ("linear", "graph"),
-    "graph_fk": ("linear", "graph_fk"),
-    # one LSTM VAE per action (aepromp.models.routed); the linear AE fine-tuned adversarially
-    "lstm_vae_action": ("vae", "lstm"),
-    "linear_adv": ("linear", "linear"),
-}
 _RECURRENT: dict[str, type[nn.RNNBase]] = {"rnn": nn.RNN, "lstm": nn.LSTM}
 #: The skeleton-graph decoders (aepromp.models.skeletal): plain, and with the FK head.
 _SKELETAL = ("graph", "graph_fk")
@@ -137,12 +121,12 @@ class AEConfig:
     @property
     def variational(self) -> bool:
         """Whether the encoder is variational (fig. 3.1c, 3.1e)."""
-        return _ARCHITECTURES[self.model][0] == "vae"
+        return ARCHITECTURES[self.model][0] == "vae"
 
     @property
     def recurrent_decoder(self) -> bool:
         """Whether the decoder is an RNN or LSTM (fig. 3.1b, 3.1c)."""
-        return _ARCHITECTURES[self.model][1] in _RECURRENT
+        return ARCHITECTURES[self.model][1] in _RECURRENT
 
 
 def positive_int(name: str, value: object) -> int:
@@ -404,7 +388,7 @@ class Autoencoder(nn.Module):
 
 
 def _build_encoder(cfg: AEConfig) -> nn.Module:
-    kind = _ARCHITECTURES[cfg.model][0]
+    kind = ARCHITECTURES[cfg.model][0]
     if kind in _PER_FRAME:
         return LinearEncoder(cfg.n_input, cfg.hidden, cfg.latent, _PER_FRAME[kind])
     cell = "lstm" if kind == "vae" else kind
@@ -412,7 +396,7 @@ def _build_encoder(cfg: AEConfig) -> nn.Module:
 
 
 def _build_decoder(cfg: AEConfig) -> nn.Module:
-    kind = _ARCHITECTURES[cfg.model][1]
+    kind = ARCHITECTURES[cfg.model][1]
     if kind in _PER_FRAME:
         return LinearDecoder(cfg.latent, cfg.hidden, cfg.n_input, _PER_FRAME[kind])
     if kind in _SKELETAL:

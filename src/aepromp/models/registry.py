@@ -14,6 +14,28 @@ AUTOENCODERS: tuple[str, ...] = (
     "linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear",
     *FUTURE_WORK,
 )  # fmt: skip
+#: (encoder kind, decoder kind) of every autoencoder (:mod:`aepromp.models.autoencoders`); the
+#: kinds are "linear", "nlpca" (per frame), "rnn", "lstm" (recurrent), "vae" (an LSTM with a
+#: mean and a log-variance head) and the skeleton-graph decoders "graph", "graph_fk".
+ARCHITECTURES: dict[str, tuple[str, str]] = {
+    "linear": ("linear", "linear"),
+    "rnn": ("rnn", "rnn"),
+    "lstm": ("lstm", "lstm"),
+    "lstm_vae": ("vae", "lstm"),
+    "lstm_ae_linear": ("lstm", "linear"),
+    "lstm_vae_linear": ("vae", "linear"),
+    # not in the thesis: its future work (chapter 6; aepromp.models.skeletal)
+    "nlpca": ("nlpca", "nlpca"),
+    "graph": ("linear", "graph"),
+    "graph_fk": ("linear", "graph_fk"),
+    # one LSTM VAE per action (aepromp.models.routed); the linear AE fine-tuned adversarially
+    "lstm_vae_action": ("vae", "lstm"),
+    "linear_adv": ("linear", "linear"),
+}
+#: The kinds of encoder and decoder that train stacked (:mod:`aepromp.models.stacked`): runs of
+#: such an architecture that share a shape train as one model (:func:`aepromp.grid.stack_key`).
+#: Not the skeleton-graph decoders, whose per-joint features make them compute-bound already.
+STACKED_KINDS: tuple[str, ...] = ("linear", "nlpca", "rnn", "lstm", "vae")
 #: Initial states of a recurrent decoder: a new draw from N(0, I) on every decode
 #: (``random``, the thesis' decoders, sections 4.3 and 4.4.8), zeros, or computed from the
 #: first latent frame. A linear decoder has no state: its runs say ``zeros``.
