@@ -36,7 +36,15 @@ from .predictors import (
     promp_samples,
 )
 from .protocol import Scores, complete, prediction_status, sample_scores, score
-from .rows import failed_rows, metric_rows, noise_choice_keys, score_rows, typed, with_keys
+from .rows import (
+    Rows,
+    failed_rows,
+    metric_rows,
+    noise_choice_keys,
+    score_rows,
+    typed,
+    with_keys,
+)
 from .uncertainty import (
     Gaussian,
     ModelSampling,
@@ -83,32 +91,32 @@ def evaluate_promp(
             predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
             prediction = complete(case.space, observed, predicted, truth[:, :k])
             scores = score(prediction, truth, case.truth, k, divergence_m)
-            parts.append(score_rows(batch, k, "mean", settings, scores, latent_metric=latent))
+            parts += score_rows(batch, k, "mean", settings, scores, latent_metric=latent)
             if not latent:  # the joint-space posterior gives each coordinate a variance
                 posterior = promp.condition(observed, noise=settings.noise, T=n_frames)
                 variance = posterior.variance(n_frames).numpy()[None, k:]
                 metrics = calibration(prediction.joints[:, k:], variance, truth[:, k:],
                                       scores.status)  # fmt: skip
-                parts.append(metric_rows(batch, k, "predictive", settings, metrics,
+                parts += (metric_rows(batch, k, "predictive", settings, metrics,
                                          scores.status, "raw"))  # fmt: skip
             if not n_samples:
                 continue
             sampled, decoded = _sampled(space, promp, case, k, settings.noise,
                                         Sampling(n_samples, seed, divergence_m))  # fmt: skip
-            parts.append(score_rows(batch, k, "sample", settings, sampled, latent_metric=latent,
+            parts += (score_rows(batch, k, "sample", settings, sampled, latent_metric=latent,
                                     per_frame=False))  # fmt: skip
             if latent:  # an AE-ProMP's predictive distribution: its decoded samples
                 decoded = decoded[:, :, k:]
                 metrics = calibration(decoded.mean(axis=1), decoded.var(axis=1, ddof=1),
                                       truth[:, k:], sampled.status)  # fmt: skip
-                parts.append(metric_rows(batch, k, "predictive", settings, metrics,
+                parts += (metric_rows(batch, k, "predictive", settings, metrics,
                                          sampled.status, "raw"))  # fmt: skip
     if uncertainty is not None:
         model = uncertainty.model
         promps = {case.batch.action: model.fit(case.demos) for case in cases}
         parts += _variant_rows(cases, uncertainty, model.settings, partial(
             _promp_predictive, space, model, promps, uncertainty.sampling))  # fmt: skip
-    return typed(pd.concat(parts, ignore_index=True))
+    return typed(parts)
 
 
 @dataclass(frozen=True)
@@ -135,7 +143,7 @@ def _variant_rows(
     uncertainty: Uncertainty,
     settings: PrompSettings | None,
     predictive: Callable[[Case, int, str], Gaussian],
-) -> list[pd.DataFrame]:
+) -> list[Rows]:
     """Per observed fraction: split-conformal bands from the calibration cases' predictions
     (pooled over actions) and, on the test ``cases``, the rows of the "model" variant (with a
     noise model) and of the "conformal" one (status :data:`UNCALIBRATED` without any ok
@@ -148,14 +156,14 @@ def _variant_rows(
             gaussian, truth = predictive(case, k, "test"), case.batch.trajectories[:, k:]
             if uncertainty.model is not None:
                 metrics = calibration(gaussian.mean, gaussian.variance, truth, gaussian.status)
-                parts.append(metric_rows(case.batch, k, "predictive", settings, metrics,
+                parts += (metric_rows(case.batch, k, "predictive", settings, metrics,
                                          gaussian.status, "model"))  # fmt: skip
             status = gaussian.status if bands is not None else np.full_like(
                 gaussian.status, UNCALIBRATED, dtype=object)  # fmt: skip
             metrics = (dict.fromkeys(CALIBRATION_METRICS, np.full(len(status), np.nan))
                        if bands is None else conformal_metrics(
                            bands, gaussian.mean, gaussian.scale, truth, status))  # fmt: skip
-            parts.append(metric_rows(case.batch, k, "predictive", settings, metrics, status,
+            parts += (metric_rows(case.batch, k, "predictive", settings, metrics, status,
                                      "conformal"))  # fmt: skip
     return parts
 
@@ -212,16 +220,16 @@ def evaluate_predictor(
                                   batch.trajectories[:, :k])  # fmt: skip
             scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
             tested[batch.action, k] = Gaussian(prediction.joints[:, k:], np.ones(1), scores.status)
-            parts.append(score_rows(batch, k, "mean", None, scores, latent_metric=latent))
+            parts += score_rows(batch, k, "mean", None, scores, latent_metric=latent)
             none = np.full(len(batch.sample_ids), np.nan)
             status = np.full(len(batch.sample_ids), "deterministic")
-            parts.append(metric_rows(batch, k, "predictive", None,
+            parts += (metric_rows(batch, k, "predictive", None,
                                      dict.fromkeys(CALIBRATION_METRICS, none), status,
                                      "raw"))  # fmt: skip
     if uncertainty is not None:
         parts += _variant_rows(cases, uncertainty, None, partial(
             _point_predictive, space, predictor, divergence_m, tested))  # fmt: skip
-    return typed(pd.concat(parts, ignore_index=True))
+    return typed(parts)
 
 
 def _point_predictive(
@@ -271,14 +279,14 @@ def sweep_promp(
             try:
                 promp = settings.fit(case.demos)
             except ValueError as error:
-                parts += [failed_rows(case.batch, k, settings, error, estimate,
-                                      latent_metric=latent)
-                          for k in case.observed for estimate in estimates]  # fmt: skip
+                parts += [row for k in case.observed for estimate in estimates
+                          for row in failed_rows(case.batch, k, settings, error, estimate,
+                                                 latent_metric=latent)]  # fmt: skip
                 continue
             for k in case.observed:
                 for estimate in estimates:
-                    parts.append(_sweep_rows(space, promp, case, k, settings, estimate, sampling))
-    return typed(pd.concat(parts, ignore_index=True))
+                    parts += _sweep_rows(space, promp, case, k, settings, estimate, sampling)
+    return typed(parts)
 
 
 def _sweep_rows(
@@ -289,7 +297,7 @@ def _sweep_rows(
     settings: PrompSettings,
     estimate: str,
     sampling: Sampling,
-) -> pd.DataFrame:
+) -> list[Rows]:
     """The rows of one setting, case, ``k`` and ``estimate`` of the sweep (its status
     "failed: <error>" if the conditioning or sampling raises)."""
     latent = not isinstance(space, JointSpace)

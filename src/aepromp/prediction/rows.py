@@ -5,6 +5,7 @@ the experiment, the space, the method and the autoencoder run."""
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -23,6 +24,17 @@ from .protocol import Scores
 KEY_COLUMNS: tuple[str, ...] = ("experiment", "space", "method", *RUN_PARAMS, "epochs")
 
 
+@dataclass(frozen=True)
+class Rows:
+    """Rows of the prediction table (its columns but :data:`KEY_COLUMNS`) column by column:
+    ``n`` rows whose ``columns`` are each an ``(n,)`` array or one value for every row.
+    A space's thousands of blocks of rows become one table in :func:`typed`: a pandas
+    frame per block cost more than the predictions (issue 30's profiles)."""
+
+    n: int
+    columns: Mapping[str, Any]
+
+
 def score_rows(
     batch: Batch,
     k: int,
@@ -32,18 +44,18 @@ def score_rows(
     *,
     latent_metric: bool = True,
     per_frame: bool = True,
-) -> pd.DataFrame:
-    """Tidy rows of one batch (the prediction table's columns but :data:`KEY_COLUMNS`): per
-    trajectory ``mse`` (and ``mse_latent`` when ``latent_metric``) and, when ``per_frame``,
-    one ``mse_frame`` row per predicted frame with its frame index. ``settings`` None: not a
-    ProMP (null ``promp_basis``, ``n_basis``, ``width``)."""
+) -> list[Rows]:
+    """Tidy rows of one batch: per trajectory ``mse`` (and ``mse_latent`` when
+    ``latent_metric``) and, when ``per_frame``, one ``mse_frame`` row per predicted frame
+    with its frame index. ``settings`` None: not a ProMP (null ``promp_basis``, ``n_basis``,
+    ``width``)."""
     metrics = {"mse": scores.mse, **({"mse_latent": scores.mse_latent} if latent_metric else {})}
-    parts = [metric_rows(batch, k, estimate, settings, metrics, scores.status)]
+    parts = metric_rows(batch, k, estimate, settings, metrics, scores.status)
     if per_frame:
         frames = np.arange(k, batch.trajectories.shape[1])
         parts.append(_rows(batch, k, estimate, settings, "mse_frame", scores.mse_frame, frames,
                            scores.status))  # fmt: skip
-    return pd.concat(parts, ignore_index=True)
+    return parts
 
 
 def metric_rows(
@@ -54,15 +66,15 @@ def metric_rows(
     metrics: Mapping[str, np.ndarray],
     status: np.ndarray,
     variant: str | None = None,
-) -> pd.DataFrame:
+) -> list[Rows]:
     """One row per trajectory and metric of ``metrics`` (name -> ``(B,)`` values);
     ``variant`` names the predictive distribution of ``predictive`` rows
     (:mod:`aepromp.prediction.uncertainty`)."""
-    return pd.concat(
-        [_rows(batch, k, estimate, settings, metric, np.asarray(values, dtype=np.float64)[:, None],
-               None, status, variant) for metric, values in metrics.items()],
-        ignore_index=True,
-    )  # fmt: skip
+    return [
+        _rows(batch, k, estimate, settings, metric, np.asarray(values, dtype=np.float64)[:, None],
+              None, status, variant)
+        for metric, values in metrics.items()
+    ]  # fmt: skip
 
 
 def _rows(
@@ -75,21 +87,20 @@ def _rows(
     frames: np.ndarray | None,
     status: np.ndarray,
     variant: str | None = None,
-) -> pd.DataFrame:
+) -> Rows:
     """Rows of one metric: ``values`` ``(B, F)`` for ``F`` frames (or one value, F = 1)."""
     n, width = values.shape
     n_frames = batch.trajectories.shape[1]
-    frame = pd.array(np.tile(frames, n) if frames is not None else [None] * n, dtype="Int64")
     basis = (None, None, None) if settings is None else (
         settings.basis, settings.n_basis, settings.width
     )  # fmt: skip
-    return pd.DataFrame({
+    return Rows(n * width, {
         "action": batch.action, "action_name": action_name(batch.action),
-        "sample_id": np.repeat(batch.sample_ids, width), "observed": k,
-        "observed_fraction": k / n_frames, "estimate": estimate, "variant": variant,
-        "promp_basis": basis[0],
-        "n_basis": basis[1], "width": basis[2], "metric": metric, "frame": frame,
-        "value": values.ravel(), "status": np.repeat(status, width),
+        "sample_id": np.repeat(np.asarray(batch.sample_ids, dtype=object), width),
+        "observed": k, "observed_fraction": k / n_frames, "estimate": estimate,
+        "variant": variant, "promp_basis": basis[0], "n_basis": basis[1], "width": basis[2],
+        "metric": metric, "frame": None if frames is None else np.tile(frames, n),
+        "value": values.ravel(), "status": np.repeat(np.asarray(status, dtype=object), width),
     })  # fmt: skip
 
 
@@ -101,21 +112,37 @@ def failed_rows(
     estimate: str = "mean",
     *,
     latent_metric: bool,
-) -> pd.DataFrame:
+) -> list[Rows]:
     """Rows of a batch whose ProMP could not be fitted, conditioned or sampled for
     ``estimate`` (status "failed: <error>")."""
     n = len(batch.sample_ids)
-    status = np.full(n, f"failed: {error}")
+    status = np.full(n, f"failed: {error}", dtype=object)
     nan = np.full(n, np.nan)
     scores = Scores(nan, nan, nan[:, None], status)
     return score_rows(batch, k, estimate, settings, scores, latent_metric=latent_metric,
                       per_frame=False)  # fmt: skip
 
 
-def typed(rows: pd.DataFrame) -> pd.DataFrame:
-    """``rows`` with the column types of the prediction table
-    (:data:`aepromp.tables.PREDICTION`)."""
-    return rows.astype({column: PREDICTION.columns[column] for column in rows.columns})
+#: The columns of :class:`Rows`, in the order of the prediction table.
+ROW_COLUMNS: tuple[str, ...] = tuple(c for c in PREDICTION.columns if c not in KEY_COLUMNS)
+
+
+def _column(parts: Sequence[Rows], name: str) -> np.ndarray:
+    """One column of all ``parts``: their arrays joined, a part's one value repeated."""
+    sizes = [part.n for part in parts]
+    values = [part.columns[name] for part in parts]
+    if not any(isinstance(value, np.ndarray) for value in values):
+        return np.repeat(np.array(values, dtype=object), sizes)
+    return np.concatenate([value if isinstance(value, np.ndarray)
+                           else np.full(size, value, dtype=object)
+                           for value, size in zip(values, sizes, strict=True)])  # fmt: skip
+
+
+def typed(parts: Sequence[Rows]) -> pd.DataFrame:
+    """The rows of ``parts`` as one table with the column types of the prediction table
+    (:data:`aepromp.tables.PREDICTION`), its key columns left out."""
+    table = pd.DataFrame({name: _column(parts, name) for name in ROW_COLUMNS})
+    return table.astype({column: PREDICTION.columns[column] for column in ROW_COLUMNS})
 
 
 def with_keys(
