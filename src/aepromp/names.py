@@ -8,7 +8,8 @@ A leaf of the package (nothing heavy is imported), so that the experiment design
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -119,9 +120,22 @@ def generator_label(model: str, space: str) -> str:
     return f"{method_label(kind)}, {model_label(space)}"
 
 
+def distinct(values: Iterable) -> set:
+    """The distinct ``values`` (of a column: its unique values, found without a Python loop
+    over its rows)."""
+    unique = getattr(values, "unique", None)
+    return set(values if unique is None else unique())
+
+
+def relabelled(values: pd.Series, label: Callable[[Any], Any]) -> pd.Series:
+    """``values.map(label)``, with ``label`` called once per distinct value (a column of
+    millions of rows has a handful)."""
+    return values.map({value: label(value) for value in values.dropna().unique()})
+
+
 def ordered(values: Iterable, known: Sequence) -> list:
     """The distinct ``values``: those in ``known`` in its order, then the rest sorted."""
-    present = set(values)
+    present = distinct(values)
     return [v for v in known if v in present] + sorted(present - set(known))
 
 

@@ -17,6 +17,7 @@ from ..names import (
     METRIC_NAMES,
     MODEL_NAMES,
     count_text,
+    distinct,
     generator_label,
     generator_order,
     join,
@@ -120,7 +121,7 @@ def latent2d_facts(rows: pd.DataFrame) -> dict[str, Any]:
 def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
     """Caption values of prediction rows: spaces, observed frames, trajectories, seeds,
     methods, and how many predictions were not ok."""
-    present = set(rows["space"])
+    present = distinct(rows["space"])
     spaces = [s for s in ["joint", *ordered(present - {"joint"}, list(MODEL_NAMES))]
               if s in present]  # fmt: skip
     seeds = rows.loc[rows["space"] != "joint"].groupby("space")["seed"].nunique()
@@ -213,7 +214,7 @@ def calibration_facts(promp: pd.DataFrame, rows: pd.DataFrame) -> dict[str, Any]
         means = part.groupby("metric")["value"].mean()
         facts[name] = ", ".join(f"{m} {means[m]:.3g}" for m in CALIBRATION_TARGETS
                                 if m in means.index) or "none"  # fmt: skip
-    facts["deterministic"] = join(sorted(set(rows.loc[rows["status"] == "deterministic",
+    facts["deterministic"] = join(sorted(distinct(rows.loc[rows["status"] == "deterministic",
                                                       "method"]))) or "none"  # fmt: skip
     return facts
 
@@ -231,7 +232,8 @@ def reliability_facts(rows: pd.DataFrame) -> dict[str, Any]:
     facts = prediction_facts(rows)
     cells = reliability_cells(rows)
     parts = []
-    for variant in [v for v in VARIANTS if v in set(cells["variant"])]:
+    present = distinct(cells["variant"])
+    for variant in [v for v in VARIANTS if v in present]:
         stated = []
         for level in STATED_LEVELS:
             part = cells[(cells["variant"] == variant) & np.isclose(cells["level"], level)]
@@ -256,7 +258,7 @@ def sharpness_facts(rows: pd.DataFrame) -> dict[str, Any]:
     :data:`aepromp.plots.calibration.COVERAGE_TOLERANCE` of 0.95."""
     cells = sharpness_cells(rows)
     facts = prediction_facts(rows[rows["status"] != "deterministic"])
-    baselines = ordered(set(cells["method"]) - {"promp"}, list(METHOD_NAMES))
+    baselines = ordered(distinct(cells["method"]) - {"promp"}, list(METHOD_NAMES))
     facts["baselines"] = join(method_label(m).replace("\n", " ") for m in baselines) or "none"
     facts["interval"] = interval_text(cells["n_seeds"])
     low, high = SHARPNESS_LEVEL - COVERAGE_TOLERANCE, SHARPNESS_LEVEL + COVERAGE_TOLERANCE
@@ -373,7 +375,7 @@ def generation_quality_facts(rows: pd.DataFrame, accuracy: pd.DataFrame) -> dict
     return {
         "seeds": count_text(seeded.groupby(["model", "space"])["seed"].nunique(), "AE seed"),
         "generation_seeds": rows["generation_seed"].nunique(),
-        "actions": actions_text(set(rows["action"]) - {"all"}),
+        "actions": actions_text(distinct(rows["action"]) - {"all"}),
         "val_accuracy": f"{classifier[('validation', 'accuracy')]:.3f}",
         "test_accuracy": f"{classifier[('test', 'accuracy')]:.3f}",
         "saturated": percent(classifier[("test", "saturated")]),
@@ -398,7 +400,7 @@ def magnitude_facts(rows: pd.DataFrame) -> dict[str, Any]:
                          for g in order)  # fmt: skip
 
     return {"range": shares("range_of_motion"), "speed": shares("mean_speed"),
-            "actions": actions_text(set(rows["action"]) - {"all"})}  # fmt: skip
+            "actions": actions_text(distinct(rows["action"]) - {"all"})}  # fmt: skip
 
 
 def sensitivity_facts(rows: pd.DataFrame, responses: pd.DataFrame) -> dict[str, Any]:

@@ -23,7 +23,7 @@ from matplotlib.lines import Line2D
 from ..grid import RUN_SETTINGS
 from ..intervals import BOOT_SEED
 from ..models.registry import INIT_STATES
-from ..names import MODEL_NAMES, count_range, count_text, model_label, ordered
+from ..names import MODEL_NAMES, count_range, count_text, distinct, model_label, ordered, relabelled
 from .style import (
     THESIS_KL_FACTOR,
     annotated_heatmap,
@@ -256,7 +256,7 @@ def _first_frames_gap(first: pd.DataFrame, frames: pd.DataFrame, model: str) -> 
     frames, first = frames[frames["model"] == model], first[first["model"] == model]
     states = ordered(frames["init_state"], INIT_STATES)
     source = "mse_first"
-    if not set(states) <= set(first["init_state"]):
+    if not set(states) <= distinct(first["init_state"]):
         first, source = frames[frames["frame"] < FIRST_FRAMES], f"frames 0-{FIRST_FRAMES - 1}"
     means = first.groupby("init_state")["value"].mean()
     if len(states) < 2:
@@ -322,7 +322,7 @@ def fig_main_seeds(rows: pd.DataFrame) -> Figure:
     """
     _check_single_setting(rows, ["model"], "fig_main_seeds")
     labels = [model_label(m) for m in _models(rows)]
-    rows = rows.assign(label=rows["model"].map(model_label))
+    rows = rows.assign(label=relabelled(rows["model"], model_label))
     fig, ax = plt.subplots(figsize=(7.0, 3.2), layout="constrained")
     sns.stripplot(data=rows, x="label", y="value", order=labels, color="0.55", size=4, ax=ax,
                   jitter=0.15)  # fmt: skip

@@ -28,7 +28,15 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ..names import METHOD_NAMES, SPACE_NAMES, count_range, method_label, ordered, space_label
+from ..names import (
+    METHOD_NAMES,
+    SPACE_NAMES,
+    count_range,
+    distinct,
+    method_label,
+    ordered,
+    space_label,
+)
 from ..prediction.calibration import LEVELS, coverage_metric, width_metric
 from .prediction import (
     bounded_grid,
@@ -104,11 +112,12 @@ def _metric_rows(
 ) -> pd.DataFrame:
     """The rows of ``metrics`` (of each of them if ``every``) of known variants; ValueError
     naming what is missing."""
-    unknown = sorted(set(rows["variant"].dropna().astype(str)) - set(VARIANTS))
+    unknown = sorted({str(v) for v in distinct(rows["variant"].dropna())} - set(VARIANTS))
     if unknown:
         raise ValueError(f"{what}: unknown variants {unknown} (known: {list(VARIANTS)})")
     chosen = rows[rows["metric"].isin(list(metrics))]
-    missing = [m for m in metrics if m not in set(chosen["metric"])]
+    chosen_metrics = distinct(chosen["metric"])
+    missing = [m for m in metrics if m not in chosen_metrics]
     if chosen.empty or (every and missing):
         present = sorted(rows["metric"].dropna().astype(str).unique())
         raise ValueError(f"{what}: no rows of the metrics {missing} (present: {present})")
@@ -154,7 +163,8 @@ def fig_calibration(rows: pd.DataFrame) -> Figure:
         )
     )
     ok = ok_rows(rows, what)
-    metrics = [m for m in CALIBRATION_TARGETS if m in set(ok["metric"])]
+    present = distinct(ok["metric"])
+    metrics = [m for m in CALIBRATION_TARGETS if m in present]
     spaces = [space_label(s) for s in ordered(rows["space"], list(SPACE_NAMES))]
     fractions = sorted(rows["Observed"].unique(), key=lambda t: int(t.split()[0]))
     palette = hue_palette(fractions)
@@ -206,7 +216,8 @@ def fig_reliability(rows: pd.DataFrame) -> Figure:
     what = "fig_reliability"
     rows = checked_rows(rows, what, ["experiment", "estimate", "method"])
     cells = reliability_cells(rows, what)
-    variants = [v for v in VARIANTS if v in set(cells["variant"])]
+    present = distinct(cells["variant"])
+    variants = [v for v in VARIANTS if v in present]
     fractions = sorted(rows["observed_fraction"].unique())
     spaces = ordered(cells["space"], list(SPACE_NAMES))
     palette = space_palette(spaces)

@@ -8,12 +8,13 @@ import pandas as pd
 import seaborn as sns
 from matplotlib.figure import Figure
 
+from ..names import distinct
 from ..preprocess import STATUSES
 
 
 def filter_summary_figure(summary: pd.DataFrame) -> Figure:
     """Counts of samples per action and filter status (``kept`` or the drop reason)."""
-    present = set(summary["status"])
+    present = distinct(summary["status"])
     order = ["kept"] + [s for s in STATUSES if s in present and s != "kept"]
     order += sorted(present - set(order))
     height = 1.2 + 0.35 * len(order)

@@ -19,6 +19,7 @@ from collections.abc import Callable, Sequence
 
 import pandas as pd
 
+from ..names import distinct
 from ..prediction.compare import TRAJECTORY, common_trajectories, failure_rates
 
 #: The estimates of the comparison figures in panel order, with their labels.
@@ -36,14 +37,15 @@ def with_estimates(rows: pd.DataFrame, what: str) -> pd.DataFrame:
     under each estimate the ProMP has (its ``mean`` alone if the ProMP has none). Raises
     ValueError naming an estimate outside :data:`ESTIMATES` or a deterministic method with
     another estimate than ``mean``."""
-    unknown = sorted(set(rows["estimate"].astype(str)) - set(ESTIMATES))
+    unknown = sorted({str(v) for v in distinct(rows["estimate"])} - set(ESTIMATES))
     if unknown:
         raise ValueError(f"{what}: estimates {unknown}, expected some of {list(ESTIMATES)}")
     promp = rows[rows["method"] == PROMP]
     others = rows[rows["method"] != PROMP]
     if (others["estimate"] != "mean").any():
         raise ValueError(f"{what}: a deterministic method with an estimate other than 'mean'")
-    present = [e for e in ESTIMATES if e in set(promp["estimate"])] or ["mean"]
+    estimates = distinct(promp["estimate"])
+    present = [e for e in ESTIMATES if e in estimates] or ["mean"]
     parts = [promp.assign(Estimate=promp["estimate"].map(ESTIMATES))]
     parts += [others.assign(Estimate=ESTIMATES[estimate]) for estimate in present]
     return pd.concat(parts, ignore_index=True)
@@ -51,7 +53,7 @@ def with_estimates(rows: pd.DataFrame, what: str) -> pd.DataFrame:
 
 def estimate_labels(rows: pd.DataFrame) -> list[str]:
     """The labels of the estimates in ``rows`` (:func:`with_estimates`), in panel order."""
-    present = set(rows["Estimate"])
+    present = distinct(rows["Estimate"])
     return [label for label in ESTIMATES.values() if label in present]
 
 

@@ -15,7 +15,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from ..models.registry import FUTURE_WORK
-from ..names import MODEL_NAMES, model_label, ordered
+from ..names import MODEL_NAMES, model_label, ordered, relabelled
 from .style import interval_text, log_if_wide, model_colors, panel_grid, seed_points
 
 #: Drawn on a log axis if all their values are positive and span a wide range.
@@ -41,7 +41,7 @@ def fig_future_models(
     labels = [model_label(m) for m in models]
     colors = model_colors()
     palette = {model_label(m): colors[m] for m in models}
-    rows = rows.assign(label=rows["model"].map(model_label))
+    rows = rows.assign(label=relabelled(rows["model"], model_label))
     n_thesis = sum(m not in FUTURE_WORK for m in models)
     fig, axes = panel_grid(len(panels), 3.3, 0.24 * len(models) + 0.9, max_columns=3,
                            extra_height=0.6, sharey=True)  # fmt: skip

@@ -34,6 +34,7 @@ from ..generation.metrics import METRICS
 from ..names import (
     METRIC_BETTER,
     METRIC_NAMES,
+    distinct,
     generator_kind,
     generator_label,
     generator_order,
@@ -232,7 +233,7 @@ def fig_generation_magnitude(rows: pd.DataFrame) -> Figure:
     :func:`_generator_panels` against real motion's (thesis section 4.5: the VAEs "more
     static", the linear decoders "more conservative in how far they move")."""
     what = "fig_generation_magnitude"
-    actions = sorted(set(rows["action"]) - {"all"}) + ["all"]
+    actions = sorted(distinct(rows["action"]) - {"all"}) + ["all"]
     panels = [(metric, action) for metric in MAGNITUDE_METRICS for action in actions]
     fig, note = _generator_panels(rows[rows["metric"].isin(MAGNITUDE_METRICS)], panels,
                                   len(actions), what)  # fmt: skip

@@ -38,9 +38,11 @@ from ..names import (
     METHOD_NAMES,
     SPACE_NAMES,
     count_range,
+    distinct,
     method_label,
     number_text,
     ordered,
+    relabelled,
     space_label,
 )
 from ..tables import PREDICTION
@@ -135,11 +137,13 @@ def ok_rows(rows: pd.DataFrame, what: str) -> pd.DataFrame:
 def with_labels(rows: pd.DataFrame) -> pd.DataFrame:
     """``rows`` with the display columns ``Space``, ``Method`` and ``Action`` (which
     seaborn shows as legend headings)."""
-    names = rows["action_name"].astype("string").fillna("")
+    pairs = rows[["action", "action_name"]].drop_duplicates("action")
+    actions = {action: f"{action}\n{'' if pd.isna(name) else name}".strip()
+               for action, name in pairs.itertuples(index=False)}  # fmt: skip
     return rows.assign(
-        Space=rows["space"].map(space_label),
-        Method=rows["method"].map(method_label).str.replace("\n", " "),
-        Action=(rows["action"].astype(str) + "\n" + names).str.strip(),
+        Space=relabelled(rows["space"], space_label),
+        Method=relabelled(rows["method"], lambda m: method_label(m).replace("\n", " ")),
+        Action=rows["action"].map(actions),
     )
 
 
@@ -272,7 +276,7 @@ def fig_method_comparison(
     """
     what = "fig_method_comparison"
     rows = checked_rows(rows, what, ["experiment", "metric"])
-    other = sorted(set(rows["space"].astype(str)) - set(spaces))
+    other = sorted({str(v) for v in distinct(rows["space"])} - set(spaces))
     if other:
         raise ValueError(f"{what}: rows of the spaces {other}, not among {list(spaces)}")
     rows = with_estimates(with_labels(rows), what)
@@ -332,8 +336,8 @@ def fig_kl_prediction(rows: pd.DataFrame, model: str) -> Figure:
     """
     what = f"fig_kl_prediction (space {model!r})"
     rows = checked_rows(rows, what, ["experiment", "metric", "method", "space"])
-    if set(rows["space"].astype(str)) != {model}:
-        raise ValueError(f"{what}: rows of space {sorted(set(rows['space']))}, not {model!r}")
+    if {str(v) for v in distinct(rows["space"])} != {model}:
+        raise ValueError(f"{what}: rows of space {sorted(distinct(rows['space']))}, not {model!r}")
     check_single_setting(rows, ["kl_factor"], what)
     rows = with_estimates(with_labels(rows).astype({"kl_factor": float}), what)
     common = common_rows(rows, ["kl_factor", "Estimate"], what)
@@ -404,7 +408,7 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     methods = ordered(rows["method"], list(METHOD_NAMES))
     first = "promp" if "promp" in methods else methods[0]
     spaces = ordered(ok.loc[ok["method"] == first, "space"], list(SPACE_NAMES))
-    shared = set.intersection(*(set(rows.loc[rows["method"] == m, "space"]) for m in methods))
+    shared = set.intersection(*(distinct(rows.loc[rows["method"] == m, "space"]) for m in methods))
     shared_names = ", ".join(space_label(s) for s in ordered(shared, list(SPACE_NAMES)))
     fractions = sorted(rows["observed_fraction"].unique())
     panel_rows = [("ProMP per space", rows[rows["method"] == first], "Space",

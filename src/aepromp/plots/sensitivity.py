@@ -16,7 +16,7 @@ from ..generation.corruptions import CORRUPTIONS
 from ..generation.metrics import METRICS
 from ..generation.sensitivity import EXPECTED
 from ..intervals import seed_interval
-from ..names import METRIC_NAMES, ordered
+from ..names import METRIC_NAMES, distinct, ordered
 from ..tables import METRIC_SENSITIVITY
 from .style import MIN_FONT_PT, panel_grid
 
@@ -43,7 +43,8 @@ def fig_metric_sensitivity(rows: pd.DataFrame, responses: pd.DataFrame) -> Figur
     if rows.empty:
         raise ValueError("fig_metric_sensitivity: no metric_sensitivity rows")
     metrics = sensitivity_metrics(rows)
-    corruptions = [c for c in CORRUPTIONS if c in set(rows["corruption"])]
+    present = distinct(rows["corruption"])
+    corruptions = [c for c in CORRUPTIONS if c in present]
     verdict = responses.set_index(["corruption", "metric"])["monotone"]
     fig, axes = panel_grid(len(metrics) * len(corruptions), 1.3, 0.95,
                            max_columns=len(corruptions), extra_height=0.6,

@@ -19,7 +19,7 @@ from matplotlib.colors import Colormap, LogNorm, Normalize
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch, Rectangle
 
-from ..names import BASIS_NAMES, SPACE_NAMES, ordered, space_label
+from ..names import BASIS_NAMES, SPACE_NAMES, distinct, ordered, space_label
 from ..prediction.compare import common_trajectories, failure_rates
 from .estimates import ESTIMATES, failure_text, with_estimates
 from .prediction import check_single_setting, checked_rows
@@ -186,7 +186,8 @@ def fig4_7_basis_sweep(rows: pd.DataFrame) -> Figure:
     cells = _sweep_cells(rows)
     spaces = ordered(cells["space"], list(SPACE_NAMES))
     bases = ordered(cells["promp_basis"], list(BASIS_NAMES))
-    estimates = [e for e in ESTIMATES if e in set(cells["estimate"])]
+    present = distinct(cells["estimate"])
+    estimates = [e for e in ESTIMATES if e in present]
     degrees = sorted(cells["n_basis"].unique(), reverse=True)
     widths = sorted(cells["width"].unique())
     norm, cmap = _mse_norm(cells["mean"].dropna()), plt.get_cmap("rocket_r")

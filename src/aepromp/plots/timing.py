@@ -32,6 +32,7 @@ from ..names import (
     generator_order,
     method_label,
     ordered,
+    relabelled,
     seconds_text,
     space_label,
 )
@@ -168,7 +169,7 @@ def fig4_8_timing(timing: pd.DataFrame, references: Mapping[str, float] | None =
                 if (key == f"{m} {p} {o}").any()]  # fmt: skip
     colours = _series_colours(series)
     palette = {f"{m} {p} {o}": colours[(m, p)] for m, p, o in variants}
-    rows = rows.assign(space_name=rows["space"].map(space_label), variant=key)
+    rows = rows.assign(space_name=relabelled(rows["space"], space_label), variant=key)
     spaces = [space_label(s) for s in ordered(rows["space"], list(SPACE_NAMES))]
     space_width = BAR_WIDTH * len(variants) / 0.8  # seaborn's bars fill 0.8 of a category
     per_panel = max(1, int((PANEL_WIDTH - 1.0) // space_width))
