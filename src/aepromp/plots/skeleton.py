@@ -148,8 +148,9 @@ def write_motion_gif(
     equal-aspect axis limits fixed from the whole motion. The axes sit at a fixed place (no
     layout engine); the still part is rendered once and every frame redraws only the pose
     (:func:`draw_pose`) and the frame number on a copy of it (blitting: half the time of a
-    full render per frame). Pillow writes no timestamps: the same motion gives the same
-    file. Parents of ``path`` are created.
+    full render per frame), in the colours of the first frame (:func:`_paletted`). Pillow
+    writes no timestamps: the same motion gives the same file. Parents of ``path`` are
+    created.
     """
     given = np.asarray(joints, dtype=float)
     joints = given[None] if given.ndim == 3 else given
@@ -195,11 +196,20 @@ def write_motion_gif(
             for artist in moving:
                 ax.draw_artist(artist)
             rgba = np.asarray(fig.canvas.buffer_rgba())
-            frames.append(Image.fromarray(rgba[..., :3].copy(), "RGB"))
+            frames.append(_paletted(Image.fromarray(rgba[..., :3].copy(), "RGB"), frames))
         frames[0].save(path, save_all=True, append_images=frames[1:],
                        duration=int(1000 / fps), loop=0)  # fmt: skip
     finally:
         plt.close(fig)
+
+
+def _paletted(frame: Image.Image, before: list[Image.Image]) -> Image.Image:
+    """``frame`` in the 256 colours of the first frame of its GIF (``before[0]``; the first
+    gets them by median cut): the poses are drawn in the same few colours on every frame,
+    and one palette spares Pillow an adaptive quantisation per frame (half a GIF's time)."""
+    if not before:
+        return frame.quantize(colors=256, method=Image.Quantize.MEDIANCUT)
+    return frame.quantize(palette=before[0], dither=Image.Dither.NONE)
 
 
 def write_generation_gifs(
