@@ -38,6 +38,32 @@ def complete(
     return Prediction(latent, with_bones(space, seen, per_trajectory=True).decode(latent))
 
 
+def complete_samples(
+    space: Space, observed: np.ndarray, samples: np.ndarray, seen: np.ndarray
+) -> Prediction:
+    """:func:`complete` of every one of ``samples`` ``(B, S, T - k, D)`` after its
+    trajectory's observed latent frames ``observed`` ``(B, k, D)`` (``seen`` ``(B, k, 75)``):
+    ``B S`` sequences, trajectory-major. A decoder that decodes every frame on its own
+    (:func:`frame_wise`) decodes the observed frames once per trajectory, not once per
+    sample: the same values (they do not depend on the frames after them)."""
+    n, n_samples = samples.shape[:2]
+    flat = samples.reshape(n * n_samples, *samples.shape[2:])
+    if not frame_wise(space):
+        return complete(space, np.repeat(observed, n_samples, axis=0), flat,
+                        np.repeat(seen, n_samples, axis=0))  # fmt: skip
+    head = with_bones(space, seen, per_trajectory=True).decode(observed)
+    tail = with_bones(space, np.repeat(seen, n_samples, axis=0), per_trajectory=True).decode(flat)
+    latent = np.concatenate([np.repeat(observed, n_samples, axis=0), flat], axis=1)
+    return Prediction(latent, np.concatenate([np.repeat(head, n_samples, axis=0), tail], axis=1))
+
+
+def frame_wise(space: Space) -> bool:
+    """Whether ``space`` decodes every latent frame on its own: the joint space and the
+    latent spaces of per-frame decoders (not the recurrent ones, thesis fig. 3.1)."""
+    model = getattr(space, "model", None)
+    return model is None or not getattr(model.config, "recurrent_decoder", True)
+
+
 def predict(space: Space, predictor: Predictor, trajectories: np.ndarray, k: int) -> Prediction:
     """Encode the first ``k`` frames of ``trajectories`` ``(B, T, 75)``, continue them
     with ``predictor`` and decode observed + predicted frames (:func:`complete`).
@@ -112,9 +138,7 @@ def sample_scores(
     Also returns the decoded samples ``(B, S, T, 75)``."""
     n, n_samples = samples.shape[:2]
     k = observed.shape[1]
-    repeated = np.repeat(observed, n_samples, axis=0)
-    flat = samples.reshape(n * n_samples, *samples.shape[2:])
-    decoded = complete(space, repeated, flat, np.repeat(trajectories[:, :k], n_samples, axis=0))
+    decoded = complete_samples(space, observed, samples, trajectories[:, :k])
     scores = score(
         decoded,
         np.repeat(trajectories, n_samples, axis=0),

@@ -39,7 +39,7 @@ from ..promp import ProMP
 from ..spaces import JointSpace, PrompSettings, Space, stream_seed
 from .calibration import MIN_VARIANCE, ConformalBands, conformal_bands
 from .cases import Case
-from .protocol import complete, first_problem, prediction_status
+from .protocol import complete_samples, first_problem, prediction_status
 
 
 @dataclass(frozen=True)
@@ -190,9 +190,7 @@ def model_predictive(
     draws = posterior.sample(sampling.n_samples, n_frames, torch.Generator().manual_seed(seed),
                              noise=model.observation_noise(promp)).numpy()[:, :, k:]  # fmt: skip
     n, n_samples = draws.shape[:2]
-    seen = np.repeat(case.batch.trajectories[:, :k], n_samples, axis=0)
-    decoded = complete(case.space, np.repeat(observed, n_samples, axis=0),
-                       draws.reshape(n * n_samples, *draws.shape[2:]), seen).joints  # fmt: skip
+    decoded = complete_samples(case.space, observed, draws, case.batch.trajectories[:, :k]).joints
     status = first_problem(prediction_status(decoded, sampling.divergence_m).reshape(n, n_samples))
     decoded = decoded.reshape(n, n_samples, *decoded.shape[1:])[:, :, k:]
     with np.errstate(invalid="ignore", over="ignore"):
