@@ -29,6 +29,7 @@ from fractions import Fraction
 from statistics import NormalDist
 
 import numpy as np
+from scipy.special import ndtr
 
 #: Nominal levels of the central intervals whose coverage is measured.
 LEVELS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95)
@@ -59,12 +60,9 @@ CALIBRATION_METRICS = (
     "band_95",
 )
 
-_erf = np.frompyfunc(math.erf, 1, 1)
-
-
 def standard_normal_cdf(z: np.ndarray) -> np.ndarray:
-    """The standard normal distribution function, elementwise."""
-    return 0.5 * (1.0 + _erf(np.asarray(z, dtype=float) / math.sqrt(2.0)).astype(float))
+    """The standard normal distribution function, elementwise (:func:`scipy.special.ndtr`)."""
+    return ndtr(np.asarray(z, dtype=float))
 
 
 def standard_normal_pdf(z: np.ndarray) -> np.ndarray:
