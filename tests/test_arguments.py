@@ -37,7 +37,7 @@ def test_single_records_round_trip(record: SpaceFiles | Strip) -> None:
 
 
 def test_a_record_of_other_fields_is_refused_naming_the_record_and_the_fields() -> None:
-    fields = re.escape("['figure', 'action', 'label', 'model']")
+    fields = re.escape("['figure', 'action', 'label', 'model', 'noise']")
     items = json.loads(dump(STRIPS))
     del items[1]["model"]
     expected = rf"^Strip record 1: expected an object with the fields {fields}, got "

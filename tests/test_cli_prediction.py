@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from aepromp import arguments, cli
-from aepromp.arguments import SpaceFiles
+from aepromp.arguments import SpaceFiles, Strip
 from aepromp.models.baselines import load_baseline
 from aepromp.tables import (
     BASELINE_HISTORY,
@@ -16,7 +16,7 @@ from aepromp.tables import (
     PREDICTION_TIMING,
     PROMP_NOISE,
 )
-from conftest import ACTIONS, BASELINES, CLI_GROUP, RUN, Files, as_json
+from conftest import ACTIONS, BASELINES, CLI_GROUP, RUN, Files, as_json, data_arguments, shipped
 from conftest import PREDICTION as PREDICTION_SETTINGS
 
 #: the command-line chain of the session fixtures is built once, on one worker
@@ -88,6 +88,24 @@ def test_pictures_and_timing(cli_prediction: Files):
     lstm = set(timing.loc[timing["space"] == "lstm", "method"])
     assert lstm == {"promp", "zero_velocity", "constant_velocity", "lstm3lr", "gru"}
     assert set(timing.loc[timing["space"] == "joint", "method"]) == lstm - {"lstm3lr", "gru"}
+
+
+def test_pictures_read_the_noise_model_the_protocol_chose(cli_prediction: Files, tmp_path):
+    """A strip with its space's noise table (the protocol's choice) gets the band of the
+    noise model chosen anew: the same picture, with one choice fewer to make."""
+    strips = [Strip("fig4_16", "A007", "joint-space ProMP", None),
+              Strip("fig4_16", "A007", "LSTM AE", str(cli_prediction["ae_model"]),
+                    str(cli_prediction["noise"]))]  # fmt: skip
+    out = tmp_path / "pictures.parquet"
+    argv = ["predict-pictures", "--strips", arguments.dump(strips), *data_arguments(cli_prediction),
+            "--promp", as_json(shipped()["promp"]), "--prediction", as_json(PREDICTION_SETTINGS),
+            "--out", out]  # fmt: skip
+    assert cli.main([str(a) for a in argv]) == 0
+    chosen, expected = (pd.read_parquet(path).drop(columns="seconds")
+                        for path in (out, cli_prediction["pictures"]))  # fmt: skip
+    pd.testing.assert_frame_equal(chosen, expected, check_exact=True)
+    noise = pd.read_parquet(cli_prediction["noise"])
+    assert noise["chosen"].sum() == 1 and len(noise) > 1
 
 
 def test_a_structured_argument_that_does_not_fit_names_the_fields(capsys) -> None:

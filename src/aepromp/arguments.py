@@ -55,13 +55,16 @@ class BaselineTraining:
 @dataclass(frozen=True)
 class Strip:
     """One strip of a prediction picture (thesis figures 4.14-4.17): the ``figure`` id and
-    ``action`` it belongs to, its ``label`` and the ``model.pt`` of its autoencoder (None:
-    the joint space)."""
+    ``action`` it belongs to, its ``label``, the ``model.pt`` of its autoencoder (None: the
+    joint space) and the ``noise`` table (``promp_noise`` rows) in which the prediction
+    protocol chose the ProMP's noise model in that space (None: none was chosen there; the
+    picture chooses it)."""
 
     figure: str
     action: str
     label: str
     model: str | None
+    noise: str | None = None
 
 
 def dump(records: Sequence[Any]) -> str:

@@ -271,10 +271,15 @@ def train_settings():
 
 def get_run_model(run):
     """model.pt of the autoencoder run `run` (a dict of all the run parameters)."""
+    return layout.ae_file(get_run_dir(run), "model.pt")
+
+
+def get_run_dir(run):
+    """The directory part of the autoencoder run `run` (a dict of all the run parameters)."""
     key = tuple(sorted((name, str(value)) for name, value in run.items()))
     if key not in _RUN_DIR_OF:
         raise ValueError(f"the autoencoder run {run} is not trained by the grid")
-    return layout.ae_file(_RUN_DIR_OF[key], "model.pt")
+    return _RUN_DIR_OF[key]
 
 
 # ---------------------------------------------------------------- the per-run steps (runs.smk)
@@ -432,14 +437,27 @@ def predict_baselines_command(run):
 
 
 def picture_strips():
-    """The Strip records of every prediction picture whose action is configured."""
+    """The Strip records of every prediction picture whose action is configured, with the
+    noise table of a space whose noise model the protocol chose (the joint space, the main
+    and future runs)."""
     return [
-        Strip(spec.id, action, label, None if run is None else get_run_model(run))
+        Strip(spec.id, action, label, *strip_files(run))
         for spec in FIGURES.values()
         if "prediction_pictures" in spec.tables
         and (action := figure_action(spec, config)) in config["data"]["actions"]
         for label, run in picture_runs(spec.params["variants"], config)
     ]
+
+
+def strip_files(run):
+    """model.pt of the run of a strip (None: the joint space) and its noise table, if the
+    protocol chose its noise model (--calibrate)."""
+    if run is None:
+        return None, layout.prediction_part("joint", "noise")
+    run_dir = get_run_dir(run)
+    calibrated = run_dir in _CALIBRATED_RUN_DIRS
+    noise = layout.prediction_part(run_dir, "noise") if calibrated else None
+    return layout.ae_file(run_dir, "model.pt"), noise
 
 
 def timed_spaces(runs, methods):

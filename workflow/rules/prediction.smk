@@ -82,6 +82,7 @@ rule gather_prediction:
 rule predict_pictures:
     input:
         models=model_files(picture_strips()),
+        noise=list(dict.fromkeys(s.noise for s in picture_strips() if s.noise)),
         trajectories=rules.gather_data.output.trajectories,
         split=rules.gather_data.output.split,
     output:

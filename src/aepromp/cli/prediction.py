@@ -197,8 +197,10 @@ def _pictures_arguments(p: argparse.ArgumentParser) -> None:
          _pictures_arguments)  # fmt: skip
 def predict_pictures(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
+    noise = {s.noise: read_table(s.noise, PROMP_NOISE) for s in args.strips if s.noise}
     table = pictures_table(args.strips, read_table(args.trajectories, TRAJECTORIES),
-                           read_table(args.split, SPLIT), args.promp, args.prediction)  # fmt: skip
+                           read_table(args.split, SPLIT), args.promp, args.prediction,
+                           noise=noise)  # fmt: skip
     write_table(table, args.out, PREDICTION_PICTURES, step="predict_pictures",
                 prediction=args.prediction)  # fmt: skip
 

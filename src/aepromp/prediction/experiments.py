@@ -51,6 +51,7 @@ from .uncertainty import (
     NoiseGrid,
     NoiseModel,
     choose_noise,
+    chosen_noise,
     decoder_variance,
     model_predictive,
     pooled_bands,
@@ -364,14 +365,20 @@ def prediction_table(
 
 def promp_uncertainty(
     space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame,
-    settings: PrompSettings, prediction: Mapping[str, Any],
+    settings: PrompSettings, prediction: Mapping[str, Any], chosen: pd.DataFrame | None = None,
 ) -> tuple[Uncertainty, pd.DataFrame]:  # fmt: skip
     """The calibration cases of ``space``, the noise model chosen on them for the observed
-    fractions of ``prediction`` and how its latent-space distribution is sampled."""
+    fractions of ``prediction`` (or the one of the table ``chosen``, the candidates that
+    :func:`~aepromp.prediction.uncertainty.choose_noise` gave in this space before) and how
+    its latent-space distribution is sampled."""
     cases = encode_cases(space, ids, tensor, split, prediction["observed"], part="calibration")
     decoder = decoder_variance(cases)
-    grid = NoiseGrid(**{key: tuple(values) for key, values in prediction["calibration"].items()})
-    model, choices = choose_noise(cases, settings, grid)
+    if chosen is None:
+        grid = NoiseGrid(**{key: tuple(values) for key, values in
+                            prediction["calibration"].items()})  # fmt: skip
+        model, choices = choose_noise(cases, settings, grid)
+    else:
+        model, choices = chosen_noise(chosen, settings), chosen
     sampling = ModelSampling(prediction["n_samples"], prediction["seed"],
                              prediction["divergence_m"], decoder)  # fmt: skip
     return Uncertainty(cases, model, sampling), choices

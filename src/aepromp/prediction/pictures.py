@@ -114,6 +114,7 @@ def pictures_table(
     promp: Mapping[str, Any],
     prediction: Mapping[str, Any],
     load: Callable[[str | None, int], Space] = load_space,
+    noise: Mapping[str, pd.DataFrame] | None = None,
 ) -> pd.DataFrame:
     """The prediction pictures of ``strips`` (grouped by figure and action in their order):
     per picture one test sample of its action (:func:`choose_sample` with the
@@ -121,15 +122,19 @@ def pictures_table(
     (:func:`picture_rows`), each strip predicted in the space that ``load`` makes of its
     model and the pictures' ``seed`` (the seed of its decoder's random states; every model
     loaded once), its band from the noise model that the protocol chooses in that space
-    (:func:`aepromp.prediction.experiments.promp_uncertainty` with ``prediction``)."""
+    (:func:`aepromp.prediction.experiments.promp_uncertainty` with ``prediction``): the
+    one it chose, read from ``noise`` (the ``promp_noise`` rows of a strip's ``noise``
+    table), where it has chosen one."""
     config = prediction["pictures"]
     ids, tensor = trajectory_tensor(trajectories)
     demos = {batch.action: d for d, batch in action_batches(ids, tensor, split)}
     (k,) = observed_frames([config["observed"]], tensor.shape[1])
     settings = PrompSettings(**promp)
+    chosen = {strip.model: (noise or {})[strip.noise] for strip in strips if strip.noise}
     models = dict.fromkeys(strip.model for strip in strips)
     spaces = {model: load(model, config["seed"]) for model in models}
-    bands = {model: promp_uncertainty(space, ids, tensor, split, settings, prediction)[0]
+    bands = {model: promp_uncertainty(space, ids, tensor, split, settings, prediction,
+                                      chosen.get(model))[0]
              for model, space in spaces.items()}  # fmt: skip
     pictures: dict[tuple[str, str], list[tuple[str, Space, Uncertainty]]] = {}
     for strip in strips:

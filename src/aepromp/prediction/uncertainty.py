@@ -121,10 +121,18 @@ def choose_noise(
     if not math.isfinite(table["nll"].iloc[best]):
         raise ValueError("no candidate of prediction.calibration gives a finite likelihood")
     table["chosen"] = np.arange(len(table)) == best
-    chosen = table.iloc[best]
-    chosen_settings = replace(settings, shrinkage=float(chosen["shrinkage"]))
-    model = NoiseModel(chosen_settings, float(chosen["noise_scale"]))
-    return model, table
+    return chosen_noise(table, settings), table
+
+
+def chosen_noise(choices: pd.DataFrame, settings: PrompSettings) -> NoiseModel:
+    """The noise model that :func:`choose_noise` chose in ``choices`` (its table: the row
+    with ``chosen``), for ProMPs of ``settings``."""
+    chosen = choices[choices["chosen"].astype(bool)]
+    if len(chosen) != 1:
+        raise ValueError(f"the noise table must have one chosen candidate, got {len(chosen)}")
+    row = chosen.iloc[0]
+    return NoiseModel(replace(settings, shrinkage=float(row["shrinkage"])),
+                      float(row["noise_scale"]))  # fmt: skip
 
 
 def _held_out_nll(model: NoiseModel, cases: Sequence[Case]) -> float:
