@@ -1,9 +1,12 @@
 """Estimate the wall time of an autoencoder grid from the runs already trained.
 
-Fits, per model, the seconds per optimiser step of the measured runs (training time of each
-run in ``results/tables/ae_grid.parquet`` over its epochs x steps per epoch, steps scaled by
-the crop length ``seq_len / 50``), then sums the predicted time of every run of another
-config's grid and divides by the number of parallel jobs::
+Fits, per model and for runs trained alone and in a stack (:func:`aepromp.grid.stack_key`:
+the runs of one shape train as one model, each charged its share of the stack's time), the
+seconds per optimiser step of the measured runs (training time of each run in
+``results/tables/ae_grid.parquet`` over its epochs x steps per epoch, steps scaled by the
+crop length ``seq_len / 50``), then sums the predicted time of every run of another config's
+grid (a run of a shape of several runs at the stacked rate) and divides by the number of
+parallel jobs::
 
     python benchmarks/ae_grid_estimate.py --config config/paper.yaml --jobs 2
 
@@ -23,13 +26,21 @@ import pandas as pd
 
 from aepromp import layout
 from aepromp.config import load_config
-from aepromp.grid import RUN_PARAMS, run_batches, unique_runs
+from aepromp.grid import RUN_PARAMS, run_batches, stack_key, unique_runs
 
 
 def steps(runs: pd.DataFrame, n_train: int, epochs: int) -> pd.Series:
     """Optimiser steps of each run, weighted by the crop length (cost ~ frames per step)."""
     per_epoch = (n_train / runs["batch_size"]).apply(math.ceil)
     return per_epoch * epochs * runs["seq_len"] / 50
+
+
+def stacked(runs: pd.DataFrame) -> pd.Series:
+    """Whether each run trains in a stack: its :func:`aepromp.grid.stack_key` is that of
+    another run of ``runs`` (a grid's unique runs)."""
+    keys = pd.Series([stack_key(run) for run in runs.to_dict("records")], index=runs.index)
+    counts = keys.map(keys.value_counts(dropna=True))
+    return keys.notna() & (counts >= 2)
 
 
 def job_overhead(benchmarks: Path, measured: pd.DataFrame, measured_cfg: dict) -> float:
@@ -63,26 +74,41 @@ def main() -> None:
 
     grid = pd.read_parquet(args.grid)
     n_train = int((pd.read_parquet(args.split)["split"] == "train").sum())
-    measured = grid[grid["metric"] == "seconds"][[*RUN_PARAMS, "epochs", "value"]]
-    measured = measured.assign(steps=steps(measured, n_train, measured["epochs"]))
-    per_step = (measured["value"] / measured["steps"]).groupby(measured["model"]).median()
 
     def merged(path: str) -> dict:  # the file merged over config/config.yaml, as Snakemake does
         return load_config(layout.CONFIG, [path], layout.CONFIG_SCHEMA)
 
     config, measured_cfg = merged(args.config), merged(args.measured_config)
+    trained = unique_runs(measured_cfg["autoencoders"])
+    trained = trained.assign(stacked=stacked(trained)).astype({"model": str, "init_state": str})
+    measured = grid[grid["metric"] == "seconds"][[*RUN_PARAMS, "epochs", "value"]]
+    measured = measured.astype({"model": str, "init_state": str}).merge(
+        trained, on=list(RUN_PARAMS), how="left")  # fmt: skip
+    measured = measured.assign(steps=steps(measured, n_train, measured["epochs"]))
+    rate = measured["value"] / measured["steps"]
+    per_step = rate.groupby([measured["model"], measured["stacked"]]).median()
     runs = unique_runs(config["autoencoders"])
-    predicted = steps(runs, n_train, config["autoencoders"]["epochs"]) * runs["model"].map(per_step)
+    runs = runs.assign(stacked=stacked(runs))
+
+    def step_seconds(run: pd.Series) -> float:  # the stacked or lone rate, else the other
+        for key in ((run["model"], run["stacked"]), (run["model"], not run["stacked"])):
+            if key in per_step.index:
+                return float(per_step[key])
+        raise SystemExit(f"no measured run of model {run['model']}")
+
+    predicted = steps(runs, n_train, config["autoencoders"]["epochs"]) * runs.apply(
+        step_seconds, axis=1)  # fmt: skip
 
     overhead = job_overhead(Path(args.benchmarks), measured, measured_cfg["autoencoders"])
     n_jobs = len(run_batches(config["autoencoders"]))
     print(f"measured: {len(measured)} runs, {measured['value'].sum() / 3600:.2f} h of training,"
           f" {overhead:.1f} s fixed cost per job")  # fmt: skip
-    print("median seconds per step (50-frame crops):")
-    for model, value in per_step.items():
-        print(f"  {model:16s} {1000 * value:6.2f} ms")
+    print("median seconds per step (50-frame crops), alone and a member's share in a stack:")
+    for (model, in_stack), value in per_step.items():
+        print(f"  {model:16s} {'stacked' if in_stack else 'alone':8s} {1000 * value:6.2f} ms")
     hours = (predicted.sum() + overhead * n_jobs) / 3600
-    print(f"{args.config}: {len(runs)} runs in {n_jobs} jobs, {hours:.1f} h of job time,")
+    print(f"{args.config}: {len(runs)} runs ({int(runs['stacked'].sum())} in stacks) in"
+          f" {n_jobs} jobs, {hours:.1f} h of job time,")  # fmt: skip
     print(f"  about {hours / args.jobs:.1f} h wall time with {args.jobs} parallel jobs")
 
 

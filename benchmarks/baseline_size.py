@@ -27,12 +27,12 @@ import torch
 from snakemake.utils import Paramspace
 
 from aepromp import layout
+from aepromp.baseline_training import train_latent_baseline
 from aepromp.config import load_config
 from aepromp.grid import runs_of, typed_run
 from aepromp.models.autoencoders import load_model
 from aepromp.split import baseline_tensors, split_aligned_samples
 from aepromp.tables import FILTER_REPORT, TRAJECTORIES, TRIMS, read_table
-from aepromp.baseline_training import train_latent_baseline
 
 
 def in_results(results: Path, path: str) -> Path:
