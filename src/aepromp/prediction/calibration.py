@@ -60,6 +60,7 @@ CALIBRATION_METRICS = (
     "band_95",
 )
 
+
 def standard_normal_cdf(z: np.ndarray) -> np.ndarray:
     """The standard normal distribution function, elementwise (:func:`scipy.special.ndtr`)."""
     return ndtr(np.asarray(z, dtype=float))
