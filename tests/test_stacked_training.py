@@ -154,6 +154,23 @@ def test_each_stacked_baseline_is_the_baseline_alone(method: str) -> None:
     assert min(len(result.history) for result in stacked) < runs[0].train_cfg.epochs
 
 
+@pytest.mark.parametrize(("method", "rtol"), [("lstm3lr", 0.0), ("gru", 1e-6)])
+def test_a_baseline_does_not_depend_on_the_others_of_its_stack(method: str, rtol: float) -> None:
+    """A member that stopped leaves the stack: the others train on as in a stack of them
+    alone; with torch's LSTM kernel bit for bit, with the written-out GRU to the last bits
+    (its batched products round a little differently for another number of members)."""
+    runs = _baseline_runs(method)
+    three, two = fit_baselines(runs, progress=False), fit_baselines(runs[:2], progress=False)
+    assert len({len(result.history) for result in three}) > 1  # one left the stack first
+    for a, b in zip(two, three[:2], strict=True):
+        columns = ["epoch", "train_mse", "val_mse", "best_epoch"]
+        pd.testing.assert_frame_equal(a.history[columns], b.history[columns],
+                                      check_exact=not rtol, rtol=rtol or 1e-5)  # fmt: skip
+        for x, y in zip(a.model.state_dict().values(), b.model.state_dict().values(),
+                        strict=True):  # fmt: skip
+            torch.testing.assert_close(x, y, rtol=rtol, atol=rtol)
+
+
 def test_a_lone_baseline_is_exactly_the_baseline_alone() -> None:
     (run,) = _baseline_runs("gru", 1)
     (result,) = train_baselines([run], [{"method": "gru", **_run("gru", 0)}])

@@ -281,9 +281,8 @@ def fit_baselines(runs: Sequence[BaselineRun], progress: bool | None = None) -> 
     """The baselines ``runs`` (one stack: method, sizes, data shapes, batch size, learning rate
     and epochs shared) trained together with teacher forcing, each stopped early on its own
     validation error; per run what :func:`aepromp.baseline_training.train_baseline` returns
-    for it alone, up to floating-point reassociation (module docstring). A stopped member
-    trains on with the others until all have stopped; its weights are those of its best
-    epoch."""
+    for it alone, up to floating-point reassociation (module docstring). A member that has
+    stopped leaves the stack (:meth:`_Stack.without`): the others train on without it."""
     configs = [run.config for run in runs]
     _same([(c.method, c.latent, c.hidden, c.layers, c.actions) for c in configs], "a method")
     cfgs = [run.train_cfg for run in runs]
@@ -293,41 +292,31 @@ def fit_baselines(runs: Sequence[BaselineRun], progress: bool | None = None) -> 
                              _same([run.patience for run in runs], "the patience"))  # fmt: skip
     members = [seeded_member(lambda c=run.config: build_baseline(c), run.train_cfg.seed)
                for run in runs]  # fmt: skip
-    parameters = stacked.stack_parameters([m.module for m in members])
-    optimizer = torch.optim.Adam(parameters.values(), lr=lr, foreach=True)
-    data = torch.as_tensor(np.stack([run.latent for run in runs]), dtype=torch.float32)
     labels = None if runs[0].labels is None else torch.stack([run.labels for run in runs])
+    stack = _Stack.of(members, lr, torch.as_tensor(np.stack([run.latent for run in runs]),
+                                                   dtype=torch.float32), labels)  # fmt: skip
     held_out = [torch.as_tensor(run.validation, dtype=torch.float32) for run in runs]
     best = [BestEpoch(m.module, stopping, "val_mse") for m in members]
     seconds = np.zeros(len(members))
-    active = np.ones(len(members), dtype=bool)
     desc = f"{configs[0].method} x{len(members)}"
-    members_axis = torch.arange(len(members))[:, None]
     for epoch in _progress(desc, stopping.max_epochs, progress):
         tic = time.perf_counter()
-        totals = np.zeros(len(members))
-        n = data.shape[1]
-        for index in zip(*(index_batches(n, batch_size, m.shuffle) for m in members), strict=True):
-            index = torch.stack(index)
-            batch_labels = None if labels is None else labels[members_axis, index]
-            losses = next_frame_losses(members, parameters, data[members_axis, index],
-                                       batch_labels)  # fmt: skip
-            optimizer.zero_grad()
-            losses.sum().backward()
-            optimizer.step()
-            totals += index.shape[1] * losses.detach().numpy()
-        _load_members(members, parameters)
-        share = (time.perf_counter() - tic) / active.sum()
-        for k in np.flatnonzero(active):
+        totals = stack.epoch(batch_size)
+        share = (time.perf_counter() - tic) / len(stack.positions)
+        stopped = []
+        for k, total in zip(stack.positions, totals, strict=True):
             tic = time.perf_counter()
             val_mse = members[k].module.next_frame_mse(held_out[k], runs[k].validation_labels)
-            row = {"epoch": epoch, "train_mse": totals[k] / n, "val_mse": val_mse,
+            row = {"epoch": epoch, "train_mse": total, "val_mse": val_mse,
                    "seconds": share + time.perf_counter() - tic}  # fmt: skip
             seconds[k] += row["seconds"]
-            active[k] = not best[k].record(row)
+            if best[k].record(row):
+                stopped.append(k)
             log_epoch(best[k], row, "train_mse", f"{desc} member {k}: ")
-        if not active.any():
+        if len(stopped) == len(stack.positions):
             break
+        if stopped:
+            stack = stack.without(stopped, lr)
     results = []
     for k, member in enumerate(members):
         history = best[k].finish(f"{desc} member {k}")
@@ -335,3 +324,62 @@ def fit_baselines(runs: Sequence[BaselineRun], progress: bool | None = None) -> 
                         metric_rows("seconds", seconds[k])])  # fmt: skip
         results.append(TrainResult(member.module.eval(), history, metrics, float(seconds[k])))
     return results
+
+
+@dataclass(frozen=True)
+class _Stack:
+    """The members of a stack of baselines still training: their ``positions`` among the
+    stack's runs, the ``members``, their stacked ``parameters`` and ``optimizer``, their
+    latent ``data`` ``(K, N, T, L)`` and class indices ``labels`` ``(K, N)`` (or None)."""
+
+    positions: list[int]
+    members: list[Member]
+    parameters: dict[str, Tensor]
+    optimizer: torch.optim.Optimizer
+    data: Tensor
+    labels: Tensor | None
+
+    @classmethod
+    def of(cls, members: list[Member], lr: float, data: Tensor, labels: Tensor | None) -> _Stack:
+        parameters = stacked.stack_parameters([m.module for m in members])
+        optimizer = torch.optim.Adam(parameters.values(), lr=lr, foreach=True)
+        return cls(list(range(len(members))), members, parameters, optimizer, data, labels)
+
+    def epoch(self, batch_size: int) -> np.ndarray:
+        """One teacher-forced pass of every member over its data, as
+        :func:`aepromp.baseline_training.train_baseline`'s; per member the sample-weighted
+        mean loss. The members' modules get their new weights."""
+        n = self.data.shape[1]
+        totals = np.zeros(len(self.members))
+        axis = torch.arange(len(self.members))[:, None]
+        batches = zip(*(index_batches(n, batch_size, m.shuffle) for m in self.members),
+                      strict=True)  # fmt: skip
+        for index in batches:
+            index = torch.stack(index)
+            labels = None if self.labels is None else self.labels[axis, index]
+            losses = next_frame_losses(self.members, self.parameters, self.data[axis, index],
+                                       labels)  # fmt: skip
+            self.optimizer.zero_grad()
+            losses.sum().backward()
+            self.optimizer.step()
+            totals += index.shape[1] * losses.detach().numpy()
+        _load_members(self.members, self.parameters)
+        return totals / n
+
+    def without(self, stopped: Sequence[int], lr: float) -> _Stack:
+        """The stack without the members at the ``stopped`` positions: the others' slices of
+        the parameters and of Adam's state (element-wise: their next steps are those they
+        would take in the whole stack)."""
+        keep = [j for j, k in enumerate(self.positions) if k not in stopped]
+        index = torch.tensor(keep)
+        parameters = {name: value.detach()[index].clone().requires_grad_()
+                      for name, value in self.parameters.items()}  # fmt: skip
+        optimizer = torch.optim.Adam(parameters.values(), lr=lr, foreach=True)
+        for old, new in zip(self.parameters.values(), parameters.values(), strict=True):
+            optimizer.state[new] = {
+                key: value[index].clone() if value.shape == old.shape else value.clone()
+                for key, value in self.optimizer.state[old].items()
+            }
+        return _Stack([self.positions[j] for j in keep], [self.members[j] for j in keep],
+                      parameters, optimizer, self.data[index],
+                      None if self.labels is None else self.labels[index])  # fmt: skip
