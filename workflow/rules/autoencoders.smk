@@ -17,6 +17,7 @@ for job, batch in enumerate(AE_BATCHES):
             layout.log("train_ae", f"job{job:03d}"),
         benchmark:
             layout.benchmark("train_ae", f"job{job:03d}")
+        priority: train_priority(batch)
         threads: _AE_CFG["threads"]
         resources:
             **RESOURCES["train"],

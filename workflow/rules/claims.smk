@@ -20,6 +20,7 @@ rule check_claims:
         layout.log("check_claims"),
     benchmark:
         layout.benchmark("check_claims")
+    priority: JOB_PRIORITY["gather"]
     localrule: True
     resources:
         **RESOURCES["large"],

@@ -67,6 +67,13 @@ RUN_PARAMETERS = {
 _RUN_DIR_OF = {
     tuple(sorted(parameters.items())): run for run, parameters in RUN_PARAMETERS.items()
 }
+#: Snakemake priorities (the scheduler starts the ready job of the highest first): the
+#: gathers of the result tables and the claims (short; the figures wait for them), the
+#: learned baselines' training (it waits for the main runs and is the longest step before
+#: the gathers), the per-run steps that the gathers wait for, the training jobs of the runs
+#: that prediction and generation use; the rest (the grid's other runs, whose only use is the
+#: autoencoder figures, and the figures) fills the cores.
+JOB_PRIORITY = {"gather": 4, "train_baseline": 3, "per_run": 2, "used_runs": 1}
 #: The files of one trained autoencoder run, and of one trained baseline.
 AE_FILES = ("model.pt", "model.json", "metrics.parquet", "history.parquet")
 BASELINE_FILES = ("model.pt", "model.json", "history.parquet")
@@ -253,6 +260,15 @@ def latent2d_actions():
     return sorted({a for a in actions if a in config["data"]["actions"]})
 
 
+def train_priority(batch):
+    """The priority of a training job: that of the runs prediction and generation use if it
+    trains one of them (their steps wait for it), else 0."""
+    used = {*PREDICTION_RUNS.instance_patterns}
+    return (
+        JOB_PRIORITY["used_runs"] if any(AE_RUN_DIRS[i] in used for i in batch) else 0
+    )
+
+
 def training_runs(batch):
     """The TrainingRun records of the runs (positions in AE_RUNS) of one training job."""
     records = []
@@ -328,6 +344,9 @@ class RunStep:
     threads: int
     resources: dict
     key: Callable[[Any], Any] | None = None
+    #: the jobs' Snakemake priority (JOB_PRIORITY): the steps that the end of the run waits
+    #: for most go first
+    priority: int = 0
 
     def jobs(self):
         """(job number, items) of every job of the step."""
@@ -416,7 +435,12 @@ def train_baseline_command(items):
         records.append(
             BaselineTraining(method, ae_model(run), RUN_PARAMETERS[run], model, history)
         )
-    command = ["train-baseline", "--baselines", arguments.dump(records), *DATA_ARGUMENTS]
+    command = [
+        "train-baseline",
+        "--baselines",
+        arguments.dump(records),
+        *DATA_ARGUMENTS,
+    ]
     command += ["--settings", settings("baselines")]
     return [*command, "--threads", str(config["baselines"]["threads"])]
 
@@ -537,6 +561,7 @@ RUN_STEPS = [
         predict_command,
         config["prediction"]["threads"],
         RESOURCES["small"],
+        priority=JOB_PRIORITY["per_run"],
     ),
     RunStep(
         "sweep_ae",
@@ -546,6 +571,7 @@ RUN_STEPS = [
         lambda run: predict_command(run, sweep=True),
         config["prediction"]["threads"],
         RESOURCES["large"],
+        priority=JOB_PRIORITY["per_run"],
     ),
     RunStep(
         "train_baseline",
@@ -556,6 +582,7 @@ RUN_STEPS = [
         config["baselines"]["threads"],
         RESOURCES["train"],
         key=lambda item: item[1],
+        priority=JOB_PRIORITY["train_baseline"],
     ),
     RunStep(
         "predict_baselines",
@@ -565,6 +592,7 @@ RUN_STEPS = [
         predict_baselines_command,
         config["prediction"]["threads"],
         RESOURCES["small"],
+        priority=JOB_PRIORITY["per_run"],
     ),
     RunStep(
         "generate_ae",
@@ -578,5 +606,6 @@ RUN_STEPS = [
         generate_command,
         config["generation"]["threads"],
         RESOURCES["small"],
+        priority=JOB_PRIORITY["per_run"],
     ),
 ]

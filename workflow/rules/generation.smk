@@ -77,6 +77,7 @@ rule gather_generation:
         layout.log("gather_generation"),
     benchmark:
         layout.benchmark("gather_generation")
+    priority: JOB_PRIORITY["gather"]
     localrule: True
     resources:
         **RESOURCES["small"],
@@ -99,6 +100,7 @@ use rule gather_generation as gather_generation_future with:
         layout.log("gather_generation_future"),
     benchmark:
         layout.benchmark("gather_generation_future")
+    priority: JOB_PRIORITY["gather"]
     localrule: True
     params:
         tables="--future",

@@ -71,6 +71,7 @@ rule gather_prediction:
         layout.log("gather_prediction"),
     benchmark:
         layout.benchmark("gather_prediction")
+    priority: JOB_PRIORITY["gather"]
     localrule: True
     resources:
         **RESOURCES["small"],

@@ -19,6 +19,7 @@ for step in RUN_STEPS:
                 layout.log(step.name, f"job{job:03d}"),
             benchmark:
                 layout.benchmark(step.name, f"job{job:03d}")
+            priority: step.priority
             threads: step.threads
             resources:
                 **step.resources,
