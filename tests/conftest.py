@@ -21,7 +21,7 @@ import pytest
 import yaml
 
 from aepromp import arguments, cli
-from aepromp.arguments import BaselineTraining, SpaceFiles, Strip, TrainingRun
+from aepromp.arguments import BaselineTraining, GenerationRun, SpaceFiles, Strip, TrainingRun
 from aepromp.skeleton import BONES, JOINT_NAMES, N_JOINTS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -315,17 +315,16 @@ def cli_generation(cli_prediction: Files) -> Files:
     sections = ["--promp", as_json(config["promp"]), "--generation", as_json(generation)]
     common = ["--classifier", files["classifier"], *data_arguments(files), *sections]
     generating = {m: str(files[m]) for m in ("lstm3lr", "lstm3lr_action")}
-    space = SpaceFiles(str(files["ae_model"]), generating)
-    jobs = {
-        "ae": ["--space", arguments.dump_record(space), "--run", as_json(RUN)],
-        "joint": ["--space", arguments.dump_record(SpaceFiles(None, {}))],
-        "real": ["--real"],
-    }
-    for name, source in jobs.items():
-        run("evaluate-generation", *source, *common,
-            "--quality", files.add(f"{name}_quality", f"generation/{name}/quality.parquet"),
-            "--examples",
-            files.add(f"{name}_examples", f"generation/{name}/examples.parquet"))  # fmt: skip
+    jobs = ("ae", "joint", "real")
+    outputs = {name: [str(files.add(f"{name}_{part}", f"generation/{name}/{part}.parquet"))
+                      for part in ("quality", "examples")] for name in jobs}  # fmt: skip
+    # the AE space and the joint space in one command (their reference motion measured once)
+    spaces = [GenerationRun(str(files["ae_model"]), generating, {k: str(v) for k, v in RUN.items()},
+                            *outputs["ae"]),
+              GenerationRun(None, {}, None, *outputs["joint"])]  # fmt: skip
+    run("evaluate-generation", "--spaces", arguments.dump(spaces), *common)
+    run("evaluate-generation", "--real", *common, "--quality", outputs["real"][0],
+        "--examples", outputs["real"][1])  # fmt: skip
     run("gather-generation", "--quality", *(files[f"{n}_quality"] for n in jobs),
         "--examples", *(files[f"{n}_examples"] for n in jobs),
         "--out", files.add("generation", "generation.parquet"), "--out-examples",
@@ -333,6 +332,7 @@ def cli_generation(cli_prediction: Files) -> Files:
     run("metric-sensitivity", "--classifier", files["classifier"], *data_arguments(files),
         "--generation", as_json(generation),
         "--out", files.add("metric_sensitivity", "metric_sensitivity.parquet"))  # fmt: skip
+    space = SpaceFiles(str(files["ae_model"]), generating)
     run("time-generation", "--spaces", arguments.dump([SpaceFiles(None, {}), space]),
         *data_arguments(files), *sections,
         "--out", files.add("generation_timing", "generation_timing.parquet"))  # fmt: skip

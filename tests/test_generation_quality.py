@@ -9,7 +9,12 @@ import pandas as pd
 import pytest
 
 from aepromp.generation.distribution import kernel_distance
-from aepromp.generation.experiments import generation_tables, real_tables, with_intervals
+from aepromp.generation.experiments import (
+    generation_references,
+    generation_tables,
+    real_tables,
+    with_intervals,
+)
 from aepromp.generation.metrics import METRICS, frechet_distance
 from aepromp.generation.quality import ALL, DISTRIBUTION_METRICS, quality_rows, real_halves
 from aepromp.intervals import seed_interval
@@ -118,8 +123,9 @@ def test_generators_make_as_many_motions_as_the_measured_half_and_real_is_measur
     trajectories, split = data()
     model = classifier()
     recorders = {a: Recorder(AMPLITUDE[a]) for a in ACTIONS}
-    quality, examples = generation_tables({"wave": recorders}, "joint", 0, model, trajectories,
-                                          split, QUALITY)  # fmt: skip
+    references = generation_references(model, trajectories, split, QUALITY)
+    quality, examples = generation_tables({"wave": recorders}, "joint", 0, model, references,
+                                          QUALITY)  # fmt: skip
     assert all(r.asked == [6, 6] for r in recorders.values())
     assert sorted(quality["generation_seed"].unique()) == [0, 1]
     assert len(examples) == len(ACTIONS) * T

@@ -53,6 +53,20 @@ class BaselineTraining:
 
 
 @dataclass(frozen=True)
+class GenerationRun:
+    """One space of a generation job: the ``model.pt`` of its autoencoder (None: the joint
+    space) and its generation baselines (method -> ``model.pt``), the parameters ``run`` of
+    the autoencoder's run (None: the joint space), and the files it writes: its ``quality``
+    rows and its ``examples``."""
+
+    model: str | None
+    baselines: dict[str, str]
+    run: dict[str, str] | None
+    quality: str
+    examples: str
+
+
+@dataclass(frozen=True)
 class Strip:
     """One strip of a prediction picture (thesis figures 4.14-4.17): the ``figure`` id and
     ``action`` it belongs to, its ``label``, the ``model.pt`` of its autoencoder (None: the

@@ -25,7 +25,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
 import torch
 from torch import Tensor, nn
 from tqdm.auto import tqdm
@@ -41,16 +40,16 @@ from .models.autoencoders import (
 )
 from .models.baselines import BaselineConfig, NextFramePredictor, build_baseline
 from .train import (
-    HISTORY_COLUMNS,
     FineTune,
     TrainConfig,
     TrainResult,
     check_data,
-    evaluate,
+    finished_run,
     index_batches,
     metric_rows,
     reconstruction_mse,
     shuffled_crops,
+    tested_epoch,
     tidy,
 )
 
@@ -179,6 +178,7 @@ def fit_autoencoders(
     if seq_len > train.shape[1]:
         raise ValueError(f"seq_len={seq_len} exceeds the {train.shape[1]} data frames")
     test_every = positive_int("test_every", test_every)
+    fine_tunes = fine_tunes or [None] * len(model_cfgs)
     members = [seeded_member(lambda c=model_cfg: Autoencoder(c), cfg.seed)
                for model_cfg, cfg in zip(model_cfgs, train_cfgs, strict=True)]  # fmt: skip
     for member in members:
@@ -204,40 +204,18 @@ def fit_autoencoders(
             optimizer.step()
             sums += len(batch[0]) * torch.stack([total, mse, kl]).detach().numpy()
         seconds = (time.perf_counter() - tic) / len(members)
-        tested = epoch % test_every == 0 or epoch == epochs
-        if tested:
-            _load_members(members, parameters)
-        for k, (member, cfg) in enumerate(zip(members, train_cfgs, strict=True)):
+        _load_members(members, parameters)
+        for k, (member, cfg, tune) in enumerate(zip(members, train_cfgs, fine_tunes, strict=True)):
             means = sums[:, k] / len(data)
+            tested = tested_epoch(epoch, epochs, test_every, tune)
             test_mse = reconstruction_mse(member.module, test, cfg.seed) if tested else math.nan
             row = dict(zip(("train_loss", "train_mse", "train_kl"), means, strict=True))
             histories[k].append({"epoch": epoch, **row, "seconds": seconds, "test_mse": test_mse})
         logger.info("epoch %d/%d of %s: train_loss %s (%.2fs a run)", epoch, epochs, desc,
                     " ".join(f"{h[-1]['train_loss']:.6g}" for h in histories), seconds)  # fmt: skip
-    _load_members(members, parameters)
-    fine_tunes = fine_tunes or [None] * len(members)
-    return [_finished(m.module, history, cfg, train, test, tune)
+    return [finished_run(m.module, history, cfg, train, test, tune)
             for m, history, cfg, tune in zip(members, histories, train_cfgs, fine_tunes,
                                              strict=True)]  # fmt: skip
-
-
-def _finished(
-    model: Autoencoder, history: list[dict[str, float]], cfg: TrainConfig, train: np.ndarray,
-    test: np.ndarray, fine_tune: FineTune | None,
-) -> TrainResult:  # fmt: skip
-    """A member's result as :func:`aepromp.train.fit_autoencoder` gives a run alone's."""
-    seconds = float(sum(row["seconds"] for row in history))
-    if fine_tune is not None:
-        tic = time.perf_counter()
-        fine_tune(model)
-        seconds += time.perf_counter() - tic
-    if not all(math.isfinite(row["train_loss"]) for row in history):
-        logger.warning("non-finite training loss for %s", model.config.model)
-    metrics = tidy([evaluate(model, test, seed=cfg.seed),
-                    metric_rows("train_mse", reconstruction_mse(model, train, cfg.seed)),
-                    metric_rows("seconds", seconds)])  # fmt: skip
-    table = pd.DataFrame(history, columns=list(HISTORY_COLUMNS))
-    return TrainResult(model=model.eval(), history=table, metrics=metrics, seconds=seconds)
 
 
 def next_frame_losses(

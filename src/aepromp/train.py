@@ -321,25 +321,44 @@ def fit_autoencoder(
         tic = time.perf_counter()
         row = {"epoch": epoch, **_train_epoch(model, optimizer, data, train_cfg, generator)}
         row["seconds"] = time.perf_counter() - tic
-        tested = epoch % test_every == 0 or epoch == train_cfg.epochs
         # the evaluation draws from generators of its own: skipping it changes no weights
-        row["test_mse"] = reconstruction_mse(model, test, train_cfg.seed) if tested else math.nan
+        row["test_mse"] = (reconstruction_mse(model, test, train_cfg.seed)
+                           if tested_epoch(epoch, train_cfg.epochs, test_every, fine_tune)
+                           else math.nan)  # fmt: skip
         history.append(row)
         epochs.set_postfix(loss=f"{row['train_loss']:.3g}", test_mse=f"{row['test_mse']:.3g}")
         _log_epoch(epoch, train_cfg, row)
+    return finished_run(model, history, train_cfg, train, test, fine_tune)
+
+
+def tested_epoch(epoch: int, epochs: int, test_every: int, fine_tune: FineTune | None) -> bool:
+    """Whether the training loop measures the test MSE after ``epoch`` (of ``epochs``):
+    every ``test_every``-th, and the last if ``fine_tune`` changes the model after it (else
+    :func:`finished_run` takes the last epoch's from the final metrics: the same value)."""
+    if epoch == epochs:
+        return fine_tune is not None
+    return epoch % test_every == 0
+
+
+def finished_run(
+    model: Autoencoder, history: list[dict[str, float]], cfg: TrainConfig, train: np.ndarray,
+    test: np.ndarray, fine_tune: FineTune | None,
+) -> TrainResult:  # fmt: skip
+    """The result of a run whose epochs are done (``history``, one row per epoch): its model
+    changed by ``fine_tune`` (if given; its time counted in the seconds, not the history),
+    its metrics (:func:`evaluate` on ``test``, the training MSE, the seconds) and, without
+    fine-tuning, the last epoch's test MSE: the metrics' ``mse`` (:func:`tested_epoch`)."""
     seconds = float(sum(row["seconds"] for row in history))
     if fine_tune is not None:
         tic = time.perf_counter()
         fine_tune(model)
         seconds += time.perf_counter() - tic
     if not all(math.isfinite(row["train_loss"]) for row in history):
-        logger.warning("non-finite training loss for %s", model_cfg.model)
-    metrics = tidy(
-        [
-            evaluate(model, test, seed=train_cfg.seed),
-            metric_rows("train_mse", reconstruction_mse(model, train, train_cfg.seed)),
-            metric_rows("seconds", seconds),
-        ]
-    )
+        logger.warning("non-finite training loss for %s", model.config.model)
+    tested = evaluate(model, test, seed=cfg.seed)
+    if fine_tune is None:
+        history[-1]["test_mse"] = float(tested.loc[tested["metric"] == "mse", "value"].iloc[0])
+    metrics = tidy([tested, metric_rows("train_mse", reconstruction_mse(model, train, cfg.seed)),
+                    metric_rows("seconds", seconds)])  # fmt: skip
     table = pd.DataFrame(history, columns=list(HISTORY_COLUMNS))
     return TrainResult(model=model.eval(), history=table, metrics=metrics, seconds=seconds)

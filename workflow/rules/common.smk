@@ -11,7 +11,13 @@ from typing import Any, Callable
 from snakemake.utils import Paramspace
 
 from aepromp import arguments, layout
-from aepromp.arguments import BaselineTraining, SpaceFiles, Strip, TrainingRun
+from aepromp.arguments import (
+    BaselineTraining,
+    GenerationRun,
+    SpaceFiles,
+    Strip,
+    TrainingRun,
+)
 from aepromp.actions import action_slug
 from aepromp.config import load_schema, validate_config
 from aepromp.figures.registry import (
@@ -332,9 +338,10 @@ class RunStep:
     baseline method), reading the item's `inputs` and writing its `outputs`. A job holds
     autoencoders.runs_per_job items, run one after the other by `aepromp each`: one Python
     and torch start-up a job, not a run (each command seeds itself: the tables do not
-    depend on the batching). With a stacking `key`, the items of one key train together
-    (aepromp.stacked_training): a job holds whole stacks (aepromp.grid.stacks) and runs one
-    `command` of its items (a list)."""
+    depend on the batching). A step `together` runs one `command` of the job's items (a
+    list): it reads what they share once. With a stacking `key`, the items of one key train
+    together (aepromp.stacked_training): a job holds whole stacks (aepromp.grid.stacks).
+    """
 
     name: str
     items: list
@@ -344,6 +351,7 @@ class RunStep:
     threads: int
     resources: dict
     key: Callable[[Any], Any] | None = None
+    together: bool = False
     #: the jobs' Snakemake priority (JOB_PRIORITY): the steps that the end of the run waits
     #: for most go first
     priority: int = 0
@@ -369,7 +377,7 @@ class RunStep:
 
     def job_commands(self, batch):
         """The JSON list of the job's commands for `aepromp each`."""
-        commands = [self.command(batch)] if self.key else map(self.command, batch)
+        commands = [self.command(batch)] if self.together else map(self.command, batch)
         return each_commands(
             self.name,
             list(commands),
@@ -511,16 +519,29 @@ def generation_outputs(run):
     return [layout.generation_part(run, name) for name in ("quality", "examples")]
 
 
-def generate_command(run):
-    """`aepromp evaluate-generation` in the space of a main or future run, with its trained
-    generation baselines (GENERATION_BASELINES: LSTM-3LR and its action-conditioned
+def generate_command(runs):
+    """`aepromp evaluate-generation` in the spaces of main or future runs, each with its
+    trained generation baselines (GENERATION_BASELINES: LSTM-3LR and its action-conditioned
     variant)."""
-    quality, examples = generation_outputs(run)
-    command = ["evaluate-generation", *space_arguments(run, GENERATION_BASELINES)]
-    command += [*run_arguments(run), "--classifier", layout.classifier_file("model.pt")]
-    command += [*DATA_ARGUMENTS, *section_arguments("promp", "generation")]
-    command += ["--threads", str(config["generation"]["threads"])]
-    return [*command, "--quality", quality, "--examples", examples]
+    records = [
+        GenerationRun(
+            ae_model(run),
+            run_baselines(run, GENERATION_BASELINES),
+            RUN_PARAMETERS[run],
+            *generation_outputs(run),
+        )
+        for run in runs
+    ]
+    return generation_arguments(["--spaces", arguments.dump(records)])
+
+
+def generation_arguments(source):
+    """`aepromp evaluate-generation` of `source` (its arguments: --spaces and the
+    GenerationRun records, or --real and its outputs)."""
+    command = ["evaluate-generation", *source]
+    command += ["--classifier", layout.classifier_file("model.pt"), *DATA_ARGUMENTS]
+    command += section_arguments("promp", "generation")
+    return [*command, "--threads", str(config["generation"]["threads"])]
 
 
 def generation_gifs():
@@ -582,6 +603,7 @@ RUN_STEPS = [
         config["baselines"]["threads"],
         RESOURCES["train"],
         key=lambda item: item[1],
+        together=True,
         priority=JOB_PRIORITY["train_baseline"],
     ),
     RunStep(
@@ -606,6 +628,7 @@ RUN_STEPS = [
         generate_command,
         config["generation"]["threads"],
         RESOURCES["small"],
+        together=True,
         priority=JOB_PRIORITY["per_run"],
     ),
 ]

@@ -45,12 +45,22 @@ rule generate_joint:
     resources:
         **RESOURCES["small"],
     params:
-        source="--space " + shlex.quote(arguments.dump_record(SpaceFiles(None, {}))),
-        settings=sections("promp", "generation"),
+        command=lambda wildcards, output: shlex.join(
+            generation_arguments(
+                [
+                    "--spaces",
+                    arguments.dump(
+                        [
+                            GenerationRun(
+                                None, {}, None, output.quality, output.examples
+                            )
+                        ]
+                    ),
+                ]
+            )
+        ),
     shell:
-        "aepromp evaluate-generation {params.source} --classifier {input.classifier}"
-        " --trajectories {input.trajectories} --split {input.split} {params.settings}"
-        " --threads {threads} --quality {output.quality} --examples {output.examples} 2> {log}"
+        "aepromp {params.command} 2> {log}"
 
 
 use rule generate_joint as generation_real with:
@@ -62,8 +72,11 @@ use rule generate_joint as generation_real with:
     benchmark:
         layout.benchmark("generation_real")
     params:
-        source="--real",
-        settings=sections("promp", "generation"),
+        command=lambda wildcards, output: shlex.join(
+            generation_arguments(
+                ["--real", "--quality", output.quality, "--examples", output.examples]
+            )
+        ),
 
 
 rule gather_generation:

@@ -7,13 +7,20 @@ import argparse
 import logging
 from pathlib import Path
 
+import pandas as pd
 import torch
 
 from .. import layout
+from ..arguments import GenerationRun, SpaceFiles
 from ..classifier_training import accuracy_rows, train_action_classifier
 from ..config import load_config
 from ..generation.examples import write_motions
-from ..generation.experiments import real_tables, space_tables, with_intervals
+from ..generation.experiments import (
+    generation_references,
+    real_tables,
+    space_tables,
+    with_intervals,
+)
 from ..generation.generators import sample_action
 from ..generation.sensitivity import responses, sensitivity_table
 from ..grid import typed_run
@@ -45,6 +52,7 @@ from .options import (
     add_threads,
     command,
     json_object,
+    records,
     require_files,
     run_seed,
 )
@@ -80,35 +88,48 @@ def train_classifier(args: argparse.Namespace) -> None:
 
 
 def _evaluate_arguments(p: argparse.ArgumentParser) -> None:
-    add_spaces(p, one=True, required=False)
-    p.add_argument("--run", type=json_object, help="JSON: the run's parameters (with --space)")
+    p.add_argument("--spaces", type=records(GenerationRun),
+                   help="JSON: the spaces of this job (AE and baselines, run, files)")  # fmt: skip
     p.add_argument("--real", action="store_true", help="measure real test motion instead")
     p.add_argument("--classifier", required=True, help="model.pt of the action classifier")
     add_data(p)
     add_sections(p, "promp", "generation")
     add_threads(p)
-    p.add_argument("--quality", required=True, help="output: quality rows (.parquet)")
-    p.add_argument("--examples", required=True, help="output: example motions (.parquet)")
+    p.add_argument("--quality", help="output of --real: quality rows (.parquet)")
+    p.add_argument("--examples", help="output of --real: example motions (.parquet)")
 
 
-@command(COMMANDS, "evaluate-generation", "generate motion in one space, measure it",
+@command(COMMANDS, "evaluate-generation",
+         "generate motion in spaces and measure it (or measure real motion)",
          _evaluate_arguments)  # fmt: skip
 def evaluate_generation(args: argparse.Namespace) -> None:
-    if args.real == (args.space is not None):
-        raise ValueError("evaluate-generation needs either --space or --real")
+    if args.real == bool(args.spaces) or args.real != bool(args.quality and args.examples):
+        raise ValueError("evaluate-generation needs --spaces, or --real with --quality and"
+                         " --examples")  # fmt: skip
     torch.set_num_threads(args.threads)
     classifier = load_classifier(args.classifier)
     trajectories, split = read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT)
+    meta = {"step": "evaluate_generation", "generation": args.generation}
     if args.real:
         quality, examples = real_tables(classifier, trajectories, split, args.generation)
-    else:
-        seed = run_seed(typed_run(args.run) if args.run else None)
-        space, learned = load_space_files(args.space, seed)
+        _write_generation(quality, examples, args.quality, args.examples, meta)
+        return
+    references = generation_references(classifier, trajectories, split, args.generation)
+    for record in args.spaces:
+        seed = run_seed(typed_run(record.run) if record.run else None)
+        space, learned = load_space_files(SpaceFiles(record.model, record.baselines), seed)
         quality, examples = space_tables(space, learned, seed, classifier, trajectories, split,
-                                         args.promp, args.generation)  # fmt: skip
-    meta = {"step": "evaluate_generation", "run": args.run, "generation": args.generation}
-    write_table(quality, args.quality, GENERATION_PART, **meta)
-    write_table(examples, args.examples, GENERATION_EXAMPLES, **meta)
+                                         args.promp, args.generation, references)  # fmt: skip
+        _write_generation(quality, examples, record.quality, record.examples,
+                          {**meta, "run": record.run})  # fmt: skip
+
+
+def _write_generation(
+    quality: pd.DataFrame, examples: pd.DataFrame, quality_path: str, examples_path: str,
+    meta: dict,
+) -> None:  # fmt: skip
+    write_table(quality, quality_path, GENERATION_PART, **meta)
+    write_table(examples, examples_path, GENERATION_EXAMPLES, **meta)
     overall = quality[quality["action"] == "all"].groupby(["model", "metric"])["value"].mean()
     log.info("generation quality (mean over seeds, all actions):\n%s", overall.to_string())
 

@@ -17,9 +17,19 @@ from ..split import motions_by_action
 from ..tables import GENERATION, GENERATION_EXAMPLES, GENERATION_PART
 from .examples import example_rows
 from .generators import Generator, generators
-from .quality import quality_rows, real_halves
+from .quality import Reference, quality_rows, real_halves
 
 log = logging.getLogger(__name__)
+
+
+def generation_references(
+    classifier: Any, trajectories: pd.DataFrame, split: pd.DataFrame, generation: Mapping
+) -> dict[int, Reference]:
+    """Per generation seed of ``generation.seeds`` the reference half of the test motion
+    (:func:`~aepromp.generation.quality.real_halves`): the same for every generator, so a
+    job that measures several spaces computes it once."""
+    return {seed: real_halves(classifier, trajectories, split, seed)[0]
+            for seed in generation["seeds"]}  # fmt: skip
 
 
 def generation_tables(
@@ -27,21 +37,19 @@ def generation_tables(
     space: str,
     ae_seed: int,
     classifier: Any,
-    trajectories: pd.DataFrame,
-    split: pd.DataFrame,
+    references: Mapping[int, Reference],
     generation: Mapping[str, Any],
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The quality rows of every generator of ``named`` (:func:`generators`) per generation
     seed of ``generation.seeds``, each against that seed's reference half of the test
-    motion with as many motions per action as the measured half
-    (:func:`~aepromp.generation.quality.real_halves`), and its examples: the first
-    ``generation.n_examples`` of the motions measured at the first seed."""
-    references = {seed: real_halves(classifier, trajectories, split, seed)[0]
-                  for seed in generation["seeds"]}  # fmt: skip
+    motion (``references``, :func:`generation_references`) with as many motions per
+    action as the measured half, and its examples: the first ``generation.n_examples`` of
+    the motions measured at the first seed."""
     first = generation["seeds"][0]
     quality, examples = [], []
     for model, by_action in named.items():
-        for seed, reference in references.items():
+        for seed in generation["seeds"]:
+            reference = references[seed]
             motion = {action: generate(reference.sizes[action], stream_seed(seed, model, action))
                       for action, generate in by_action.items()}  # fmt: skip
             rows = quality_rows(motion, classifier, reference, generation, seed)
@@ -66,15 +74,18 @@ def space_tables(
     split: pd.DataFrame,
     promp: Mapping[str, Any],
     generation: Mapping[str, Any],
+    references: Mapping[int, Reference] | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """:func:`generation_tables` of the generators of ``space`` (:func:`generators`): its
-    ProMP and the LSTM-3LRs that ``learned`` (method -> trained baseline) has."""
+    ProMP and the LSTM-3LRs that ``learned`` (method -> trained baseline) has; against
+    ``references`` (None: :func:`generation_references` computed here)."""
     if not learned:
         log.info("%s: no LSTM-3LR generation (no trained baseline given; baselines.models"
                  " lists the spaces that have one)", space.name)  # fmt: skip
     named = generators(space, trajectories, split, promp, generation, learned)
-    return generation_tables(named, space.name, ae_seed, classifier, trajectories, split,
-                             generation)  # fmt: skip
+    if references is None:
+        references = generation_references(classifier, trajectories, split, generation)
+    return generation_tables(named, space.name, ae_seed, classifier, references, generation)
 
 
 def real_tables(
