@@ -105,13 +105,12 @@ def assert_finite_symmetric_psd(
     The PSD check is first a Cholesky of sym(C) + psd_rel * max(diag C) I (cheap), which
     succeeds only if min eig > -psd_rel * max(diag C) >= -psd_rel * max eig, so success proves
     the claim; eigvalsh is the fallback when it fails, so the check never fails wrongly."""
-    scale = C.abs().max()  # NaN propagates through max
+    # few full-size temporaries: the grid's largest covariances are 3750 x 3750
+    scale = torch.maximum(C.amax(), -C.amin())  # NaN propagates through both
     assert torch.isfinite(scale), "NaN/Inf in the covariance"
-    Ct = C.T.contiguous()
-    asym = float((C - Ct).abs().max())
+    asym = float(torch.sub(C, C.T).abs_().max())
     assert asym <= sym_rel * float(scale), f"asymmetric: {asym} vs max {float(scale)}"
-    sym = C + Ct
-    sym *= 0.5
+    sym = torch.add(C, C.T).mul_(0.5)
     jitter = psd_rel * sym.diagonal().max()
     assert jitter > 0, "non-positive diagonal"
     sym.diagonal().add_(jitter)
