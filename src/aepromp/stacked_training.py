@@ -204,11 +204,12 @@ def fit_autoencoders(
             optimizer.step()
             sums += len(batch[0]) * torch.stack([total, mse, kl]).detach().numpy()
         seconds = (time.perf_counter() - tic) / len(members)
-        _load_members(members, parameters)
-        for k, (member, cfg, tune) in enumerate(zip(members, train_cfgs, fine_tunes, strict=True)):
+        tested = [tested_epoch(epoch, epochs, test_every, tune) for tune in fine_tunes]
+        if any(tested) or epoch == epochs:  # the members' modules: to test, or the results
+            _load_members(members, parameters)
+        for k, (member, cfg) in enumerate(zip(members, train_cfgs, strict=True)):
             means = sums[:, k] / len(data)
-            tested = tested_epoch(epoch, epochs, test_every, tune)
-            test_mse = reconstruction_mse(member.module, test, cfg.seed) if tested else math.nan
+            test_mse = reconstruction_mse(member.module, test, cfg.seed) if tested[k] else math.nan
             row = dict(zip(("train_loss", "train_mse", "train_kl"), means, strict=True))
             histories[k].append({"epoch": epoch, **row, "seconds": seconds, "test_mse": test_mse})
         logger.info("epoch %d/%d of %s: train_loss %s (%.2fs a run)", epoch, epochs, desc,

@@ -74,17 +74,15 @@ def space_tables(
     split: pd.DataFrame,
     promp: Mapping[str, Any],
     generation: Mapping[str, Any],
-    references: Mapping[int, Reference] | None = None,
+    references: Mapping[int, Reference],
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """:func:`generation_tables` of the generators of ``space`` (:func:`generators`): its
     ProMP and the LSTM-3LRs that ``learned`` (method -> trained baseline) has; against
-    ``references`` (None: :func:`generation_references` computed here)."""
+    ``references`` (:func:`generation_references`)."""
     if not learned:
         log.info("%s: no LSTM-3LR generation (no trained baseline given; baselines.models"
                  " lists the spaces that have one)", space.name)  # fmt: skip
     named = generators(space, trajectories, split, promp, generation, learned)
-    if references is None:
-        references = generation_references(classifier, trajectories, split, generation)
     return generation_tables(named, space.name, ae_seed, classifier, references, generation)
 
 
