@@ -45,12 +45,20 @@ def test_each_writes_what_the_commands_write_one_by_one(cli_prediction: Files, t
         pd.testing.assert_frame_equal(got, expected, obj=name)
 
 
-def _report_commands(files: Files, out: Path) -> list[list[str]]:
+def _one_metric(realism: Path, out: Path) -> Path:
+    """The realism table's first metric: a one-panel figure (drawing is the test's cost)."""
+    table = pd.read_parquet(realism)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    table[table["metric"] == table["metric"].iloc[0]].to_parquet(out)
+    return out
+
+
+def _report_commands(files: Files, out: Path, realism_table: Path) -> list[list[str]]:
     """The realism figure (its strip plots jitter with NumPy's global random state), the
     GIFs of an action, and the realism figure again."""
 
     def realism(name: str) -> list[str]:
-        return ["plot", "data_realism", f"data_realism={files['realism']}", "--settings", "{}",
+        return ["plot", "data_realism", f"data_realism={realism_table}", "--settings", "{}",
                 "--out", str(out / f"{name}.png"), "--caption", str(out / f"{name}.rst"),
                 "--dpi", "40"]  # fmt: skip
 
@@ -61,9 +69,10 @@ def _report_commands(files: Files, out: Path) -> list[list[str]]:
 
 def test_each_draws_what_the_commands_draw_one_by_one(cli_generation: Files, tmp_path):
     alone, batched = tmp_path / "alone", tmp_path / "batched"
-    for command in _report_commands(cli_generation, alone):
+    realism = _one_metric(cli_generation["realism"], tmp_path / "realism.parquet")
+    for command in _report_commands(cli_generation, alone, realism):
         assert cli.main(command) == 0
-    assert cli.main(["each", json.dumps(_report_commands(cli_generation, batched))]) == 0
+    assert cli.main(["each", json.dumps(_report_commands(cli_generation, batched, realism))]) == 0
     files = sorted(p.relative_to(alone) for p in alone.rglob("*") if p.is_file())
     assert len(files) == 2 * 2 + 5, files  # two figures with captions, five GIFs
     for name in files:
