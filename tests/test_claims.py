@@ -13,7 +13,7 @@ from aepromp.claims.rows import mean_errors
 from aepromp.claims.rule import claimed_side, judge
 from aepromp.figures.registry import FIGURES
 from aepromp.tables import CLAIMS as CLAIMS_SCHEMA
-from aepromp.tables import read_table
+from aepromp.tables import read_table, write_table
 from claims_tables import (
     EFFECTS,
     SEEDS,
@@ -332,14 +332,18 @@ def all_tables(verdict: str = "holds") -> dict[str, pd.DataFrame]:
 def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclusive() -> None:
     tables = all_tables()
     tables["ae_runs"] = tables["ae_runs"][tables["ae_runs"]["experiment"] != "latent_hidden"]
-    table = claims_table(tables)
+    table = claims_table(tables, "synthetic", "0123abc")
     assert list(table.columns) == list(CLAIMS_SCHEMA.columns)
     assert list(table["claim_id"]) == list(CLAIMS)
     rows = table.set_index("claim_id")
     assert (rows.loc[list(MAIN_CLAIMS), "verdict"] == "holds").all()
     assert rows.loc["gen_vae_static", "verdict"] == "holds"
+    assert (table["data_source"] == "synthetic").all() and (table["commit"] == "0123abc").all()
+    for claim_id in MAIN_CLAIMS:  # a unit per value of the measure (seed, or model and seed)
+        assert rows.loc[claim_id, "n_units"] == len(CLAIMS[claim_id].measure(tables)) >= 3
     unmeasured = rows.loc["ae_small_latent_worse"]
     assert unmeasured["verdict"] == "inconclusive" and np.isnan(unmeasured["measured"])
+    assert unmeasured["n_units"] == 0
     assert "Not measured: no runs of experiment 'latent_hidden'" in unmeasured["quantity"]
     assert rows.loc["pred_vae_better", "thesis"] == CLAIMS["pred_vae_better"].thesis
 
@@ -348,7 +352,7 @@ def test_claims_table_names_every_claim_a_table_stops() -> None:
     tables = all_tables()
     tables["generation"] = tables["generation"][tables["generation"]["metric"] != "mean_speed"]
     with pytest.raises(ValueError, match=r"1 claim\(s\) cannot be measured: gen_vae_static"):
-        claims_table(tables)
+        claims_table(tables, "synthetic", "0123abc")
 
 
 def test_the_claims_command_writes_the_table_with_its_schema(tmp_path) -> None:
@@ -358,10 +362,39 @@ def test_the_claims_command_writes_the_table_with_its_schema(tmp_path) -> None:
         table.to_parquet(paths[name])
     out = tmp_path / "claims.parquet"
     args = [f"--{name.replace('_', '-')}={path}" for name, path in paths.items()]
+    args += ["--data-source", "ntu", "--commit", "0123abc"]
     assert cli.main(["claims", *args, "--out", str(out)]) == 0
     table = read_table(out, CLAIMS_SCHEMA)
-    pd.testing.assert_frame_equal(table, claims_table(all_tables("does not hold")))
+    expected = claims_table(all_tables("does not hold"), "ntu", "0123abc")
+    pd.testing.assert_frame_equal(table, expected)
     assert (table.set_index("claim_id").loc[list(MAIN_CLAIMS), "verdict"] == "does not hold").all()
     paths["ae_grid"].write_bytes(b"")
     assert cli.main(["claims", *args, "--out", str(tmp_path / "again.parquet")]) == 2
     assert not (tmp_path / "again.parquet").exists()
+
+
+def test_the_markdown_table_gives_each_claim_its_verdict_range_and_units(tmp_path, capsys):
+    tables = all_tables()
+    tables["ae_runs"] = tables["ae_runs"][tables["ae_runs"]["experiment"] != "latent_hidden"]
+    table = claims_table(tables, "synthetic", "0123abc")
+    path = tmp_path / "claims.parquet"
+    write_table(table, path, CLAIMS_SCHEMA)
+    assert cli.main(["claims", "--markdown", str(path)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "Data source: synthetic; commit 0123abc."
+    assert lines[2:4] == ["| claim | section | the thesis' statement | verdict |",
+                          "| --- | --- | --- | --- |"]  # fmt: skip
+    rows = lines[4:]
+    assert [row.split(" | ")[0] for row in rows] == [f"| `{c}`" for c in CLAIMS]
+    first = table.iloc[0]
+    assert rows[0] == (f"| `{first.claim_id}` | {first.section} | {first.claim} | "
+                       f"{first.verdict} ({first.measured:+.3g}, range {first.low:+.3g} to "
+                       f"{first.high:+.3g}, {len(SEEDS)} units) |")  # fmt: skip
+    unmeasured = rows[list(CLAIMS).index("ae_small_latent_worse")]
+    assert unmeasured.endswith("| inconclusive (not measured) |")
+
+
+def test_the_claims_command_names_the_options_measuring_needs(caplog) -> None:
+    assert cli.main(["claims", "--ae-grid", "grid.parquet", "--out", "claims.parquet"]) == 2
+    assert "measuring the claims needs --ae-runs --prediction" in caplog.text
+    assert "--data-source --commit (or --markdown)" in caplog.text

@@ -20,8 +20,9 @@ def claims_rows() -> pd.DataFrame:
     cases = [(0.3, 0.1, 0.5, "holds"), (-0.2, -0.4, -0.1, "does not hold"),
              (0.1, -0.2, 0.3, "inconclusive"), (nan, nan, nan, "inconclusive")]  # fmt: skip
     rows = [{"claim_id": c.id, "claim": c.claim, "section": c.section, "quantity": c.quantity,
-             "thesis": c.thesis, "measured": m, "low": lo, "high": hi, "verdict": v,
-             "figure": c.figure}
+             "thesis": c.thesis, "measured": m, "low": lo, "high": hi,
+             "n_units": 0 if np.isnan(m) else 3, "verdict": v, "figure": c.figure,
+             "data_source": "synthetic", "commit": "0123abc"}
             for i, c in enumerate(CLAIMS.values())
             for m, lo, hi, v in [cases[i % len(cases)]]]  # fmt: skip
     return CLAIMS_SCHEMA.conform(pd.DataFrame(rows))

@@ -194,8 +194,8 @@ GENERATION_TIMING = Schema("generation_timing", {
 #: The thesis' claims checked against the result tables (:mod:`aepromp.claims`).
 CLAIMS = Schema("claims", {
     "claim_id": "str", "claim": "str", "section": "str", "quantity": "str", "thesis": "str",
-    "measured": "float64", "low": "float64", "high": "float64", "verdict": "str",
-    "figure": "str",
+    "measured": "float64", "low": "float64", "high": "float64", "n_units": "int64",
+    "verdict": "str", "figure": "str", "data_source": "str", "commit": "str",
 })  # fmt: skip
 GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
@@ -323,10 +323,10 @@ def read_provenance(path: str | Path) -> dict[str, object]:
 
 
 #: Columns that may differ between two runs of the same config: file paths and wall times,
-#: and the claims' numbers and verdicts (``claims`` is computed from the other tables, which
-#: are compared, and from wall times, which are not).
+#: the claims' numbers and verdicts (``claims`` is computed from the other tables, which
+#: are compared, and from wall times, which are not) and the commit they came from.
 RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds", "measured", "low", "high",
-                                         "verdict")  # fmt: skip
+                                         "verdict", "commit")  # fmt: skip
 
 
 def deterministic_part(table: pd.DataFrame) -> pd.DataFrame:

@@ -1,5 +1,7 @@
 # The thesis' claims checked against the gathered result tables (aepromp.claims).
 
+from aepromp.commit import source_commit
+
 
 rule check_claims:
     input:
@@ -24,9 +26,13 @@ rule check_claims:
     localrule: True
     resources:
         **RESOURCES["large"],
+    params:
+        data_source=config["data"]["source"],
+        commit=source_commit(workflow.basedir),
     shell:
         "aepromp claims --ae-grid {input.ae_grid} --ae-runs {input.ae_runs}"
         " --prediction {input.prediction} --prediction-timing {input.prediction_timing}"
         " --generation {input.generation} --generation-future {input.generation_future}"
         " --generation-timing {input.generation_timing}"
+        " --data-source {params.data_source} --commit {params.commit}"
         " --out {output} 2> {log}"

@@ -29,7 +29,8 @@ from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
 log = logging.getLogger(__name__)
 
 __all__ = ["CLAIMS", "CLAIM_TABLES", "TABLE_COLUMNS", "TABLE_ROWS", "VERDICTS", "Claim",
-           "Measured", "NotMeasured", "claims_table", "read_claim_tables"]  # fmt: skip
+           "Measured", "NotMeasured", "claims_table", "markdown_table",
+           "read_claim_tables"]  # fmt: skip
 
 
 def _section_key(claim: Claim) -> tuple[int, ...]:
@@ -70,12 +71,13 @@ def read_claim_tables(paths: Mapping[str, str | Path]) -> dict[str, pd.DataFrame
     return tables
 
 
-def claims_table(tables: Tables) -> pd.DataFrame:
+def claims_table(tables: Tables, data_source: str, commit: str) -> pd.DataFrame:
     """One row per claim of :data:`CLAIMS` (the columns of :data:`aepromp.tables.CLAIMS`),
-    measured on ``tables`` (name -> result table). A claim whose comparison the configured
-    experiments do not make (:class:`NotMeasured`) is inconclusive, its ``quantity`` says
-    why; a table that lacks a column or metric a claim reads (older code) is a ValueError
-    naming every claim it stops."""
+    measured on ``tables`` (name -> result table) of a run on ``data_source`` (the config's
+    ``data.source``) with the code of ``commit``. A claim whose comparison the configured
+    experiments do not make (:class:`NotMeasured`) is inconclusive on 0 units, its
+    ``quantity`` says why; a table that lacks a column or metric a claim reads (older code) is
+    a ValueError naming every claim it stops."""
     rows, errors = [], []
     for claim in CLAIMS.values():
         try:
@@ -87,15 +89,17 @@ def claims_table(tables: Tables) -> pd.DataFrame:
             errors.append(f"{claim.id}: {error}")
     if errors:
         raise ValueError(f"{len(errors)} claim(s) cannot be measured: " + "; ".join(errors))
-    return CLAIMS_SCHEMA.conform(pd.DataFrame(rows, columns=list(CLAIMS_SCHEMA.columns)))
+    table = pd.DataFrame(rows).assign(data_source=data_source, commit=commit)
+    return CLAIMS_SCHEMA.conform(table)
 
 
 def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str, object]:
     quantity = claim.quantity + (f". Not measured: {reason}" if measured is None else "")
-    values = {"measured": np.nan, "low": np.nan, "high": np.nan, "verdict": INCONCLUSIVE}
+    values = {"measured": np.nan, "low": np.nan, "high": np.nan, "n_units": 0,
+              "verdict": INCONCLUSIVE}  # fmt: skip
     if measured is not None:
         values = {"measured": measured.measured, "low": measured.low, "high": measured.high,
-                  "verdict": measured.verdict}  # fmt: skip
+                  "n_units": measured.units, "verdict": measured.verdict}  # fmt: skip
     return {
         "claim_id": claim.id,
         "claim": claim.claim,
@@ -105,3 +109,25 @@ def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str,
         **values,
         "figure": claim.figure,
     }
+
+
+def markdown_table(claims: pd.DataFrame) -> str:
+    """The verdict table of a run's ``claims.parquet`` in Markdown (``aepromp claims
+    --markdown``; the README's): per claim its id, thesis section, statement and verdict
+    with the mean and the range over its units; above it the run's data source and commit."""
+    sources = ", ".join(sorted(claims["data_source"].unique()))
+    commits = ", ".join(sorted(claims["commit"].unique()))
+    lines = [f"Data source: {sources}; commit {commits}.", "",
+             "| claim | section | the thesis' statement | verdict |",
+             "| --- | --- | --- | --- |"]  # fmt: skip
+    for row in claims.itertuples():
+        lines.append(f"| `{row.claim_id}` | {row.section} | {row.claim} | {_verdict(row)} |")
+    return "\n".join(lines) + "\n"
+
+
+def _verdict(row: object) -> str:
+    """``verdict (mean, range low to high, n units)``; the verdict alone without units."""
+    if not row.n_units:
+        return f"{row.verdict} (not measured)"
+    return (f"{row.verdict} ({row.measured:+.3g}, range {row.low:+.3g} to {row.high:+.3g}, "
+            f"{row.n_units} units)")  # fmt: skip

@@ -8,7 +8,7 @@ import logging
 from pathlib import Path
 
 from .. import layout
-from ..claims import CLAIM_TABLES, claims_table, read_claim_tables
+from ..claims import CLAIM_TABLES, claims_table, markdown_table, read_claim_tables
 from ..figures.draw import draw_figure, figure_reads, read_tables
 from ..figures.registry import FIGURES
 from ..figures.select import example_rows
@@ -65,15 +65,31 @@ def generation_gifs(args: argparse.Namespace) -> None:
 
 def _claims_arguments(p: argparse.ArgumentParser) -> None:
     for name in CLAIM_TABLES:
-        p.add_argument(f"--{name.replace('_', '-')}", required=True, help=f"{name}.parquet")
-    p.add_argument("--out", required=True, help="output: claims.parquet")
+        p.add_argument(f"--{name.replace('_', '-')}", help=f"{name}.parquet")
+    p.add_argument("--data-source", help="the run's data.source (synthetic or ntu)")
+    p.add_argument("--commit", help="the commit of the run's code")
+    p.add_argument("--out", help="output: claims.parquet")
+    p.add_argument("--markdown", nargs="?", const=layout.result_table("claims"),
+                   metavar="CLAIMS",
+                   help="instead: print the verdict table of a run's claims.parquet in "
+                        "Markdown (default %(const)s)")  # fmt: skip
 
 
-@command(COMMANDS, "claims", "check the thesis' claims against the result tables",
-         _claims_arguments)  # fmt: skip
+#: The options of ``aepromp claims`` that measuring the claims needs (all but --markdown).
+_MEASURING = (*CLAIM_TABLES, "data_source", "commit", "out")
+
+
+@command(COMMANDS, "claims", "check the thesis' claims against the result tables, or print "
+         "a run's verdicts (--markdown)", _claims_arguments)  # fmt: skip
 def claims(args: argparse.Namespace) -> None:
+    if args.markdown:
+        print(markdown_table(read_table(args.markdown, CLAIMS)), end="")
+        return
+    missing = [f"--{name.replace('_', '-')}" for name in _MEASURING if getattr(args, name) is None]
+    if missing:
+        raise ValueError(f"measuring the claims needs {' '.join(missing)} (or --markdown)")
     tables = read_claim_tables({name: getattr(args, name) for name in CLAIM_TABLES})
-    table = claims_table(tables)
+    table = claims_table(tables, args.data_source, args.commit)
     write_table(table, args.out, CLAIMS, step="claims")
     for row in table.itertuples():
         log.info("%s (%s): %s", row.claim_id, row.section, row.verdict)
