@@ -88,6 +88,9 @@ def save_figure(fig: Figure, path: str | Path, dpi: int = 150) -> None:
     metadata, box = {}, "tight"
     if path.suffix == ".png":
         box = saved_box(fig, dpi)
+        # the draw of saved_box placed the axes (constrained layout): keep that placement,
+        # whose bounding box ``box`` is, instead of placing them again while saving
+        fig.set_layout_engine("none")
         measured = legibility(fig, dpi, box)
         for problem in legibility_problems(measured):
             log.warning("%s: %s", path, problem)

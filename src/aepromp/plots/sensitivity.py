@@ -8,8 +8,9 @@ reference half.
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
-import seaborn as sns
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ..generation.corruptions import CORRUPTIONS
@@ -22,6 +23,8 @@ from .style import MIN_FONT_PT, panel_grid
 
 #: Panel tints: a metric expected to see the corruption and responding as expected, or not.
 RESPONDS, FAILS = "#e8f3e8", "#f8e0e0"
+#: The colour of the mean lines and their bands.
+LINE_COLOR = "0.25"
 
 
 def sensitivity_metrics(rows: pd.DataFrame) -> list[str]:
@@ -29,6 +32,20 @@ def sensitivity_metrics(rows: pd.DataFrame) -> list[str]:
     :data:`aepromp.generation.metrics.METRICS` order, that ``rows`` has."""
     named = {metric for expected in EXPECTED.values() for metric in expected}
     return [m for m in ordered(rows["metric"].unique(), METRICS) if m in named]
+
+
+def mean_line(ax: Axes, part: pd.DataFrame) -> None:
+    """The mean ``value`` of ``part`` over its generation seeds against ``strength``, with
+    markers, and the :func:`aepromp.intervals.seed_interval` of each strength as a band: what
+    ``seaborn.lineplot(estimator="mean", errorbar=seed_interval)`` draws, without its
+    per-call overhead (the figure has a hundred panels)."""
+    by_strength = part.groupby("strength")["value"]
+    strengths = by_strength.mean().index.to_numpy(dtype=float)
+    bands = np.array([seed_interval(values) for _, values in by_strength])
+    ax.fill_between(strengths, bands[:, 0], bands[:, 1], color=LINE_COLOR, alpha=0.25,
+                    linewidth=0)  # fmt: skip
+    ax.plot(strengths, by_strength.mean().to_numpy(), color=LINE_COLOR, marker="o",
+            markersize=3, markeredgecolor="w", markeredgewidth=0.75)  # fmt: skip
 
 
 def fig_metric_sensitivity(rows: pd.DataFrame, responses: pd.DataFrame) -> Figure:
@@ -53,10 +70,7 @@ def fig_metric_sensitivity(rows: pd.DataFrame, responses: pd.DataFrame) -> Figur
     for metric in metrics:
         for column, corruption in enumerate(corruptions):
             ax = next(panels)
-            part = rows[(rows["metric"] == metric) & (rows["corruption"] == corruption)]
-            sns.lineplot(data=part, x="strength", y="value", estimator="mean",
-                         errorbar=seed_interval, marker="o", markersize=3, ax=ax,
-                         color="0.25", err_kws={"alpha": 0.25})  # fmt: skip
+            mean_line(ax, rows[(rows["metric"] == metric) & (rows["corruption"] == corruption)])
             direction = EXPECTED[corruption].get(metric)
             if direction is not None:
                 ax.set_facecolor(RESPONDS if verdict.get((corruption, metric)) else FAILS)
