@@ -12,8 +12,8 @@ from aepromp.claims import CLAIM_TABLES, CLAIMS, NotMeasured, claims_table
 from aepromp.claims.rows import mean_errors
 from aepromp.claims.rule import claimed_side, judge
 from aepromp.figures.registry import FIGURES
+from aepromp.tables import CLAIM_UNITS, read_table, write_table
 from aepromp.tables import CLAIMS as CLAIMS_SCHEMA
-from aepromp.tables import read_table, write_table
 from claims_tables import (
     EFFECTS,
     SEEDS,
@@ -39,6 +39,15 @@ def test_judge_holds_only_when_every_unit_is_on_the_claimed_side() -> None:
     assert below.verdict == "inconclusive"
     assert (below.measured, below.low, below.high, below.units) == (3.0, 1.0, 6.0, 3)
     assert judge(pd.Series([1.0, 2.0]), threshold=3.0, greater=False).verdict == "holds"
+
+
+def test_a_unit_is_named_by_the_levels_of_its_index() -> None:
+    cells = pd.MultiIndex.from_tuples([("lstm", 0), ("rnn", 1)], names=["model", "seed"])
+    named = (("model=lstm, seed=0", 1.0), ("model=rnn, seed=1", 2.0))
+    assert judge(pd.Series([1.0, 2.0], index=cells)).values == named
+    seeds = pd.Index([3, 4], name="seed")
+    assert judge(pd.Series([1.0, 2.0], index=seeds)).values == (("seed=3", 1.0), ("seed=4", 2.0))
+    assert [unit for unit, _ in judge(pd.Series([1.0, 2.0], index=["a", "b"])).values] == ["a", "b"]
 
 
 def test_judge_refuses_values_that_are_not_finite_and_empty_measurements() -> None:
@@ -332,7 +341,7 @@ def all_tables(verdict: str = "holds") -> dict[str, pd.DataFrame]:
 def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclusive() -> None:
     tables = all_tables()
     tables["ae_runs"] = tables["ae_runs"][tables["ae_runs"]["experiment"] != "latent_hidden"]
-    table = claims_table(tables, "synthetic", "0123abc")
+    table, units = claims_table(tables, "synthetic", "0123abc")
     assert list(table.columns) == list(CLAIMS_SCHEMA.columns)
     assert list(table["claim_id"]) == list(CLAIMS)
     rows = table.set_index("claim_id")
@@ -344,6 +353,17 @@ def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclus
     unmeasured = rows.loc["ae_small_latent_worse"]
     assert unmeasured["verdict"] == "inconclusive" and np.isnan(unmeasured["measured"])
     assert unmeasured["n_units"] == 0
+    assert "ae_small_latent_worse" not in set(units["claim_id"])  # no units: not measured
+    assert units.groupby("claim_id", sort=False).size().to_dict() == {
+        c: n for c, n in rows["n_units"].items() if n}  # fmt: skip
+    for claim_id in MAIN_CLAIMS:  # every unit's value, named by its index levels
+        values = CLAIMS[claim_id].measure(tables)
+        got = units[units["claim_id"] == claim_id]
+        np.testing.assert_array_equal(got["value"], values.to_numpy(dtype=float))
+        first = values.index[0] if isinstance(values.index[0], tuple) else (values.index[0],)
+        levels = zip(values.index.names, first, strict=True)
+        assert got["unit"].iloc[0] == ", ".join(str(k) if n is None else f"{n}={k}"
+                                                for n, k in levels)  # fmt: skip
     assert "Not measured: no runs of experiment 'latent_hidden'" in unmeasured["quantity"]
     assert rows.loc["pred_vae_better", "thesis"] == CLAIMS["pred_vae_better"].thesis
 
@@ -360,13 +380,14 @@ def test_the_claims_command_writes_the_table_with_its_schema(tmp_path) -> None:
     for name, table in all_tables("does not hold").items():
         paths[name] = tmp_path / f"{name}.parquet"
         table.to_parquet(paths[name])
-    out = tmp_path / "claims.parquet"
+    out, out_units = tmp_path / "claims.parquet", tmp_path / "claim_units.parquet"
     args = [f"--{name.replace('_', '-')}={path}" for name, path in paths.items()]
-    args += ["--data-source", "ntu", "--commit", "0123abc"]
+    args += ["--data-source", "ntu", "--commit", "0123abc", "--units", str(out_units)]
     assert cli.main(["claims", *args, "--out", str(out)]) == 0
     table = read_table(out, CLAIMS_SCHEMA)
-    expected = claims_table(all_tables("does not hold"), "ntu", "0123abc")
+    expected, expected_units = claims_table(all_tables("does not hold"), "ntu", "0123abc")
     pd.testing.assert_frame_equal(table, expected)
+    pd.testing.assert_frame_equal(read_table(out_units, CLAIM_UNITS), expected_units)
     assert (table.set_index("claim_id").loc[list(MAIN_CLAIMS), "verdict"] == "does not hold").all()
     paths["ae_grid"].write_bytes(b"")
     assert cli.main(["claims", *args, "--out", str(tmp_path / "again.parquet")]) == 2
@@ -376,7 +397,7 @@ def test_the_claims_command_writes_the_table_with_its_schema(tmp_path) -> None:
 def test_the_markdown_table_gives_each_claim_its_verdict_range_and_units(tmp_path, capsys):
     tables = all_tables()
     tables["ae_runs"] = tables["ae_runs"][tables["ae_runs"]["experiment"] != "latent_hidden"]
-    table = claims_table(tables, "synthetic", "0123abc")
+    table, _ = claims_table(tables, "synthetic", "0123abc")
     path = tmp_path / "claims.parquet"
     write_table(table, path, CLAIMS_SCHEMA)
     assert cli.main(["claims", "--markdown", str(path)]) == 0
@@ -397,4 +418,4 @@ def test_the_markdown_table_gives_each_claim_its_verdict_range_and_units(tmp_pat
 def test_the_claims_command_names_the_options_measuring_needs(caplog) -> None:
     assert cli.main(["claims", "--ae-grid", "grid.parquet", "--out", "claims.parquet"]) == 2
     assert "measuring the claims needs --ae-runs --prediction" in caplog.text
-    assert "--data-source --commit (or --markdown)" in caplog.text
+    assert "--data-source --commit --units (or --markdown)" in caplog.text

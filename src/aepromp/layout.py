@@ -35,7 +35,7 @@ RESULT_TABLES = ("filter_summary", "data_realism", "ae_grid", "ae_runs", "ae_lat
                  "prediction", "promp_noise", "prediction_timing", "prediction_pictures",
                  "generation", "metric_sensitivity", "generation_timing",
                  "generation_examples", "generation_future", "generation_future_examples",
-                 "claims")  # fmt: skip
+                 "claims", "claim_units")  # fmt: skip
 
 
 def _table(folder: str, name: str, names: tuple[str, ...]) -> str:

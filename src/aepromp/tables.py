@@ -197,6 +197,9 @@ CLAIMS = Schema("claims", {
     "measured": "float64", "low": "float64", "high": "float64", "n_units": "int64",
     "verdict": "str", "figure": "str", "data_source": "str", "commit": "str",
 })  # fmt: skip
+#: Every unit's value of every measured claim (:func:`aepromp.claims.claims_table`): the
+#: ``unit`` as ``name=value`` of the measure's index levels (e.g. ``seed=0``).
+CLAIM_UNITS = Schema("claim_units", {"claim_id": "str", "unit": "str", "value": "float64"})
 GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
     "frame": "int64", **_coordinates(),
@@ -213,7 +216,7 @@ SCHEMAS: dict[str, Schema] = {
         BASELINE_HISTORY,
         CLASSIFIER_HISTORY, CLASSIFIER_ACCURACY, GENERATION_PART, GENERATION,
         METRIC_SENSITIVITY, GENERATION_TIMING, GENERATION_EXAMPLES, GENERATION_FUTURE,
-        GENERATION_FUTURE_EXAMPLES, CLAIMS,
+        GENERATION_FUTURE_EXAMPLES, CLAIMS, CLAIM_UNITS,
     )
 }  # fmt: skip
 

@@ -13,11 +13,12 @@ rule check_claims:
         generation_future=rules.gather_generation_future.output.quality,
         generation_timing=rules.time_generation.output[0],
     output:
-        report(
+        claims=report(
             layout.result_table("claims"),
             caption="../report/claims.rst",
             category=FIGURES["claims"].section,
         ),
+        units=layout.result_table("claim_units"),
     log:
         layout.log("check_claims"),
     benchmark:
@@ -35,4 +36,4 @@ rule check_claims:
         " --generation {input.generation} --generation-future {input.generation_future}"
         " --generation-timing {input.generation_timing}"
         " --data-source {params.data_source} --commit {params.commit}"
-        " --out {output} 2> {log}"
+        " --out {output.claims} --units {output.units} 2> {log}"

@@ -20,8 +20,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..tables import CLAIM_UNITS, SCHEMAS, read_table
 from ..tables import CLAIMS as CLAIMS_SCHEMA
-from ..tables import SCHEMAS, read_table
 from . import autoencoders, future, generation, prediction
 from .rows import PREDICTION_COLUMNS, PREDICTION_METRIC
 from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
@@ -71,26 +71,33 @@ def read_claim_tables(paths: Mapping[str, str | Path]) -> dict[str, pd.DataFrame
     return tables
 
 
-def claims_table(tables: Tables, data_source: str, commit: str) -> pd.DataFrame:
-    """One row per claim of :data:`CLAIMS` (the columns of :data:`aepromp.tables.CLAIMS`),
-    measured on ``tables`` (name -> result table) of a run on ``data_source`` (the config's
-    ``data.source``) with the code of ``commit``. A claim whose comparison the configured
+def claims_table(
+    tables: Tables, data_source: str, commit: str
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The claims of :data:`CLAIMS` measured on ``tables`` (name -> result table) of a run on
+    ``data_source`` (the config's ``data.source``) with the code of ``commit``: one row per
+    claim (the columns of :data:`aepromp.tables.CLAIMS`), and one per unit of every measured
+    claim (:data:`aepromp.tables.CLAIM_UNITS`). A claim whose comparison the configured
     experiments do not make (:class:`NotMeasured`) is inconclusive on 0 units, its
     ``quantity`` says why; a table that lacks a column or metric a claim reads (older code) is
     a ValueError naming every claim it stops."""
-    rows, errors = [], []
+    rows, units, errors = [], [], []
     for claim in CLAIMS.values():
         try:
-            rows.append(_row(claim, claim.evaluate(tables)))
+            measured = claim.evaluate(tables)
         except NotMeasured as reason:
             log.warning("claim %s not measured: %s", claim.id, reason)
             rows.append(_row(claim, None, str(reason)))
         except ValueError as error:
             errors.append(f"{claim.id}: {error}")
+        else:
+            rows.append(_row(claim, measured))
+            units += [(claim.id, unit, value) for unit, value in measured.values]
     if errors:
         raise ValueError(f"{len(errors)} claim(s) cannot be measured: " + "; ".join(errors))
     table = pd.DataFrame(rows).assign(data_source=data_source, commit=commit)
-    return CLAIMS_SCHEMA.conform(table)
+    unit_rows = pd.DataFrame(units, columns=list(CLAIM_UNITS.columns))
+    return CLAIMS_SCHEMA.conform(table), CLAIM_UNITS.conform(unit_rows)
 
 
 def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str, object]:

@@ -42,13 +42,24 @@ class NotMeasured(Exception):
 @dataclass(frozen=True)
 class Measured:
     """A claim's measurement: the mean over its ``units``, their range ``low`` - ``high``,
-    and the ``verdict`` of :func:`judge`."""
+    the ``verdict`` of :func:`judge`, and every unit's value (``values``, by
+    :func:`unit_label`)."""
 
     measured: float
     low: float
     high: float
     verdict: str
     units: int
+    values: tuple[tuple[str, float], ...] = ()
+
+
+def unit_label(index: pd.Index, key: object) -> str:
+    """The unit ``key`` of a measure's ``index`` as ``name=value`` of its levels
+    (``model=lstm, seed=0``); a level without a name gives its value alone."""
+    keys = key if isinstance(key, tuple) else (key,)
+    names = index.names if len(index.names) == len(keys) else [None] * len(keys)
+    return ", ".join(str(k) if name is None else f"{name}={k}"
+                     for name, k in zip(names, keys, strict=True))  # fmt: skip
 
 
 def judge(values: pd.Series, threshold: float = 0.0, greater: bool = True) -> Measured:
@@ -65,8 +76,9 @@ def judge(values: pd.Series, threshold: float = 0.0, greater: bool = True) -> Me
         verdict = INCONCLUSIVE
     else:
         verdict = HOLDS if claimed.all() else DOES_NOT_HOLD
+    labelled = tuple((unit_label(values.index, key), float(value)) for key, value in values.items())
     return Measured(float(values.mean()), float(values.min()), float(values.max()), verdict,
-                    len(values))  # fmt: skip
+                    len(values), labelled)  # fmt: skip
 
 
 def claimed_side(

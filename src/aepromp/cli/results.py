@@ -15,6 +15,7 @@ from ..figures.select import example_rows
 from ..plots import save_figure
 from ..plots.skeleton import write_generation_gifs
 from ..tables import (
+    CLAIM_UNITS,
     CLAIMS,
     GENERATION_EXAMPLES,
     read_table,
@@ -69,6 +70,7 @@ def _claims_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data-source", help="the run's data.source (synthetic or ntu)")
     p.add_argument("--commit", help="the commit of the run's code")
     p.add_argument("--out", help="output: claims.parquet")
+    p.add_argument("--units", help="output: claim_units.parquet (every unit's value)")
     p.add_argument("--markdown", nargs="?", const=layout.result_table("claims"),
                    metavar="CLAIMS",
                    help="instead: print the verdict table of a run's claims.parquet in "
@@ -76,7 +78,7 @@ def _claims_arguments(p: argparse.ArgumentParser) -> None:
 
 
 #: The options of ``aepromp claims`` that measuring the claims needs (all but --markdown).
-_MEASURING = (*CLAIM_TABLES, "data_source", "commit", "out")
+_MEASURING = (*CLAIM_TABLES, "data_source", "commit", "out", "units")
 
 
 @command(COMMANDS, "claims", "check the thesis' claims against the result tables, or print "
@@ -89,8 +91,9 @@ def claims(args: argparse.Namespace) -> None:
     if missing:
         raise ValueError(f"measuring the claims needs {' '.join(missing)} (or --markdown)")
     tables = read_claim_tables({name: getattr(args, name) for name in CLAIM_TABLES})
-    table = claims_table(tables, args.data_source, args.commit)
+    table, units = claims_table(tables, args.data_source, args.commit)
     write_table(table, args.out, CLAIMS, step="claims")
+    write_table(units, args.units, CLAIM_UNITS, step="claims")
     for row in table.itertuples():
         log.info("%s (%s): %s", row.claim_id, row.section, row.verdict)
 
