@@ -12,7 +12,7 @@ from aepromp.claims import CLAIM_TABLES, CLAIMS, NotMeasured, claims_table
 from aepromp.claims.rows import mean_errors
 from aepromp.claims.rule import claimed_side, judge
 from aepromp.figures.registry import FIGURES
-from aepromp.tables import CLAIM_UNITS, read_table, write_table
+from aepromp.tables import CLAIM_UNITS, read_table, table_differences, write_table
 from aepromp.tables import CLAIMS as CLAIMS_SCHEMA
 from claims_tables import (
     EFFECTS,
@@ -359,7 +359,7 @@ def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclus
     for claim_id in MAIN_CLAIMS:  # every unit's value, named by its index levels
         values = CLAIMS[claim_id].measure(tables)
         got = units[units["claim_id"] == claim_id]
-        np.testing.assert_array_equal(got["value"], values.to_numpy(dtype=float))
+        np.testing.assert_array_equal(got["measured"], values.to_numpy(dtype=float))
         first = values.index[0] if isinstance(values.index[0], tuple) else (values.index[0],)
         levels = zip(values.index.names, first, strict=True)
         assert got["unit"].iloc[0] == ", ".join(str(k) if n is None else f"{n}={k}"
@@ -419,3 +419,14 @@ def test_the_claims_command_names_the_options_measuring_needs(caplog) -> None:
     assert cli.main(["claims", "--ae-grid", "grid.parquet", "--out", "claims.parquet"]) == 2
     assert "measuring the claims needs --ae-runs --prediction" in caplog.text
     assert "--data-source --commit --units (or --markdown)" in caplog.text
+
+
+def test_compare_runs_compares_which_units_a_claim_has_not_their_values(tmp_path) -> None:
+    """Timing claims' units are wall times: two runs of one config differ in them."""
+    table, units = claims_table(all_tables(), "synthetic", "0123abc")
+    name = "results/tables/claim_units.parquet"
+    for run, rows in [("a", units), ("b", units.assign(measured=units["measured"] * 1.5)),
+                      ("c", units.iloc[1:])]:  # fmt: skip
+        write_table(rows, tmp_path / run / name, CLAIM_UNITS)
+    assert table_differences(tmp_path / "a", tmp_path / "b", [name]) == []
+    assert table_differences(tmp_path / "a", tmp_path / "c", [name]) != []

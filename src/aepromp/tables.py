@@ -198,8 +198,9 @@ CLAIMS = Schema("claims", {
     "verdict": "str", "figure": "str", "data_source": "str", "commit": "str",
 })  # fmt: skip
 #: Every unit's value of every measured claim (:func:`aepromp.claims.claims_table`): the
-#: ``unit`` as ``name=value`` of the measure's index levels (e.g. ``seed=0``).
-CLAIM_UNITS = Schema("claim_units", {"claim_id": "str", "unit": "str", "value": "float64"})
+#: ``unit`` as ``name=value`` of the measure's index levels (e.g. ``seed=0``) and its
+#: ``measured`` value (run-specific like the claims', which it makes up).
+CLAIM_UNITS = Schema("claim_units", {"claim_id": "str", "unit": "str", "measured": "float64"})
 GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
     "frame": "int64", **_coordinates(),

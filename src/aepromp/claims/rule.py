@@ -41,16 +41,20 @@ class NotMeasured(Exception):
 
 @dataclass(frozen=True)
 class Measured:
-    """A claim's measurement: the mean over its ``units``, their range ``low`` - ``high``,
-    the ``verdict`` of :func:`judge`, and every unit's value (``values``, by
+    """A claim's measurement: the mean over its units, their range ``low`` - ``high``, the
+    ``verdict`` of :func:`judge`, and every unit's value (``values``, by
     :func:`unit_label`)."""
 
     measured: float
     low: float
     high: float
     verdict: str
-    units: int
-    values: tuple[tuple[str, float], ...] = ()
+    values: tuple[tuple[str, float], ...]
+
+    @property
+    def units(self) -> int:
+        """How many units the measurement rests on."""
+        return len(self.values)
 
 
 def unit_label(index: pd.Index, key: object) -> str:
@@ -78,7 +82,7 @@ def judge(values: pd.Series, threshold: float = 0.0, greater: bool = True) -> Me
         verdict = HOLDS if claimed.all() else DOES_NOT_HOLD
     labelled = tuple((unit_label(values.index, key), float(value)) for key, value in values.items())
     return Measured(float(values.mean()), float(values.min()), float(values.max()), verdict,
-                    len(values), labelled)  # fmt: skip
+                    labelled)  # fmt: skip
 
 
 def claimed_side(
