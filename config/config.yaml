@@ -212,7 +212,9 @@ autoencoders:
   test_every: 5
   grid_seed: 0
   models: [linear, rnn, lstm, lstm_vae, lstm_ae_linear, lstm_vae_linear]
-  seeds: [0, 1, 2] # main models and init-state comparison: the spread over initialisations
+  # main models, KL grid, future work and init-state comparison: the spread over initialisations
+  # (five: the claims' units, aepromp.claims.rule; three before issue 31)
+  seeds: [0, 1, 2, 3, 4]
   # main: thesis 4.3.5; init_state random: the recurrent decoders draw a new N(0, I) initial state
   # on every decode (thesis 4.3.2, 4.4.8; N(0, I) is not in the thesis); linear decoders: zeros
   main: {latent: 16, hidden: 60, batch_size: 10, seq_len: 50, kl_factor: 1.0e-6, init_state: random}

@@ -266,3 +266,52 @@ def test_range_of_motion_rejects_bad_input() -> None:
         metrics.range_of_motion(np.zeros((2, 6, 24, 3)))
     with pytest.raises(ValueError, match="joints must be finite"):
         metrics.range_of_motion(np.full((6, N_JOINTS, 3), np.inf))
+
+
+def _hands_along(length: float, frames: int) -> np.ndarray:
+    """A pose whose two hands move along a straight segment of ``length`` m at constant
+    speed (every other joint still)."""
+    direction = np.array([2.0, -1.0, 2.0]) / 3.0
+    moving = np.repeat(pose()[None], frames, axis=0)
+    for hand in metrics.HANDS:
+        moving[:, hand] += np.linspace(0.0, length, frames)[:, None] * direction
+    return moving
+
+
+def test_hand_travel_of_a_straight_segment_is_its_smoothed_percentile_range() -> None:
+    frames, trim = 51, (metrics.TRAVEL_SMOOTHING - 1) // 2
+    # The moving average of a line is the line, trimmed by half the window at either end;
+    # of what is left the 5-95 % percentile range (numpy's linear interpolation).
+    kept = np.linspace(0.0, 1.0, frames)[trim:frames - trim]
+    expected = np.percentile(kept, 95) - np.percentile(kept, 5)
+    assert metrics.hand_travel(_hands_along(1.0, frames)) == pytest.approx(expected, rel=1e-12)
+    assert metrics.hand_travel(np.repeat(pose()[None], frames, axis=0)) == pytest.approx(0.0)
+
+
+def test_hand_travel_hardly_responds_to_joint_noise_where_the_range_of_motion_does() -> None:
+    motions = np.stack([_hands_along(0.5, 50)] * 20)
+    noisy = motions + np.random.default_rng(0).normal(0.0, 0.02, motions.shape)
+    travel = metrics.hand_travel(noisy) / metrics.hand_travel(motions)
+    extent = metrics.range_of_motion(noisy) / metrics.range_of_motion(motions)
+    assert abs(travel - 1.0) < 0.03  # 2 cm of noise on every coordinate
+    assert extent > 2.0  # the still joints' extent is the noise's
+
+
+def test_start_speed_ratio_sees_a_jump_at_the_start() -> None:
+    steady = _hands_along(1.0, 30)
+    assert metrics.start_speed_ratio(steady) == pytest.approx(1.0, rel=1e-12)
+    jumping = steady.copy()
+    jumping[0] += 0.3  # the first frame off by 30 cm in every coordinate: one big step
+    assert metrics.start_speed_ratio(jumping) > 2.0
+    still_start = steady.copy()
+    still_start[:6] = steady[6]  # at rest for the first frames, then moving
+    assert metrics.start_speed_ratio(still_start) < 0.5
+
+
+def test_hand_travel_and_start_speed_ratio_reject_bad_input_and_keep_rest_finite() -> None:
+    with pytest.raises(ValueError, match="at least 9 frames"):
+        metrics.hand_travel(_hands_along(1.0, 8))
+    with pytest.raises(ValueError, match="at least 11 frames"):
+        metrics.start_speed_ratio(_hands_along(1.0, 10))
+    # A motion at rest has no jump: 1, not 0 / 0.
+    assert metrics.start_speed_ratio(np.repeat(pose()[None], 20, axis=0)) == 1.0

@@ -26,7 +26,9 @@ frame whose y axis (index 1) points up along the spine:
   (:func:`pelvis_heights`) is below a fraction of the leg length (:func:`leg_length`);
 - :func:`nearest_motion_distance`: for each motion the MPJPE to its nearest reference motion,
   a measure of novelty against memorisation;
-- :func:`range_of_motion`: mean diagonal of the bounding box that each joint sweeps (m).
+- :func:`range_of_motion`: mean diagonal of the bounding box that each joint sweeps (m);
+- :func:`hand_travel`: how far the hands travel (m), robust to joint noise;
+- :func:`start_speed_ratio`: how much faster the first frames move than the rest.
 
 Bones are those of :data:`aepromp.skeleton.BONES`. Every function raises ``ValueError`` on
 wrong shapes, too few samples or frames, and non-finite values.
@@ -42,8 +44,8 @@ from ..skeleton import bone_lengths as skeleton_bone_lengths
 #: The quality metrics of generated motion (``aepromp.generation``), in table and figure order.
 METRICS: tuple[str, ...] = ("fid", "kid", "kid_se", "precision", "recall", "density", "coverage",
                             "accuracy", "diversity", "multimodality", "bone_length_deviation",
-                            "jerk", "mean_speed", "range_of_motion", "seated_share",
-                            "nearest_demo", "nearest_test", "demo_ratio")  # fmt: skip
+                            "jerk", "mean_speed", "range_of_motion", "hand_travel",
+                            "start_speed_ratio", "seated_share", "nearest_demo", "nearest_test", "demo_ratio")  # fmt: skip
 
 N_BONES = len(BONES)
 _PARENTS, _CHILDREN = (np.array(side) for side in zip(*BONES, strict=True))
@@ -436,3 +438,54 @@ def range_of_motion(joints: np.ndarray) -> float:
     """
     joints = _motions(joints)
     return float(np.linalg.norm(np.ptp(joints, axis=1), axis=-1).mean())
+
+
+#: The hand joints of :func:`hand_travel` (the thesis' remark on how far the motion moves,
+#: section 4.5, is about the arms: every action of the data set is an arm movement).
+HANDS = (JOINT["hand_left"], JOINT["hand_right"])
+#: Frames of the centred moving average of :func:`hand_travel` (0.3 s at 30 fps: well below
+#: the duration of an arm movement, long enough to average Kinect-scale jitter down 3x).
+TRAVEL_SMOOTHING = 9
+#: The percentiles of :func:`hand_travel`'s extent: the extremes of a trajectory are where
+#: a noise spike or a one-frame glitch would land.
+TRAVEL_PERCENTILES = (5.0, 95.0)
+#: The first frames of :func:`start_speed_ratio` (those the thesis finds bad for the LSTM
+#: decoders, sections 4.4.4 and 4.5; the first frames of ``mse_first`` too).
+START_FRAMES = 5
+#: A displacement per frame (m) below any sensor's resolution: :func:`start_speed_ratio`'s
+#: floor of both speeds.
+STILL = 1e-6
+
+
+def hand_travel(joints: np.ndarray) -> float:
+    """How far the hands travel (m), robust to joint noise: per motion and hand, the hand's
+    trajectory smoothed by a centred moving average of :data:`TRAVEL_SMOOTHING` frames,
+    then the norm of its per-coordinate 5-95 % percentile range; the mean over hands and
+    motions. Joints (N, T, 25, 3) or (T, 25, 3) with T >= :data:`TRAVEL_SMOOTHING`. A hand
+    moving along a straight segment of length L at constant speed gives 0.9 L less the
+    smoothing's trim; noise of standard deviation s gives a still hand about 1.6 s (and
+    :func:`range_of_motion` 7.8 s). On the default data's test motion noise of 2 cm raises
+    it by 1.6 % (range of motion: 50 %).
+    """
+    joints = _motions(joints, min_frames=TRAVEL_SMOOTHING)
+    hands = joints[:, :, list(HANDS)]
+    kernel = np.full(TRAVEL_SMOOTHING, 1.0 / TRAVEL_SMOOTHING)
+    smooth = np.apply_along_axis(np.convolve, 1, hands, kernel, mode="valid")
+    low, high = np.percentile(smooth, TRAVEL_PERCENTILES, axis=1)
+    return float(np.linalg.norm(high - low, axis=-1).mean())
+
+
+def start_speed_ratio(joints: np.ndarray) -> float:
+    """How much faster a motion moves in its first :data:`START_FRAMES` frames than in the
+    rest: the mean joint displacement per frame over the first frames (frame differences
+    1 to ``START_FRAMES``) over that of the later frames, of all motions together. Joints
+    (N, T, 25, 3) or (T, 25, 3) with T > 2 ``START_FRAMES``. Real motion starts from rest
+    (the idle-trimmed lead-in), so its ratio is below 1; a decoder that starts from a wrong
+    pose and jumps to the motion (the LSTM decoders' random initial state, thesis 4.5)
+    raises it. 1 for motion at constant velocity; both means get :data:`STILL` added, so
+    that a motion at rest (a corruption's static pose) gives 1, not 0 / 0.
+    """
+    joints = _motions(joints, min_frames=2 * START_FRAMES + 1)
+    steps = np.linalg.norm(np.diff(joints, axis=1), axis=-1)
+    start, rest = steps[:, :START_FRAMES].mean(), steps[:, START_FRAMES:].mean()
+    return float((start + STILL) / (rest + STILL))

@@ -100,14 +100,16 @@ def real_halves(
 
 
 def skeleton_metrics(joints: np.ndarray, bones: np.ndarray, cfg: Mapping[str, Any]) -> dict:
-    """Bone-length deviation, jerk, mean speed, range of motion and seated share of
-    ``(n, T, 25, 3)`` joints (``cfg["fps"]``: the frame rate of the jerk and the speed)."""
+    """Bone-length deviation, jerk, mean speed, range of motion, hand travel, start speed
+    ratio and seated share of ``(n, T, 25, 3)`` joints (``cfg["fps"]``: the frame rate of the jerk and the speed)."""
     leg = metrics.leg_length(bones)
     return {
         "bone_length_deviation": metrics.bone_length_deviation(joints, bones),
         "jerk": metrics.mean_jerk(joints, cfg["fps"]),
         "mean_speed": metrics.mean_speed(joints, cfg["fps"]),
         "range_of_motion": metrics.range_of_motion(joints),
+        "hand_travel": metrics.hand_travel(joints),
+        "start_speed_ratio": metrics.start_speed_ratio(joints),
         "seated_share": metrics.seated_share(joints, leg, cfg["seated_ratio"]),
     }
 

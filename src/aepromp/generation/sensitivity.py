@@ -41,7 +41,7 @@ EXPECTED: dict[str, dict[str, int]] = {
                   "multimodality": -1},
     "demo_copies": {"nearest_demo": -1, "demo_ratio": -1},
     "static_pose": {"fid": 1, "kid": 1, "precision": -1, "recall": -1, "diversity": -1,
-                    "mean_speed": -1, "range_of_motion": -1},
+                    "mean_speed": -1, "range_of_motion": -1, "hand_travel": -1},
     "time_reversal": {"fid": 1, "kid": 1, "accuracy": -1},
 }  # fmt: skip
 
