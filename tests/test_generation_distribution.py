@@ -282,7 +282,7 @@ def test_hand_travel_of_a_straight_segment_is_its_smoothed_percentile_range() ->
     frames, trim = 51, (metrics.TRAVEL_SMOOTHING - 1) // 2
     # The moving average of a line is the line, trimmed by half the window at either end;
     # of what is left the 5-95 % percentile range (numpy's linear interpolation).
-    kept = np.linspace(0.0, 1.0, frames)[trim:frames - trim]
+    kept = np.linspace(0.0, 1.0, frames)[trim : frames - trim]
     expected = np.percentile(kept, 95) - np.percentile(kept, 5)
     assert metrics.hand_travel(_hands_along(1.0, frames)) == pytest.approx(expected, rel=1e-12)
     assert metrics.hand_travel(np.repeat(pose()[None], frames, axis=0)) == pytest.approx(0.0)

@@ -45,7 +45,8 @@ from ..skeleton import bone_lengths as skeleton_bone_lengths
 METRICS: tuple[str, ...] = ("fid", "kid", "kid_se", "precision", "recall", "density", "coverage",
                             "accuracy", "diversity", "multimodality", "bone_length_deviation",
                             "jerk", "mean_speed", "range_of_motion", "hand_travel",
-                            "start_speed_ratio", "seated_share", "nearest_demo", "nearest_test", "demo_ratio")  # fmt: skip
+                            "start_speed_ratio", "seated_share", "nearest_demo", "nearest_test",
+                            "demo_ratio")  # fmt: skip
 
 N_BONES = len(BONES)
 _PARENTS, _CHILDREN = (np.array(side) for side in zip(*BONES, strict=True))

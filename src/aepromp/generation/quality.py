@@ -101,7 +101,8 @@ def real_halves(
 
 def skeleton_metrics(joints: np.ndarray, bones: np.ndarray, cfg: Mapping[str, Any]) -> dict:
     """Bone-length deviation, jerk, mean speed, range of motion, hand travel, start speed
-    ratio and seated share of ``(n, T, 25, 3)`` joints (``cfg["fps"]``: the frame rate of the jerk and the speed)."""
+    ratio and seated share of ``(n, T, 25, 3)`` joints (``cfg["fps"]``: the frame rate of
+    the jerk and the speed)."""
     leg = metrics.leg_length(bones)
     return {
         "bone_length_deviation": metrics.bone_length_deviation(joints, bones),
