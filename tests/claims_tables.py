@@ -13,11 +13,14 @@ from aepromp.generation.experiments import with_intervals
 from aepromp.models.registry import RECURRENT_DECODERS
 from aepromp.tables import SCHEMAS
 
-#: Per-unit ratios of each verdict: all > 2 (above the thresholds 1 and 2), all < 1, mixed.
-EFFECTS = {"holds": (3.0, 4.0, 2.5), "does not hold": (0.5, 0.4, 0.6),
-           "inconclusive": (3.0, 0.5, 3.0)}  # fmt: skip
+#: Per-unit ratios of each verdict: all well above 1, all well below, all 1 (no difference:
+#: every claim's margin is wider than none), and mixed. The builders scale them by a claim's
+#: threshold where it has one (ten times faster, twice the error).
+EFFECTS = {"holds": (5.0, 6.0, 4.0, 5.5, 4.5), "does not hold": (0.5, 0.4, 0.6, 0.45, 0.55),
+           "no meaningful difference": (1.0,) * 5,
+           "inconclusive": (3.0, 0.5, 3.0, 0.5, 3.0)}  # fmt: skip
 MAIN = {"latent": 16, "hidden": 60, "batch_size": 10, "seq_len": 50, "kl_factor": 1e-6}
-SEEDS = (0, 1, 2)
+SEEDS = (0, 1, 2, 3, 4)
 
 
 def effect(effects: Sequence[float], i: int) -> float:

@@ -10,8 +10,9 @@ import pytest
 from aepromp import cli
 from aepromp.claims import CLAIM_TABLES, CLAIMS, NotMeasured, claims_table
 from aepromp.claims.rows import mean_errors
-from aepromp.claims.rule import claimed_side, judge
+from aepromp.claims.rule import Margin, claimed_side, judge
 from aepromp.figures.registry import FIGURES
+from aepromp.prediction.compare import failure_rates
 from aepromp.tables import CLAIM_UNITS, read_table, table_differences, write_table
 from aepromp.tables import CLAIMS as CLAIMS_SCHEMA
 from claims_tables import (
@@ -30,36 +31,85 @@ from claims_tables import (
 # ---------------------------------------------------------------- the rule
 
 
-def test_judge_holds_only_when_every_unit_is_on_the_claimed_side() -> None:
-    assert judge(pd.Series([0.1, 0.3, 0.2])).verdict == "holds"
-    assert judge(pd.Series([-0.1, -0.3, 0.0])).verdict == "does not hold"  # 0 is not above
-    assert judge(pd.Series([0.1, -0.3, 0.2])).verdict == "inconclusive"
-    assert judge(pd.Series([0.5])).verdict == "inconclusive"  # one unit: no spread
-    below = judge(pd.Series([1.0, 2.0, 6.0]), threshold=3.0, greater=False)
-    assert below.verdict == "inconclusive"
-    assert (below.measured, below.low, below.high, below.units) == (3.0, 1.0, 6.0, 3)
-    assert judge(pd.Series([1.0, 2.0]), threshold=3.0, greater=False).verdict == "holds"
+#: Student's t quantile of 97.5 % with 4 degrees of freedom (from a table, not scipy).
+T_975_4 = 2.7764451051977987
+
+
+@pytest.mark.parametrize(
+    ("values", "verdict"),
+    [
+        ([0.5, 0.6, 0.4, 0.55, 0.45], "holds"),  # clear
+        ([-0.5, -0.6, -0.4, -0.55, -0.45], "does not hold"),  # opposite
+        ([0.01, -0.02, 0.0, 0.015, -0.005], "no meaningful difference"),  # absent
+        ([0.06, 0.07, 0.05, 0.08, 0.065], "no meaningful difference"),  # certain but small
+        ([0.5, -0.4, 0.3, -0.2, 0.1], "inconclusive"),  # straddling the margin
+        ([0.15, 0.3, 0.05, 0.2, 0.1], "inconclusive"),  # above 0, not surely above the margin
+        ([0.5], "inconclusive"),  # one unit: no interval
+    ],
+)  # fmt: skip
+def test_judge_decides_by_the_interval_of_the_mean_against_the_margin(values, verdict) -> None:
+    seeds = pd.Index(range(len(values)), name="seed")
+    assert judge(pd.Series(values, index=seeds), margin=0.1).verdict == verdict
+
+
+def test_the_interval_is_students_t_of_the_mean_over_the_units() -> None:
+    values = np.array([0.5, 0.6, 0.4, 0.55, 0.45])
+    half = T_975_4 * values.std(ddof=1) / np.sqrt(len(values))
+    measured = judge(pd.Series(values, index=pd.Index(range(5), name="seed")), margin=0.1)
+    assert measured.measured == pytest.approx(values.mean())
+    assert (measured.ci_low, measured.ci_high) == pytest.approx(
+        (values.mean() - half, values.mean() + half), rel=1e-12
+    )
+    # Below a threshold: the claimed side is negative, the interval stays on the value scale.
+    below = judge(pd.Series(3.0 - values, index=pd.Index(range(5), name="seed")),
+                  threshold=3.0, greater=False, margin=0.1)  # fmt: skip
+    assert below.verdict == "holds"
+    assert (below.ci_low, below.ci_high) == pytest.approx((3 - measured.ci_high,
+                                                           3 - measured.ci_low))  # fmt: skip
+    assert np.isnan(judge(pd.Series([1.0], index=pd.Index([0], name="seed"))).ci_low)
+
+
+def test_the_probability_of_improvement_is_the_share_of_units_on_the_claimed_side() -> None:
+    seeds = pd.Index(range(5), name="seed")
+    assert judge(pd.Series([0.5, -0.1, 0.0, 0.2, 0.3], index=seeds)).p_improvement == 0.7
+    below = judge(pd.Series([0.5, -0.1, 0.0, 0.2, 0.3], index=seeds), greater=False)
+    assert below.p_improvement == pytest.approx(0.3)
+
+
+def test_conditions_are_averaged_within_a_seed_and_the_joint_space_joins_every_seed() -> None:
+    cells = pd.MultiIndex.from_tuples(
+        [("lstm", 0.0), ("rnn", 0.0), ("lstm", 1.0), ("rnn", 1.0), ("joint", np.nan)],
+        names=["space", "seed"],
+    )
+    measured = judge(pd.Series([1.0, 3.0, 5.0, 7.0, 9.0], index=cells))
+    # seed 0: lstm 1, rnn 3, joint 9; seed 1: lstm 5, rnn 7, joint 9
+    assert measured.values == (("seed=0.0", 13 / 3), ("seed=1.0", 7.0))
+    assert dict(measured.conditions) == {"space=joint": 9.0, "space=lstm": 3.0, "space=rnn": 5.0}
+    assert measured.units == 2
 
 
 def test_a_unit_is_named_by_the_levels_of_its_index() -> None:
     cells = pd.MultiIndex.from_tuples([("lstm", 0), ("rnn", 1)], names=["model", "seed"])
-    named = (("model=lstm, seed=0", 1.0), ("model=rnn, seed=1", 2.0))
-    assert judge(pd.Series([1.0, 2.0], index=cells)).values == named
+    named = (("model=lstm", 1.0), ("model=rnn", 2.0))
+    assert judge(pd.Series([1.0, 2.0], index=cells), unit=("model",)).values == named
     seeds = pd.Index([3, 4], name="seed")
     assert judge(pd.Series([1.0, 2.0], index=seeds)).values == (("seed=3", 1.0), ("seed=4", 2.0))
-    assert [unit for unit, _ in judge(pd.Series([1.0, 2.0], index=["a", "b"])).values] == ["a", "b"]
+    with pytest.raises(ValueError, match=r"no level \['seed'\]"):
+        judge(pd.Series([1.0, 2.0], index=pd.Index(["a", "b"], name="space")))
 
 
 def test_judge_refuses_values_that_are_not_finite_and_empty_measurements() -> None:
     with pytest.raises(ValueError, match="not finite"):
-        judge(pd.Series([0.1, np.inf]))
+        judge(pd.Series([0.1, np.inf], index=pd.Index([0, 1], name="seed")))
     with pytest.raises(NotMeasured):
         judge(pd.Series([], dtype=float))
+    with pytest.raises(ValueError, match="margin must be finite and > 0"):
+        Margin(0.0, "none")
 
 
-def test_claimed_side_puts_the_threshold_at_0_and_the_claimed_side_right() -> None:
-    assert claimed_side(2.0, 1.0, 5.0, 1.0, True) == (0.25, 0.0, 1.0)
-    assert claimed_side(2.0, 1.0, 5.0, 3.0, False) == (0.5, -1.0, 1.0)
+def test_claimed_side_measures_the_effect_in_margins_from_the_threshold() -> None:
+    assert claimed_side(2.0, 1.0, 5.0, 1.0, True, 0.5) == (2.0, 0.0, 8.0)
+    assert claimed_side(2.0, 1.0, 5.0, 3.0, False, 2.0) == (0.5, -1.0, 1.0)
 
 
 # ---------------------------------------------------------------- the claims, case by case
@@ -77,26 +127,41 @@ def kl_runs(e, model):
                       for i, f in enumerate(factors)])  # fmt: skip
 
 
-def sweep(e):
-    """Basis sweep of 4 cells per space: 2 unstable cells (a diverged prediction) in the
-    linear AE's space, 1 in a recurrent AE's where the unit's ratio ``e`` is > 1, else 3, and
-    4 in joint space (not compared)."""
-    cells = [("gaussian", n, w) for n in (5, 25) for w in (1e-3, 5e-2)]
-    recurrent = ("lstm", "rnn", "lstm_vae")
-    unstable = {"linear": 2, "joint": 4}
-    unstable |= {s: 1 if effect(e, i) > 1 else 3 for i, s in enumerate(recurrent)}
+#: The cells of the constructed basis sweeps.
+SWEEP_CELLS = [("gaussian", n, w) for n in (5, 25) for w in (1e-3, 5e-2)]
+#: The recurrent AEs' spaces of the constructed basis sweeps.
+RECURRENT_SPACES = ("lstm", "rnn", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear")
+
+
+def sweep_table(latent_unstable, diverged=None):
+    """A basis sweep of the 4 :data:`SWEEP_CELLS` per space: in space s the first
+    ``latent_unstable[s]`` cells have a latent error (mse_latent) 1000 times the others', and
+    in the first ``diverged[s]`` cells a decoded prediction diverged (mse NaN)."""
+    diverged = diverged or {}
     sweep_groups = [{"space": space, "method": "promp", "seed": None if space == "joint" else 0,
                      "promp_basis": b, "n_basis": n, "width": w}
-                    for space in unstable for b, n, w in cells]  # fmt: skip
+                    for space in latent_unstable for b, n, w in SWEEP_CELLS]  # fmt: skip
+    table = prediction_table(sweep_groups, lambda r: 1.0, experiment="basis_sweep",
+                             actions=("A001",))  # fmt: skip
+    cell = [SWEEP_CELLS.index(c) for c in zip(table["promp_basis"], table["n_basis"],
+                                              table["width"], strict=True)]  # fmt: skip
+    unstable = np.array(cell) < table["space"].map(latent_unstable).to_numpy()
+    failed = (np.array(cell) < table["space"].map(diverged).fillna(0).to_numpy()) & table[
+        "sample_id"
+    ].str.startswith("S0").to_numpy()
+    latent = table.assign(metric="mse_latent", value=np.where(unstable, 1000.0, 1.0))
+    table.loc[failed, ["value", "status"]] = [np.nan, "diverged"]
+    latent.loc[failed, "status"] = "diverged"
+    return {"prediction": pd.concat([table, latent], ignore_index=True)}
 
-    def value(row):
-        cell = cells.index((row["promp_basis"], row["n_basis"], row["width"]))
-        failed = cell < unstable[row["space"]] and row["sample_id"].startswith("S0")
-        return np.nan if failed else 1.0
 
-    table = prediction_table(sweep_groups, value, experiment="basis_sweep", actions=("A001",))
-    table.loc[table["value"].isna(), "status"] = "diverged"
-    return {"prediction": table}
+def sweep(e):
+    """2 latent-unstable cells of 4 in the linear AE's space; in a recurrent AE's 1 where
+    the unit's ratio ``e`` is > 1, 2 where it is 1, else 3; 4 in the joint space (not
+    compared)."""
+    unstable = {"linear": 2, "joint": 4}
+    unstable |= {s: int(2 - np.sign(np.log(effect(e, i)))) for i, s in enumerate(RECURRENT_SPACES)}
+    return sweep_table(unstable)
 
 
 def pred(groups_, value, **kw):
@@ -106,7 +171,13 @@ def pred(groups_, value, **kw):
 def unit(row):
     """A unit index of a prediction row: its seed (0 for the joint space) and observed."""
     seed = 0 if pd.isna(row["seed"]) else int(row["seed"])
-    return seed + 3 * (row["observed"] == 30)
+    return seed + len(SEEDS) * (row["observed"] == 30)
+
+
+def latent_only(e, r):
+    """The unit's ratio in an autoencoder's space, 1 in the joint space (which joins every
+    seed's unit)."""
+    return 1.0 if r["space"] == "joint" else effect(e, unit(r))
 
 
 def lstm_vae_pair(e):
@@ -137,32 +208,40 @@ def main_case(e):
     """The main runs of the six autoencoders, consistent with every main-setting claim: MSE
     linear 1, LSTM AE Linear e, the others e²; the LSTM decoders' first frames e times the
     rest's, the linear decoders' equal; a decode spread of 4 mm for the recurrent decoders
-    where e > 1, else 0."""
+    where e > 1, for the linear ones where e < 1, else 0."""
 
     def metrics(model, seed):
         ratio = effect(e, seed)
         lstm, recurrent = model in ("lstm", "lstm_vae"), model in ("rnn", "lstm", "lstm_vae")
+        spread = ratio > 1 if recurrent else ratio < 1
         return {"mse": {"linear": 1.0, "lstm_ae_linear": ratio}.get(model, ratio**2),
                 "mse_first": ratio if lstm else 1.0, "mse_rest": 1.0,
-                "decode_spread": 0.004 if recurrent and ratio > 1 else 0.0}  # fmt: skip
+                "decode_spread": 0.004 if spread else 0.0}  # fmt: skip
 
     return main_runs(metrics, ["linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear",
                                "lstm_vae_linear"])  # fmt: skip
 
 
-def ae_promp_timing(e):
-    spaces = ("linear", "lstm", "rnn")
-    seconds = {("promp", "joint"): (1.0, 1.0)}
-    seconds |= {("promp", s): (1 / (10 * effect(e, i)),) * 2 for i, s in enumerate(spaces)}
+def ae_promp_timing(e, method, other=(1.0, 1.0)):
+    """The joint-space ProMP ``10 e`` times slower than the AE-ProMPs with ``method``, and
+    ``other`` times their seconds with the other algorithm (which the claim must not read)."""
+    spaces = ("linear", "lstm", "rnn", "lstm_vae", "lstm_ae_linear")
+    seconds = {}
+    for name, factor in ((method, 1.0), *[(m, other[0]) for m in ("promp", "movement_primitives")
+                                          if m != method]):  # fmt: skip
+        seconds[(name, "joint")] = (1.0, 1.0)
+        seconds |= {(name, s): (factor / (10 * effect(e, i)),) * 2 for i, s in enumerate(spaces)}
     return {"prediction_timing": timing_table(seconds)}
 
 
+#: The (baseline, space) pairs of the constructed prediction timings.
+TIMED_BASELINES = [("lstm3lr", "lstm"), ("gru", "lstm"), ("lstm3lr", "lstm_vae"),
+                   ("gru", "lstm_vae"), ("lstm3lr", "lstm_ae_linear")]  # fmt: skip
+
+
 def baseline_timing(e):
-    seconds = {("promp", s): (1.0, 1.0) for s in ("lstm", "lstm_vae")}
-    seconds |= {
-        (b, s): (1 / effect(e, i), 1 / effect(e, i + 1))
-        for i, (b, s) in enumerate([("lstm3lr", "lstm"), ("gru", "lstm_vae")])
-    }
+    seconds = {("promp", s): (1.0, 1.0) for _, s in TIMED_BASELINES}
+    seconds |= {(b, s): (1 / effect(e, i),) * 2 for i, (b, s) in enumerate(TIMED_BASELINES)}
     return {"prediction_timing": timing_table(seconds)}
 
 
@@ -199,7 +278,7 @@ def future_action_vae(e):
 
 #: The claims measured on the main autoencoder runs.
 MAIN_CLAIMS = ("ae_linear_lowest", "ae_lstm_ae_linear_next", "ae_lstm_first_frames",
-               "gen_linear_first_frame", "ae_decode_spread")  # fmt: skip
+               "ae_decode_spread")  # fmt: skip
 #: claim id -> tables from the per-unit ratios.
 CASES = {
     **dict.fromkeys(MAIN_CLAIMS, main_case),
@@ -213,24 +292,25 @@ CASES = {
         [{"model": m, "seq_len": n, "batch_size": b} for m, n in (("rnn", 10), ("rnn", 30),
                                                                   ("linear", 10))
          for b in (5, 10, 40)],
-        lambda i, c: {"mse": effect(e, i // 3) if c["batch_size"] == 40 else 1.0}),
+        lambda i, c: {"mse": 2 * effect(e, i // 3) if c["batch_size"] == 40 else 1.0}),
     "ae_lstm_short_sequences": lambda e: ratio_runs(
         "batch_seq",
         [{"model": m, "seq_len": n, "batch_size": b} for m in ("lstm", "rnn")
-         for n in (10, 30) for b in (5, 10, 40)],
-        lambda i, c: {"mse": (effect(e, i % 3) if c["seq_len"] == 10 else 1 / effect(e, i % 3))
+         for n in (10, 20, 30) for b in (5, 10, 40)],
+        lambda i, c: {"mse": (effect(e, i) if c["seq_len"] < 30 else 1 / effect(e, i))
                       if c["model"] == "lstm" else 1.0}),
     "ae_kl_mse_lstm_vae": lambda e: kl_runs(e, "lstm_vae"),
     "ae_kl_mse_lstm_vae_linear": lambda e: kl_runs(e, "lstm_vae_linear"),
     "pred_basis_tolerance": sweep,
-    "pred_ae_promp_faster": ae_promp_timing,
+    "pred_ae_promp_faster": lambda e: ae_promp_timing(e, "movement_primitives"),
+    "pred_ae_promp_faster_ours": lambda e: ae_promp_timing(e, "promp"),
     "pred_baselines_faster": baseline_timing,
     "pred_more_observed": lambda e: pred(
         groups(["joint", "lstm"], ["promp"]),
-        lambda r: effect(e, unit(r) % 3) if r["observed"] == 4 else 1.0),
+        lambda r: latent_only(e, r) if r["observed"] == 4 else 1.0),
     "pred_hardest_actions": lambda e: pred(
         groups(["joint", "lstm"], ["promp"]),
-        lambda r: effect(e, unit(r)) if r["action"] in ("A023", "A032") else 1.0),
+        lambda r: latent_only(e, r) if r["action"] in ("A023", "A032") else 1.0),
     "pred_vae_better": lstm_vae_pair,
     "pred_promp_beats_baselines_lstm": lambda e: baselines(["lstm", "lstm_vae"], e),
     "pred_baselines_beat_promp_linear": lambda e: baselines(
@@ -241,7 +321,9 @@ CASES = {
     "pred_kl_lstm_vae_linear": lambda e: kl_prediction(e, "lstm_vae_linear"),
     "gen_faster_than_lstm3lr": lambda e: {"generation_timing": generation_timing(
         {**{(s, s): 1.0 for s in ("lstm", "lstm_vae", "rnn")},
-         **{("lstm3lr", s): effect(e, i) for i, s in enumerate(("lstm", "lstm_vae", "rnn"))}})},
+         **{(b, s): effect(e, i) for i, (b, s) in enumerate(
+             [(b, s) for b in ("lstm3lr", "lstm3lr_action")
+              for s in ("lstm", "lstm_vae", "rnn")])}})},
     "gen_vae_static": lambda e: generation_pairs(e, "mean_speed", ("lstm", "lstm_ae_linear")),
     "gen_linear_stretch": lambda e: generation_pairs(
         e, "bone_length_deviation", ("lstm_ae_linear", "lstm_vae_linear")),
@@ -251,9 +333,11 @@ CASES = {
                                                       ("graph", "graph_fk")),
     "future_nlpca": future_nlpca,
     "gen_linear_conservative": lambda e: {"generation": pd.concat([
-        generation_table(lambda m, s: 1 / effect(e, s), "range_of_motion",
+        generation_table(lambda m, s: 1 / effect(e, s), "hand_travel",
                          ("linear", "lstm_ae_linear")),
-        generation_table(lambda m, s: 1.0, "range_of_motion", ("real",))], ignore_index=True)},
+        generation_table(lambda m, s: 1.0, "hand_travel", ("real",))], ignore_index=True)},
+    "gen_linear_first_frame": lambda e: generation_pairs(e, "start_speed_ratio",
+                                                         ("lstm", "lstm_vae")),
 }  # fmt: skip
 
 
@@ -268,12 +352,15 @@ def test_every_claim_holds_fails_and_is_inconclusive_as_its_tables_say(claim_id,
     assert CLAIMS[claim_id].evaluate(tables).verdict == verdict
 
 
-def test_a_measurement_is_the_mean_and_range_over_the_units() -> None:
+def test_a_measurement_is_the_mean_and_interval_over_the_seeds() -> None:
     measured = CLAIMS["ae_linear_lowest"].evaluate(CASES["ae_linear_lowest"](EFFECTS["holds"]))
     logs = np.log10(EFFECTS["holds"])
-    assert measured.units == 3
+    half = T_975_4 * logs.std(ddof=1) / np.sqrt(len(logs))
+    assert measured.units == len(SEEDS) == 5
     assert measured.measured == pytest.approx(logs.mean())
-    assert (measured.low, measured.high) == pytest.approx((logs.min(), logs.max()))
+    assert (measured.ci_low, measured.ci_high) == pytest.approx((logs.mean() - half,
+                                                                 logs.mean() + half))  # fmt: skip
+    assert measured.p_improvement == 1.0 and measured.margin == pytest.approx(np.log10(1.1))
 
 
 def test_decode_spread_is_measured_in_millimetres() -> None:
@@ -348,22 +435,28 @@ def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclus
     assert (rows.loc[list(MAIN_CLAIMS), "verdict"] == "holds").all()
     assert rows.loc["gen_vae_static", "verdict"] == "holds"
     assert (table["data_source"] == "synthetic").all() and (table["commit"] == "0123abc").all()
-    for claim_id in MAIN_CLAIMS:  # a unit per value of the measure (seed, or model and seed)
-        assert rows.loc[claim_id, "n_units"] == len(CLAIMS[claim_id].measure(tables)) >= 3
+    for claim_id in MAIN_CLAIMS:  # a unit per seed, whatever the conditions within it
+        assert rows.loc[claim_id, "n_units"] == len(SEEDS)
+        assert rows.loc[claim_id, "margin"] == CLAIMS[claim_id].margin.value
+        assert rows.loc[claim_id, "margin_reason"] == CLAIMS[claim_id].margin.reason
+        assert rows.loc[claim_id, "side"] == "above" and rows.loc[claim_id, "threshold"] == 0
     unmeasured = rows.loc["ae_small_latent_worse"]
     assert unmeasured["verdict"] == "inconclusive" and np.isnan(unmeasured["measured"])
     assert unmeasured["n_units"] == 0
     assert "ae_small_latent_worse" not in set(units["claim_id"])  # no units: not measured
-    assert units.groupby("claim_id", sort=False).size().to_dict() == {
+    per_seed = units[units["breakdown"] == "unit"]
+    assert per_seed.groupby("claim_id", sort=False).size().to_dict() == {
         c: n for c, n in rows["n_units"].items() if n}  # fmt: skip
-    for claim_id in MAIN_CLAIMS:  # every unit's value, named by its index levels
-        values = CLAIMS[claim_id].measure(tables)
-        got = units[units["claim_id"] == claim_id]
-        np.testing.assert_array_equal(got["measured"], values.to_numpy(dtype=float))
-        first = values.index[0] if isinstance(values.index[0], tuple) else (values.index[0],)
-        levels = zip(values.index.names, first, strict=True)
-        assert got["unit"].iloc[0] == ", ".join(str(k) if n is None else f"{n}={k}"
-                                                for n, k in levels)  # fmt: skip
+    # Every seed's value is the mean over the claim's conditions within the seed, and every
+    # condition's the mean over the seeds: ae_lstm_first_frames has two models.
+    values = CLAIMS["ae_lstm_first_frames"].measure(tables)
+    got = units[units["claim_id"] == "ae_lstm_first_frames"].set_index(["breakdown", "label"])
+    by_seed = values.groupby(level="seed").mean()
+    for seed, value in by_seed.items():
+        assert got.loc[("unit", f"seed={seed}"), "measured"] == pytest.approx(value)
+    by_model = values.groupby(level="model").mean()
+    for model, value in by_model.items():
+        assert got.loc[("condition", f"model={model}"), "measured"] == pytest.approx(value)
     assert "Not measured: no runs of experiment 'latent_hidden'" in unmeasured["quantity"]
     assert rows.loc["pred_vae_better", "thesis"] == CLAIMS["pred_vae_better"].thesis
 
@@ -403,16 +496,18 @@ def test_the_markdown_table_gives_each_claim_its_verdict_range_and_units(tmp_pat
     assert cli.main(["claims", "--markdown", str(path)]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0] == "Data source: synthetic; commit 0123abc."
-    assert lines[2:4] == ["| claim | section | the thesis' statement | verdict |",
-                          "| --- | --- | --- | --- |"]  # fmt: skip
+    assert lines[2:4] == ["| claim | section | the thesis' statement | verdict | measured "
+                          "[95 % CI] | claimed | P(improvement) | units |",
+                          "| --- | --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     rows = lines[4:]
     assert [row.split(" | ")[0] for row in rows] == [f"| `{c}`" for c in CLAIMS]
     first = table.iloc[0]
     assert rows[0] == (f"| `{first.claim_id}` | {first.section} | {first.claim} | "
-                       f"{first.verdict} ({first.measured:+.3g}, range {first.low:+.3g} to "
-                       f"{first.high:+.3g}, {len(SEEDS)} units) |")  # fmt: skip
+                       f"{first.verdict} | {first.measured:+.3g} [{first.ci_low:+.3g}, "
+                       f"{first.ci_high:+.3g}] | > 0 ± {first.margin:.3g} | 1.00 | "
+                       f"{len(SEEDS)} |")  # fmt: skip
     unmeasured = rows[list(CLAIMS).index("ae_small_latent_worse")]
-    assert unmeasured.endswith("| inconclusive (not measured) |")
+    assert unmeasured.endswith("| inconclusive | not measured | > 0 ± 0.0414 |  | 0 |")
 
 
 def test_the_claims_command_names_the_options_measuring_needs(caplog) -> None:
@@ -430,3 +525,87 @@ def test_compare_runs_compares_which_units_a_claim_has_not_their_values(tmp_path
         write_table(rows, tmp_path / run / name, CLAIM_UNITS)
     assert table_differences(tmp_path / "a", tmp_path / "b", [name]) == []
     assert table_differences(tmp_path / "a", tmp_path / "c", [name]) != []
+
+
+# ---------------------------------------------------------------- measured anew (issue 31)
+
+
+def test_basis_tolerance_counts_failures_in_the_latent_space_not_the_decoders_range() -> None:
+    """The recurrent AEs' ProMPs fail in 3 cells of 4 in their latent space, but their
+    bounded decoders never let a joint diverge; the linear AE's fails in 1 cell, and its
+    decoder lets 2 diverge."""
+    tables = sweep_table({"linear": 1, **dict.fromkeys(RECURRENT_SPACES, 3)},
+                         diverged={"linear": 2})  # fmt: skip
+    rows = tables["prediction"]
+    decoded = rows[(rows["metric"] == "mse") & (rows["estimate"] == "sample")]
+    # the old measure: a cell fails when a decoded prediction diverged
+    cells = failure_rates(decoded, ["space", "promp_basis", "n_basis", "width"])
+    failing = (cells["failures"] > 0).groupby(cells["space"]).mean()
+    old = judge((failing["linear"] - failing[list(RECURRENT_SPACES)]).rename_axis("space"),
+                margin=0.1, unit=("space",))  # fmt: skip
+    assert old.verdict == "holds"  # wrong: the recurrent spaces tolerate nothing
+    assert CLAIMS["pred_basis_tolerance"].evaluate(tables).verdict == "does not hold"
+
+
+def test_the_ae_promp_speed_up_is_timed_with_one_algorithm_in_both_spaces() -> None:
+    """With the thesis' algorithm the joint space is 80x slower; our pathwise sampling makes
+    the AE-ProMPs' share of the time larger (16x their thesis-algorithm seconds): 5x."""
+    tables = ae_promp_timing((8.0,) * 5, "movement_primitives", other=(16.0, 16.0))
+    assert CLAIMS["pred_ae_promp_faster"].evaluate(tables).measured == pytest.approx(np.log10(80))
+    assert CLAIMS["pred_ae_promp_faster"].evaluate(tables).verdict == "holds"
+    # the old measure timed our algorithm: it says the thesis' statement does not hold
+    ours = CLAIMS["pred_ae_promp_faster_ours"].evaluate(tables)
+    assert ours.measured == pytest.approx(np.log10(5)) and ours.verdict == "does not hold"
+
+
+def _hands_moving(length: float, noise: float, seed: int) -> np.ndarray:
+    """20 motions of 50 frames whose hands move ``length`` m, every coordinate with i.i.d.
+    noise of ``noise`` m."""
+    from aepromp.generation.metrics import HANDS
+    from conftest import pose
+
+    motion = np.repeat(pose()[None], 50, axis=0)
+    for hand in HANDS:
+        motion[:, hand] += np.linspace(0.0, length, 50)[:, None] * np.array([0.6, 0.8, 0.0])
+    motions = np.stack([motion] * 20)
+    return motions + np.random.default_rng(seed).normal(0.0, noise, motions.shape)
+
+
+def test_how_far_generated_motion_moves_is_measured_without_its_jitter() -> None:
+    """Generated motion whose hands move 0.35 m with 3 cm of jitter against real motion
+    whose hands move 0.5 m, smooth: it moves less far, which the range of motion hides."""
+    from aepromp.generation import metrics
+
+    real = _hands_moving(0.5, 0.0, 0)
+    values = {}
+    for name in ("range_of_motion", "hand_travel"):
+        measure = getattr(metrics, name)
+        values[name] = {s: measure(_hands_moving(0.35, 0.03, s)) for s in SEEDS}
+        values[name]["real"] = measure(real)
+
+    def tables(name):
+        generated = generation_table(lambda m, s: values[name][s], name,
+                                     ("linear", "lstm_ae_linear"))  # fmt: skip
+        real_rows = generation_table(lambda m, s: values[name]["real"], name, ("real",))
+        return {"generation": pd.concat([generated, real_rows], ignore_index=True)}
+
+    old = tables("range_of_motion")["generation"].assign(metric="hand_travel")
+    assert CLAIMS["gen_linear_conservative"].evaluate({"generation": old}).verdict == (
+        "does not hold"
+    )  # the jitter's extent reads as motion
+    assert CLAIMS["gen_linear_conservative"].evaluate(tables("hand_travel")).verdict == "holds"
+
+
+def test_the_first_frames_claim_of_generation_reads_generated_motion() -> None:
+    """The LSTM decoders reconstruct their first frames badly (ae_grid), but their generated
+    motion starts as smoothly as the linear decoders': the generation claim sees that."""
+    from aepromp.claims.autoencoders import LSTM_DECODERS, first_frame_excess
+
+    tables = {**main_case(EFFECTS["holds"]),
+              **generation_pairs(EFFECTS["no meaningful difference"], "start_speed_ratio",
+                                 ("lstm", "lstm_vae"))}  # fmt: skip
+    excess = first_frame_excess(tables, [*LSTM_DECODERS, *LSTM_DECODERS.values()])
+    old = pd.concat({lstm: excess[lstm] - excess[linear]
+                     for lstm, linear in LSTM_DECODERS.items()})  # fmt: skip
+    assert judge(old).verdict == "holds"  # the reconstruction's first frames
+    assert CLAIMS["gen_linear_first_frame"].evaluate(tables).verdict == "no meaningful difference"

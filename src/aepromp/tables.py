@@ -194,13 +194,17 @@ GENERATION_TIMING = Schema("generation_timing", {
 #: The thesis' claims checked against the result tables (:mod:`aepromp.claims`).
 CLAIMS = Schema("claims", {
     "claim_id": "str", "claim": "str", "section": "str", "quantity": "str", "thesis": "str",
-    "measured": "float64", "low": "float64", "high": "float64", "n_units": "int64",
-    "verdict": "str", "figure": "str", "data_source": "str", "commit": "str",
+    "threshold": "float64", "side": "str",
+    "measured": "float64", "ci_low": "float64", "ci_high": "float64", "margin": "float64",
+    "margin_reason": "str", "p_improvement": "float64", "n_units": "int64", "verdict": "str",
+    "figure": "str", "data_source": "str", "commit": "str",
 })  # fmt: skip
-#: Every unit's value of every measured claim (:func:`aepromp.claims.claims_table`): the
-#: ``unit`` as ``name=value`` of the measure's index levels (e.g. ``seed=0``) and its
+#: Every unit's value of every measured claim, and every condition's mean over the units
+#: (:func:`aepromp.claims.claims_table`): ``breakdown`` "unit" or "condition", the ``label``
+#: as ``name=value`` of the measure's index levels (e.g. ``seed=0``, ``space=lstm``) and the
 #: ``measured`` value (run-specific like the claims', which it makes up).
-CLAIM_UNITS = Schema("claim_units", {"claim_id": "str", "unit": "str", "measured": "float64"})
+CLAIM_UNITS = Schema("claim_units", {"claim_id": "str", "breakdown": "str", "label": "str",
+                                     "measured": "float64"})  # fmt: skip
 GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
     "frame": "int64", **_coordinates(),
@@ -329,8 +333,8 @@ def read_provenance(path: str | Path) -> dict[str, object]:
 #: Columns that may differ between two runs of the same config: file paths and wall times,
 #: the claims' numbers and verdicts (``claims`` is computed from the other tables, which
 #: are compared, and from wall times, which are not) and the commit they came from.
-RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds", "measured", "low", "high",
-                                         "verdict", "commit")  # fmt: skip
+RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds", "measured", "ci_low", "ci_high",
+                                         "p_improvement", "verdict", "commit")  # fmt: skip
 
 
 def deterministic_part(table: pd.DataFrame) -> pd.DataFrame:

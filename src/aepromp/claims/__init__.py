@@ -4,8 +4,9 @@ Every statement of the thesis' sections 4.3-4.5 (and its discussion) that the pi
 measure is a :class:`~aepromp.claims.rule.Claim` of :data:`CLAIMS`, in the order of the
 thesis' sections: the statement, the thesis' words, what is measured and the figure that
 shows it. :func:`claims_table` measures each and gives its verdict by the one rule of
-:mod:`aepromp.claims.rule` (the range over the AE seeds, or over the grid cells or spaces
-where an experiment has one seed). The claims are grouped by the tables they read:
+:mod:`aepromp.claims.rule` (the 95 % interval of the mean effect over the AE seeds, or over
+the grid cells or timed models where an experiment has one seed, against the claim's
+margin). The claims are grouped by the tables they read:
 :mod:`~aepromp.claims.autoencoders`, :mod:`~aepromp.claims.prediction`,
 :mod:`~aepromp.claims.generation`; last those of the thesis' future work
 (:mod:`~aepromp.claims.future`).
@@ -23,7 +24,7 @@ import pandas as pd
 from ..tables import CLAIM_UNITS, SCHEMAS, read_table
 from ..tables import CLAIMS as CLAIMS_SCHEMA
 from . import autoencoders, future, generation, prediction
-from .rows import PREDICTION_COLUMNS, PREDICTION_METRIC
+from .rows import LATENT_METRIC, PREDICTION_COLUMNS, PREDICTION_METRIC
 from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
 
 log = logging.getLogger(__name__)
@@ -51,8 +52,10 @@ CLAIM_TABLES: tuple[str, ...] = ("ae_grid", "ae_runs", "prediction", "prediction
                                  "generation_timing")  # fmt: skip
 #: The rows and columns of the tables that the claims read, where not all (``where`` and
 #: ``columns`` of :func:`aepromp.tables.read_table`): of the prediction table only the error
-#: rows and the columns the claims compare (a fifth of the default run's table).
-TABLE_ROWS: dict[str, dict[str, list[object]]] = {"prediction": {"metric": [PREDICTION_METRIC]}}
+#: rows and the columns the claims compare.
+TABLE_ROWS: dict[str, dict[str, list[object]]] = {
+    "prediction": {"metric": [PREDICTION_METRIC, LATENT_METRIC]}
+}
 TABLE_COLUMNS: dict[str, tuple[str, ...]] = {"prediction": PREDICTION_COLUMNS}
 
 
@@ -76,9 +79,9 @@ def claims_table(
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The claims of :data:`CLAIMS` measured on ``tables`` (name -> result table) of a run on
     ``data_source`` (the config's ``data.source``) with the code of ``commit``: one row per
-    claim (the columns of :data:`aepromp.tables.CLAIMS`), and one per unit of every measured
-    claim (:data:`aepromp.tables.CLAIM_UNITS`). A claim whose comparison the configured
-    experiments do not make (:class:`NotMeasured`) is inconclusive on 0 units, its
+    claim (the columns of :data:`aepromp.tables.CLAIMS`), and one per unit and per condition
+    of every measured claim (:data:`aepromp.tables.CLAIM_UNITS`). A claim whose comparison
+    the configured experiments do not make (:class:`NotMeasured`) is inconclusive on 0 units, its
     ``quantity`` says why; a table that lacks a column or metric a claim reads (older code) is
     a ValueError naming every claim it stops."""
     rows, units, errors = [], [], []
@@ -92,7 +95,9 @@ def claims_table(
             errors.append(f"{claim.id}: {error}")
         else:
             rows.append(_row(claim, measured))
-            units += [(claim.id, unit, value) for unit, value in measured.values]
+            units += [(claim.id, "unit", label, value) for label, value in measured.values]
+            units += [(claim.id, "condition", label, value)
+                      for label, value in measured.conditions]  # fmt: skip
     if errors:
         raise ValueError(f"{len(errors)} claim(s) cannot be measured: " + "; ".join(errors))
     table = pd.DataFrame(rows).assign(data_source=data_source, commit=commit)
@@ -102,10 +107,11 @@ def claims_table(
 
 def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str, object]:
     quantity = claim.quantity + (f". Not measured: {reason}" if measured is None else "")
-    values = {"measured": np.nan, "low": np.nan, "high": np.nan, "n_units": 0,
-              "verdict": INCONCLUSIVE}  # fmt: skip
+    values = {"measured": np.nan, "ci_low": np.nan, "ci_high": np.nan, "p_improvement": np.nan,
+              "n_units": 0, "verdict": INCONCLUSIVE}  # fmt: skip
     if measured is not None:
-        values = {"measured": measured.measured, "low": measured.low, "high": measured.high,
+        values = {"measured": measured.measured, "ci_low": measured.ci_low,
+                  "ci_high": measured.ci_high, "p_improvement": measured.p_improvement,
                   "n_units": measured.units, "verdict": measured.verdict}  # fmt: skip
     return {
         "claim_id": claim.id,
@@ -113,6 +119,10 @@ def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str,
         "section": claim.section,
         "quantity": quantity,
         "thesis": claim.thesis,
+        "threshold": claim.threshold,
+        "side": "above" if claim.greater else "below",
+        "margin": claim.margin.value,
+        "margin_reason": claim.margin.reason,
         **values,
         "figure": claim.figure,
     }
@@ -120,21 +130,35 @@ def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str,
 
 def markdown_table(claims: pd.DataFrame) -> str:
     """The verdict table of a run's ``claims.parquet`` in Markdown (``aepromp claims
-    --markdown``; the README's): per claim its id, thesis section, statement and verdict
-    with the mean and the range over its units; above it the run's data source and commit."""
+    --markdown``; the README's): per claim its id, thesis section, statement, verdict, the
+    mean effect with its 95 % interval against the margin, the probability of improvement
+    and the units; above it the run's data source and commit."""
     sources = ", ".join(sorted(claims["data_source"].unique()))
     commits = ", ".join(sorted(claims["commit"].unique()))
     lines = [f"Data source: {sources}; commit {commits}.", "",
-             "| claim | section | the thesis' statement | verdict |",
-             "| --- | --- | --- | --- |"]  # fmt: skip
+             "| claim | section | the thesis' statement | verdict | measured [95 % CI] | claimed "
+             "| P(improvement) | units |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     for row in claims.itertuples():
-        lines.append(f"| `{row.claim_id}` | {row.section} | {row.claim} | {_verdict(row)} |")
+        lines.append(f"| `{row.claim_id}` | {row.section} | {row.claim} | {row.verdict} | "
+                     f"{_measurement(row)} | {_claimed(row)} | {_share(row.p_improvement)} | "
+                     f"{row.n_units} |")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 
-def _verdict(row: object) -> str:
-    """``verdict (mean, range low to high, n units)``; the verdict alone without units."""
+def _measurement(row: object) -> str:
+    """``mean [low, high]``; "not measured" without units, the mean alone with one."""
     if not row.n_units:
-        return f"{row.verdict} (not measured)"
-    return (f"{row.verdict} ({row.measured:+.3g}, range {row.low:+.3g} to {row.high:+.3g}, "
-            f"{row.n_units} units)")  # fmt: skip
+        return "not measured"
+    if not np.isfinite(row.ci_low):
+        return f"{row.measured:+.3g}"
+    return f"{row.measured:+.3g} [{row.ci_low:+.3g}, {row.ci_high:+.3g}]"
+
+
+def _claimed(row: object) -> str:
+    """``> 0 +- 0.0414``: the claimed side of the threshold and the margin."""
+    return f"{'>' if row.side == 'above' else '<'} {row.threshold:.3g} ± {row.margin:.3g}"
+
+
+def _share(value: float) -> str:
+    return "" if not np.isfinite(value) else f"{value:.2f}"

@@ -12,7 +12,7 @@ import pandas as pd
 
 from ..models.registry import RECURRENT_DECODERS
 from .rows import ae_values, having, log_ratio, models_of, per_model, split_ratio
-from .rule import Claim, NotMeasured, Tables
+from .rule import MILLIMETRE, RANK, RATIO, Claim, NotMeasured, Tables
 
 AE_TABLES = ("ae_grid", "ae_runs")
 #: The autoencoders with an LSTM decoder, each with its linear-decoder counterpart (the same
@@ -57,12 +57,13 @@ def large_batch_worse(tables: Tables) -> pd.Series:
 
 
 def lstm_short_sequences(tables: Tables) -> pd.Series:
-    """Per batch size and seed at the shortest sequence length of the batch/sequence grid:
-    log10 of the LSTM AE's MSE over the RNN AE's."""
+    """Per batch size and sequence length shorter than the longest of the batch/sequence
+    grid: log10 of the LSTM AE's MSE over the RNN AE's."""
     rows = ae_values(tables, "batch_seq", ["mse"])
-    rows = having(rows[rows["seq_len"] == rows["seq_len"].min()], "model", ["lstm", "rnn"],
-                  "the batch/sequence runs")  # fmt: skip
-    mse = rows.pivot_table(index=["batch_size", "seed"], columns="model", values="value")
+    rows = having(rows[rows["seq_len"] < rows["seq_len"].max()], "model", ["lstm", "rnn"],
+                  "the batch/sequence runs shorter than the longest")  # fmt: skip
+    mse = rows.pivot_table(index=["batch_size", "seq_len", "seed"], columns="model",
+                           values="value")  # fmt: skip
     return log_ratio(mse["lstm"], mse["rnn"])
 
 
@@ -101,14 +102,6 @@ def lstm_first_frames(tables: Tables) -> pd.Series:
     return first_frame_excess(tables, list(LSTM_DECODERS)).stack()
 
 
-def linear_first_frame(tables: Tables) -> pd.Series:
-    """Per LSTM decoder and seed: its first-frame excess (:func:`first_frame_excess`) minus
-    that of its linear-decoder counterpart."""
-    excess = first_frame_excess(tables, [*LSTM_DECODERS, *LSTM_DECODERS.values()])
-    return pd.concat({lstm: excess[lstm] - excess[linear]
-                      for lstm, linear in LSTM_DECODERS.items()})  # fmt: skip
-
-
 def decode_spread(tables: Tables) -> pd.Series:
     """Per seed: the smallest decode spread (mm) of the recurrent decoders minus the largest
     of the linear decoders, at the main setting."""
@@ -133,6 +126,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_ae_seeds",
         AE_TABLES,
         linear_lowest,
+        RATIO,
     ),
     Claim(
         "ae_lstm_ae_linear_next",
@@ -146,6 +140,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_ae_seeds",
         AE_TABLES,
         lstm_ae_linear_next,
+        RATIO,
     ),
     Claim(
         "ae_small_latent_worse",
@@ -157,6 +152,8 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_2",
         AE_TABLES,
         small_latent_worse,
+        RATIO,
+        unit=("model", "hidden"),
     ),
     Claim(
         "ae_large_batch_worse",
@@ -170,21 +167,26 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_3",
         AE_TABLES,
         large_batch_worse,
+        RATIO,
         np.log10(2.0),
+        unit=("model", "seq_len"),
     ),
     Claim(
         "ae_lstm_short_sequences",
         "On short sequences the LSTM AE reconstructs worse than the RNN AE.",
         "4.3.2",
-        "log10 of the LSTM AE's test MSE over the RNN AE's at the shortest sequence length "
-        "of the batch/sequence grid (10 in the default config; ae_grid mse, experiment "
-        "batch_seq), per batch size x seed; holds above 0",
+        "log10 of the LSTM AE's test MSE over the RNN AE's at the sequence lengths shorter "
+        "than the longest of the batch/sequence grid (10 and 30 in the default config; "
+        "ae_grid mse, experiment batch_seq, one seed), per batch size x sequence length; "
+        "holds above 0",
         '"the LSTM takes longer to update the internal cell state and produce actual '
         "reconstructions, while the RNN with its simple recurrence performs well, very "
         'quickly"',
         "fig4_3",
         AE_TABLES,
         lstm_short_sequences,
+        RATIO,
+        unit=("batch_size", "seq_len"),
     ),
     Claim(
         "ae_kl_mse_lstm_vae",
@@ -197,6 +199,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_4",
         AE_TABLES,
         kl_raises_mse("lstm_vae"),
+        RANK,
     ),
     Claim(
         "ae_kl_mse_lstm_vae_linear",
@@ -209,6 +212,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_5",
         AE_TABLES,
         kl_raises_mse("lstm_vae_linear"),
+        RANK,
     ),
     Claim(
         "ae_lstm_first_frames",
@@ -222,6 +226,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_init_state",
         AE_TABLES,
         lstm_first_frames,
+        RATIO,
     ),
     Claim(
         "ae_decode_spread",
@@ -237,18 +242,6 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_17",
         AE_TABLES,
         decode_spread,
-    ),
-    Claim(
-        "gen_linear_first_frame",
-        "The linear decoders are good from the first frame, where the LSTM decoders are not.",
-        "4.5",
-        "log10(mse_first / mse_rest) of each LSTM decoder minus that of its linear-decoder "
-        "counterpart (LSTM AE - LSTM AE Linear, LSTM VAE - LSTM VAE Linear) at the main "
-        "setting (ae_grid, experiment main), per pair x AE seed; holds above 0",
-        '"the AE and the LSTM AE with the linear decoder produce as expected good results '
-        'right away"; "the first few frames are reconstructed well" (section 4.4.7)',
-        "fig4_19",
-        AE_TABLES,
-        linear_first_frame,
+        MILLIMETRE,
     ),
 )

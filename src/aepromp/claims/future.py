@@ -24,7 +24,7 @@ from .rows import (
     per_model,
     prediction_rows,
 )
-from .rule import Claim, Tables
+from .rule import RATIO, Claim, Tables
 
 #: The skeleton-graph decoders (aepromp.models.skeletal), on the linear AE's encoder.
 GRAPH_DECODERS = ("graph", "graph_fk")
@@ -93,6 +93,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_future_prediction",
         ("prediction",),
         action_vae,
+        RATIO,
     ),
     Claim(
         "future_adversarial_fid",
@@ -106,6 +107,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_future_generation",
         GENERATION_TABLES,
         adversarial_fid,
+        RATIO,
     ),
     Claim(
         "future_graph_bones",
@@ -121,6 +123,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_future_generation",
         GENERATION_TABLES,
         graph_bones,
+        RATIO,
     ),
     Claim(
         "future_nlpca",
@@ -135,5 +138,6 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_future_reconstruction",
         ("ae_grid", "ae_runs"),
         nlpca_errors,
+        RATIO,
     ),
 )

@@ -14,9 +14,9 @@ import numpy as np
 import pandas as pd
 
 from ..models.registry import PREDICTION_BASELINES
-from ..prediction.compare import failure_rates
 from .autoencoders import rank_correlation
 from .rows import (
+    LATENT_METRIC,
     PREDICTION_COLUMNS,
     having,
     log_ratio,
@@ -28,7 +28,7 @@ from .rows import (
     require,
     table,
 )
-from .rule import Claim, NotMeasured, Tables
+from .rule import RANK, RATIO, SHARE, TIME, Claim, NotMeasured, Tables
 
 #: Each VAE with the AE of the same architecture (thesis figure 3.1).
 VAE_PAIRS = {"lstm_vae": "lstm", "lstm_vae_linear": "lstm_ae_linear"}
@@ -38,23 +38,43 @@ HARDEST = ("A023", "A032")
 MUCH_FASTER = 10.0
 #: The columns of one cell of the basis sweep (thesis figure 4.7).
 SWEEP_CELL = ["promp_basis", "n_basis", "width"]
+#: A cell of the basis sweep is unstable when its latent error is this many times that of
+#: the space's best cell: two orders of magnitude, a failed fit or conditioning rather than
+#: an underfitting one (too few bases stay within 10x; chosen before the first measurement
+#: in the latent space, issue 31).
+UNSTABLE = 100.0
+
+
+def unstable_cells(rows: pd.DataFrame) -> pd.Series:
+    """Per space: the share of the basis sweep's cells (basis kind, number, width) where the
+    ProMP fails in its own space: the mean latent error of the posterior mean (``rows``:
+    ``mse_latent``, estimate ``mean``) is not finite or :data:`UNSTABLE` times that of the
+    space's best cell or more. Relative to the space's own best, so that every space is
+    judged alike whatever its latent scale and whatever its decoder makes of a failed latent
+    prediction (a recurrent decoder's output is bounded, a linear one's is not). A space
+    whose every cell fails would show none: in every space of figure 4.7 the best cells fit
+    well."""
+    finite = rows.groupby(["space", *SWEEP_CELL])["value"].agg(
+        lambda v: float(v.mean()) if np.isfinite(v).all() else np.inf
+    )
+    best = finite.groupby(level="space").min()
+    relative = finite / best.reindex(finite.index, level="space")
+    return (relative >= UNSTABLE).groupby(level="space").mean()
 
 
 def basis_tolerance(tables: Tables) -> pd.Series:
-    """Per recurrent AE space: the share of unstable cells of the basis sweep in the linear
-    AE's space minus that in the recurrent one's; a cell (basis kind, number, width) is
-    unstable when any of its predictions failed (NaN or diverged: the cells figure 4.7
-    marks)."""
-    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction", ["mse"])
+    """Per recurrent AE space: the share of unstable cells of the basis sweep
+    (:func:`unstable_cells`) in the linear AE's space minus that in the recurrent one's."""
+    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction",
+                       [LATENT_METRIC])  # fmt: skip
     rows = having(rows, "experiment", ["basis_sweep"], "the prediction rows")
-    rows = rows[rows["experiment"] == "basis_sweep"]
+    rows = rows[(rows["experiment"] == "basis_sweep") & (rows["estimate"] == "mean")]
     require(rows, "space", ["linear"], "the basis sweep")
-    cells = failure_rates(rows, ["space", *SWEEP_CELL])
-    unstable = (cells["failures"] > 0).groupby(cells["space"]).mean()
+    unstable = unstable_cells(rows)
     recurrent = unstable.drop(["linear", "joint"], errors="ignore")
     if recurrent.empty:
         raise NotMeasured("the basis sweep has no recurrent autoencoder's space")
-    return unstable["linear"] - recurrent
+    return (unstable["linear"] - recurrent).rename_axis("space")
 
 
 def vae_better(tables: Tables) -> pd.Series:
@@ -130,19 +150,30 @@ def promp_against_baselines(spaces: list[str], observed: str | None = None):
     return measure
 
 
-def ae_promp_faster(tables: Tables) -> pd.Series:
-    """Per autoencoder space and observed frames: log10 of the joint-space ProMP's seconds
-    over the AE-ProMP's."""
-    seconds = having(prediction_seconds(tables).reset_index(), "method", ["promp"],
-                     "the prediction timings")  # fmt: skip
-    seconds = seconds[seconds["method"] == "promp"]
-    require(seconds, "space", ["joint"], "the ProMP timings")
-    seconds = seconds.set_index(["space", "observed"])["seconds"]
-    joint = seconds.loc["joint"]
-    latent = seconds.drop("joint", level="space")
-    if latent.empty:
-        raise NotMeasured("no AE-ProMP was timed")
-    return log_ratio(joint.reindex(latent.index, level="observed"), latent)
+#: The ProMP's prediction as the thesis timed it (section 4.4.2: condition frame by frame,
+#: form the posterior, predict; the movement_primitives library), and ours (condition all
+#: frames in one update, draw the posterior sample pathwise: :mod:`aepromp.timing`).
+THESIS_ALGORITHM, OUR_ALGORITHM = "movement_primitives", "promp"
+
+
+def ae_promp_faster(method: str):
+    """The measure of "an AE-ProMP predicts much faster than the joint-space ProMP" with
+    the ProMP's algorithm ``method`` (the same in both spaces): per autoencoder space and
+    observed frames, log10 of the joint-space ProMP's seconds over the AE-ProMP's."""
+
+    def measure(tables: Tables) -> pd.Series:
+        seconds = having(prediction_seconds(tables).reset_index(), "method", [method],
+                         "the prediction timings")  # fmt: skip
+        seconds = seconds[seconds["method"] == method]
+        require(seconds, "space", ["joint"], f"the {method} timings")
+        seconds = seconds.set_index(["space", "observed"])["seconds"]
+        joint = seconds.loc["joint"]
+        latent = seconds.drop("joint", level="space")
+        if latent.empty:
+            raise NotMeasured("no AE-ProMP was timed")
+        return log_ratio(joint.reindex(latent.index, level="observed"), latent)
+
+    return measure
 
 
 def baselines_faster(tables: Tables) -> pd.Series:
@@ -153,7 +184,8 @@ def baselines_faster(tables: Tables) -> pd.Series:
     timed = [b for b in PREDICTION_BASELINES if b in methods]
     if "promp" not in methods or not timed:
         raise NotMeasured("the ProMP or the learned baselines were not timed")
-    return pd.concat({b: log_ratio(seconds.loc["promp"], seconds.loc[b]) for b in timed})
+    return pd.concat({b: log_ratio(seconds.loc["promp"], seconds.loc[b]) for b in timed},
+                     names=["method"])  # fmt: skip
 
 
 CLAIMS: tuple[Claim, ...] = (
@@ -162,29 +194,53 @@ CLAIMS: tuple[Claim, ...] = (
         "The ProMPs in the recurrent AEs' spaces have fewer unstable basis settings than in the "
         "linear AE's.",
         "4.4.1",
-        "the share of unstable cells (basis kind x number x width with at least one NaN or "
-        "diverged prediction) of the basis sweep in the linear AE's space minus that in a "
-        "recurrent AE's (prediction mse, experiment basis_sweep, one AE seed), per recurrent "
-        "AE space; holds above 0",
+        "the share of unstable cells (basis kind x number x width whose latent error of the "
+        "posterior mean is not finite or at least 100x the space's best cell's) of the basis "
+        "sweep in the linear AE's space minus that in a recurrent AE's (prediction "
+        "mse_latent, estimate mean, experiment basis_sweep, one AE seed), per recurrent AE "
+        "space; holds above 0",
         '"the recurrent AEs have a higher tolerance against this numerical instability and '
         'are less choosy in the kinds of settings used"',
         "fig4_7",
         ("prediction",),
         basis_tolerance,
+        SHARE,
+        unit=("space",),
     ),
     Claim(
         "pred_ae_promp_faster",
         "Predicting with an AE-ProMP is much faster than with the joint-space ProMP.",
         "4.4.2",
         "log10 of the joint-space ProMP's wall time over an AE-ProMP's to predict one "
-        "trajectory (prediction_timing, path full, mode single), per AE space x observed "
-        'frames; holds above log10(10) ("much": ten times; the thesis measured about 50)',
+        "trajectory with the thesis' algorithm in both (movement_primitives: condition frame "
+        "by frame, form the posterior, predict; prediction_timing, method "
+        "movement_primitives, path full, mode single, AE seed 0), per AE space (mean over "
+        'the observed frames); holds above log10(10) ("much": ten times; the thesis measured '
+        "about 50)",
         '"To predict a 50 frame long sequence with the joint space ProMP takes on average '
         'five seconds, while the AE ProMPs only take a bit more than 0.1 seconds."',
         "fig4_8",
         ("prediction_timing",),
-        ae_promp_faster,
+        ae_promp_faster(THESIS_ALGORITHM),
+        TIME,
         np.log10(MUCH_FASTER),
+        unit=("space",),
+    ),
+    Claim(
+        "pred_ae_promp_faster_ours",
+        "Ours: with our algorithm too, an AE-ProMP predicts much faster than the joint-space "
+        "ProMP.",
+        "4.4.2",
+        "the same ratio with our algorithm in both spaces (one batched update on all observed "
+        "frames, a pathwise posterior sample; prediction_timing, method promp, path full, mode "
+        "single, AE seed 0), per AE space; holds above log10(10)",
+        "(ours, beside the thesis' statement on its algorithm)",
+        "fig4_8",
+        ("prediction_timing",),
+        ae_promp_faster(OUR_ALGORITHM),
+        TIME,
+        np.log10(MUCH_FASTER),
+        unit=("space",),
     ),
     Claim(
         "pred_baselines_faster",
@@ -198,6 +254,8 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_8",
         ("prediction_timing",),
         baselines_faster,
+        TIME,
+        unit=("method", "space"),
     ),
     Claim(
         "pred_more_observed",
@@ -211,6 +269,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_9",
         ("prediction",),
         more_observed,
+        RATIO,
     ),
     Claim(
         "pred_hardest_actions",
@@ -224,6 +283,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_9",
         ("prediction",),
         hardest_actions,
+        RATIO,
     ),
     Claim(
         "pred_vae_better",
@@ -238,6 +298,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_9",
         ("prediction",),
         vae_better,
+        RATIO,
     ),
     Claim(
         "pred_promp_beats_baselines_lstm",
@@ -251,6 +312,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_10",
         ("prediction",),
         promp_against_baselines(["lstm", "lstm_vae"]),
+        RATIO,
     ),
     Claim(
         "pred_baselines_beat_promp_linear",
@@ -266,6 +328,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_11",
         ("prediction",),
         promp_against_baselines(["lstm_ae_linear", "lstm_vae_linear"], "fewest"),
+        RATIO,
         0.0,
         False,
     ),
@@ -283,6 +346,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_11",
         ("prediction",),
         promp_against_baselines(["lstm_ae_linear", "lstm_vae_linear"], "most"),
+        RATIO,
     ),
     Claim(
         "pred_kl_lstm_vae",
@@ -296,6 +360,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_12",
         ("prediction",),
         kl_lowers_error("lstm_vae"),
+        RANK,
         0.0,
         False,
     ),
@@ -311,6 +376,7 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_13",
         ("prediction",),
         kl_lowers_error("lstm_vae_linear"),
+        RANK,
         0.0,
         False,
     ),

@@ -100,8 +100,10 @@ def split_ratio(rows: pd.DataFrame, small: pd.Series, varied: str) -> pd.Series:
 # ---------------------------------------------------------------- prediction
 
 
-#: The prediction rows the claims read: the error of the predicted frames.
+#: The prediction rows the claims read: the error of the predicted frames (m²), and where
+#: the ProMP lives, in the latent space (the basis sweep's stability).
 PREDICTION_METRIC = "mse"
+LATENT_METRIC = "mse_latent"
 #: The columns of the prediction table that the claims read.
 PREDICTION_COLUMNS = ("experiment", "space", "method", "kl_factor", "seed", "action",
                       "sample_id", "observed", "estimate", "promp_basis", "n_basis", "width",

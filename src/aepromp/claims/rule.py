@@ -1,36 +1,88 @@
 """A claim of the thesis and the one rule that turns its measurement into a verdict.
 
-A claim's measure function returns one value per *unit*: per autoencoder seed wherever the
-compared runs were trained with several seeds (the main setting, the KL grid, the
-prediction and generation in their spaces), and per grid cell or space where the experiment
-trains one seed (the latent/hidden and batch/sequence grids, the basis sweep, the timings;
-the claim's ``quantity`` names its unit). Each value is signed so that the claim says it
-lies on one side of a threshold (``value > threshold``, or ``<`` with ``greater=False``).
+A claim's measure function returns values indexed by the **unit** (the index level
+:attr:`Claim.unit` names, ``seed`` by default: the autoencoder seed) and the claim's
+conditions (its other levels: spaces, observed fractions, model pairs). The conditions are
+averaged within each unit first, so that the units are independent replicates of the whole
+experiment (Agarwal et al., "Deep reinforcement learning at the edge of the statistical
+precipice", NeurIPS 2021: intervals over runs, not over the tasks within a run). Each value
+is signed so that the claim says it lies on one side of a threshold (``value > threshold``,
+or ``<`` with ``greater=False``); its *effect* is its distance from the threshold, positive
+on the claimed side.
 
-**The rule** (:func:`judge`): ``measured`` is the mean of the units' values and ``low`` /
-``high`` their minimum and maximum (the range over the units: with the 3 seeds of the
-default config a 95 % t-interval would reach 4.3 standard errors either side of the mean and
-assume normal errors; the range assumes nothing). The claim **holds** when every unit lies on the
-claimed side of the threshold, **does not hold** when none does, and is **inconclusive**
-when the range straddles the threshold (the difference is inside the spread over the
-units), when there is a single unit (no spread to compare with), or when the configured
-experiments do not make the comparison (:class:`NotMeasured`).
+Where an experiment trains one seed per cell (the latent/hidden and batch/sequence grids,
+the basis sweep) the unit is the cell of the claim (its ``unit`` names the levels), and the
+timing claims' unit is the timed model; their noise is taken care of by the margin, which
+is chosen larger than the spread that a rerun of one cell shows (each claim's reason says
+by how much).
+
+**The rule** (:func:`judge`), Kruschke's decision rule of an interval against a region of
+practical equivalence (Kruschke, "Rejecting or accepting parameter values in Bayesian
+estimation", AMPPS 2018), with a frequentist interval: every claim states in its registry
+entry the smallest effect that matters, its :class:`Margin`, before it is measured. The
+95 % Student-t interval of the mean effect over the units (t because there are five to
+ten units: a bootstrap of five values has only 126 distinct resamples and is too narrow)
+decides:
+
+- entirely beyond ``+margin`` (on the claimed side): **holds**;
+- entirely beyond ``-margin`` (on the other side): **does not hold**;
+- entirely within ``[-margin, +margin]``: **no meaningful difference**;
+- otherwise, or with fewer than two units, or when the configured experiments do not make
+  the comparison (:class:`NotMeasured`): **inconclusive**.
+
+The probability of improvement (Agarwal et al. 2021) is the share of units on the claimed
+side of the threshold (ties count half): P(A better than B) over seeds.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 #: The verdicts of a claim.
-HOLDS, DOES_NOT_HOLD, INCONCLUSIVE = "holds", "does not hold", "inconclusive"
-VERDICTS: tuple[str, ...] = (HOLDS, DOES_NOT_HOLD, INCONCLUSIVE)
+HOLDS, DOES_NOT_HOLD = "holds", "does not hold"
+NO_DIFFERENCE, INCONCLUSIVE = "no meaningful difference", "inconclusive"
+VERDICTS: tuple[str, ...] = (HOLDS, DOES_NOT_HOLD, NO_DIFFERENCE, INCONCLUSIVE)
+#: The confidence of the interval of the mean effect.
+CONFIDENCE = 0.95
 
 #: The result tables a claim may read, by their names in :data:`aepromp.tables.SCHEMAS`.
 Tables = Mapping[str, pd.DataFrame]
+
+
+@dataclass(frozen=True)
+class Margin:
+    """The smallest effect that matters (``value`` > 0, on the scale of the claim's
+    measure) and why (``reason``, one line): the half-width of the region of practical
+    equivalence around the claim's threshold."""
+
+    value: float
+    reason: str
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.value) and self.value > 0):
+            raise ValueError(f"a margin must be finite and > 0, got {self.value}")
+
+
+#: The margin of a log10 ratio of errors or metrics: 10 %.
+RATIO = Margin(float(np.log10(1.1)), "10 %: a smaller difference of an error or a metric "
+                                     "would not change which model a reader picks")  # fmt: skip
+#: The margin of a log10 ratio of wall times: 50 %.
+TIME = Margin(float(np.log10(1.5)), "50 %: between two default runs (issue 30) one "
+                                    "timing's median moved by 1.17x (median), 1.5x (3rd "
+                                    "quartile)")  # fmt: skip
+#: The margin of a rank correlation: 0.3.
+RANK = Margin(0.3, "a rank correlation below 0.3 in size is no trend that a reader would "
+                   "see in the figure (Cohen's small-to-medium boundary)")  # fmt: skip
+#: The margin of a difference of shares of cells: 0.1.
+SHARE = Margin(0.1, "one cell in ten of the sweep: fewer is within what one setting's "
+                    "rerun changes")  # fmt: skip
+#: The margin of a difference of decode spreads: 1 mm.
+MILLIMETRE = Margin(1.0, "1 mm RMS is below the Kinect's joint noise (a few mm)")
 
 
 class NotMeasured(Exception):
@@ -41,15 +93,20 @@ class NotMeasured(Exception):
 
 @dataclass(frozen=True)
 class Measured:
-    """A claim's measurement: the mean over its units, their range ``low`` - ``high``, the
-    ``verdict`` of :func:`judge`, and every unit's value (``values``, by
-    :func:`unit_label`)."""
+    """A claim's measurement: the mean over its units (``measured``, on the measure's
+    scale), the 95 % interval of that mean (``ci_low``, ``ci_high``; NaN with one unit),
+    the :func:`judge` ``verdict`` by the claim's ``margin``, the probability of improvement
+    ``p_improvement``, every unit's value (``values``) and every condition's mean over the
+    units (``conditions``), each labelled by :func:`unit_label`."""
 
     measured: float
-    low: float
-    high: float
+    ci_low: float
+    ci_high: float
+    margin: float
     verdict: str
+    p_improvement: float
     values: tuple[tuple[str, float], ...]
+    conditions: tuple[tuple[str, float], ...] = ()
 
     @property
     def units(self) -> int:
@@ -66,36 +123,105 @@ def unit_label(index: pd.Index, key: object) -> str:
                      for name, k in zip(names, keys, strict=True))  # fmt: skip
 
 
-def judge(values: pd.Series, threshold: float = 0.0, greater: bool = True) -> Measured:
-    """The verdict of per-unit ``values`` (one per unit, finite) for a claim that they lie
-    above ``threshold`` (below it with ``greater=False``): see the module docstring."""
+def _labelled(values: pd.Series) -> tuple[tuple[str, float], ...]:
+    return tuple((unit_label(values.index, key), float(v)) for key, v in values.items())
+
+
+def per_unit(values: pd.Series, unit: Sequence[str]) -> tuple[pd.Series, pd.Series]:
+    """``values`` averaged over the conditions within each unit (the levels ``unit``), and
+    over the units within each condition (the other levels; empty when there is one
+    condition only). A condition without a unit (NaN in every ``unit`` level: the joint
+    space, which has no AE seed) enters every unit."""
+    missing = [level for level in unit if level not in values.index.names]
+    if missing:
+        raise ValueError(f"the measure's index has no level {missing} (it has "
+                         f"{list(values.index.names)})")  # fmt: skip
+    values = _shared_by_every_unit(values, unit)
+    units = values.groupby(level=list(unit), sort=True, dropna=False).mean()
+    others = [i for i, name in enumerate(values.index.names) if name not in unit]
+    conditions = pd.Series(dtype="float64")
+    if others:
+        conditions = values.groupby(level=others, sort=True, dropna=False).mean()
+    return units, conditions if len(conditions) > 1 else pd.Series(dtype="float64")
+
+
+def _shared_by_every_unit(values: pd.Series, unit: Sequence[str]) -> pd.Series:
+    """``values`` with each of its rows without a unit (NaN in every ``unit`` level) repeated
+    for every unit that the other rows have."""
+    keys = values.index.to_frame(index=False)
+    shared = keys[list(unit)].isna().all(axis=1).to_numpy()
+    if not shared.any() or shared.all():
+        return values
+    units = keys.loc[~shared, list(unit)].drop_duplicates()
+    copies = [keys[~shared].assign(value=values.to_numpy()[~shared])]
+    for _, row in units.iterrows():
+        copies.append(keys[shared].assign(**row.to_dict(), value=values.to_numpy()[shared]))
+    both = pd.concat(copies, ignore_index=True)
+    return both.set_index(list(keys.columns))["value"]
+
+
+def mean_interval(effects: np.ndarray) -> tuple[float, float]:
+    """The 95 % Student-t interval of the mean of ``effects`` (n >= 2; a point when they
+    are all equal)."""
+    mean, sem = float(effects.mean()), float(stats.sem(effects))
+    if sem == 0:
+        return mean, mean
+    low, high = stats.t.interval(CONFIDENCE, len(effects) - 1, loc=mean, scale=sem)
+    return float(low), float(high)
+
+
+def decide(low: float, high: float, margin: float) -> str:
+    """The verdict of the interval ``[low, high]`` of a mean effect (claimed side positive)
+    against the region of practical equivalence ``[-margin, margin]``: see the module."""
+    if not (np.isfinite(low) and np.isfinite(high)):
+        return INCONCLUSIVE
+    if low > margin:
+        return HOLDS
+    if high < -margin:
+        return DOES_NOT_HOLD
+    if -margin <= low and high <= margin:
+        return NO_DIFFERENCE
+    return INCONCLUSIVE
+
+
+def judge(
+    values: pd.Series,
+    threshold: float = 0.0,
+    greater: bool = True,
+    margin: float = RATIO.value,
+    unit: Sequence[str] = ("seed",),
+) -> Measured:
+    """The verdict of a claim that ``values`` (finite; indexed by ``unit`` and the
+    conditions) lie above ``threshold`` (below it with ``greater=False``), by ``margin``:
+    see the module docstring."""
     values = pd.Series(values, dtype="float64")
     if values.empty:
         raise NotMeasured("no unit to measure")
     bad = values[~np.isfinite(values.to_numpy())]
     if len(bad):
         raise ValueError(f"values that are not finite: {bad.to_dict()}")
-    claimed = values > threshold if greater else values < threshold
-    if len(values) < 2 or claimed.any() != claimed.all():
-        verdict = INCONCLUSIVE
-    else:
-        verdict = HOLDS if claimed.all() else DOES_NOT_HOLD
-    labelled = tuple((unit_label(values.index, key), float(value)) for key, value in values.items())
-    return Measured(float(values.mean()), float(values.min()), float(values.max()), verdict,
-                    labelled)  # fmt: skip
+    units, conditions = per_unit(values, list(unit))
+    sign = 1.0 if greater else -1.0
+    effects = sign * (units.to_numpy() - threshold)
+    low = high = np.nan
+    if len(effects) >= 2:
+        low, high = mean_interval(effects)
+    ends = sorted(threshold + sign * np.array([low, high]))
+    wins = float(((effects > 0).sum() + 0.5 * (effects == 0).sum()) / len(effects))
+    return Measured(float(units.mean()), ends[0], ends[1], margin, decide(low, high, margin),
+                    wins, _labelled(units), _labelled(conditions))  # fmt: skip
 
 
 def claimed_side(
-    measured: float, low: float, high: float, threshold: float, greater: bool
+    measured: float, low: float, high: float, threshold: float, greater: bool, margin: float
 ) -> tuple[float, float, float]:
-    """``measured``, ``low`` and ``high`` relative to ``threshold``, the claimed side
-    positive, scaled so that the farther end of the range is at 1 (for the claims figure:
-    every claim on one axis whose 0 is its threshold)."""
+    """``measured`` and its interval ``low`` - ``high`` as effects in units of ``margin``
+    (the threshold at 0, the margin at +-1, the claimed side positive; for the claims
+    figure: every claim on one axis)."""
     sign = 1.0 if greater else -1.0
-    points = [sign * (value - threshold) for value in (measured, low, high)]
-    scale = max(abs(points[1]), abs(points[2])) or 1.0
-    middle, ends = points[0] / scale, sorted(points[1:])
-    return middle, ends[0] / scale, ends[1] / scale
+    points = [sign * (value - threshold) / margin for value in (measured, low, high)]
+    ends = sorted(points[1:])
+    return points[0], ends[0], ends[1]
 
 
 @dataclass(frozen=True)
@@ -106,9 +232,10 @@ class Claim:
     statement in one sentence; ``section``: the thesis section that makes it; ``quantity``:
     what is measured, from which table, per which unit, and the threshold; ``thesis``: the
     thesis' words; ``figure``: the id of the figure of :mod:`aepromp.figures.registry` that
-    shows it; ``tables``: the tables ``measure`` reads; ``measure``: the per-unit values
-    (:func:`judge`); ``threshold`` and ``greater``: the side of the threshold the claim
-    puts them on.
+    shows it; ``tables``: the tables ``measure`` reads; ``measure``: the values by unit and
+    condition (:func:`judge`); ``margin``: the smallest effect that matters, stated before
+    measuring; ``threshold`` and ``greater``: the side of the threshold the claim puts them
+    on; ``unit``: the index levels of a unit (the AE seed where the experiment has seeds).
     """
 
     id: str
@@ -119,8 +246,10 @@ class Claim:
     figure: str
     tables: tuple[str, ...]
     measure: Callable[[Tables], pd.Series]
+    margin: Margin
     threshold: float = 0.0
     greater: bool = True
+    unit: tuple[str, ...] = ("seed",)
 
     def evaluate(self, tables: Tables) -> Measured:
         """:func:`judge` of :attr:`measure` on ``tables``; ValueError naming the tables it
@@ -129,4 +258,5 @@ class Claim:
         if missing:
             raise ValueError(f"claim {self.id} reads the tables {list(self.tables)}; "
                              f"missing {missing}")  # fmt: skip
-        return judge(self.measure(tables), self.threshold, self.greater)
+        return judge(self.measure(tables), self.threshold, self.greater, self.margin.value,
+                     self.unit)  # fmt: skip

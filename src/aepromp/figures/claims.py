@@ -6,7 +6,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..claims import CLAIMS
 from ..claims.rule import VERDICTS
 from ..plots.claims import fig_claims
 from .draw import Drawn, FigureInputs
@@ -21,7 +20,6 @@ def claims_facts(rows: pd.DataFrame) -> dict[str, object]:
 
 
 def claims(inputs: FigureInputs) -> Drawn:
-    """Every claim of the claims table with its range and verdict."""
+    """Every claim of the claims table with its interval and verdict."""
     rows = inputs.tables["claims"]
-    sides = {claim.id: (claim.threshold, claim.greater) for claim in CLAIMS.values()}
-    return Drawn(fig_claims(rows, sides), claims_facts(rows))
+    return Drawn(fig_claims(rows), claims_facts(rows))

@@ -423,10 +423,12 @@ FIGURES: dict[str, FigureSpec] = {
         *future_specs(),
         FigureSpec(
             "claims", "fig_claims", "Claims of the thesis", ("claims",), "claims.claims",
-            "The {n_claims} thesis claims checked (claims.parquet): mean [range] over the units "
-            "(AE seeds, else grid cells or spaces); holds if every unit is on the claimed side "
-            "of the threshold (dashed; ranges scaled per claim), does not if none is, else "
-            "inconclusive ({n_not_measured} not measured). {verdicts}.",
+            "The {n_claims} claims checked (claims.parquet): the mean effect over the units (AE "
+            "seeds, else grid cells or timed models) and its 95 % t-interval, in units of the "
+            "claim's margin (the smallest effect that matters) from its threshold (dashed). "
+            "Holds if the interval lies beyond the margin on the claimed side (right), does not "
+            "hold if beyond it on the other side, no meaningful difference if within the "
+            "margin (shaded), else inconclusive ({n_not_measured} not measured). {verdicts}.",
         ),
     )
 }  # fmt: skip

@@ -3,27 +3,27 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import seaborn as sns
 from matplotlib.figure import Figure
 
-from ..claims.rule import DOES_NOT_HOLD, HOLDS, INCONCLUSIVE, claimed_side
+from ..claims.rule import DOES_NOT_HOLD, HOLDS, INCONCLUSIVE, NO_DIFFERENCE, claimed_side
 from .style import MIN_FONT_PT
 
-#: The colour of each verdict (colorblind palette: green, vermillion, grey).
+#: The colour of each verdict (colorblind palette: green, vermillion, blue, grey).
 VERDICT_COLORS: dict[str, tuple] = dict(
-    zip((HOLDS, DOES_NOT_HOLD, INCONCLUSIVE),
-        [sns.color_palette("colorblind")[i] for i in (2, 3, 7)], strict=True)
+    zip((HOLDS, DOES_NOT_HOLD, NO_DIFFERENCE, INCONCLUSIVE),
+        [sns.color_palette("colorblind")[i] for i in (2, 3, 0, 7)], strict=True)
 )  # fmt: skip
+#: The effects beyond this many margins are drawn at the panel's edge (with an arrow).
+EDGE = 6.0
 #: Height of one claim's row (inches) and the widths (inches) of the text columns: id,
-#: section, claim, measurement, verdict; then the panel of the ranges.
+#: section, claim, measurement, verdict; then the panel of the intervals.
 ROW_IN = 0.22
-COLUMNS_IN = (2.5, 0.55, 6.2, 2.1, 0.9)
-RANGE_IN = 2.4
+COLUMNS_IN = (2.4, 0.5, 6.6, 2.2, 1.4)
+RANGE_IN = 2.7
 
 
 def measurement_text(measured: float, low: float, high: float) -> str:
@@ -33,13 +33,12 @@ def measurement_text(measured: float, low: float, high: float) -> str:
     return f"{measured:+.3g} [{low:+.3g}, {high:+.3g}]"
 
 
-def fig_claims(rows: pd.DataFrame, sides: Mapping[str, tuple[float, bool]]) -> Figure:
+def fig_claims(rows: pd.DataFrame) -> Figure:
     """One row per claim of ``rows`` (a ``claims`` table, in its order): its id, thesis
-    section, statement, measurement (mean [min, max] over its units) and verdict in the
-    verdict's colour, and on the right the range relative to the claim's threshold
-    (``sides``: claim id -> threshold and whether the claim puts the values above it;
-    :func:`aepromp.claims.rule.claimed_side`), the claimed side to the right of the dashed
-    line at the threshold."""
+    section, statement, measurement (mean [95 % interval] over its units) and verdict in the
+    verdict's colour, and on the right the mean effect and its interval in units of the
+    claim's margin (:func:`aepromp.claims.rule.claimed_side`): the threshold at 0 (dashed),
+    the region of no meaningful difference shaded from -1 to 1, the claimed side right."""
     if rows.empty:
         raise ValueError("fig_claims: no claims")
     n = len(rows)
@@ -51,7 +50,7 @@ def fig_claims(rows: pd.DataFrame, sides: Mapping[str, tuple[float, bool]]) -> F
     text_ax, range_ax = fig.add_subplot(grid[0]), fig.add_subplot(grid[1])
     y = np.arange(n)[::-1].astype(float)
     _text_columns(text_ax, rows, y)
-    _ranges(range_ax, rows, sides, y)
+    _intervals(range_ax, rows, y)
     for ax in (text_ax, range_ax):
         ax.set_ylim(-0.6, n - 0.4)
     return fig
@@ -59,7 +58,7 @@ def fig_claims(rows: pd.DataFrame, sides: Mapping[str, tuple[float, bool]]) -> F
 
 def _text_columns(ax, rows: pd.DataFrame, y: np.ndarray) -> None:
     starts = np.cumsum([0.0, *COLUMNS_IN[:-1]]) / sum(COLUMNS_IN)
-    headers = ("claim", "section", "the thesis' statement", "measured [low, high]", "verdict")
+    headers = ("claim", "section", "the thesis' statement", "measured [95 % CI]", "verdict")
     ax.set_xlim(0, 1)
     ax.set_axis_off()
     for x, header in zip(starts, headers, strict=True):
@@ -67,25 +66,32 @@ def _text_columns(ax, rows: pd.DataFrame, y: np.ndarray) -> None:
     for row, height in zip(rows.itertuples(), y, strict=True):
         colour = VERDICT_COLORS.get(row.verdict, "black")
         cells = (row.claim_id, row.section, row.claim,
-                 measurement_text(row.measured, row.low, row.high), row.verdict)  # fmt: skip
+                 measurement_text(row.measured, row.ci_low, row.ci_high), row.verdict)  # fmt: skip
         for x, cell in zip(starts, cells, strict=True):
             ax.text(x, height, cell, fontsize=MIN_FONT_PT, va="center",
                     color=colour if cell == row.verdict else "black")  # fmt: skip
 
 
-def _ranges(ax, rows: pd.DataFrame, sides: Mapping[str, tuple[float, bool]], y) -> None:
+def _intervals(ax, rows: pd.DataFrame, y) -> None:
+    ax.axvspan(-1, 1, color="0.9", lw=0)
     ax.axvline(0, color="0.3", ls="--", lw=0.8)
     for row, height in zip(rows.itertuples(), y, strict=True):
         colour = VERDICT_COLORS.get(row.verdict, "black")
-        if not np.isfinite(row.measured) or row.claim_id not in sides:
-            ax.text(0.05, height, "not measured", fontsize=MIN_FONT_PT, va="center", color=colour)
+        if not (np.isfinite(row.ci_low) and np.isfinite(row.ci_high)):
+            ax.text(-EDGE + 0.2, height, "not measured" if not row.n_units else "one unit",
+                    fontsize=MIN_FONT_PT, va="center", color=colour)  # fmt: skip
             continue
-        middle, low, high = claimed_side(row.measured, row.low, row.high, *sides[row.claim_id])
+        effects = claimed_side(row.measured, row.ci_low, row.ci_high, row.threshold,
+                               row.side == "above", row.margin)  # fmt: skip
+        middle, low, high = np.clip(effects, -EDGE, EDGE)
         ax.plot([low, high], [height, height], color=colour, lw=2, solid_capstyle="butt")
         ax.plot([middle], [height], "o", color=colour, ms=4)
-    ax.set_xlim(-1.15, 1.15)
+        for end, clipped in ((low, effects[1] < -EDGE), (high, effects[2] > EDGE)):
+            if clipped:
+                ax.plot([end], [height], ">" if end > 0 else "<", color=colour, ms=4)
+    ax.set_xlim(-EDGE - 0.3, EDGE + 0.3)
     ax.set_yticks([])
-    ax.set_xticks([-1, 0, 1], ["against", "threshold", "claimed"])
+    ax.set_xticks([-EDGE, -1, 0, 1, EDGE], [f"<= -{EDGE:g}", "-1", "0", "1", f">= {EDGE:g}"])
     ax.tick_params(labelsize=MIN_FONT_PT)
-    ax.set_xlabel("range over the units, scaled per claim", fontsize=MIN_FONT_PT)
+    ax.set_xlabel("mean effect [95 % CI] in margins, claimed side right", fontsize=MIN_FONT_PT)
     ax.grid(axis="y", visible=False)
