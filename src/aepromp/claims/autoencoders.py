@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from ..models.registry import RECURRENT_DECODERS
+from ..grid import RUN_PARAMS
 from .rows import ae_values, having, log_ratio, models_of, per_model, split_ratio
 from .rule import MILLIMETRE, RANK, RATIO, Claim, NotMeasured, Tables
 
@@ -65,6 +66,51 @@ def lstm_short_sequences(tables: Tables) -> pd.Series:
     mse = rows.pivot_table(index=["batch_size", "seq_len", "seed"], columns="model",
                            values="value")  # fmt: skip
     return log_ratio(mse["lstm"], mse["rnn"])
+
+
+def lstm_ae_linear_beats_lstm(tables: Tables) -> pd.Series:
+    """Per seed: log10 of the LSTM AE's MSE over the LSTM AE Linear's (the same encoder)."""
+    rows = ae_values(tables, "main", ["mse"])
+    mse = per_model(rows, "mse", ["lstm", "lstm_ae_linear"])
+    return log_ratio(mse["lstm"], mse["lstm_ae_linear"])
+
+
+def more_inconsistent(model: str, than: str):
+    """The measure of "``model`` reconstructs more inconsistently over the seeds than
+    ``than``": per seed, the distance of ``log10`` of ``model``'s MSE from its median over the
+    seeds minus the same of ``than``."""
+
+    def measure(tables: Tables) -> pd.Series:
+        rows = ae_values(tables, "main", ["mse"])
+        logs = np.log10(per_model(rows, "mse", [model, than]))
+        spread = (logs - logs.median()).abs()
+        return spread[model] - spread[than]
+
+    return measure
+
+
+def small_batch_best(tables: Tables) -> pd.Series:
+    """Per cell of the batch/sequence grid but the batch size (model, sequence length): log10
+    of the lowest MSE of the larger batch sizes over that of the smallest."""
+    rows = ae_values(tables, "batch_seq", ["mse"])
+    smallest = rows["batch_size"] == rows["batch_size"].min()
+    if smallest.all():
+        raise NotMeasured("the batch/sequence grid has one batch size")
+    keys = [p for p in RUN_PARAMS if p != "batch_size"]
+    small = rows[smallest].groupby(keys, dropna=False)["value"].mean()
+    return log_ratio(rows[~smallest].groupby(keys, dropna=False)["value"].min(), small)
+
+
+def random_state_first_frames(tables: Tables) -> pd.Series:
+    """Per LSTM decoder and seed of the init-state comparison: log10(mse_first / mse_rest)
+    when decoding from a random initial state minus the same from zeros."""
+    rows = ae_values(tables, "init_state", ["mse_first", "mse_rest"])
+    rows = having(rows, "model", list(LSTM_DECODERS), "the init-state runs")
+    rows = having(rows, "init_state", ["random", "zeros"], "the init-state runs")
+    wide = rows.pivot_table(index=["model", "seed", "init_state"], columns="metric",
+                            values="value")  # fmt: skip
+    excess = np.log10(wide["mse_first"] / wide["mse_rest"]).unstack("init_state")
+    return (excess["random"] - excess["zeros"]).dropna()
 
 
 def kl_raises_mse(model: str):
@@ -129,6 +175,20 @@ CLAIMS: tuple[Claim, ...] = (
         RATIO,
     ),
     Claim(
+        "ae_lstm_ae_linear_inconsistent",
+        "The LSTM AE Linear's reconstruction varies more over the seeds than the linear AE's.",
+        "5",
+        "per AE seed, the distance of log10 of the LSTM AE Linear's test MSE from its median "
+        "over the seeds minus that of the linear AE (ae_grid mse, experiment main); holds "
+        "above 0",
+        '"The quality of these reconstructions in terms of MSE is far more inconsistent than '
+        'the full linear AE and strongly depends on the random initialization of the LSTM."',
+        "fig_ae_seeds",
+        AE_TABLES,
+        more_inconsistent("lstm_ae_linear", "linear"),
+        RATIO,
+    ),
+    Claim(
         "ae_lstm_ae_linear_next",
         "Of the other autoencoders, the LSTM AE Linear comes closest to the linear AE's MSE.",
         "5",
@@ -140,6 +200,33 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_ae_seeds",
         AE_TABLES,
         lstm_ae_linear_next,
+        RATIO,
+    ),
+    Claim(
+        "ae_lstm_ae_linear_beats_lstm",
+        "The LSTM AE Linear reconstructs better than the LSTM AE.",
+        "4.3.1",
+        "log10 of the LSTM AE's test MSE over the LSTM AE Linear's at the main setting "
+        "(ae_grid mse, experiment main), per AE seed; holds above 0",
+        '"The LSTM AE Linear, from a reconstruction MSE point of view, does seem to '
+        'outperform its pure LSTM counterpart."',
+        "fig_ae_seeds",
+        AE_TABLES,
+        lstm_ae_linear_beats_lstm,
+        RATIO,
+    ),
+    Claim(
+        "ae_lstm_vae_linear_unstable",
+        "The LSTM VAE Linear's reconstruction varies more over the seeds than the LSTM VAE's.",
+        "4.3.1",
+        "per AE seed, the distance of log10 of the LSTM VAE Linear's test MSE from its median "
+        "over the seeds minus that of the LSTM VAE (ae_grid mse, experiment main); holds above "
+        "0",
+        '"The LSTM VAE with the linear decoder is more unstable in how well it reconstructs '
+        'the movement."',
+        "fig_ae_seeds",
+        AE_TABLES,
+        more_inconsistent("lstm_vae_linear", "lstm_vae"),
         RATIO,
     ),
     Claim(
@@ -169,6 +256,20 @@ CLAIMS: tuple[Claim, ...] = (
         large_batch_worse,
         RATIO,
         np.log10(2.0),
+        unit=("model", "seq_len"),
+    ),
+    Claim(
+        "ae_small_batch_best",
+        "The smallest batch size reconstructs best.",
+        "4.3.2",
+        "log10 of the lowest test MSE at the larger batch sizes over that at the smallest "
+        "(5 in the default config; ae_grid mse, experiment batch_seq, one seed), per model x "
+        "sequence length; holds above 0",
+        '"the MSE [...] is best for really small batch sizes"',
+        "fig4_3",
+        AE_TABLES,
+        small_batch_best,
+        RATIO,
         unit=("model", "seq_len"),
     ),
     Claim(
@@ -226,6 +327,20 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_init_state",
         AE_TABLES,
         lstm_first_frames,
+        RATIO,
+    ),
+    Claim(
+        "ae_random_state_first_frames",
+        "The LSTM decoders' first frames are bad because of the random initial state.",
+        "4.4.4",
+        "log10(mse_first / mse_rest) of the LSTM AE and the LSTM VAE decoding from a random "
+        "initial state minus the same decoding from zeros (ae_grid, experiment init_state), "
+        "per model x AE seed; holds above 0",
+        '"The first few frames of a decoded trajectory are going to be terrible for the LSTM '
+        'decoder models, because of the random initialization."',
+        "fig_init_state",
+        AE_TABLES,
+        random_state_first_frames,
         RATIO,
     ),
     Claim(

@@ -9,11 +9,20 @@ scale.
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
 from ..models.registry import GENERATION_BASELINES
 from .prediction import VAE_PAIRS
-from .rows import generation_seconds, generation_values, log_ratio
+from .rows import (
+    generation_seconds,
+    generation_values,
+    having,
+    log_ratio,
+    metric_rows,
+    prediction_seconds,
+    table,
+)
 from .rule import RATIO, TIME, Claim, NotMeasured, Tables
 
 #: Each autoencoder with a linear decoder and the one with the LSTM decoder on the same LSTM
@@ -36,6 +45,61 @@ def faster_than_lstm3lr(tables: Tables) -> pd.Series:
                           dtype="float64")  # fmt: skip
         ratios[baseline] = log_ratio(lstm3lr, promp)
     return pd.concat(ratios, names=["model"])
+
+
+def faster_than_joint(tables: Tables) -> pd.Series:
+    """Per autoencoder space: log10 of the joint-space ProMP's seconds to generate one
+    motion over the AE-ProMP's."""
+    seconds = generation_seconds(tables)
+    if ("joint", "joint") not in seconds.index:
+        raise NotMeasured("the joint-space ProMP's generation was not timed")
+    latent = pd.Series({space: seconds[(model, space)] for model, space in seconds.index
+                        if model == space and space != "joint"}, dtype="float64")  # fmt: skip
+    if latent.empty:
+        raise NotMeasured("no AE-ProMP's generation was timed")
+    return np.log10(seconds[("joint", "joint")] / latent).rename_axis("space")
+
+
+def generates_faster_than_predicts(tables: Tables) -> pd.Series:
+    """Per space (the joint space's too): log10 of the ProMP's seconds to predict one
+    trajectory (the thesis' path, mean over the observed frames) over its seconds to
+    generate one motion."""
+    predict = prediction_seconds(tables)
+    if "promp" not in predict.index.get_level_values("method"):
+        raise NotMeasured("the ProMP's prediction was not timed")
+    predict = predict.loc["promp"].groupby(level="space").mean()
+    generate = generation_seconds(tables)
+    generate = pd.Series({space: value for (model, space), value in generate.items()
+                          if model == space}, dtype="float64")  # fmt: skip
+    return log_ratio(predict, generate).rename_axis("space")
+
+
+def baseline_values(tables: Tables, metric: str, baseline: str) -> pd.DataFrame:
+    """``metric`` of the generated motion of all actions of ``baseline`` (a generation
+    baseline) per space, mean over the generation seeds, as a table of AE seeds x spaces."""
+    rows = table(tables, "generation", ["model", "space", "seed", "action", "metric", "value"])
+    rows = metric_rows(rows, "generation", [metric])
+    rows = having(rows[rows["action"] == "all"], "model", [baseline], f"the {metric} rows")
+    rows = rows[rows["model"] == baseline]
+    return rows.groupby(["seed", "space"])["value"].mean().unstack("space")
+
+
+def lstm3lr_inhuman_with_lstm_decoder(tables: Tables) -> pd.Series:
+    """Per LSTM/linear decoder pair and AE seed: log10 of LSTM-3LR's bone-length deviation
+    in the LSTM-decoder space over that in the linear-decoder counterpart's."""
+    values = baseline_values(tables, "bone_length_deviation", "lstm3lr")
+    pairs = {lstm: linear for linear, lstm in LINEAR_DECODER_PAIRS.items()}
+    missing = [s for s in [*pairs, *pairs.values()] if s not in values]
+    if missing:
+        raise NotMeasured(f"LSTM-3LR generated no motion in the spaces {missing}")
+    return pd.concat({lstm: log_ratio(values[lstm], values[linear])
+                      for lstm, linear in pairs.items()}, names=["pair"])  # fmt: skip
+
+
+def lstm_encoder_body_size(tables: Tables) -> pd.Series:
+    """Per AE seed: log10 of the linear AE-ProMP's bone-length deviation of generated motion
+    over the LSTM AE Linear's (the same linear decoder, an LSTM encoder)."""
+    return paired(tables, "bone_length_deviation", {"linear": "lstm_ae_linear"})
 
 
 def paired(tables: Tables, metric: str, pairs: dict[str, str]) -> pd.Series:
@@ -162,6 +226,69 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_19",
         ("generation",),
         linear_first_frames,
+        RATIO,
+    ),
+    Claim(
+        "gen_faster_than_joint",
+        "The AE-ProMPs generate motion vastly faster than the joint-space ProMP.",
+        "4.5",
+        "log10 of the joint-space ProMP's wall time over an AE-ProMP's to generate one "
+        'motion (generation_timing, mode single, AE seed 0), per AE space; holds above log10(10) ("vastly": ten '
+        "times; our reading)",
+        '"Both AE ProMPs outperform the baselines now, and still vastly outperform the joint '
+        'space ProMP."',
+        "fig4_18",
+        ("generation_timing",),
+        faster_than_joint,
+        TIME,
+        np.log10(10.0),
+        unit=("space",),
+    ),
+    Claim(
+        "gen_faster_than_prediction",
+        "The ProMPs generate motion faster than they predict it.",
+        "5",
+        "log10 of the ProMP's wall time to predict one trajectory (prediction_timing, method "
+        "promp, path full, mode single, mean over the observed frames) over its wall time to "
+        "generate one motion (generation_timing, mode single), AE seed 0, per space (the "
+        "joint space's too); holds above 0",
+        '"The conditioning also takes a lot of time, which means that the ProMPs generate '
+        'motions faster than they can predict them."',
+        "fig4_18",
+        ("prediction_timing", "generation_timing"),
+        generates_faster_than_predicts,
+        TIME,
+        unit=("space",),
+    ),
+    Claim(
+        "gen_lstm_encoder_body_size",
+        "The LSTM encoder keeps the body size of generated motion more constant than the "
+        "linear encoder (both with a linear decoder).",
+        "4.5",
+        "log10 of the bone-length deviation of the linear AE-ProMP's generated motion over the "
+        "LSTM AE Linear's (generation bone_length_deviation, all actions, mean over "
+        "generation seeds), per AE seed; holds above 0",
+        '"Notice how the models not using a linear decoder are more stable in the body size" '
+        "(figure 4.17, read for the encoders by the issue; our reading)",
+        "fig_generation_quality",
+        ("generation",),
+        lstm_encoder_body_size,
+        RATIO,
+    ),
+    Claim(
+        "gen_lstm3lr_inhuman_lstm_decoder",
+        "LSTM-3LR's generated motion is less of human shape with an LSTM decoder than with a "
+        "linear one.",
+        "4.5",
+        "log10 of the bone-length deviation of LSTM-3LR's generated motion in the LSTM-decoder "
+        "space over that in its linear-decoder counterpart's (LSTM AE - LSTM AE Linear, LSTM "
+        "VAE - LSTM VAE Linear; generation bone_length_deviation, all actions, mean over "
+        "generation seeds), per pair x AE seed; holds above 0",
+        '"Most trajectories generated from the LSTM-3LR with an LSTM decoder could barely be '
+        'considered of human shape"',
+        "fig_generation_quality",
+        ("generation",),
+        lstm3lr_inhuman_with_lstm_decoder,
         RATIO,
     ),
 )

@@ -10,6 +10,8 @@ the ProMP on the observed frames, then predict, one trajectory at a time.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import pandas as pd
 
@@ -32,6 +34,12 @@ from .rule import RANK, RATIO, SHARE, TIME, Claim, NotMeasured, Tables
 
 #: Each VAE with the AE of the same architecture (thesis figure 3.1).
 VAE_PAIRS = {"lstm_vae": "lstm", "lstm_vae_linear": "lstm_ae_linear"}
+#: Each LSTM decoder with its linear-decoder counterpart on the same encoder (figure 3.1).
+DECODER_PAIRS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
+#: The KL factors "smaller than 1e-5" of thesis section 4.4.5.
+SMALL_KL = 1e-5
+#: The thesis' basis setting of the prediction (section 4.4.1: 25 Gaussians of width 0.001).
+THESIS_BASIS = ("gaussian", 25, 1e-3)
 #: The actions the thesis found hardest to predict: hand waving and taking a selfie.
 HARDEST = ("A023", "A032")
 #: "much faster": at least this ratio of wall times (the thesis measured about 50).
@@ -111,6 +119,140 @@ def hardest_actions(tables: Tables) -> pd.Series:
     per_action = means.unstack("action")
     hardest = per_action[list(HARDEST)].min(axis=1)
     return log_ratio(hardest, per_action.drop(columns=list(HARDEST)).max(axis=1))
+
+
+def promp_errors(tables: Tables, experiment: str = "main",
+                 spaces: Sequence[str] | None = None) -> pd.Series:  # fmt: skip
+    """The ProMP's mean error per space, observed frames, seed and action of ``experiment``
+    (in ``spaces``, if given), over the trajectories every space and seed scored."""
+    rows = prediction_rows(tables, experiment, ["promp"], spaces)
+    rows = rows[rows["method"] == "promp"]
+    if spaces is not None:
+        rows = rows[rows["space"].isin(spaces)]
+    return mean_errors(rows, ["space", "seed"], ["space", "observed", "seed", "action"])
+
+
+def ae_promp_as_accurate(tables: Tables) -> pd.Series:
+    """Per observed frames and seed: log10 of the joint-space ProMP's MSE over the best
+    AE-ProMP's (the lowest of the autoencoders' spaces)."""
+    means = promp_errors(tables).groupby(["space", "observed", "seed"], dropna=False).mean()
+    require(means.reset_index(), "space", ["joint"], "the ProMP predictions")
+    joint = means.xs("joint", level="space").droplevel("seed")
+    best = means.drop("joint", level="space").groupby(["observed", "seed"]).min()
+    if best.empty:
+        raise NotMeasured("no AE-ProMP predicted")
+    return log_ratio(joint.reindex(best.index, level="observed"), best)
+
+
+def action_easier(easier: str, than: Sequence[str] | None = None):
+    """The measure of "``easier`` is easier to predict than ``than`` (default: every other
+    action)": per space, observed frames and seed, log10 of the lowest ProMP MSE of the
+    other actions over that of ``easier``."""
+
+    def measure(tables: Tables) -> pd.Series:
+        per_action = promp_errors(tables).unstack("action")
+        others = [a for a in (than or per_action.columns) if a != easier]
+        require(per_action.columns.to_frame(), "action", [easier, *others], "the predictions")
+        if not others:
+            raise NotMeasured(f"the predictions have no action besides {easier}")
+        return log_ratio(per_action[others].min(axis=1), per_action[easier])
+
+    return measure
+
+
+def vae_spaces_lowest(tables: Tables) -> pd.Series:
+    """Per observed frames, seed and action: log10 of the lowest ProMP MSE of the other
+    autoencoders' spaces over the lower of the two LSTM VAEs' spaces."""
+    means = promp_errors(tables)
+    vaes = list(VAE_PAIRS)
+    require(means.reset_index(), "space", vaes, "the ProMP predictions")
+    by_space = means.drop("joint", level="space", errors="ignore").unstack("space")
+    others = [s for s in by_space.columns if s not in vaes]
+    if not others:
+        raise NotMeasured("the predictions have no autoencoder's space besides the VAEs'")
+    return log_ratio(by_space[others].min(axis=1), by_space[vaes].min(axis=1))
+
+
+def decoder_preference(methods: Sequence[str], linear_better: bool):
+    """The measure of "``methods`` predict better with (``linear_better``) or without a
+    linear decoder": per LSTM/linear decoder pair on one encoder (thesis figure 3.1),
+    method, observed frames and seed, log10 of the MSE in the space of the worse decoder
+    the claim names over that of the better."""
+
+    def measure(tables: Tables) -> pd.Series:
+        spaces = [*DECODER_PAIRS, *DECODER_PAIRS.values()]
+        rows = prediction_rows(tables, "main", list(methods), spaces)
+        rows = rows[rows["space"].isin(spaces) & rows["method"].isin(methods)]
+        means = mean_errors(rows, ["space", "method", "seed"],
+                            ["space", "method", "observed", "seed"])  # fmt: skip
+        ratios = {}
+        for lstm, linear in DECODER_PAIRS.items():
+            worse, better = (lstm, linear) if linear_better else (linear, lstm)
+            ratios[lstm] = log_ratio(means[worse], means[better])
+        return pd.concat(ratios, names=["pair"])
+
+    return measure
+
+
+def linear_vae_higher_at_small_kl(tables: Tables) -> pd.Series:
+    """Per KL factor below :data:`SMALL_KL` of the KL grid, observed frames and seed: log10
+    of the ProMP's MSE in the LSTM VAE Linear's space over that in the LSTM VAE's."""
+    spaces = ["lstm_vae", "lstm_vae_linear"]
+    rows = prediction_rows(tables, "kl", ["promp"], spaces)
+    rows = rows[rows["space"].isin(spaces) & (rows["method"] == "promp")
+                & (rows["kl_factor"] < SMALL_KL)]  # fmt: skip
+    if rows.empty:
+        raise NotMeasured(f"the KL grid has no KL factor below {SMALL_KL}")
+    means = mean_errors(rows, ["space", "kl_factor", "seed"],
+                        ["space", "kl_factor", "observed", "seed"])  # fmt: skip
+    return log_ratio(means["lstm_vae_linear"], means["lstm_vae"])
+
+
+def vae_without_kl_worse(tables: Tables) -> pd.Series:
+    """Per observed frames and seed: log10 of the ProMP's MSE in the space of the LSTM VAE
+    trained without KL loss (the KL grid's factor 0) over that in the LSTM AE's (main)."""
+    vae = prediction_rows(tables, "kl", ["promp"], ["lstm_vae"])
+    vae = vae[(vae["space"] == "lstm_vae") & (vae["method"] == "promp") & (vae["kl_factor"] == 0)]
+    if vae.empty:
+        raise NotMeasured("the KL grid has no LSTM VAE of KL factor 0")
+    ae = prediction_rows(tables, "main", ["promp"], ["lstm"])
+    ae = ae[(ae["space"] == "lstm") & (ae["method"] == "promp")]
+    means = mean_errors(pd.concat([vae, ae]), ["space", "seed"], ["space", "observed", "seed"])
+    return log_ratio(means["lstm_vae"], means["lstm"])
+
+
+def sweep_cells(tables: Tables) -> pd.Series:
+    """The basis sweep's decoded MSE per space and cell (the thesis' estimate, mean over
+    the cell's predictions; infinite where any failed)."""
+    rows = prediction_rows(tables, "basis_sweep", ["promp"])
+    return rows.groupby(["space", *SWEEP_CELL])["value"].agg(
+        lambda v: float(v.mean()) if np.isfinite(v).all() else np.inf
+    )
+
+
+def default_basis_good(tables: Tables) -> pd.Series:
+    """Per space: log10 of the basis sweep's median cell MSE over that of the thesis'
+    setting (:data:`THESIS_BASIS`)."""
+    cells = sweep_cells(tables)
+    default = cells.reset_index()
+    default = default[(default["promp_basis"] == THESIS_BASIS[0])
+                      & (default["n_basis"] == THESIS_BASIS[1])
+                      & np.isclose(default["width"], THESIS_BASIS[2])]  # fmt: skip
+    if default.empty:
+        raise NotMeasured(f"the basis sweep has no cell {THESIS_BASIS}")
+    median = cells.groupby(level="space").median()
+    return np.log10(median / default.set_index("space")["value"]).dropna()
+
+
+def more_bases_narrower(tables: Tables) -> pd.Series:
+    """Per space: Spearman's rank correlation between the number of basis functions and the
+    width of the lowest-MSE cell at that number (Gaussian bases)."""
+    cells = sweep_cells(tables).reset_index()
+    cells = cells[(cells["promp_basis"] == "gaussian") & np.isfinite(cells["value"])]
+    if cells["n_basis"].nunique() < 2:
+        raise NotMeasured("the basis sweep has fewer than 2 numbers of Gaussian bases")
+    best = cells.loc[cells.groupby(["space", "n_basis"])["value"].idxmin()]
+    return best.groupby("space")[["n_basis", "width"]].apply(rank_correlation)
 
 
 def kl_lowers_error(model: str):
@@ -208,6 +350,39 @@ CLAIMS: tuple[Claim, ...] = (
         unit=("space",),
     ),
     Claim(
+        "pred_basis_thesis_setting",
+        "25 Gaussian bases of width 0.001 predict better than the typical setting of the sweep "
+        "in every space.",
+        "4.4.1",
+        "log10 of the median cell's MSE of the basis sweep over that of the cell of 25 "
+        "Gaussian bases of width 0.001 (prediction mse, experiment basis_sweep, estimate "
+        "sample, a failed cell infinite), per space; holds above 0",
+        '"we found that using 25 basis functions and a scale of 0.001 works well for '
+        'prediction in all spaces and all actions"',
+        "fig4_7",
+        ("prediction",),
+        default_basis_good,
+        RATIO,
+        unit=("space",),
+    ),
+    Claim(
+        "pred_more_bases_narrower",
+        "The more basis functions, the narrower the best basis width.",
+        "4.4.1",
+        "Spearman's rank correlation between the number of Gaussian bases and the width of "
+        "the lowest-MSE cell at that number (prediction mse, experiment basis_sweep, estimate "
+        "sample), per space; holds below 0",
+        '"From figure 4.7 we can see a general trend that high degrees require lower amounts '
+        'of variances."',
+        "fig4_7",
+        ("prediction",),
+        more_bases_narrower,
+        RANK,
+        0.0,
+        False,
+        unit=("space",),
+    ),
+    Claim(
         "pred_ae_promp_faster",
         "Predicting with an AE-ProMP is much faster than with the joint-space ProMP.",
         "4.4.2",
@@ -241,6 +416,20 @@ CLAIMS: tuple[Claim, ...] = (
         TIME,
         np.log10(MUCH_FASTER),
         unit=("space",),
+    ),
+    Claim(
+        "pred_ae_promp_as_accurate",
+        "The best AE-ProMP predicts better than the joint-space ProMP.",
+        "4.4.2",
+        "log10 of the joint-space ProMP's MSE over the lowest AE-ProMP's (prediction mse, "
+        "experiment main, estimate sample, common trajectories), per observed frames x AE "
+        "seed; holds above 0 (no meaningful difference: an AE-ProMP is as accurate)",
+        '"whether or not it is actually viable to use AE ProMP instead of ProMP" (read for '
+        "accuracy)",
+        "fig4_9",
+        ("prediction",),
+        ae_promp_as_accurate,
+        RATIO,
     ),
     Claim(
         "pred_baselines_faster",
@@ -286,6 +475,48 @@ CLAIMS: tuple[Claim, ...] = (
         RATIO,
     ),
     Claim(
+        "pred_drink_easiest",
+        "Drinking water (A001) is the easiest action to predict.",
+        "4.4.3",
+        "log10 of the lowest ProMP MSE of the other actions over that of A001 (prediction mse, "
+        "experiment main, estimate sample, common trajectories), per space x observed frames "
+        "x AE seed; holds above 0",
+        '"The action that seems to be the easiest to predict is the drink action, followed by '
+        'the salute and the throw actions."',
+        "fig4_9",
+        ("prediction",),
+        action_easier("A001"),
+        RATIO,
+    ),
+    Claim(
+        "pred_salute_before_throw",
+        "Saluting (A038) is easier to predict than throwing (A007).",
+        "4.4.3",
+        "log10 of the ProMP MSE of A007 over that of A038 (prediction mse, experiment main, "
+        "estimate sample, common trajectories), per space x observed frames x AE seed; holds "
+        "above 0",
+        '"The action that seems to be the easiest to predict is the drink action, followed by '
+        'the salute and the throw actions."',
+        "fig4_9",
+        ("prediction",),
+        action_easier("A038", ["A007"]),
+        RATIO,
+    ),
+    Claim(
+        "pred_vae_spaces_lowest",
+        "The ProMPs predict best in the LSTM VAEs' spaces.",
+        "4.4.3",
+        "log10 of the lowest ProMP MSE of the other autoencoders' spaces over the lower of "
+        "the LSTM VAE's and the LSTM VAE Linear's (prediction mse, experiment main, estimate "
+        "sample, common trajectories), per observed frames x action x AE seed; holds above 0",
+        '"The models with the lowest MSE in the majority of cases are the LSTM VAE based '
+        'models."',
+        "fig4_9",
+        ("prediction",),
+        vae_spaces_lowest,
+        RATIO,
+    ),
+    Claim(
         "pred_vae_better",
         "The ProMPs predict better in the VAEs' spaces than in those of their AE counterparts.",
         "4.4.4",
@@ -298,6 +529,33 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_9",
         ("prediction",),
         vae_better,
+        RATIO,
+    ),
+    Claim(
+        "pred_baselines_prefer_linear_decoder",
+        "The learned baselines predict better with a linear decoder than with an LSTM decoder.",
+        "4.4.4",
+        "log10 of a learned baseline's (LSTM-3LR, GRU) MSE in the LSTM-decoder space over "
+        "that in its linear-decoder counterpart's (LSTM AE - LSTM AE Linear, LSTM VAE - LSTM "
+        "VAE Linear; prediction mse, experiment main, common trajectories), per pair x "
+        "baseline x observed frames x AE seed; holds above 0",
+        '"Also, the baselines seem to perform better with a linear decoder in most cases."',
+        "fig4_11",
+        ("prediction",),
+        decoder_preference(PREDICTION_BASELINES, linear_better=True),
+        RATIO,
+    ),
+    Claim(
+        "pred_promp_prefers_lstm_decoder",
+        "The ProMP predicts better with an LSTM decoder than with a linear decoder.",
+        "4.4.4",
+        "log10 of the ProMP's MSE in the linear-decoder space over that in its LSTM-decoder "
+        "counterpart's (the same pairs; prediction mse, experiment main, estimate sample, "
+        "common trajectories), per pair x observed frames x AE seed; holds above 0",
+        '"This seems to have the opposite effect for the ProMP though."',
+        "fig4_11",
+        ("prediction",),
+        decoder_preference(["promp"], linear_better=False),
         RATIO,
     ),
     Claim(
@@ -346,6 +604,37 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_11",
         ("prediction",),
         promp_against_baselines(["lstm_ae_linear", "lstm_vae_linear"], "most"),
+        RATIO,
+    ),
+    Claim(
+        "pred_kl_linear_higher",
+        "With KL factors below 1e-5 the ProMP predicts worse in the LSTM VAE Linear's space "
+        "than in the LSTM VAE's.",
+        "4.4.5",
+        "log10 of the ProMP's MSE in the LSTM VAE Linear's space over that in the LSTM VAE's "
+        "at the KL factors below 1e-5 (0 and 1e-6 in the default config; prediction mse, "
+        "experiment kl, estimate sample, common trajectories), per KL factor x observed "
+        "frames x AE seed; holds above 0",
+        '"The MSEs for KL Factors smaller than 1e-5 are higher than the ones of the LSTM '
+        'decoder model, though not by a huge amount."',
+        "fig4_13",
+        ("prediction",),
+        linear_vae_higher_at_small_kl,
+        RATIO,
+    ),
+    Claim(
+        "pred_vae_without_kl_worse",
+        "The ProMP predicts worse in the space of an LSTM VAE trained without KL loss than in "
+        "the LSTM AE's.",
+        "4.4.5",
+        "log10 of the ProMP's MSE in the space of the LSTM VAE of KL factor 0 (experiment kl) "
+        "over that in the LSTM AE's (experiment main; prediction mse, estimate sample, common "
+        "trajectories), per observed frames x AE seed; holds above 0",
+        '"the error seems to be higher for a VAE without KL Loss than for an AE with a very '
+        'similar architecture"',
+        "fig4_12",
+        ("prediction",),
+        vae_without_kl_worse,
         RATIO,
     ),
     Claim(
