@@ -276,9 +276,60 @@ def future_action_vae(e):
     return {"prediction": pd.concat([shared, own], ignore_index=True)}
 
 
+def seed_spread(e, model, than):
+    """Main runs of ``model`` and ``than`` whose log10 MSE lies (seed - 2) times the
+    unit's log ratio from their median: ``model``'s where the ratio is > 1, ``than``'s where
+    it is < 1 (the other model's MSE is 1 in every seed)."""
+
+    def metrics(name, seed):
+        log = np.log10(effect(e, seed))
+        spread = max(log, 0.0) if name == model else max(-log, 0.0)
+        return {"mse": 10 ** ((seed - 2) * spread)}
+
+    return main_runs(metrics, [model, than])
+
+
+def init_state_runs(e):
+    """The LSTM decoders' first frames ``e`` times the rest's from a random initial state
+    (as in :func:`main_case`), equal to it from zeros."""
+    return ae_tables([("init_state", {"model": m, "seed": s, "init_state": init},
+                       {"mse_first": effect(e, s) if init == "random" else 1.0, "mse_rest": 1.0})
+                      for m in ("lstm", "lstm_vae") for s in SEEDS
+                      for init in ("random", "zeros")])  # fmt: skip
+
+
+def sweep_errors(value):
+    """A basis sweep of 3 x 3 Gaussian cells (5, 10, 25 bases; widths 1e-3, 1e-2, 5e-2) in
+    seven spaces, decoded MSE ``value(space index, n_basis, width)``."""
+    spaces = ("joint", *RECURRENT_SPACES, "linear")
+    cells = [{"space": s, "method": "promp", "seed": None if s == "joint" else 0,
+              "promp_basis": "gaussian", "n_basis": n, "width": w}
+             for s in spaces for n in (5, 10, 25) for w in (1e-3, 1e-2, 5e-2)]  # fmt: skip
+    return pred(cells, lambda r: value(spaces.index(r["space"]), r["n_basis"], r["width"]),
+                experiment="basis_sweep", actions=("A001",))  # fmt: skip
+
+
+def best_width(e, i, n):
+    """The best width at ``n`` bases in space ``i``: narrower with more bases where the
+    unit's ratio is > 1, wider where it is < 1, the same where it is 1."""
+    widths = {5: 0, 10: 1, 25: 2}
+    ratio = effect(e, i)
+    order = (5e-2, 1e-2, 1e-3) if ratio > 1 else (1e-3, 1e-2, 5e-2) if ratio < 1 else (1e-2,) * 3
+    return order[widths[n]]
+
+
+def in_spaces(spaces, e):
+    """Each of ``spaces``' LSTM-3LR rows of the generation table with value ``e`` where the
+    space has an LSTM decoder, else 1."""
+    rows = generation_table(lambda m, s: effect(e, s) if m in ("lstm", "lstm_vae") else 1.0,
+                            "bone_length_deviation", spaces)  # fmt: skip
+    return {"generation": rows.assign(model="lstm3lr")}
+
+
 #: The claims measured on the main autoencoder runs.
 MAIN_CLAIMS = ("ae_linear_lowest", "ae_lstm_ae_linear_next", "ae_lstm_first_frames",
-               "ae_decode_spread")  # fmt: skip
+               "ae_decode_spread", "ae_lstm_ae_linear_beats_lstm")  # fmt: skip
+FOUR_SPACES = ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"]
 #: claim id -> tables from the per-unit ratios.
 CASES = {
     **dict.fromkeys(MAIN_CLAIMS, main_case),
@@ -338,6 +389,65 @@ CASES = {
         generation_table(lambda m, s: 1.0, "hand_travel", ("real",))], ignore_index=True)},
     "gen_linear_first_frame": lambda e: generation_pairs(e, "start_speed_ratio",
                                                          ("lstm", "lstm_vae")),
+    "ae_lstm_vae_linear_unstable": lambda e: seed_spread(e, "lstm_vae_linear", "lstm_vae"),
+    "ae_lstm_ae_linear_inconsistent": lambda e: seed_spread(e, "lstm_ae_linear", "linear"),
+    "ae_small_batch_best": lambda e: ratio_runs(
+        "batch_seq",
+        [{"model": m, "seq_len": n, "batch_size": b} for m, n in (("rnn", 10), ("lstm", 30),
+                                                                  ("linear", 10))
+         for b in (5, 10, 40)],
+        lambda i, c: {"mse": 1.0 if c["batch_size"] == 5 else effect(e, i // 3)}),
+    "ae_random_state_first_frames": init_state_runs,
+    "pred_basis_thesis_setting": lambda e: sweep_errors(
+        lambda i, n, w: 1 / effect(e, i) if (n, w) == (25, 1e-3) else 1.0),
+    "pred_more_bases_narrower": lambda e: sweep_errors(
+        lambda i, n, w: 1.0 if w == best_width(e, i, n) else 2.0),
+    "pred_ae_promp_as_accurate": lambda e: pred(
+        groups(["joint", "lstm", "rnn"], ["promp"]),
+        lambda r: 1.0 if r["space"] == "joint" else (1 if r["space"] == "lstm" else 2)
+        / effect(e, unit(r))),
+    "pred_drink_easiest": lambda e: pred(
+        groups(["lstm", "rnn"], ["promp"]),
+        lambda r: 1 / effect(e, unit(r)) if r["action"] == "A001" else 1.0,
+        actions=("A001", "A007", "A023", "A038")),
+    "pred_salute_before_throw": lambda e: pred(
+        groups(["lstm", "rnn"], ["promp"]),
+        lambda r: effect(e, unit(r)) if r["action"] == "A007" else 1.0,
+        actions=("A001", "A007", "A023", "A038")),
+    "pred_vae_spaces_lowest": lambda e: pred(
+        groups(FOUR_SPACES, ["promp"]),
+        lambda r: 1 / effect(e, unit(r)) if r["space"] in ("lstm_vae", "lstm_vae_linear")
+        else 1.0),
+    "pred_baselines_prefer_linear_decoder": lambda e: pred(
+        groups(FOUR_SPACES, ["lstm3lr", "gru"]),
+        lambda r: effect(e, unit(r)) if r["space"] in ("lstm", "lstm_vae") else 1.0),
+    "pred_promp_prefers_lstm_decoder": lambda e: pred(
+        groups(FOUR_SPACES, ["promp"]),
+        lambda r: effect(e, unit(r)) if r["space"] not in ("lstm", "lstm_vae") else 1.0),
+    "pred_kl_linear_higher": lambda e: pred(
+        [{**g, "kl_factor": f} for g in groups(["lstm_vae", "lstm_vae_linear"], ["promp"])
+         for f in (0.0, 1e-6, 1e-2)],
+        lambda r: (effect(e, unit(r)) if r["kl_factor"] < 1e-5 else 1 / effect(e, unit(r)))
+        if r["space"] == "lstm_vae_linear" else 1.0, experiment="kl"),
+    "pred_vae_without_kl_worse": lambda e: {"prediction": pd.concat([
+        prediction_table([{**g, "kl_factor": f} for g in groups(["lstm_vae"], ["promp"])
+                          for f in (0.0, 1e-2)],
+                         lambda r: effect(e, unit(r)) if r["kl_factor"] == 0 else 1.0,
+                         experiment="kl"),
+        prediction_table(groups(["lstm"], ["promp"]), lambda r: 1.0)], ignore_index=True)},
+    "gen_faster_than_joint": lambda e: {"generation_timing": generation_timing(
+        {("joint", "joint"): 1.0,
+         **{(s, s): 1 / (10 * effect(e, i)) for i, s in enumerate(RECURRENT_SPACES)}})},
+    "gen_faster_than_prediction": lambda e: {
+        "generation_timing": generation_timing(
+            {(s, s): 1.0 for s in ("joint", *RECURRENT_SPACES)}),
+        "prediction_timing": timing_table(
+            {("promp", s): (effect(e, i),) * 2
+             for i, s in enumerate(("joint", *RECURRENT_SPACES))})},
+    "gen_lstm_encoder_body_size": lambda e: {"generation": generation_table(
+        lambda m, s: effect(e, s) if m == "linear" else 1.0, "bone_length_deviation",
+        ("linear", "lstm_ae_linear"))},
+    "gen_lstm3lr_inhuman_lstm_decoder": lambda e: in_spaces(FOUR_SPACES, e),
 }  # fmt: skip
 
 
@@ -415,14 +525,22 @@ def test_the_registry_names_known_figures_and_tables_in_thesis_order() -> None:
 
 
 def all_tables(verdict: str = "holds") -> dict[str, pd.DataFrame]:
-    """Every claim's tables of ``verdict`` put together (the main runs once; where two
-    claims' rows overlap, their values mix)."""
+    """Every claim's tables of ``verdict`` put together: where two claims' rows name the
+    same thing (a run's metric, a prediction, a timing), the first claim's row."""
     parts: dict[str, list[pd.DataFrame]] = {}
     for make in CASES.values():
         for name, table in make(EFFECTS[verdict]).items():
             parts.setdefault(name, []).append(table)
-    return {name: pd.concat(parts[name], ignore_index=True).drop_duplicates(ignore_index=True)
-            for name in CLAIM_TABLES}  # fmt: skip
+    tables = {}
+    for name in CLAIM_TABLES:
+        table = pd.concat(parts[name], ignore_index=True)
+        keys = [c for c in table.columns if c not in MEASURED_COLUMNS]
+        tables[name] = table.drop_duplicates(keys, ignore_index=True)
+    return tables
+
+
+#: The columns of a measurement (the rest name what was measured).
+MEASURED_COLUMNS = ("value", "status", "seconds", "low", "high", "n", "epochs")
 
 
 def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclusive() -> None:

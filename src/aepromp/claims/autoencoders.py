@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..models.registry import RECURRENT_DECODERS
 from ..grid import RUN_PARAMS
+from ..models.registry import RECURRENT_DECODERS
 from .rows import ae_values, having, log_ratio, models_of, per_model, split_ratio
 from .rule import MILLIMETRE, RANK, RATIO, Claim, NotMeasured, Tables
 

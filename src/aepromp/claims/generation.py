@@ -233,8 +233,8 @@ CLAIMS: tuple[Claim, ...] = (
         "The AE-ProMPs generate motion vastly faster than the joint-space ProMP.",
         "4.5",
         "log10 of the joint-space ProMP's wall time over an AE-ProMP's to generate one "
-        'motion (generation_timing, mode single, AE seed 0), per AE space; holds above log10(10) ("vastly": ten '
-        "times; our reading)",
+        "motion (generation_timing, mode single, AE seed 0), per AE space; holds above "
+        'log10(10) ("vastly": ten times; our reading)',
         '"Both AE ProMPs outperform the baselines now, and still vastly outperform the joint '
         'space ProMP."',
         "fig4_18",

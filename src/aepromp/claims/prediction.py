@@ -509,8 +509,7 @@ CLAIMS: tuple[Claim, ...] = (
         "log10 of the lowest ProMP MSE of the other autoencoders' spaces over the lower of "
         "the LSTM VAE's and the LSTM VAE Linear's (prediction mse, experiment main, estimate "
         "sample, common trajectories), per observed frames x action x AE seed; holds above 0",
-        '"The models with the lowest MSE in the majority of cases are the LSTM VAE based '
-        'models."',
+        '"The models with the lowest MSE in the majority of cases are the LSTM VAE based models."',
         "fig4_9",
         ("prediction",),
         vae_spaces_lowest,
