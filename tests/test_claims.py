@@ -634,15 +634,33 @@ def test_the_claims_command_names_the_options_measuring_needs(caplog) -> None:
     assert "--data-source --commit --units (or --markdown)" in caplog.text
 
 
-def test_compare_runs_compares_which_units_a_claim_has_not_their_values(tmp_path) -> None:
-    """Timing claims' units are wall times: two runs of one config differ in them."""
+def test_compare_runs_compares_every_claim_but_the_wall_times(tmp_path) -> None:
+    """Two runs of one config have the same tables, so the same claims, but for those of
+    wall times (``timed``): their numbers and verdicts may differ, not which units they have."""
     table, units = claims_table(all_tables(), "synthetic", "0123abc")
-    name = "results/tables/claim_units.parquet"
-    for run, rows in [("a", units), ("b", units.assign(measured=units["measured"] * 1.5)),
-                      ("c", units.iloc[1:])]:  # fmt: skip
-        write_table(rows, tmp_path / run / name, CLAIM_UNITS)
-    assert table_differences(tmp_path / "a", tmp_path / "b", [name]) == []
-    assert table_differences(tmp_path / "a", tmp_path / "c", [name]) != []
+    timed = table["timed"]
+    assert set(table.loc[timed, "claim_id"]) == {c.id for c in CLAIMS.values() if
+                                                 {"prediction_timing", "generation_timing"}
+                                                 & set(c.tables)}  # fmt: skip
+    names = {"claims": "results/tables/claims.parquet",
+             "claim_units": "results/tables/claim_units.parquet"}  # fmt: skip
+    schemas = {"claims": CLAIMS_SCHEMA, "claim_units": CLAIM_UNITS}
+    slower = {"claims": table.assign(commit="4567def"), "claim_units": units}
+    for frame in slower.values():
+        frame.loc[frame["timed"], "measured"] *= 1.5
+    slower["claims"].loc[timed, "verdict"] = "inconclusive"
+    other = {"claims": table.copy(), "claim_units": units.copy()}
+    other["claims"].loc[~timed, "measured"] *= 1.5  # a table of the run differed
+    other["claim_units"].loc[~other["claim_units"]["timed"], "measured"] *= 1.5
+    fewer = {"claims": table, "claim_units": units.iloc[1:]}
+    for run, frames in [("a", {"claims": table, "claim_units": units}), ("b", slower),
+                        ("c", other), ("d", fewer)]:  # fmt: skip
+        for name, frame in frames.items():
+            write_table(frame, tmp_path / run / names[name], schemas[name])
+    paths = list(names.values())
+    assert table_differences(tmp_path / "a", tmp_path / "b", paths) == []
+    assert len(table_differences(tmp_path / "a", tmp_path / "c", paths)) == 2
+    assert table_differences(tmp_path / "a", tmp_path / "d", paths) != []
 
 
 # ---------------------------------------------------------------- measured anew (issue 31)

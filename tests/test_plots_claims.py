@@ -31,6 +31,7 @@ def claims_rows() -> pd.DataFrame:
                      "ci_low": min(values[1:]), "ci_high": max(values[1:]), "margin": margin,
                      "margin_reason": c.margin.reason, "p_improvement": 0.5,
                      "n_units": 0 if np.isnan(effect) else 1 if np.isnan(low) else 5,
+                     "timed": c.timed,
                      "verdict": verdict, "figure": c.figure, "data_source": "synthetic",
                      "commit": "0123abc"})  # fmt: skip
     return CLAIMS_SCHEMA.conform(pd.DataFrame(rows))

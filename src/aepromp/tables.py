@@ -197,14 +197,14 @@ CLAIMS = Schema("claims", {
     "threshold": "float64", "side": "str",
     "measured": "float64", "ci_low": "float64", "ci_high": "float64", "margin": "float64",
     "margin_reason": "str", "p_improvement": "float64", "n_units": "int64", "verdict": "str",
-    "figure": "str", "data_source": "str", "commit": "str",
+    "timed": "bool", "figure": "str", "data_source": "str", "commit": "str",
 })  # fmt: skip
 #: Every unit's value of every measured claim, and every condition's mean over the units
 #: (:func:`aepromp.claims.claims_table`): ``breakdown`` "unit" or "condition", the ``label``
-#: as ``name=value`` of the measure's index levels (e.g. ``seed=0``, ``space=lstm``) and the
-#: ``measured`` value (run-specific like the claims', which it makes up).
+#: as ``name=value`` of the measure's index levels (e.g. ``seed=0``, ``space=lstm``), the
+#: ``measured`` value and whether the claim is ``timed`` (of wall times: run-specific).
 CLAIM_UNITS = Schema("claim_units", {"claim_id": "str", "breakdown": "str", "label": "str",
-                                     "measured": "float64"})  # fmt: skip
+                                     "measured": "float64", "timed": "bool"})  # fmt: skip
 GENERATION_EXAMPLES = Schema("generation_examples", {
     "model": "str", "space": "str", "seed": "int64", "action": "str", "sample": "int64",
     "frame": "int64", **_coordinates(),
@@ -331,18 +331,26 @@ def read_provenance(path: str | Path) -> dict[str, object]:
 
 
 #: Columns that may differ between two runs of the same config: file paths and wall times,
-#: the claims' numbers and verdicts (``claims`` is computed from the other tables, which
-#: are compared, and from wall times, which are not) and the commit they came from.
-RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds", "measured", "ci_low", "ci_high",
-                                         "p_improvement", "verdict", "commit")  # fmt: skip
+#: and the commit the claims came from.
+RUN_SPECIFIC_COLUMNS: tuple[str, ...] = ("path", "seconds", "commit")
+#: The columns of a claim's measurement (``claims``, ``claim_units``): run-specific in the
+#: rows of a claim of wall times (``timed``), deterministic in the others.
+CLAIM_MEASURED_COLUMNS: tuple[str, ...] = ("measured", "ci_low", "ci_high", "p_improvement",
+                                           "verdict")  # fmt: skip
 
 
 def deterministic_part(table: pd.DataFrame) -> pd.DataFrame:
     """``table`` without what may differ between runs of the same config and seed: the
-    :data:`RUN_SPECIFIC_COLUMNS` and the rows whose ``metric`` is ``seconds``."""
+    :data:`RUN_SPECIFIC_COLUMNS`, the rows whose ``metric`` is ``seconds``, and the
+    measurement (:data:`CLAIM_MEASURED_COLUMNS`) of the claims of wall times."""
     table = table.drop(columns=list(RUN_SPECIFIC_COLUMNS), errors="ignore")
     if "metric" in table:
         table = table[table["metric"] != "seconds"]
+    if "timed" in table:
+        timed = table["timed"].to_numpy(dtype=bool)
+        measured = [c for c in CLAIM_MEASURED_COLUMNS if c in table]
+        table = table.astype({c: "object" for c in measured if table[c].dtype != "float64"})
+        table.loc[timed, measured] = np.nan
     return table.reset_index(drop=True)
 
 

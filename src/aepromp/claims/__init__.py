@@ -95,8 +95,9 @@ def claims_table(
             errors.append(f"{claim.id}: {error}")
         else:
             rows.append(_row(claim, measured))
-            units += [(claim.id, "unit", label, value) for label, value in measured.values]
-            units += [(claim.id, "condition", label, value)
+            units += [(claim.id, "unit", label, value, claim.timed)
+                      for label, value in measured.values]  # fmt: skip
+            units += [(claim.id, "condition", label, value, claim.timed)
                       for label, value in measured.conditions]  # fmt: skip
     if errors:
         raise ValueError(f"{len(errors)} claim(s) cannot be measured: " + "; ".join(errors))
@@ -124,6 +125,7 @@ def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str,
         "margin": claim.margin.value,
         "margin_reason": claim.margin.reason,
         **values,
+        "timed": claim.timed,
         "figure": claim.figure,
     }
 

@@ -416,6 +416,7 @@ CLAIMS: tuple[Claim, ...] = (
         TIME,
         np.log10(MUCH_FASTER),
         unit=("space",),
+        ours=True,
     ),
     Claim(
         "pred_ae_promp_as_accurate",

@@ -52,6 +52,8 @@ CONFIDENCE = 0.95
 
 #: The result tables a claim may read, by their names in :data:`aepromp.tables.SCHEMAS`.
 Tables = Mapping[str, pd.DataFrame]
+#: The tables of wall times.
+TIMING_TABLES = ("prediction_timing", "generation_timing")
 
 
 @dataclass(frozen=True)
@@ -235,7 +237,9 @@ class Claim:
     shows it; ``tables``: the tables ``measure`` reads; ``measure``: the values by unit and
     condition (:func:`judge`); ``margin``: the smallest effect that matters, stated before
     measuring; ``threshold`` and ``greater``: the side of the threshold the claim puts them
-    on; ``unit``: the index levels of a unit (the AE seed where the experiment has seeds).
+    on; ``unit``: the index levels of a unit (the AE seed where the experiment has seeds);
+    ``ours``: the claim is ours, beside the thesis' statements (not in the catalogue of
+    :mod:`aepromp.claims.catalogue`).
     """
 
     id: str
@@ -250,6 +254,12 @@ class Claim:
     threshold: float = 0.0
     greater: bool = True
     unit: tuple[str, ...] = ("seed",)
+    ours: bool = False
+
+    @property
+    def timed(self) -> bool:
+        """Whether the claim measures wall times (which differ between runs)."""
+        return any(name in TIMING_TABLES for name in self.tables)
 
     def evaluate(self, tables: Tables) -> Measured:
         """:func:`judge` of :attr:`measure` on ``tables``; ValueError naming the tables it
