@@ -206,16 +206,16 @@ def kl_prediction(e, model):
 
 def main_case(e):
     """The main runs of the six autoencoders, consistent with every main-setting claim: MSE
-    linear 1, LSTM AE Linear e, the others e²; the LSTM decoders' first frames e times the
-    rest's, the linear decoders' equal; a decode spread of 4 mm for the recurrent decoders
+    linear 1, LSTM AE Linear e, the others e²; the recurrent decoders' first frames e times
+    the rest's, the linear decoders' equal; a decode spread of 4 mm for the recurrent decoders
     where e > 1, for the linear ones where e < 1, else 0."""
 
     def metrics(model, seed):
         ratio = effect(e, seed)
-        lstm, recurrent = model in ("lstm", "lstm_vae"), model in ("rnn", "lstm", "lstm_vae")
+        recurrent = model in ("rnn", "lstm", "lstm_vae")
         spread = ratio > 1 if recurrent else ratio < 1
         return {"mse": {"linear": 1.0, "lstm_ae_linear": ratio}.get(model, ratio**2),
-                "mse_first": ratio if lstm else 1.0, "mse_rest": 1.0,
+                "mse_first": ratio if recurrent else 1.0, "mse_rest": 1.0,
                 "decode_spread": 0.004 if spread else 0.0}  # fmt: skip
 
     return main_runs(metrics, ["linear", "rnn", "lstm", "lstm_vae", "lstm_ae_linear",
@@ -318,6 +318,37 @@ def best_width(e, i, n):
     return order[widths[n]]
 
 
+def latent_sweep(unstable):
+    """A basis sweep of the 4 :data:`SWEEP_CELLS` whose latent error is 1000 times the
+    others' in the cells ``unstable[space]`` (indices)."""
+    tables = sweep_table(dict.fromkeys(unstable, 0))
+    rows = tables["prediction"]
+    cell = [SWEEP_CELLS.index(c) for c in zip(rows["promp_basis"], rows["n_basis"],
+                                              rows["width"], strict=True)]  # fmt: skip
+    bad = [c in unstable[s] for s, c in zip(rows["space"], cell, strict=True)]
+    latent = rows["metric"] == "mse_latent"
+    rows.loc[latent & np.array(bad), "value"] = 1000.0
+    return tables
+
+
+def corner_sweep(e):
+    """The corner cell (25 bases, width 0.05) unstable where the unit's ratio is > 1, a
+    cell outside it where < 1, none where 1; seven spaces."""
+    spaces = ("joint", "linear", *RECURRENT_SPACES)
+    pattern = {1: {3}, -1: {1}, 0: set()}
+    return latent_sweep({s: pattern[int(np.sign(np.log(effect(e, i))))]
+                         for i, s in enumerate(spaces)})  # fmt: skip
+
+
+def throws(e):
+    """FID per action of the linear-decoder AE-ProMPs: the throw's ``e``, the others' 1."""
+    rows = generation_table(lambda m, s: 1.0, "fid", ("linear", "lstm_ae_linear"))
+    one = rows[rows["action"] == "A001"]
+    throw = one.assign(action="A007", value=[effect(e, s) for s in one["seed"]])
+    rows.loc[rows["action"] == "A001", "value"] = 1.0
+    return {"generation": pd.concat([rows, throw], ignore_index=True)}
+
+
 def in_spaces(spaces, e):
     """Each of ``spaces``' LSTM-3LR rows of the generation table with value ``e`` where the
     space has an LSTM decoder, else 1."""
@@ -328,7 +359,8 @@ def in_spaces(spaces, e):
 
 #: The claims measured on the main autoencoder runs.
 MAIN_CLAIMS = ("ae_linear_lowest", "ae_lstm_ae_linear_next", "ae_lstm_first_frames",
-               "ae_decode_spread", "ae_lstm_ae_linear_beats_lstm")  # fmt: skip
+               "ae_decode_spread", "ae_lstm_ae_linear_beats_lstm",
+               "ae_rnn_first_frames")  # fmt: skip
 FOUR_SPACES = ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"]
 #: claim id -> tables from the per-unit ratios.
 CASES = {
@@ -448,6 +480,36 @@ CASES = {
         lambda m, s: effect(e, s) if m == "linear" else 1.0, "bone_length_deviation",
         ("linear", "lstm_ae_linear"))},
     "gen_lstm3lr_inhuman_lstm_decoder": lambda e: in_spaces(FOUR_SPACES, e),
+    "pred_few_bases_worse": lambda e: sweep_errors(
+        lambda i, n, w: effect(e, i) if n <= 5 else 1.0),
+    "pred_lstm_spaces_low_sweep": lambda e: sweep_errors(
+        lambda i, n, w: 1 / effect(e, [5, 10, 25].index(n) * 3 + [1e-3, 1e-2, 5e-2].index(w))
+        if i in (1, 3) else 1.0),
+    "pred_many_wide_unstable": corner_sweep,
+    "pred_linear_salute_trouble": lambda e: pred(
+        groups(["linear", "lstm", "rnn"], ["promp"]),
+        lambda r: effect(e, unit(r)) if (r["space"], r["action"], r["observed"])
+        == ("linear", "A038", 4) else 1.0, actions=("A001", "A007", "A038")),
+    "pred_rnn_hand_waving": lambda e: pred(
+        groups(["linear", "lstm", "rnn"], ["promp"]),
+        lambda r: 1 / effect(e, unit(r)) if (r["space"], r["action"], r["observed"])
+        == ("rnn", "A023", 30) else 1.0, actions=("A001", "A023")),
+    "pred_vae_gain_linear": lambda e: pred(
+        groups(FOUR_SPACES, ["promp"]),
+        lambda r: effect(e, unit(r)) if r["space"] == "lstm_ae_linear" else 1.0),
+    "pred_baselines_worse_hard_actions": lambda e: pred(
+        groups(FOUR_SPACES, ["promp", "lstm3lr", "gru"]),
+        lambda r: effect(e, unit(r)) if r["method"] != "promp" and r["action"] in ("A023", "A032")
+        else 1.0),
+    "gen_all_faster_than_prediction": lambda e: {
+        "generation_timing": generation_timing(
+            {**{(s, s): 1.0 for s in ("lstm", "rnn", "linear")},
+             **{("lstm3lr", s): 1.0 for s in ("lstm", "lstm_vae")}}),
+        "prediction_timing": timing_table(
+            {(m, s): (effect(e, i),) * 2 for i, (m, s) in enumerate(
+                [("promp", "lstm"), ("promp", "rnn"), ("promp", "linear"), ("lstm3lr", "lstm"),
+                 ("lstm3lr", "lstm_vae")])})},
+    "gen_linear_throw_hardest": throws,
 }  # fmt: skip
 
 
@@ -745,3 +807,21 @@ def test_the_first_frames_claim_of_generation_reads_generated_motion() -> None:
                      for lstm, linear in LSTM_DECODERS.items()})  # fmt: skip
     assert judge(old).verdict == "holds"  # the reconstruction's first frames
     assert CLAIMS["gen_linear_first_frame"].evaluate(tables).verdict == "no meaningful difference"
+
+
+# ---------------------------------------------------------------- the catalogue
+
+
+def test_the_catalogue_and_the_registry_are_in_step() -> None:
+    """Every claim of the registry but ours checks a statement of the catalogue; every
+    statement names a registered claim or says why it is not checkable, never both."""
+    from aepromp.claims.catalogue import CATALOGUE
+
+    named = {statement.claim for statement in CATALOGUE if statement.claim}
+    assert named <= set(CLAIMS)
+    assert named == {c.id for c in CLAIMS.values() if not c.ours}
+    assert all(bool(s.claim) != bool(s.reason) for s in CATALOGUE)
+    assert all(s.quote and s.section.split(".")[0] in ("4", "5", "6") for s in CATALOGUE)
+    sections = [tuple(map(int, s.section.split("."))) for s in CATALOGUE]
+    assert sections == sorted(sections)  # in the thesis' order
+    assert len(CLAIMS) >= 40

@@ -143,6 +143,11 @@ def first_frame_excess(tables: Tables, models: list[str]) -> pd.DataFrame:
     return np.log10(per_model(rows, "mse_first", models) / per_model(rows, "mse_rest", models))
 
 
+def rnn_first_frames(tables: Tables) -> pd.Series:
+    """Per seed: log10 of the RNN AE's first frames' MSE over the rest's."""
+    return first_frame_excess(tables, ["rnn"])["rnn"]
+
+
 def lstm_first_frames(tables: Tables) -> pd.Series:
     """Per LSTM decoder and seed: log10 of its first frames' MSE over the rest's."""
     return first_frame_excess(tables, list(LSTM_DECODERS)).stack()
@@ -341,6 +346,18 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_init_state",
         AE_TABLES,
         random_state_first_frames,
+        RATIO,
+    ),
+    Claim(
+        "ae_rnn_first_frames",
+        "The RNN decoder decodes the first frames worse than the rest, too.",
+        "4.4.7",
+        "log10 of the RNN AE's test MSE of the first 5 frames over that of the rest at the "
+        "main setting (ae_grid, experiment main), per AE seed; holds above 0",
+        '"The RNN also suffers from the problem of random initialization at the beginning."',
+        "fig_init_state",
+        AE_TABLES,
+        rnn_first_frames,
         RATIO,
     ),
     Claim(

@@ -39,16 +39,19 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.3.1",
         "even though it looks like the hidden and latent dimensions matter a great deal, they "
         "don't",
-        reason="a cause the pipeline cannot isolate: the latent x hidden grid trains one seed per "
-        "cell, so the seed's and the sizes' effects are not separated",
+        reason=(
+            "a cause the pipeline cannot isolate: the latent x hidden grid trains one seed per "
+            "cell, so the seed's and the sizes' effects are not separated"
+        ),
     ),
     Statement(
         "4.3.1",
         "too high latent space and hidden dimensions do increase the MSE for the LSTM VAE Linear "
         "model",
-        reason="not yet in the registry: the LSTM VAE Linear's reconstruction MSE at the grid's "
-        "largest latent and hidden sizes over that at the main sizes (ae_grid, "
-        "latent_hidden)",
+        reason=(
+            "not yet in the registry: the LSTM VAE Linear's reconstruction MSE at the grid's "
+            "largest latent and hidden sizes over that at the main sizes (ae_grid, latent_hidden)"
+        ),
     ),
     Statement(
         "4.3.1",
@@ -58,8 +61,10 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.3.1",
         "the overall performance is pretty comparable between the RNN AE, LSTM AE, and LSTM VAE",
-        reason="not yet in the registry: that the RNN AE's, LSTM AE's and LSTM VAE's "
-        "reconstruction MSEs lie within a stated factor of one another (ae_grid, main)",
+        reason=(
+            "not yet in the registry: that the RNN AE's, LSTM AE's and LSTM VAE's reconstruction "
+            "MSEs lie within a stated factor of one another (ae_grid, main)"
+        ),
     ),
     Statement(
         "4.3.1",
@@ -78,7 +83,11 @@ CATALOGUE: tuple[Statement, ...] = (
         "the MSE gets really high for batch sizes larger than 40",
         "ae_large_batch_worse",
     ),
-    Statement("4.3.2", "and is best for really small batch sizes", "ae_small_batch_best"),
+    Statement(
+        "4.3.2",
+        "and is best for really small batch sizes",
+        "ae_small_batch_best",
+    ),
     Statement(
         "4.3.2",
         "the LSTM takes longer to update the internal cell state and produce actual "
@@ -101,48 +110,60 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.3.3",
         "There is some amount of randomness involved again ... this happens because of the random "
         "initialization and random sampling from the test set",
-        reason="a cause the pipeline cannot isolate: one AE seed sets both the initialisation and "
-        "the data order",
+        reason=(
+            "a cause the pipeline cannot isolate: one AE seed sets both the initialisation and the"
+            " data order"
+        ),
     ),
     Statement(
         "4.3.4",
         "The linear AE seems to have the largest amount of variance in how close the different "
         "demonstrations are located to one another",
-        reason="a setting the pipeline does not run for spread: the 2-D latent space experiment "
-        "trains one run per model, and the thesis judges its figures by eye",
+        reason=(
+            "a setting the pipeline does not run: the 2-D latent space experiment trains one run "
+            "per model (no spread over seeds), and the thesis judges its figures by eye"
+        ),
     ),
     Statement(
         "4.3.4",
         "for some of the AEs the trajectories look very similar. This is especially the case for "
         "the LSTM VAE and its linear decoder version",
-        reason="a setting the pipeline does not run for spread: the 2-D latent space experiment "
-        "trains one run per model, and the thesis judges its figures by eye",
+        reason=(
+            "a setting the pipeline does not run: the 2-D latent space experiment trains one run "
+            "per model (no spread over seeds), and the thesis judges its figures by eye"
+        ),
     ),
     Statement(
         "4.3.4",
         "Both LSTM AEs also capture this, but to a lesser extent. The linear and RNN AE do also "
         "show signs of this behavior, but much less so",
-        reason="a setting the pipeline does not run for spread: the 2-D latent space experiment "
-        "trains one run per model, and the thesis judges its figures by eye",
+        reason=(
+            "a setting the pipeline does not run: the 2-D latent space experiment trains one run "
+            "per model (no spread over seeds), and the thesis judges its figures by eye"
+        ),
     ),
     Statement(
         "4.3.4",
         "As far as we can tell all of the AEs do this besides maybe the LSTM AE",
-        reason="a setting the pipeline does not run for spread: the 2-D latent space experiment "
-        "trains one run per model, and the thesis judges its figures by eye",
+        reason=(
+            "a setting the pipeline does not run: the 2-D latent space experiment trains one run "
+            "per model (no spread over seeds), and the thesis judges its figures by eye"
+        ),
     ),
     Statement(
         "4.3.5",
         "it seems plausible that having a more meaningful latent space could outweigh perfect "
         "reconstruction performance",
-        reason="a speculation the pipeline cannot test: no measure of how meaningful a latent "
-        "space is",
+        reason=(
+            "a speculation the pipeline cannot test: no measure of how meaningful a latent space is"
+        ),
     ),
     Statement(
         "4.3.5",
         "the reconstructions of the linear AE visibly stutter when looking at the output manually",
-        reason="judged by eye: the autoencoder tables have no smoothness (jerk) of the "
-        "reconstructions",
+        reason=(
+            "judged by eye: the autoencoder tables have no smoothness (jerk) of the reconstructions"
+        ),
     ),
     Statement(
         "4.4.1",
@@ -153,14 +174,15 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.1",
         "lower degrees don't work well for predicting movements, especially for the ProMP trained "
         "directly in the joint space",
-        reason="not yet in the registry: the basis sweep's error with the fewest bases (3, 5) over"
-        " that with 25, per space, the largest in the joint space",
+        "pred_few_bases_worse",
     ),
     Statement(
         "4.4.1",
         "This is for example also the case for the joint space ProMP using high scale values",
-        reason="not yet in the registry: the share of unstable cells of the joint-space sweep at "
-        "the widest widths against that at the narrowest",
+        reason=(
+            "not yet in the registry: the share of unstable cells of the joint-space sweep at the "
+            "widest widths against that at the narrowest"
+        ),
     ),
     Statement(
         "4.4.1",
@@ -178,14 +200,12 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.1",
         "Especially the models trained in the LSTM AE and VAE spaces have really low MSE in "
         "comparison to the other models",
-        reason="not yet in the registry: the basis sweep's median cell error in the LSTM AE's and "
-        "LSTM VAE's spaces over that in the other spaces",
+        "pred_lstm_spaces_low_sweep",
     ),
     Statement(
         "4.4.1",
         "high degrees mixed with high variances often result in numerical instabilities",
-        reason="not yet in the registry: the share of unstable cells at many bases and wide widths"
-        " against that in the rest of the sweep",
+        "pred_many_wide_unstable",
     ),
     Statement(
         "4.4.2",
@@ -201,8 +221,10 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.2",
         "The overhead from using a recurrent AE instead of a linear one seems neglectable",
-        reason="not yet in the registry: the ProMP's prediction seconds in the recurrent AEs' "
-        "spaces over that in the linear AE's (prediction_timing)",
+        reason=(
+            "not yet in the registry: the ProMP's prediction seconds in the recurrent AEs' spaces "
+            "over that in the linear AE's (prediction_timing)"
+        ),
     ),
     Statement(
         "4.4.2",
@@ -212,14 +234,18 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.2",
         "This is the case because the conditioning takes a long time",
-        reason="already implied by gen_faster_than_prediction: without conditioning the ProMPs "
-        "generate faster than they predict",
+        reason=(
+            "already implied by gen_faster_than_prediction: without conditioning the ProMPs "
+            "generate faster than they predict"
+        ),
     ),
     Statement(
         "4.4.2",
         "A lower number of basis functions also reduces the time it takes to sample from a ProMP",
-        reason="a setting the pipeline does not run: the prediction is timed with one basis "
-        "setting (25 bases) only",
+        reason=(
+            "a setting the pipeline does not run: the prediction is timed with one basis setting "
+            "(25 bases) only"
+        ),
     ),
     Statement(
         "4.4.2",
@@ -237,8 +263,9 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.3",
         "The selfie taking action is rather difficult to accurately predict because there is no "
         "knowing how long a person may wait",
-        reason="a cause the pipeline cannot isolate: the waiting before the picture is not "
-        "measured",
+        reason=(
+            "a cause the pipeline cannot isolate: the waiting before the picture is not measured"
+        ),
     ),
     Statement(
         "4.4.3",
@@ -251,13 +278,16 @@ CATALOGUE: tuple[Statement, ...] = (
         "The action that seems to be the easiest to predict is the drink action",
         "pred_drink_easiest",
     ),
-    Statement("4.4.3", "followed by the salute and the throw actions", "pred_salute_before_throw"),
+    Statement(
+        "4.4.3",
+        "followed by the salute and the throw actions",
+        "pred_salute_before_throw",
+    ),
     Statement(
         "4.4.3",
         "Only the linear AE seems to have some problems with the salute action when observing 8% "
         "of the observation",
-        reason="not yet in the registry: the salute's ProMP error at 8 % observed in the linear "
-        "AE's space over that in the other spaces (prediction, main)",
+        "pred_linear_salute_trouble",
     ),
     Statement(
         "4.4.3",
@@ -268,21 +298,23 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.3",
         "Depending on the action either the linear decoder version or the full LSTM version does a"
         " little bit better, but overall the results are pretty comparable",
-        reason="not yet in the registry: that the ProMP errors in the two LSTM VAEs' spaces lie "
-        "within a stated factor, per action (prediction, main)",
+        reason=(
+            "not yet in the registry: that the ProMP errors in the two LSTM VAEs' spaces lie "
+            "within a stated factor, per action (prediction, main)"
+        ),
     ),
     Statement(
         "4.4.3",
         "Interestingly the RNN seems to do best on the hand waving action when having observed 60%"
         " of the trajectory",
-        reason="not yet in the registry: the hand waving's ProMP error at 60 % observed in the RNN"
-        " AE's space over the lowest of the other spaces",
+        "pred_rnn_hand_waving",
     ),
     Statement(
         "4.4.3",
         "Because the RNN is outperformed when not much of the trajectory ... is observed",
-        reason="already implied by pred_vae_spaces_lowest (measured per observed fraction, 8 % "
-        "too)",
+        reason=(
+            "already implied by pred_vae_spaces_lowest (measured per observed fraction, 8 % too)"
+        ),
     ),
     Statement(
         "4.4.4",
@@ -292,8 +324,7 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.4",
         "In some cases of the linear decoder, the difference is quite significant even",
-        reason="not yet in the registry: the VAE's gain over its AE counterpart in the "
-        "linear-decoder pair against that in the LSTM-decoder pair",
+        "pred_vae_gain_linear",
     ),
     Statement(
         "4.4.4",
@@ -336,8 +367,7 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.4",
         "the baselines do even worse in many cases for these actions",
-        reason="not yet in the registry: the baselines' error over the ProMP's on hand waving and "
-        "taking a selfie against that on the other actions",
+        "pred_baselines_worse_hard_actions",
     ),
     Statement(
         "4.4.5",
@@ -352,8 +382,10 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.5",
         "sometimes having a static person is good enough to get a relatively high MSE",
-        reason="a cause the pipeline cannot isolate: the prediction tables have errors only, no "
-        "measure of how much a prediction moves",
+        reason=(
+            "a cause the pipeline cannot isolate: the prediction tables have errors only, no "
+            "measure of how much a prediction moves"
+        ),
     ),
     Statement(
         "4.4.5",
@@ -371,36 +403,46 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.5",
         "The main reason for this is the random sampling that is performed after the linear layers"
         " of the VAE output a mean and variance",
-        reason="a cause the pipeline cannot isolate: no VAE space is run without the encoder's "
-        "sampling",
+        reason=(
+            "a cause the pipeline cannot isolate: no VAE space is run without the encoder's "
+            "sampling"
+        ),
     ),
     Statement(
         "4.4.6",
         "seem to confirm our speculations ... on why higher KL Factors lead to higher MSEs in pure"
         " AE reconstruction and lower MSE in ProMP prediction",
-        reason="the thesis' own sample pictures: one predicted throw per KL factor (figures 4.14, "
-        "4.15)",
+        reason=(
+            "the thesis' own sample pictures: one predicted throw per KL factor (figures 4.14, "
+            "4.15)"
+        ),
     ),
     Statement(
         "4.4.6",
         "If the whole KL Loss is added to the total Loss in training, you can end up with very "
         "stiff predictions",
-        reason="the thesis' own sample pictures; the prediction tables have no measure of how much"
-        " a prediction moves",
+        reason=(
+            "the thesis' own sample pictures; the prediction tables have no measure of how much a "
+            "prediction moves"
+        ),
     ),
     Statement(
         "4.4.6",
         "This is the case because the VAE learns to prioritize the latent space over the "
         "reconstructed joint space",
-        reason="a cause the pipeline cannot isolate: the latent and the joint-space loss terms are"
-        " not compared",
+        reason=(
+            "a cause the pipeline cannot isolate: the latent and the joint-space loss terms are "
+            "not compared"
+        ),
     ),
     Statement(
         "4.4.6",
         "The skeletons of the LSTM decoder are much more coherent and remain the same size "
         "throughout the whole motion",
-        reason="the thesis' own sample pictures (one prediction per model); in generated motion "
-        "this is gen_linear_stretch",
+        reason=(
+            "the thesis' own sample pictures (one prediction per model); in generated motion this "
+            "is gen_linear_stretch"
+        ),
     ),
     Statement(
         "4.4.7",
@@ -417,15 +459,16 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.7",
         "The RNN also suffers from the problem of random initialization at the beginning",
-        reason="not yet in the registry: the RNN AE's error of the first frames over that of the "
-        "rest (ae_grid mse_first, mse_rest), as ae_lstm_first_frames for the LSTM decoders",
+        "ae_rnn_first_frames",
     ),
     Statement(
         "4.4.7",
         "The main difference we noticed between using AEs and VAEs is that VAEs are a lot more "
         "static",
-        reason="the thesis' own sample pictures (figure 4.17); in generated motion this is "
-        "gen_vae_static",
+        reason=(
+            "the thesis' own sample pictures (figure 4.17); in generated motion this is "
+            "gen_vae_static"
+        ),
     ),
     Statement(
         "4.4.7",
@@ -448,20 +491,28 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.7",
         "can actually make the difference between an awful reconstruction and a good one",
-        reason="judged by eye: no size of the decoding spread is named that makes a reconstruction"
-        " awful",
+        reason=(
+            "judged by eye: no size of the decoding spread is named that makes a reconstruction "
+            "awful"
+        ),
     ),
     Statement(
         "4.4.7",
         "Notice how the models not using a linear decoder are more stable in the body size",
         "gen_linear_stretch",
     ),
-    Statement("4.4.7", "but the first few frames are messed up", "ae_lstm_first_frames"),
+    Statement(
+        "4.4.7",
+        "but the first few frames are messed up",
+        "ae_lstm_first_frames",
+    ),
     Statement(
         "4.4.8",
         "concluded that small amounts of KL Loss work best",
-        reason="the thesis' own sample pictures (figures 4.14, 4.15): no measure of how usable a "
-        "prediction is",
+        reason=(
+            "the thesis' own sample pictures (figures 4.14, 4.15): no measure of how usable a "
+            "prediction is"
+        ),
     ),
     Statement(
         "4.4.8",
@@ -477,24 +528,34 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.8",
         "The second most likely won't matter and could be a disadvantage depending on the "
         "circumstance",
-        reason="a speculation the pipeline cannot test: no use of the decodings' spread is "
-        "measured",
+        reason=(
+            "a speculation the pipeline cannot test: no use of the decodings' spread is measured"
+        ),
     ),
     Statement(
         "4.5",
         "All models became faster because there was nothing to encode, and in the case of the "
         "ProMPs also no necessary conditioning",
-        reason="not yet in the registry: LSTM-3LR's prediction seconds over its generation seconds"
-        " (as gen_faster_than_prediction for the ProMPs)",
+        "gen_all_faster_than_prediction",
     ),
     Statement(
         "4.5",
         "Now there is a noticeable difference in how fast the different AEs decode",
-        reason="not yet in the registry: the spread of the AE-ProMPs' generation seconds over the "
-        "autoencoder spaces (generation_timing)",
+        reason=(
+            "not yet in the registry: the spread of the AE-ProMPs' generation seconds over the "
+            "autoencoder spaces (generation_timing)"
+        ),
     ),
-    Statement("4.5", "Both AE ProMPs outperform the baselines now", "gen_faster_than_lstm3lr"),
-    Statement("4.5", "and still vastly outperform the joint space ProMP", "gen_faster_than_joint"),
+    Statement(
+        "4.5",
+        "Both AE ProMPs outperform the baselines now",
+        "gen_faster_than_lstm3lr",
+    ),
+    Statement(
+        "4.5",
+        "and still vastly outperform the joint space ProMP",
+        "gen_faster_than_joint",
+    ),
     Statement(
         "4.5",
         "the AE and the LSTM AE with the linear decoder produce as expected good results right "
@@ -514,8 +575,7 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.5",
         "the only action the linear decoder models struggled with a lot was the throw action",
-        reason="not yet in the registry: the linear-decoder ProMPs' quality (FID) of generated "
-        "throws against that of their other actions (generation, per action)",
+        "gen_linear_throw_hardest",
     ),
     Statement(
         "4.5",
@@ -545,8 +605,10 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.5",
         "This seems to happen more often when the motion doesn't actually have that much movement "
         "in it",
-        reason="not yet in the registry: per action, the generated motion's mean speed over real "
-        "motion's against real motion's own speed (generation, mean_speed)",
+        reason=(
+            "not yet in the registry: per action, the generated motion's mean speed over real "
+            "motion's against real motion's own speed (generation, mean_speed)"
+        ),
     ),
     Statement(
         "4.5",
@@ -558,8 +620,10 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.5",
         "some of the samples retrieved from the ProMPs also look like the movement is performed "
         "while the person is sitting",
-        reason="not yet in the registry: the share of seated frames of the ProMPs' generated "
-        "take-selfie motion against real motion's (generation, seated_share)",
+        reason=(
+            "not yet in the registry: the share of seated frames of the ProMPs' generated "
+            "take-selfie motion against real motion's (generation, seated_share)"
+        ),
     ),
     Statement(
         "5",
@@ -575,8 +639,10 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "5",
         "saw that the variational models map movements into tighter space",
-        reason="a setting the pipeline does not run for spread: the 2-D latent space experiment "
-        "trains one run per model, and the thesis judges its figures by eye",
+        reason=(
+            "a setting the pipeline does not run: the 2-D latent space experiment trains one run "
+            "per model (no spread over seeds), and the thesis judges its figures by eye"
+        ),
     ),
     Statement(
         "5",
@@ -588,8 +654,10 @@ CATALOGUE: tuple[Statement, ...] = (
         "5",
         "we could not use the Von Mises basis function for the prediction task, because it was "
         "even more unstable for low scale values",
-        reason="a setting the pipeline does not run: von Mises bases are not in the default sweep "
-        "(config/paper.yaml only)",
+        reason=(
+            "a setting the pipeline does not run: von Mises bases are not in the default sweep "
+            "(config/paper.yaml only)"
+        ),
     ),
     Statement(
         "5",
@@ -600,22 +668,28 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "5",
         "high KL Factors lead to more restricted motion, but more stable poses",
-        reason="the thesis' own sample pictures (figures 4.14, 4.15); the prediction tables have "
-        "no measure of motion",
+        reason=(
+            "the thesis' own sample pictures (figures 4.14, 4.15); the prediction tables have no "
+            "measure of motion"
+        ),
     ),
     Statement(
         "5",
         "This reduces the prediction MSE but also reduces the value of the prediction "
         "significantly",
-        reason="judged by eye: the lower error is pred_kl_lstm_vae, the value of a prediction has "
-        "no measure",
+        reason=(
+            "judged by eye: the lower error is pred_kl_lstm_vae, the value of a prediction has no "
+            "measure"
+        ),
     ),
     Statement(
         "5",
         "This nullifies the issue of the numerical instabilities we experienced in the prediction "
         "experiments",
-        reason="a setting the pipeline does not run: the generation uses one basis setting (7 "
-        "bases, width 0.05), no sweep",
+        reason=(
+            "a setting the pipeline does not run: the generation uses one basis setting (7 bases, "
+            "width 0.05), no sweep"
+        ),
     ),
     Statement(
         "5",

@@ -21,10 +21,13 @@ from .rows import (
     log_ratio,
     metric_rows,
     prediction_seconds,
+    require,
     table,
 )
 from .rule import RATIO, TIME, Claim, NotMeasured, Tables
 
+#: The throw action (thesis section 4.5: the linear decoders' hardest to generate).
+THROW = "A007"
 #: Each autoencoder with a linear decoder and the one with the LSTM decoder on the same LSTM
 #: encoder (thesis figure 3.1).
 LINEAR_DECODER_PAIRS = {"lstm_ae_linear": "lstm", "lstm_vae_linear": "lstm_vae"}
@@ -72,6 +75,33 @@ def generates_faster_than_predicts(tables: Tables) -> pd.Series:
     generate = pd.Series({space: value for (model, space), value in generate.items()
                           if model == space}, dtype="float64")  # fmt: skip
     return log_ratio(predict, generate).rename_axis("space")
+
+
+def all_generate_faster(tables: Tables) -> pd.Series:
+    """Per generator (the ProMP: :func:`generates_faster_than_predicts`; LSTM-3LR) and space:
+    log10 of its seconds to predict one trajectory (the mean over the observed frames) over
+    its seconds to generate one motion."""
+    ratios = {"promp": generates_faster_than_predicts(tables)}
+    predict, generate = prediction_seconds(tables), generation_seconds(tables)
+    if "lstm3lr" in predict.index.get_level_values("method") and "lstm3lr" in (
+        generate.index.get_level_values("model")
+    ):
+        lstm3lr = predict.loc["lstm3lr"].groupby(level="space").mean()
+        ratios["lstm3lr"] = log_ratio(lstm3lr, generate.loc["lstm3lr"]).rename_axis("space")
+    return pd.concat(ratios, names=["method"])
+
+
+def throw_hardest(tables: Tables) -> pd.Series:
+    """Per linear-decoder AE-ProMP (Linear AE, LSTM AE Linear) and AE seed: log10 of the FID
+    of its generated throws (A007) over the mean FID of its other actions."""
+    rows = table(tables, "generation", ["model", "space", "seed", "action", "metric", "value"])
+    rows = metric_rows(rows, "generation", ["fid"])
+    models = ["linear", "lstm_ae_linear"]
+    rows = having(rows[rows["model"] == rows["space"]], "model", models, "the FID rows")
+    rows = rows[rows["model"].isin(models) & (rows["action"] != "all")]
+    require(rows, "action", [THROW], "the FID rows")
+    fid = rows.groupby(["model", "seed", "action"])["value"].mean().unstack("action")
+    return log_ratio(fid[THROW], fid.drop(columns=THROW).mean(axis=1))
 
 
 def baseline_values(tables: Tables, metric: str, baseline: str) -> pd.DataFrame:
@@ -268,8 +298,8 @@ CLAIMS: tuple[Claim, ...] = (
         "log10 of the bone-length deviation of the linear AE-ProMP's generated motion over the "
         "LSTM AE Linear's (generation bone_length_deviation, all actions, mean over "
         "generation seeds), per AE seed; holds above 0",
-        '"Notice how the models not using a linear decoder are more stable in the body size" '
-        "(figure 4.17, read for the encoders by the issue; our reading)",
+        '"The models using an LSTM as an encoder have in common that the size of the human '
+        'body is more constant than without using one."',
         "fig_generation_quality",
         ("generation",),
         lstm_encoder_body_size,
@@ -289,6 +319,35 @@ CLAIMS: tuple[Claim, ...] = (
         "fig_generation_quality",
         ("generation",),
         lstm3lr_inhuman_with_lstm_decoder,
+        RATIO,
+    ),
+    Claim(
+        "gen_all_faster_than_prediction",
+        "Every generator (the ProMPs and LSTM-3LR) generates motion faster than it predicts it.",
+        "4.5",
+        "log10 of a generator's wall time to predict one trajectory (prediction_timing, "
+        "method promp or lstm3lr, path full, mode single, mean over the observed frames) over "
+        "its wall time to generate one motion (generation_timing, mode single), AE seed 0, "
+        "per generator x space; holds above 0",
+        '"All models became faster because there was nothing to encode, and in the case of the '
+        'ProMPs also no necessary conditioning."',
+        "fig4_18",
+        ("prediction_timing", "generation_timing"),
+        all_generate_faster,
+        TIME,
+        unit=("method", "space"),
+    ),
+    Claim(
+        "gen_linear_throw_hardest",
+        "Of the actions, the linear-decoder AE-ProMPs generate the throw worst.",
+        "4.5",
+        "log10 of the FID of the generated throws (A007) over the mean FID of the other "
+        "actions, of the Linear AE's and the LSTM AE Linear's ProMPs (generation fid, per "
+        "action, mean over generation seeds), per model x AE seed; holds above 0",
+        '"So the only action the linear decoder models struggled with a lot was the throw action."',
+        "fig4_19",
+        ("generation",),
+        throw_hardest,
         RATIO,
     ),
 )

@@ -40,6 +40,11 @@ DECODER_PAIRS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
 SMALL_KL = 1e-5
 #: The thesis' basis setting of the prediction (section 4.4.1: 25 Gaussians of width 0.001).
 THESIS_BASIS = ("gaussian", 25, 1e-3)
+#: "lower degrees don't work well" (4.4.1): at most this many bases per dimension.
+FEW_BASES = 5
+#: The corner of the basis sweep that figure 4.7's caption finds unstable: at least this
+#: many bases and at least this width.
+MANY_WIDE = (25, 1e-2)
 #: The actions the thesis found hardest to predict: hand waving and taking a selfie.
 HARDEST = ("A023", "A032")
 #: "much faster": at least this ratio of wall times (the thesis measured about 50).
@@ -62,12 +67,16 @@ def unstable_cells(rows: pd.DataFrame) -> pd.Series:
     prediction (a recurrent decoder's output is bounded, a linear one's is not). A space
     whose every cell fails would show none: in every space of figure 4.7 the best cells fit
     well."""
+    return unstable_flags(rows).groupby(level="space").mean()
+
+
+def unstable_flags(rows: pd.DataFrame) -> pd.Series:
+    """Per space and sweep cell: whether it is unstable (:func:`unstable_cells`' rule)."""
     finite = rows.groupby(["space", *SWEEP_CELL])["value"].agg(
         lambda v: float(v.mean()) if np.isfinite(v).all() else np.inf
     )
     best = finite.groupby(level="space").min()
-    relative = finite / best.reindex(finite.index, level="space")
-    return (relative >= UNSTABLE).groupby(level="space").mean()
+    return (finite / best.reindex(finite.index, level="space") >= UNSTABLE).rename("unstable")
 
 
 def basis_tolerance(tables: Tables) -> pd.Series:
@@ -117,6 +126,8 @@ def hardest_actions(tables: Tables) -> pd.Series:
         raise NotMeasured("the predictions have no action besides A023 and A032")
     means = mean_errors(rows, ["space", "seed"], ["space", "observed", "seed", "action"])
     per_action = means.unstack("action")
+    require(per_action.columns.to_frame(), "action", list(HARDEST),
+            "the trajectories every space and seed scored")  # fmt: skip
     hardest = per_action[list(HARDEST)].min(axis=1)
     return log_ratio(hardest, per_action.drop(columns=list(HARDEST)).max(axis=1))
 
@@ -152,7 +163,8 @@ def action_easier(easier: str, than: Sequence[str] | None = None):
     def measure(tables: Tables) -> pd.Series:
         per_action = promp_errors(tables).unstack("action")
         others = [a for a in (than or per_action.columns) if a != easier]
-        require(per_action.columns.to_frame(), "action", [easier, *others], "the predictions")
+        require(per_action.columns.to_frame(), "action", [easier, *others],
+                "the trajectories every space and seed scored")  # fmt: skip
         if not others:
             raise NotMeasured(f"the predictions have no action besides {easier}")
         return log_ratio(per_action[others].min(axis=1), per_action[easier])
@@ -255,6 +267,94 @@ def more_bases_narrower(tables: Tables) -> pd.Series:
     return best.groupby("space")[["n_basis", "width"]].apply(rank_correlation)
 
 
+def few_bases_worse(tables: Tables) -> pd.Series:
+    """Per space: log10 of the basis sweep's mean cell MSE with at most :data:`FEW_BASES`
+    Gaussian bases over that with the thesis' 25 (failed cells left out of both)."""
+    cells = sweep_cells(tables).reset_index()
+    cells = cells[(cells["promp_basis"] == "gaussian") & np.isfinite(cells["value"])]
+    few = cells[cells["n_basis"] <= FEW_BASES].groupby("space")["value"].mean()
+    many = cells[cells["n_basis"] == THESIS_BASIS[1]].groupby("space")["value"].mean()
+    if few.empty or many.empty:
+        raise NotMeasured(f"the basis sweep lacks <= {FEW_BASES} or {THESIS_BASIS[1]} bases")
+    return log_ratio(few, many).rename_axis("space")
+
+
+def lstm_spaces_lowest_in_sweep(tables: Tables) -> pd.Series:
+    """Per cell of the basis sweep: log10 of the lowest MSE of the other spaces over the
+    lower of the LSTM AE's and the LSTM VAE's (failed cells infinite)."""
+    cells = sweep_cells(tables).unstack("space")
+    lstm = [s for s in ("lstm", "lstm_vae") if s in cells]
+    others = [s for s in cells if s not in lstm]
+    if not lstm or not others:
+        raise NotMeasured("the basis sweep lacks the LSTM spaces or any other")
+    ratio = np.log10(cells[others].min(axis=1) / cells[lstm].min(axis=1))
+    return ratio[np.isfinite(ratio)]
+
+
+def wide_many_unstable(tables: Tables) -> pd.Series:
+    """Per space: the share of unstable cells (:func:`unstable_cells`' rule) among those of
+    many bases and wide widths (:data:`MANY_WIDE`) minus that among the others."""
+    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction",
+                       [LATENT_METRIC])  # fmt: skip
+    rows = having(rows, "experiment", ["basis_sweep"], "the prediction rows")
+    rows = rows[(rows["experiment"] == "basis_sweep") & (rows["estimate"] == "mean")]
+    flags = unstable_flags(rows).reset_index()
+    corner = (flags["n_basis"] >= MANY_WIDE[0]) & (flags["width"] >= MANY_WIDE[1])
+    if not corner.any() or corner.all():
+        raise NotMeasured(f"the basis sweep has no cells of >= {MANY_WIDE[0]} bases and width "
+                          f">= {MANY_WIDE[1]}, or only those")  # fmt: skip
+    shares = [flags[part].groupby("space")["unstable"].mean() for part in (corner, ~corner)]
+    return (shares[0] - shares[1]).dropna()
+
+
+def action_error_against_spaces(space: str, action: str, observed: str):
+    """The measure of "``space``'s ProMP predicts ``action`` worse than the other spaces'"
+    (or better, read with ``greater=False``) after the ``observed`` ("fewest"/"most")
+    frames: per seed, log10 of its MSE over the median of the other autoencoders'."""
+
+    def measure(tables: Tables) -> pd.Series:
+        means = promp_errors(tables).drop("joint", level="space", errors="ignore")
+        frame = means.reset_index()
+        require(frame, "space", [space], "the ProMP predictions")
+        require(frame, "action", [action], "the ProMP predictions")
+        few, most = observed_bounds(frame)
+        means = means.xs((few if observed == "fewest" else most, action),
+                         level=("observed", "action"))  # fmt: skip
+        by_space = means.unstack("space")
+        others = by_space.drop(columns=space)
+        if others.empty:
+            raise NotMeasured(f"the predictions have no autoencoder's space besides {space}")
+        return log_ratio(by_space[space], others.median(axis=1))
+
+    return measure
+
+
+def vae_gain_larger_linear(tables: Tables) -> pd.Series:
+    """Per observed frames and seed: the VAE's log10 gain over its AE counterpart (:func:`
+    vae_better`) with linear decoders minus that with LSTM decoders."""
+    gains = vae_better(tables)
+    return (gains.loc["lstm_vae_linear"] - gains.loc["lstm_vae"]).dropna()
+
+
+def baselines_worse_on_hard_actions(tables: Tables) -> pd.Series:
+    """Per baseline, space, observed frames and seed of the LSTM spaces: log10 of a learned
+    baseline's MSE over the ProMP's on hand waving and taking a selfie minus the same on
+    the other actions."""
+    spaces = [*DECODER_PAIRS, *DECODER_PAIRS.values()]
+    rows = prediction_rows(tables, "main", ["promp", *PREDICTION_BASELINES], spaces)
+    rows = rows[rows["space"].isin(spaces)]
+    require(rows, "action", list(HARDEST), "the predictions")
+    rows = rows.assign(hard=rows["action"].isin(HARDEST))
+    means = mean_errors(rows, ["space", "method", "seed"],
+                        ["method", "space", "observed", "seed", "hard"])  # fmt: skip
+    ratios = pd.concat({b: log_ratio(means[b], means["promp"]) for b in PREDICTION_BASELINES},
+                       names=["method"])  # fmt: skip
+    by_part = ratios.unstack("hard")
+    if True not in by_part or False not in by_part:
+        raise NotMeasured("the predictions have no action besides the hardest two")
+    return (by_part[True] - by_part[False]).dropna()
+
+
 def kl_lowers_error(model: str):
     """The measure of "the KL factor lowers the prediction error in the space of ``model``":
     per observed frames and seed, Spearman's rank correlation between the KL factors of the
@@ -346,6 +446,51 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_7",
         ("prediction",),
         basis_tolerance,
+        SHARE,
+        unit=("space",),
+    ),
+    Claim(
+        "pred_few_bases_worse",
+        "Few basis functions (at most 5 per dimension) predict worse than 25.",
+        "4.4.1",
+        "log10 of the basis sweep's mean cell MSE with at most 5 Gaussian bases over that "
+        "with 25 (prediction mse, experiment basis_sweep, estimate sample, failed cells left "
+        "out), per space; holds above 0",
+        "\"lower degrees don't work well for predicting movements, especially for the ProMP "
+        'trained directly in the joint space"',
+        "fig4_7",
+        ("prediction",),
+        few_bases_worse,
+        RATIO,
+        unit=("space",),
+    ),
+    Claim(
+        "pred_lstm_spaces_low_sweep",
+        "In the basis sweep the ProMPs predict best in the LSTM AE's and LSTM VAE's spaces.",
+        "4.4.1",
+        "log10 of the lowest MSE of the other spaces over the lower of the LSTM AE's and the "
+        "LSTM VAE's, per cell of the basis sweep (prediction mse, experiment basis_sweep, "
+        "estimate sample; cells where both LSTM spaces or every other space failed left "
+        "out), per cell; holds above 0",
+        '"Especially the models trained in the LSTM AE and VAE spaces have really low MSE in '
+        'comparison to the other models"',
+        "fig4_7",
+        ("prediction",),
+        lstm_spaces_lowest_in_sweep,
+        RATIO,
+        unit=tuple(SWEEP_CELL),
+    ),
+    Claim(
+        "pred_many_wide_unstable",
+        "Many basis functions with wide widths are unstable more often than the other settings.",
+        "4.4.1",
+        "the share of unstable cells (pred_basis_tolerance's rule) among those of >= 25 bases "
+        "and width >= 0.01 minus that among the other cells of the basis sweep (prediction "
+        "mse_latent, estimate mean, experiment basis_sweep), per space; holds above 0",
+        '"high degrees mixed with high variances often result in numerical instabilities"',
+        "fig4_7",
+        ("prediction",),
+        wide_many_unstable,
         SHARE,
         unit=("space",),
     ),
@@ -517,6 +662,37 @@ CLAIMS: tuple[Claim, ...] = (
         RATIO,
     ),
     Claim(
+        "pred_linear_salute_trouble",
+        "After 8 % observed the linear AE's ProMP predicts the salute worse than the other "
+        "spaces'.",
+        "4.4.3",
+        "log10 of the ProMP's MSE of A038 in the linear AE's space over the median of the "
+        "other autoencoders' spaces after the fewest observed frames (prediction mse, "
+        "experiment main, estimate sample, common trajectories), per AE seed; holds above 0",
+        '"Only the linear AE seems to have some problems with the salute action when observing '
+        '8% of the observation."',
+        "fig4_9",
+        ("prediction",),
+        action_error_against_spaces("linear", "A038", "fewest"),
+        RATIO,
+    ),
+    Claim(
+        "pred_rnn_hand_waving",
+        "After 60 % observed the RNN AE's ProMP predicts hand waving best of the spaces.",
+        "4.4.3",
+        "log10 of the ProMP's MSE of A023 in the RNN AE's space over the median of the other "
+        "autoencoders' spaces after the most observed frames (prediction mse, experiment "
+        "main, estimate sample, common trajectories), per AE seed; holds below 0",
+        '"Interestingly the RNN seems to do best on the hand waving action when having '
+        'observed 60% of the trajectory."',
+        "fig4_9",
+        ("prediction",),
+        action_error_against_spaces("rnn", "A023", "most"),
+        RATIO,
+        0.0,
+        False,
+    ),
+    Claim(
         "pred_vae_better",
         "The ProMPs predict better in the VAEs' spaces than in those of their AE counterparts.",
         "4.4.4",
@@ -556,6 +732,34 @@ CLAIMS: tuple[Claim, ...] = (
         "fig4_11",
         ("prediction",),
         decoder_preference(["promp"], linear_better=False),
+        RATIO,
+    ),
+    Claim(
+        "pred_vae_gain_linear",
+        "The VAEs' advantage over their AE counterparts is larger with linear decoders.",
+        "4.4.4",
+        "log10(MSE LSTM AE Linear / LSTM VAE Linear) minus log10(MSE LSTM AE / LSTM VAE) of "
+        "the ProMP (prediction mse, experiment main, estimate sample, common trajectories), "
+        "per observed frames x AE seed; holds above 0",
+        '"In some cases of the linear decoder, the difference is quite significant even."',
+        "fig4_11",
+        ("prediction",),
+        vae_gain_larger_linear,
+        RATIO,
+    ),
+    Claim(
+        "pred_baselines_worse_hard_actions",
+        "Against the ProMP, the learned baselines do worse on hand waving and taking a selfie "
+        "than on the other actions.",
+        "4.4.4",
+        "log10 of a learned baseline's (LSTM-3LR, GRU) MSE over the ProMP's on A023 and A032 "
+        "minus the same on the other actions, in the four LSTM spaces (prediction mse, "
+        "experiment main, common trajectories), per baseline x space x observed frames x AE "
+        "seed; holds above 0",
+        '"the baselines do even worse in many cases for these actions"',
+        "fig4_10",
+        ("prediction",),
+        baselines_worse_on_hard_actions,
         RATIO,
     ),
     Claim(
