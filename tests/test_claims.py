@@ -10,7 +10,7 @@ import pytest
 from aepromp import cli
 from aepromp.claims import CLAIM_TABLES, CLAIMS, NotMeasured, claims_table
 from aepromp.claims.rows import mean_errors
-from aepromp.claims.rule import Margin, claimed_side, judge
+from aepromp.claims.rule import EQUIVALENCE_VERDICTS, Margin, claimed_side, judge
 from aepromp.figures.registry import FIGURES
 from aepromp.prediction.compare import failure_rates
 from aepromp.tables import CLAIM_UNITS, read_table, table_differences, write_table
@@ -349,6 +349,47 @@ def throws(e):
     return {"generation": pd.concat([rows, throw], ignore_index=True)}
 
 
+def action_rows(values, metric, models, actions=("A001", "A007", "A023", "A032")):
+    """``generation`` rows of ``metric`` per action of ``models`` x :data:`SEEDS` x two
+    generation seeds, valued ``values(model, seed, action)``."""
+    rows = generation_table(lambda m, s: 1.0, metric, models)
+    base = rows[rows["action"] == "A001"]
+    parts = [base.assign(action=a, value=[values(m, s, a) for m, s in
+                                          zip(base["model"], base["seed"], strict=True)])
+             for a in actions]  # fmt: skip
+    return pd.concat([rows[rows["action"] == "all"], *parts], ignore_index=True)
+
+
+#: Real motion's mean speed per action of the constructed generation tables.
+REAL_SPEED = {"A001": 1.0, "A007": 2.0, "A023": 3.0, "A032": 4.0}
+
+
+def static_case(e):
+    """The generated speed over real's rises with real speed where the unit's ratio is > 1,
+    falls where < 1, is 1 where 1."""
+
+    def speed(model, seed, action):
+        real = REAL_SPEED[action]
+        if model == "real":
+            return real
+        return real * (real / 2.5) ** float(np.sign(np.log(effect(e, seed))))
+
+    return {"generation": action_rows(speed, "mean_speed", ("real", "lstm", "linear"))}
+
+
+def seated_case(e):
+    """Real selfies 10 % seated; generated ones 30 % where the unit's ratio is > 1, 0 % where
+    < 1, 10 % where 1."""
+
+    def share(model, seed, action):
+        if model == "real" or action != "A032":
+            return 0.1
+        return 0.1 + 0.2 * float(np.sign(np.log(effect(e, seed))))
+
+    return {"generation": action_rows(lambda m, s, a: max(share(m, s, a), 0.0), "seated_share",
+                                      ("real", "lstm", "linear"))}  # fmt: skip
+
+
 def in_spaces(spaces, e):
     """Each of ``spaces``' LSTM-3LR rows of the generation table with value ``e`` where the
     space has an LSTM decoder, else 1."""
@@ -510,6 +551,20 @@ CASES = {
                 [("promp", "lstm"), ("promp", "rnn"), ("promp", "linear"), ("lstm3lr", "lstm"),
                  ("lstm3lr", "lstm_vae")])})},
     "gen_linear_throw_hardest": throws,
+    "ae_recurrent_comparable": lambda e: main_runs(
+        lambda m, s: {"mse": effect(e, s) if m == "rnn" else 1.0}, ["rnn", "lstm", "lstm_vae"]),
+    "pred_vaes_comparable": lambda e: pred(
+        groups(["lstm_vae", "lstm_vae_linear"], ["promp"]),
+        lambda r: effect(e, unit(r)) if r["space"] == "lstm_vae" else 1.0),
+    "pred_recurrent_overhead_negligible": lambda e: {"prediction_timing": timing_table(
+        {("movement_primitives", "linear"): (1.0, 1.0),
+         **{("movement_primitives", s): (effect(e, i),) * 2
+            for i, s in enumerate(RECURRENT_SPACES)}})},
+    "gen_recurrent_decoders_slower": lambda e: {"generation_timing": generation_timing(
+        {**{(s, s): 1.0 for s in ("linear", "lstm_ae_linear")},
+         **{(s, s): effect(e, i) for i, s in enumerate(("rnn", "lstm", "lstm_vae"))}})},
+    "gen_static_where_little_moves": static_case,
+    "gen_selfie_seated": seated_case,
 }  # fmt: skip
 
 
@@ -517,11 +572,28 @@ def test_every_claim_has_its_cases() -> None:
     assert sorted(CASES) == sorted(CLAIMS)
 
 
+#: An equivalence claim's verdict for each verdict its effects would give a claim of a
+#: difference (:data:`aepromp.claims.rule.EQUIVALENCE_VERDICTS`); a spread (max over min)
+#: is never below 1, so the mixed effects put every seed beyond the margin.
+EQUIVALENT = {**EQUIVALENCE_VERDICTS,
+              ("ae_recurrent_comparable", "inconclusive"): "does not hold"}  # fmt: skip
+
+
 @pytest.mark.parametrize("verdict", list(EFFECTS))
 @pytest.mark.parametrize("claim_id", list(CLAIMS))
 def test_every_claim_holds_fails_and_is_inconclusive_as_its_tables_say(claim_id, verdict):
     tables = CASES[claim_id](EFFECTS[verdict])
-    assert CLAIMS[claim_id].evaluate(tables).verdict == verdict
+    expected = verdict
+    if CLAIMS[claim_id].equivalent:
+        expected = EQUIVALENT.get((claim_id, verdict), EQUIVALENCE_VERDICTS[verdict])
+    assert CLAIMS[claim_id].evaluate(tables).verdict == expected
+
+
+def test_an_equivalence_claim_is_inconclusive_where_the_interval_leaves_the_margin() -> None:
+    tables = CASES["ae_recurrent_comparable"]((1.0, 3.0, 1.0, 3.0, 1.0))
+    measured = CLAIMS["ae_recurrent_comparable"].evaluate(tables)
+    assert measured.verdict == "inconclusive"
+    assert measured.p_improvement == 0.6  # three seeds of five within the margin
 
 
 def test_a_measurement_is_the_mean_and_interval_over_the_seeds() -> None:
@@ -644,7 +716,8 @@ def test_claims_table_has_one_row_per_claim_and_an_unmeasured_claim_is_inconclus
 def test_claims_table_names_every_claim_a_table_stops() -> None:
     tables = all_tables()
     tables["generation"] = tables["generation"][tables["generation"]["metric"] != "mean_speed"]
-    with pytest.raises(ValueError, match=r"1 claim\(s\) cannot be measured: gen_vae_static"):
+    stopped = r"2 claim\(s\) cannot be measured: gen_vae_static: .*; gen_static_where_little"
+    with pytest.raises(ValueError, match=stopped):
         claims_table(tables, "synthetic", "0123abc")
 
 

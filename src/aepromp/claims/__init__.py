@@ -121,7 +121,7 @@ def _row(claim: Claim, measured: Measured | None, reason: str = "") -> dict[str,
         "quantity": quantity,
         "thesis": claim.thesis,
         "threshold": claim.threshold,
-        "side": "above" if claim.greater else "below",
+        "side": "within" if claim.equivalent else "above" if claim.greater else "below",
         "margin": claim.margin.value,
         "margin_reason": claim.margin.reason,
         **values,
@@ -158,8 +158,9 @@ def _measurement(row: object) -> str:
 
 
 def _claimed(row: object) -> str:
-    """``> 0 +- 0.0414``: the claimed side of the threshold and the margin."""
-    return f"{'>' if row.side == 'above' else '<'} {row.threshold:.3g} ± {row.margin:.3g}"
+    """``> 0 ± 0.0414``: the claimed side of the threshold (or ``within``) and the margin."""
+    side = {"above": ">", "below": "<"}.get(row.side, row.side)
+    return f"{side} {row.threshold:.3g} ± {row.margin:.3g}"
 
 
 def _share(value: float) -> str:

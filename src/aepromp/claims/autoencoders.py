@@ -13,12 +13,14 @@ import pandas as pd
 from ..grid import RUN_PARAMS
 from ..models.registry import RECURRENT_DECODERS
 from .rows import ae_values, having, log_ratio, models_of, per_model, split_ratio
-from .rule import MILLIMETRE, RANK, RATIO, Claim, NotMeasured, Tables
+from .rule import COMPARABLE, MILLIMETRE, RANK, RATIO, Claim, NotMeasured, Tables
 
 AE_TABLES = ("ae_grid", "ae_runs")
 #: The autoencoders with an LSTM decoder, each with its linear-decoder counterpart (the same
 #: LSTM encoder; thesis figure 3.1).
 LSTM_DECODERS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
+#: The autoencoders whose reconstruction the thesis finds "pretty comparable" (4.3.1).
+COMPARABLE_AES = ("rnn", "lstm", "lstm_vae")
 #: The latent size below which the thesis found every model struggling (section 4.3.1).
 SMALL_LATENT = 6
 #: The batch size from which the thesis found the error "really high" (section 4.3.2).
@@ -73,6 +75,14 @@ def lstm_ae_linear_beats_lstm(tables: Tables) -> pd.Series:
     rows = ae_values(tables, "main", ["mse"])
     mse = per_model(rows, "mse", ["lstm", "lstm_ae_linear"])
     return log_ratio(mse["lstm"], mse["lstm_ae_linear"])
+
+
+def recurrent_spread(tables: Tables) -> pd.Series:
+    """Per seed: log10 of the highest MSE of the RNN AE, the LSTM AE and the LSTM VAE over
+    the lowest, at the main setting."""
+    rows = ae_values(tables, "main", ["mse"])
+    mse = per_model(rows, "mse", list(COMPARABLE_AES))
+    return np.log10(mse.max(axis=1) / mse.min(axis=1))
 
 
 def more_inconsistent(model: str, than: str):
@@ -233,6 +243,20 @@ CLAIMS: tuple[Claim, ...] = (
         AE_TABLES,
         more_inconsistent("lstm_vae_linear", "lstm_vae"),
         RATIO,
+    ),
+    Claim(
+        "ae_recurrent_comparable",
+        "The RNN AE, the LSTM AE and the LSTM VAE reconstruct comparably well.",
+        "4.3.1",
+        "log10 of the highest test MSE of the three over the lowest at the main setting "
+        "(ae_grid mse, experiment main), per AE seed; an equivalence: holds within 0 ± log10 "
+        "1.25",
+        '"the overall performance is pretty comparable between the RNN AE, LSTM AE, and LSTM VAE"',
+        "fig_ae_seeds",
+        AE_TABLES,
+        recurrent_spread,
+        COMPARABLE,
+        equivalent=True,
     ),
     Claim(
         "ae_small_latent_worse",

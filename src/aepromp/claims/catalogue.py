@@ -49,8 +49,8 @@ CATALOGUE: tuple[Statement, ...] = (
         "too high latent space and hidden dimensions do increase the MSE for the LSTM VAE Linear "
         "model",
         reason=(
-            "not yet in the registry: the LSTM VAE Linear's reconstruction MSE at the grid's "
-            "largest latent and hidden sizes over that at the main sizes (ae_grid, latent_hidden)"
+            "too few units: the latent x hidden grid trains one seed per cell, and the LSTM VAE "
+            "Linear has 3 cells at the largest hidden size (5 needed for an interval)"
         ),
     ),
     Statement(
@@ -61,10 +61,7 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.3.1",
         "the overall performance is pretty comparable between the RNN AE, LSTM AE, and LSTM VAE",
-        reason=(
-            "not yet in the registry: that the RNN AE's, LSTM AE's and LSTM VAE's reconstruction "
-            "MSEs lie within a stated factor of one another (ae_grid, main)"
-        ),
+        "ae_recurrent_comparable",
     ),
     Statement(
         "4.3.1",
@@ -180,8 +177,8 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.1",
         "This is for example also the case for the joint space ProMP using high scale values",
         reason=(
-            "not yet in the registry: the share of unstable cells of the joint-space sweep at the "
-            "widest widths against that at the narrowest"
+            "too few units: one space (the joint space) of one seed; the widths' share of "
+            "unstable cells is pred_many_wide_unstable's, in every space"
         ),
     ),
     Statement(
@@ -221,10 +218,7 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.4.2",
         "The overhead from using a recurrent AE instead of a linear one seems neglectable",
-        reason=(
-            "not yet in the registry: the ProMP's prediction seconds in the recurrent AEs' spaces "
-            "over that in the linear AE's (prediction_timing)"
-        ),
+        "pred_recurrent_overhead_negligible",
     ),
     Statement(
         "4.4.2",
@@ -298,10 +292,7 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.4.3",
         "Depending on the action either the linear decoder version or the full LSTM version does a"
         " little bit better, but overall the results are pretty comparable",
-        reason=(
-            "not yet in the registry: that the ProMP errors in the two LSTM VAEs' spaces lie "
-            "within a stated factor, per action (prediction, main)"
-        ),
+        "pred_vaes_comparable",
     ),
     Statement(
         "4.4.3",
@@ -541,10 +532,7 @@ CATALOGUE: tuple[Statement, ...] = (
     Statement(
         "4.5",
         "Now there is a noticeable difference in how fast the different AEs decode",
-        reason=(
-            "not yet in the registry: the spread of the AE-ProMPs' generation seconds over the "
-            "autoencoder spaces (generation_timing)"
-        ),
+        "gen_recurrent_decoders_slower",
     ),
     Statement(
         "4.5",
@@ -605,10 +593,7 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.5",
         "This seems to happen more often when the motion doesn't actually have that much movement "
         "in it",
-        reason=(
-            "not yet in the registry: per action, the generated motion's mean speed over real "
-            "motion's against real motion's own speed (generation, mean_speed)"
-        ),
+        "gen_static_where_little_moves",
     ),
     Statement(
         "4.5",
@@ -620,10 +605,7 @@ CATALOGUE: tuple[Statement, ...] = (
         "4.5",
         "some of the samples retrieved from the ProMPs also look like the movement is performed "
         "while the person is sitting",
-        reason=(
-            "not yet in the registry: the share of seated frames of the ProMPs' generated "
-            "take-selfie motion against real motion's (generation, seated_share)"
-        ),
+        "gen_selfie_seated",
     ),
     Statement(
         "5",

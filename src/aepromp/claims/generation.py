@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..models.registry import GENERATION_BASELINES
+from ..models.registry import GENERATION_BASELINES, RECURRENT_DECODERS
+from .autoencoders import rank_correlation
 from .prediction import VAE_PAIRS
 from .rows import (
     generation_seconds,
@@ -24,10 +25,12 @@ from .rows import (
     require,
     table,
 )
-from .rule import RATIO, TIME, Claim, NotMeasured, Tables
+from .rule import FRAMES, RANK, RATIO, TIME, Claim, NotMeasured, Tables
 
 #: The throw action (thesis section 4.5: the linear decoders' hardest to generate).
 THROW = "A007"
+#: The selfie action (section 4.5: some of its generated samples look seated).
+SELFIE = "A032"
 #: Each autoencoder with a linear decoder and the one with the LSTM decoder on the same LSTM
 #: encoder (thesis figure 3.1).
 LINEAR_DECODER_PAIRS = {"lstm_ae_linear": "lstm", "lstm_vae_linear": "lstm_vae"}
@@ -102,6 +105,56 @@ def throw_hardest(tables: Tables) -> pd.Series:
     require(rows, "action", [THROW], "the FID rows")
     fid = rows.groupby(["model", "seed", "action"])["value"].mean().unstack("action")
     return log_ratio(fid[THROW], fid.drop(columns=THROW).mean(axis=1))
+
+
+def recurrent_decoders_slower(tables: Tables) -> pd.Series:
+    """Per pair of an AE-ProMP with a recurrent decoder and one with a linear decoder: log10
+    of the first's seconds to generate one motion over the second's."""
+    seconds = generation_seconds(tables)
+    latent = {space: value for (model, space), value in seconds.items()
+              if model == space and space != "joint"}  # fmt: skip
+    recurrent = [s for s in latent if s in RECURRENT_DECODERS]
+    linear = [s for s in latent if s not in RECURRENT_DECODERS]
+    if not recurrent or not linear:
+        raise NotMeasured("the generation timing lacks a recurrent or a linear decoder")
+    pairs = {(r, s): np.log10(latent[r] / latent[s]) for r in recurrent for s in linear}
+    return pd.Series(pairs, dtype="float64").rename_axis(["recurrent", "linear"])
+
+
+def per_action(tables: Tables, metric: str) -> pd.DataFrame:
+    """``metric`` of the generated motion of every action (not ``all``) of the AE-ProMPs and
+    of real motion, mean over the generation seeds: a table of (model, seed) x action."""
+    rows = table(tables, "generation", ["model", "space", "seed", "action", "metric", "value"])
+    rows = metric_rows(rows, "generation", [metric])
+    rows = rows[(rows["action"] != "all") & (rows["model"] == rows["space"])]
+    require(rows, "model", ["real"], f"the {metric} rows")
+    return rows.groupby(["model", "seed", "action"])["value"].mean().unstack("action")
+
+
+def static_where_little_moves(tables: Tables) -> pd.Series:
+    """Per AE-ProMP and AE seed: Spearman's rank correlation over the actions between real
+    motion's mean speed and the generated motion's mean speed relative to it."""
+    speeds = per_action(tables, "mean_speed")
+    real = speeds.loc["real"].mean()
+    generated = speeds.drop(index=["real", "joint"], level="model", errors="ignore")
+    if generated.empty or len(real) < 3:
+        raise NotMeasured("fewer than 3 actions or no AE-ProMP's generated speeds")
+    relative = generated / real
+    return relative.apply(
+        lambda row: rank_correlation(pd.DataFrame({"real": real, "ratio": row})), axis=1
+    )
+
+
+def selfie_seated(tables: Tables) -> pd.Series:
+    """Per AE-ProMP and AE seed: the share of seated frames of its generated selfies (A032)
+    minus that of real selfies."""
+    seated = per_action(tables, "seated_share")
+    require(seated.columns.to_frame(), "action", [SELFIE], "the seated_share rows")
+    real = seated.loc["real", SELFIE].mean()
+    generated = seated.drop(index=["real", "joint"], level="model", errors="ignore")[SELFIE]
+    if generated.empty:
+        raise NotMeasured("no AE-ProMP's generated selfies")
+    return generated - real
 
 
 def baseline_values(tables: Tables, metric: str, baseline: str) -> pd.DataFrame:
@@ -349,5 +402,49 @@ CLAIMS: tuple[Claim, ...] = (
         ("generation",),
         throw_hardest,
         RATIO,
+    ),
+    Claim(
+        "gen_recurrent_decoders_slower",
+        "The AE-ProMPs with recurrent decoders generate noticeably slower than those with "
+        "linear decoders.",
+        "4.5",
+        "log10 of the wall time to generate one motion of an AE-ProMP with a recurrent decoder "
+        "(RNN AE, LSTM AE, LSTM VAE) over one with a linear decoder (Linear AE, LSTM AE "
+        "Linear, LSTM VAE Linear; generation_timing, mode single, AE seed 0), per pair; holds "
+        "above 0",
+        '"Now there is a noticeable difference in how fast the different AEs decode."',
+        "fig4_18",
+        ("generation_timing",),
+        recurrent_decoders_slower,
+        TIME,
+        unit=("recurrent", "linear"),
+    ),
+    Claim(
+        "gen_static_where_little_moves",
+        "Generated motion is most static, against real motion, for the actions that move least.",
+        "4.5",
+        "Spearman's rank correlation over the actions between real motion's mean joint speed "
+        "and the AE-ProMP's generated mean speed over real's (generation mean_speed, per "
+        "action, mean over generation seeds), per AE-ProMP x AE seed; holds above 0",
+        "\"This seems to happen more often when the motion doesn't actually have that much "
+        'movement in it."',
+        "fig_generation_magnitude",
+        ("generation",),
+        static_where_little_moves,
+        RANK,
+    ),
+    Claim(
+        "gen_selfie_seated",
+        "The AE-ProMPs generate more seated selfies than real motion has.",
+        "4.5",
+        "the share of seated frames of the AE-ProMP's generated selfies (A032) minus that of "
+        "real selfies (generation seated_share, mean over generation seeds), per AE-ProMP x "
+        "AE seed; holds above 0",
+        '"some of the samples retrieved from the ProMPs also look like the movement is '
+        'performed while the person is sitting"',
+        "fig4_20",
+        ("generation",),
+        selfie_seated,
+        FRAMES,
     ),
 )

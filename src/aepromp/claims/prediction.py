@@ -30,7 +30,7 @@ from .rows import (
     require,
     table,
 )
-from .rule import RANK, RATIO, SHARE, TIME, Claim, NotMeasured, Tables
+from .rule import COMPARABLE, RANK, RATIO, SHARE, TIME, Claim, NotMeasured, Tables
 
 #: Each VAE with the AE of the same architecture (thesis figure 3.1).
 VAE_PAIRS = {"lstm_vae": "lstm", "lstm_vae_linear": "lstm_ae_linear"}
@@ -170,6 +170,29 @@ def action_easier(easier: str, than: Sequence[str] | None = None):
         return log_ratio(per_action[others].min(axis=1), per_action[easier])
 
     return measure
+
+
+def vaes_alike(tables: Tables) -> pd.Series:
+    """Per action, observed frames and seed: log10 of the ProMP's MSE in the LSTM VAE's
+    space over that in the LSTM VAE Linear's."""
+    means = promp_errors(tables, spaces=list(VAE_PAIRS))
+    require(means.reset_index(), "space", list(VAE_PAIRS), "the ProMP predictions")
+    return log_ratio(means.loc["lstm_vae"], means.loc["lstm_vae_linear"])
+
+
+def recurrent_overhead(tables: Tables) -> pd.Series:
+    """Per recurrent AE space: log10 of the seconds to predict one trajectory with the
+    thesis' algorithm (:data:`THESIS_ALGORITHM`, the mean over the observed frames) in that
+    space over those in the linear AE's."""
+    seconds = prediction_seconds(tables)
+    if THESIS_ALGORITHM not in seconds.index.get_level_values("method"):
+        raise NotMeasured(f"{THESIS_ALGORITHM} was not timed")
+    per_space = seconds.loc[THESIS_ALGORITHM].groupby(level="space").mean()
+    require(per_space.reset_index(), "space", ["linear"], f"the {THESIS_ALGORITHM} timings")
+    recurrent = per_space.drop(["linear", "joint"], errors="ignore")
+    if recurrent.empty:
+        raise NotMeasured("no recurrent AE's space was timed")
+    return np.log10(recurrent / per_space["linear"]).rename_axis("space")
 
 
 def vae_spaces_lowest(tables: Tables) -> pd.Series:
@@ -578,6 +601,22 @@ CLAIMS: tuple[Claim, ...] = (
         RATIO,
     ),
     Claim(
+        "pred_recurrent_overhead_negligible",
+        "A recurrent AE adds no meaningful time to a prediction over the linear AE.",
+        "4.4.2",
+        "log10 of the wall time to predict one trajectory with the thesis' algorithm "
+        "(prediction_timing, method movement_primitives, path full, mode single, mean over "
+        "the observed frames, AE seed 0) in a recurrent AE's space over that in the linear "
+        "AE's, per recurrent AE space; an equivalence: holds within 0 ± log10 1.5",
+        '"The overhead from using a recurrent AE instead of a linear one seems neglectable."',
+        "fig4_8",
+        ("prediction_timing",),
+        recurrent_overhead,
+        TIME,
+        unit=("space",),
+        equivalent=True,
+    ),
+    Claim(
         "pred_baselines_faster",
         "The learned baselines predict faster than the ProMP.",
         "4.4.2",
@@ -647,6 +686,21 @@ CLAIMS: tuple[Claim, ...] = (
         ("prediction",),
         action_easier("A038", ["A007"]),
         RATIO,
+    ),
+    Claim(
+        "pred_vaes_comparable",
+        "The ProMPs predict comparably well in the LSTM VAE's and the LSTM VAE Linear's spaces.",
+        "4.4.3",
+        "log10 of the ProMP's MSE in the LSTM VAE's space over that in the LSTM VAE Linear's "
+        "(prediction mse, experiment main, estimate sample, common trajectories), per action x "
+        "observed frames x AE seed; an equivalence: holds within 0 ± log10 1.25",
+        '"Depending on the action either the linear decoder version or the full LSTM version '
+        'does a little bit better, but overall the results are pretty comparable."',
+        "fig4_9",
+        ("prediction",),
+        vaes_alike,
+        COMPARABLE,
+        equivalent=True,
     ),
     Claim(
         "pred_vae_spaces_lowest",

@@ -32,12 +32,18 @@ decides:
 
 The probability of improvement (Agarwal et al. 2021) is the share of units on the claimed
 side of the threshold (ties count half): P(A better than B) over seeds.
+
+An **equivalence** claim (``equivalent``: the thesis says two things are alike, "pretty
+comparable", "negligible") is Kruschke's acceptance of the null: it holds when the interval
+lies within the margin, does not hold when it lies beyond the margin on either side, and is
+inconclusive otherwise; its probability of improvement is the share of units within the
+margin.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -77,6 +83,12 @@ RATIO = Margin(float(np.log10(1.1)), "10 %: a smaller difference of an error or 
 TIME = Margin(float(np.log10(1.5)), "50 %: between two default runs (issue 30) one "
                                     "timing's median moved by 1.17x (median), 1.5x (3rd "
                                     "quartile)")  # fmt: skip
+#: The margin of an equivalence of errors, "pretty comparable": 25 %.
+COMPARABLE = Margin(float(np.log10(1.25)), "25 %: what a reader of the thesis' "
+                                           "log-scaled error figures calls comparable "
+                                           "(our reading)")  # fmt: skip
+#: The margin of a share of frames: 0.05.
+FRAMES = Margin(0.05, "one frame in twenty: less is a pose or two of a 50-frame motion")
 #: The margin of a rank correlation: 0.3.
 RANK = Margin(0.3, "a rank correlation below 0.3 in size is no trend that a reader would "
                    "see in the figure (Cohen's small-to-medium boundary)")  # fmt: skip
@@ -214,6 +226,21 @@ def judge(
                     wins, _labelled(units), _labelled(conditions))  # fmt: skip
 
 
+#: The verdict of an equivalence claim by that of :func:`decide`.
+EQUIVALENCE_VERDICTS = {NO_DIFFERENCE: HOLDS, HOLDS: DOES_NOT_HOLD, DOES_NOT_HOLD: DOES_NOT_HOLD,
+                        INCONCLUSIVE: INCONCLUSIVE}  # fmt: skip
+
+
+def equivalence(measured: Measured, threshold: float) -> Measured:
+    """``measured`` read as an equivalence claim (see the module docstring): its verdict by
+    :data:`EQUIVALENCE_VERDICTS`, its probability of improvement the share of units within
+    the margin of ``threshold``."""
+    values = np.array([value for _, value in measured.values])
+    within = float(np.mean(np.abs(values - threshold) <= measured.margin))
+    return replace(measured, verdict=EQUIVALENCE_VERDICTS[measured.verdict],
+                   p_improvement=within)  # fmt: skip
+
+
 def claimed_side(
     measured: float, low: float, high: float, threshold: float, greater: bool, margin: float
 ) -> tuple[float, float, float]:
@@ -239,7 +266,8 @@ class Claim:
     measuring; ``threshold`` and ``greater``: the side of the threshold the claim puts them
     on; ``unit``: the index levels of a unit (the AE seed where the experiment has seeds);
     ``ours``: the claim is ours, beside the thesis' statements (not in the catalogue of
-    :mod:`aepromp.claims.catalogue`).
+    :mod:`aepromp.claims.catalogue`); ``equivalent``: the claim is that the effect lies
+    within the margin of the threshold (:func:`equivalence`).
     """
 
     id: str
@@ -255,6 +283,7 @@ class Claim:
     greater: bool = True
     unit: tuple[str, ...] = ("seed",)
     ours: bool = False
+    equivalent: bool = False
 
     @property
     def timed(self) -> bool:
@@ -268,5 +297,6 @@ class Claim:
         if missing:
             raise ValueError(f"claim {self.id} reads the tables {list(self.tables)}; "
                              f"missing {missing}")  # fmt: skip
-        return judge(self.measure(tables), self.threshold, self.greater, self.margin.value,
-                     self.unit)  # fmt: skip
+        measured = judge(self.measure(tables), self.threshold, self.greater,
+                         self.margin.value, self.unit)  # fmt: skip
+        return equivalence(measured, self.threshold) if self.equivalent else measured

@@ -428,7 +428,8 @@ FIGURES: dict[str, FigureSpec] = {
             "claim's margin (the smallest effect that matters) from its threshold (dashed). "
             "Holds if the interval lies beyond the margin on the claimed side (right), does not "
             "hold if beyond it on the other side, no meaningful difference if within the "
-            "margin (shaded), else inconclusive ({n_not_measured} not measured). {verdicts}.",
+            "margin (shaded), else inconclusive; an equivalence claim holds within the margin "
+            "({n_not_measured} not measured). {verdicts}.",
         ),
     )
 }  # fmt: skip
