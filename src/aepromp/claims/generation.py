@@ -2,9 +2,9 @@
 ``generation_timing``), and the thesis' remarks on generated skeletons (section 4.4.7).
 
 Generated motion is measured over all actions (``action`` all) and averaged over the
-generation seeds; the unit is the AE seed, and each AE-ProMP is compared with the one of
-the same architecture but one part (thesis figure 3.1). Ratios are compared on a log10
-scale.
+generation seeds; the unit is the AE seed (the timed model for wall times), and each
+AE-ProMP is compared with the one of the same architecture but one part (thesis figure
+3.1). Ratios are compared on a log10 scale.
 """
 
 from __future__ import annotations

@@ -12,9 +12,10 @@ on the claimed side.
 
 Where an experiment trains one seed per cell (the latent/hidden and batch/sequence grids,
 the basis sweep) the unit is the cell of the claim (its ``unit`` names the levels), and the
-timing claims' unit is the timed model; their noise is taken care of by the margin, which
-is chosen larger than the spread that a rerun of one cell shows (each claim's reason says
-by how much).
+timing claims' unit is the timed model (at AE seed 0). The interval over cells that differ
+in setting holds each cell's seed noise as well as the cells' differences, so it is wider
+than an interval over seeds would be: a verdict there is conservative. A timing's rerun
+noise is what the wall times' margin (:data:`TIME`) is sized by.
 
 **The rule** (:func:`judge`), Kruschke's decision rule of an interval against a region of
 practical equivalence (Kruschke, "Rejecting or accepting parameter values in Bayesian
