@@ -7,7 +7,8 @@ shows it. :func:`claims_table` measures each and gives its verdict by the one ru
 :mod:`aepromp.claims.rule` (the 95 % interval of the mean effect over the AE seeds, or over
 the grid cells or timed models where an experiment has one seed, against the claim's
 margin). The claims are grouped by the tables they read:
-:mod:`~aepromp.claims.autoencoders`, :mod:`~aepromp.claims.prediction`,
+:mod:`~aepromp.claims.autoencoders`, :mod:`~aepromp.claims.basis`,
+:mod:`~aepromp.claims.speed`, :mod:`~aepromp.claims.prediction`, :mod:`~aepromp.claims.kl`,
 :mod:`~aepromp.claims.generation`; last those of the thesis' future work
 (:mod:`~aepromp.claims.future`).
 """
@@ -23,7 +24,7 @@ import pandas as pd
 
 from ..tables import CLAIM_UNITS, SCHEMAS, read_table
 from ..tables import CLAIMS as CLAIMS_SCHEMA
-from . import autoencoders, future, generation, prediction
+from . import autoencoders, basis, future, generation, kl, prediction, speed
 from .rows import LATENT_METRIC, PREDICTION_COLUMNS, PREDICTION_METRIC
 from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
 
@@ -42,7 +43,15 @@ def _section_key(claim: Claim) -> tuple[int, ...]:
 CLAIMS: dict[str, Claim] = {
     claim.id: claim
     for claim in sorted(
-        (*autoencoders.CLAIMS, *prediction.CLAIMS, *generation.CLAIMS, *future.CLAIMS),
+        (
+            *autoencoders.CLAIMS,
+            *basis.CLAIMS,
+            *speed.CLAIMS,
+            *prediction.CLAIMS,
+            *kl.CLAIMS,
+            *generation.CLAIMS,
+            *future.CLAIMS,
+        ),
         key=_section_key,
     )
 }
