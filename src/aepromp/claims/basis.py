@@ -22,21 +22,13 @@ from .rule import RANK, RATIO, SHARE, Claim, NotMeasured, Tables
 
 #: The thesis' basis setting of the prediction (section 4.4.1: 25 Gaussians of width 0.001).
 THESIS_BASIS = ("gaussian", 25, 1e-3)
-
-
 #: "lower degrees don't work well" (4.4.1): at most this many bases per dimension.
 FEW_BASES = 5
-
-
 #: The corner of the basis sweep that figure 4.7's caption finds unstable: at least this
 #: many bases and at least this width.
 MANY_WIDE = (25, 1e-2)
-
-
 #: The columns of one cell of the basis sweep (thesis figure 4.7).
 SWEEP_CELL = ["promp_basis", "n_basis", "width"]
-
-
 #: A cell of the basis sweep is unstable when its latent error is this many times that of
 #: the space's best cell: two orders of magnitude, a failed fit or conditioning rather than
 #: an underfitting one (too few bases stay within 10x; chosen before the first measurement
@@ -56,11 +48,26 @@ def unstable_cells(rows: pd.DataFrame) -> pd.Series:
     return unstable_flags(rows).groupby(level="space").mean()
 
 
-def unstable_flags(rows: pd.DataFrame) -> pd.Series:
-    """Per space and sweep cell: whether it is unstable (:func:`unstable_cells`' rule)."""
-    finite = rows.groupby(["space", *SWEEP_CELL])["value"].agg(
+def cell_means(rows: pd.DataFrame) -> pd.Series:
+    """Per space and sweep cell: the mean ``value`` of ``rows``, infinite where any is not
+    finite (a failed prediction fails its cell)."""
+    return rows.groupby(["space", *SWEEP_CELL])["value"].agg(
         lambda v: float(v.mean()) if np.isfinite(v).all() else np.inf
     )
+
+
+def latent_sweep_rows(tables: Tables) -> pd.DataFrame:
+    """The basis sweep's latent errors of the posterior mean (``mse_latent``, estimate
+    ``mean``): where the ProMP's stability is judged."""
+    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction",
+                       [LATENT_METRIC])  # fmt: skip
+    rows = having(rows, "experiment", ["basis_sweep"], "the prediction rows")
+    return rows[(rows["experiment"] == "basis_sweep") & (rows["estimate"] == "mean")]
+
+
+def unstable_flags(rows: pd.DataFrame) -> pd.Series:
+    """Per space and sweep cell: whether it is unstable (:func:`unstable_cells`' rule)."""
+    finite = cell_means(rows)
     best = finite.groupby(level="space").min()
     return (finite / best.reindex(finite.index, level="space") >= UNSTABLE).rename("unstable")
 
@@ -68,10 +75,7 @@ def unstable_flags(rows: pd.DataFrame) -> pd.Series:
 def basis_tolerance(tables: Tables) -> pd.Series:
     """Per recurrent AE space: the share of unstable cells of the basis sweep
     (:func:`unstable_cells`) in the linear AE's space minus that in the recurrent one's."""
-    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction",
-                       [LATENT_METRIC])  # fmt: skip
-    rows = having(rows, "experiment", ["basis_sweep"], "the prediction rows")
-    rows = rows[(rows["experiment"] == "basis_sweep") & (rows["estimate"] == "mean")]
+    rows = latent_sweep_rows(tables)
     require(rows, "space", ["linear"], "the basis sweep")
     unstable = unstable_cells(rows)
     recurrent = unstable.drop(["linear", "joint"], errors="ignore")
@@ -83,10 +87,7 @@ def basis_tolerance(tables: Tables) -> pd.Series:
 def sweep_cells(tables: Tables) -> pd.Series:
     """The basis sweep's decoded MSE per space and cell (the thesis' estimate, mean over
     the cell's predictions; infinite where any failed)."""
-    rows = prediction_rows(tables, "basis_sweep", ["promp"])
-    return rows.groupby(["space", *SWEEP_CELL])["value"].agg(
-        lambda v: float(v.mean()) if np.isfinite(v).all() else np.inf
-    )
+    return cell_means(prediction_rows(tables, "basis_sweep", ["promp"]))
 
 
 def default_basis_good(tables: Tables) -> pd.Series:
@@ -141,11 +142,7 @@ def lstm_spaces_lowest_in_sweep(tables: Tables) -> pd.Series:
 def wide_many_unstable(tables: Tables) -> pd.Series:
     """Per space: the share of unstable cells (:func:`unstable_cells`' rule) among those of
     many bases and wide widths (:data:`MANY_WIDE`) minus that among the others."""
-    rows = metric_rows(table(tables, "prediction", PREDICTION_COLUMNS), "prediction",
-                       [LATENT_METRIC])  # fmt: skip
-    rows = having(rows, "experiment", ["basis_sweep"], "the prediction rows")
-    rows = rows[(rows["experiment"] == "basis_sweep") & (rows["estimate"] == "mean")]
-    flags = unstable_flags(rows).reset_index()
+    flags = unstable_flags(latent_sweep_rows(tables)).reset_index()
     corner = (flags["n_basis"] >= MANY_WIDE[0]) & (flags["width"] >= MANY_WIDE[1])
     if not corner.any() or corner.all():
         raise NotMeasured(f"the basis sweep has no cells of >= {MANY_WIDE[0]} bases and width "

@@ -53,14 +53,21 @@ def faster_than_lstm3lr(tables: Tables) -> pd.Series:
     return pd.concat(ratios, names=["model"])
 
 
+def promp_seconds(seconds: pd.Series, joint: bool = True) -> pd.Series:
+    """The ProMPs' rows of ``seconds`` (:func:`generation_seconds`: a generator is an
+    AE-ProMP where its model is its space) per space, the joint space's too with ``joint``."""
+    return pd.Series({space: value for (model, space), value in seconds.items()
+                      if model == space and (joint or space != "joint")},
+                     dtype="float64").rename_axis("space")  # fmt: skip
+
+
 def faster_than_joint(tables: Tables) -> pd.Series:
     """Per autoencoder space: log10 of the joint-space ProMP's seconds to generate one
     motion over the AE-ProMP's."""
     seconds = generation_seconds(tables)
     if ("joint", "joint") not in seconds.index:
         raise NotMeasured("the joint-space ProMP's generation was not timed")
-    latent = pd.Series({space: seconds[(model, space)] for model, space in seconds.index
-                        if model == space and space != "joint"}, dtype="float64")  # fmt: skip
+    latent = promp_seconds(seconds, joint=False)
     if latent.empty:
         raise NotMeasured("no AE-ProMP's generation was timed")
     return np.log10(seconds[("joint", "joint")] / latent).rename_axis("space")
@@ -74,10 +81,7 @@ def generates_faster_than_predicts(tables: Tables) -> pd.Series:
     if "promp" not in predict.index.get_level_values("method"):
         raise NotMeasured("the ProMP's prediction was not timed")
     predict = predict.loc["promp"].groupby(level="space").mean()
-    generate = generation_seconds(tables)
-    generate = pd.Series({space: value for (model, space), value in generate.items()
-                          if model == space}, dtype="float64")  # fmt: skip
-    return log_ratio(predict, generate).rename_axis("space")
+    return log_ratio(predict, promp_seconds(generation_seconds(tables))).rename_axis("space")
 
 
 def all_generate_faster(tables: Tables) -> pd.Series:
@@ -110,11 +114,9 @@ def throw_hardest(tables: Tables) -> pd.Series:
 def recurrent_decoders_slower(tables: Tables) -> pd.Series:
     """Per pair of an AE-ProMP with a recurrent decoder and one with a linear decoder: log10
     of the first's seconds to generate one motion over the second's."""
-    seconds = generation_seconds(tables)
-    latent = {space: value for (model, space), value in seconds.items()
-              if model == space and space != "joint"}  # fmt: skip
-    recurrent = [s for s in latent if s in RECURRENT_DECODERS]
-    linear = [s for s in latent if s not in RECURRENT_DECODERS]
+    latent = promp_seconds(generation_seconds(tables), joint=False)
+    recurrent = [s for s in latent.index if s in RECURRENT_DECODERS]
+    linear = [s for s in latent.index if s not in RECURRENT_DECODERS]
     if not recurrent or not linear:
         raise NotMeasured("the generation timing lacks a recurrent or a linear decoder")
     pairs = {(r, s): np.log10(latent[r] / latent[s]) for r in recurrent for s in linear}
