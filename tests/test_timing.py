@@ -15,7 +15,7 @@ from aepromp.tables import COORD_COLUMNS, GENERATION_TIMING, PREDICTION_TIMING
 from aepromp.timing import (
     generation_timing_table,
     prediction_timing_table,
-    time_prediction,
+    time_predictions,
     timed_predictors,
 )
 from prediction_cases import split_table
@@ -39,8 +39,8 @@ def test_the_timing_harness_gives_per_trajectory_batches() -> None:
         time.sleep(0.003)
         return np.zeros((len(observed), 6, 4))
 
-    rows = time_prediction(JointSpace(), slow_predictor, np.zeros((20, 10, 4)), 4,
-                           warmup=1, repeats=3)  # fmt: skip
+    rows = time_predictions({"slow": (JointSpace(), slow_predictor, 4)}, np.zeros((20, 10, 4)),
+                            warmup=1, repeats=3)["slow"]  # fmt: skip
     by_mode = {row["mode"]: row for row in rows}
     assert by_mode["single"]["seconds"] >= 0.0029 and by_mode["single"]["n_trajectories"] == 1
     assert by_mode["batched"]["n_trajectories"] == 20

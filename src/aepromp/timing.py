@@ -4,13 +4,15 @@
 Prediction is timed like for like: every method encodes the observed frames, predicts and
 decodes. The ProMP's "full" path conditions on the observed frames and then samples (what
 the thesis timed, section 4.4), the baselines roll out; the ProMP's "cached" path is our
-precomputed affine map of the posterior mean.
+precomputed affine map of the posterior mean. Every predictor of every space (and every
+generator) is timed side by side with the others (:func:`aepromp.stopwatch.interleaved_medians`),
+so that their ratios, which the claims read, do not drift with the machine's load.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any
+from collections.abc import Callable, Hashable, Mapping, Sequence
+from typing import Any, TypeVar
 
 import numpy as np
 import pandas as pd
@@ -34,29 +36,30 @@ from .spaces import PrompSettings, Space, stream_seed
 from .stopwatch import time_calls
 from .tables import GENERATION_TIMING, PREDICTION_TIMING
 
+K = TypeVar("K", bound=Hashable)
+
 # ---------------------------------------------------------------- prediction (figure 4.8)
 
 
-def time_prediction(
-    space: Space,
-    predictor: Predictor,
+def time_predictions(
+    predictors: Mapping[K, tuple[Space, Predictor, int]],
     trajectories: np.ndarray,
-    k: int,
     *,
     warmup: int,
     repeats: int,
     batched: bool = True,
-) -> list[dict[str, object]]:
-    """Seconds per trajectory to predict ``trajectories`` ``(B, T, 75)`` from ``k`` frames:
-    encode the observed frames, predict, decode (:func:`aepromp.prediction.predict`), one
-    at a time (the first trajectory) and all ``B`` at once (:func:`time_calls`). Rows:
+) -> dict[K, list[dict[str, object]]]:
+    """Seconds per trajectory to predict ``trajectories`` ``(B, T, 75)`` with every
+    ``(space, predictor, k)`` of ``predictors`` from ``k`` frames: encode the observed
+    frames, predict, decode (:func:`aepromp.prediction.predict`), one at a time (the first
+    trajectory) and all ``B`` at once, all side by side (:func:`time_calls`). Per key, rows:
     ``mode``, ``observed``, ``seconds``, ``repeats``, ``n_trajectories``.
     """
-    rows = time_calls(
-        lambda n: predict(space, predictor, trajectories[:n], k),
-        len(trajectories), warmup=warmup, repeats=repeats, batched=batched,
-    )  # fmt: skip
-    return [{"mode": row.pop("mode"), "observed": k, **row} for row in rows]
+    calls = {key: (lambda n, s=space, p=predictor, k=k: predict(s, p, trajectories[:n], k))
+             for key, (space, predictor, k) in predictors.items()}  # fmt: skip
+    timed = time_calls(calls, len(trajectories), warmup=warmup, repeats=repeats, batched=batched)
+    return {key: [{"mode": row.pop("mode"), "observed": predictors[key][2], **row}
+                  for row in rows] for key, rows in timed.items()}  # fmt: skip
 
 
 def reference_predictor(promp: ProMP, n_frames: int, noise: float) -> Predictor | None:
@@ -118,7 +121,8 @@ def prediction_timing_table(
     demos, batch = next(iter(action_batches(ids, tensor, split)))
     settings = PrompSettings(**promp)
     n_frames = tensor.shape[1]
-    rows = []
+    timed: dict[tuple[str, str, str, int], tuple[Space, Predictor, int]] = {}
+    references: dict[tuple[str, str, str, int], tuple[Space, Predictor, int]] = {}
     for space, learned in spaces:
         fitted = settings.fit(space.encode(demos))
         reference = None
@@ -127,18 +131,18 @@ def prediction_timing_table(
         for k in observed_frames(prediction["observed"], n_frames):
             generator = torch.Generator().manual_seed(stream_seed(prediction["seed"], "timing", k))
             predictors = timed_predictors(fitted, learned, k, n_frames, settings.noise, generator)
-            for (method, path), predictor in predictors.items():
-                timed = time_prediction(space, predictor, batch.trajectories, k,
-                                        warmup=config["warmup"],
-                                        repeats=config["repeats"])  # fmt: skip
-                rows += [{"method": method, "space": space.name, "path": path, **row}
-                         for row in timed]  # fmt: skip
+            timed.update({(method, space.name, path, k): (space, predictor, k)
+                          for (method, path), predictor in predictors.items()})  # fmt: skip
             if reference is not None:
-                timed = time_prediction(space, reference, batch.trajectories, k, warmup=0,
-                                        repeats=config["reference_repeats"],
-                                        batched=False)  # fmt: skip
-                rows += [{"method": "movement_primitives", "space": space.name, "path": "full",
-                          **row} for row in timed]  # fmt: skip
+                references[("movement_primitives", space.name, "full", k)] = (space, reference, k)
+    measured = time_predictions(timed, batch.trajectories, warmup=config["warmup"],
+                                repeats=config["repeats"])  # fmt: skip
+    if references:
+        measured.update(time_predictions(references, batch.trajectories, warmup=0,
+                                         repeats=config["reference_repeats"],
+                                         batched=False))  # fmt: skip
+    rows = [{"method": method, "space": space, "path": path, **row}
+            for (method, space, path, _), rows in measured.items() for row in rows]  # fmt: skip
     return PREDICTION_TIMING.conform(
         pd.DataFrame(rows).assign(action=batch.action, threads=threads)
     )
@@ -147,24 +151,10 @@ def prediction_timing_table(
 # ---------------------------------------------------------------- generation (figure 4.18)
 
 
-def generation_timing_rows(
-    named: Mapping[str, Mapping[str, Generator]],
-    space: str,
-    *,
-    n_batch: int,
-    warmup: int,
-    repeats: int,
-) -> list[dict[str, Any]]:
-    """Thesis figure 4.18: seconds to generate one motion of the first action per
-    generator (fitting excluded, decoding included), one at a time and ``n_batch`` at once
-    (:func:`aepromp.stopwatch.time_calls`). Rows: ``model``, ``space``, ``mode``,
-    ``seconds``, ``repeats``, ``n_trajectories``."""
-    rows = []
-    for model, by_action in named.items():
-        generate = next(iter(by_action.values()))
-        timed = time_calls(lambda n, g=generate: g(n, 0), n_batch, warmup=warmup, repeats=repeats)
-        rows += [{"model": model, "space": space, **row} for row in timed]
-    return rows
+def first_action_call(by_action: Mapping[str, Generator]) -> Callable[[int], object]:
+    """``n ->`` ``n`` motions of the first action's generator (generation seed 0)."""
+    generate = next(iter(by_action.values()))
+    return lambda n: generate(n, 0)
 
 
 def generation_timing_table(
@@ -175,15 +165,21 @@ def generation_timing_table(
     generation: Mapping[str, Any],
     threads: int,
 ) -> pd.DataFrame:
-    """Thesis figure 4.18 (:func:`generation_timing_rows`) of the generators of every
-    ``(space, method -> trained baseline)`` of ``spaces`` (:func:`generators`: the ProMP,
-    and LSTM-3LR and the action-conditioned LSTM-3LR where it has them),
-    ``generation.n_samples`` motions per batched call."""
-    timing = generation["timing"]
-    rows = []
+    """Thesis figure 4.18: seconds to generate one motion of the first action (fitting
+    excluded, decoding included), one at a time and ``generation.n_samples`` at once, by
+    every generator of every ``(space, method -> trained baseline)`` of ``spaces``
+    (:func:`generators`: the ProMP, and LSTM-3LR and the action-conditioned LSTM-3LR where
+    it has them), all side by side (:func:`aepromp.stopwatch.time_calls`). Columns:
+    ``model``, ``space``, ``mode``, ``seconds``, ``repeats``, ``n_trajectories``,
+    ``threads``."""
+    calls: dict[tuple[str, str], Callable[[int], object]] = {}
     for space, learned in spaces:
         named = generators(space, trajectories, split, promp, generation, learned)
-        rows += generation_timing_rows(named, space.name, n_batch=generation["n_samples"],
-                                       warmup=timing["warmup"],
-                                       repeats=timing["repeats"])  # fmt: skip
+        calls.update({(model, space.name): first_action_call(by_action)
+                      for model, by_action in named.items()})  # fmt: skip
+    timing = generation["timing"]
+    timed = time_calls(calls, generation["n_samples"], warmup=timing["warmup"],
+                       repeats=timing["repeats"])  # fmt: skip
+    rows = [{"model": model, "space": space, **row} for (model, space), rows in timed.items()
+            for row in rows]  # fmt: skip
     return GENERATION_TIMING.conform(pd.DataFrame(rows).assign(threads=threads))
