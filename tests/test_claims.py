@@ -870,7 +870,8 @@ def test_how_far_generated_motion_moves_is_measured_without_its_jitter() -> None
 def test_the_first_frames_claim_of_generation_reads_generated_motion() -> None:
     """The LSTM decoders reconstruct their first frames badly (ae_grid), but their generated
     motion starts as smoothly as the linear decoders': the generation claim sees that."""
-    from aepromp.claims.autoencoders import LSTM_DECODERS, first_frame_excess
+    from aepromp.claims.autoencoders import first_frame_excess
+    from aepromp.claims.rows import DECODER_PAIRS as LSTM_DECODERS
 
     tables = {**main_case(EFFECTS["holds"]),
               **generation_pairs(EFFECTS["no meaningful difference"], "start_speed_ratio",

@@ -12,13 +12,10 @@ import pandas as pd
 
 from ..grid import RUN_PARAMS
 from ..models.registry import RECURRENT_DECODERS
-from .rows import ae_values, having, log_ratio, models_of, per_model, split_ratio
+from .rows import DECODER_PAIRS, ae_values, having, log_ratio, models_of, per_model, split_ratio
 from .rule import COMPARABLE, MILLIMETRE, RANK, RATIO, Claim, NotMeasured, Tables
 
 AE_TABLES = ("ae_grid", "ae_runs")
-#: The autoencoders with an LSTM decoder, each with its linear-decoder counterpart (the same
-#: LSTM encoder; thesis figure 3.1).
-LSTM_DECODERS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
 #: The autoencoders whose reconstruction the thesis finds "pretty comparable" (4.3.1).
 COMPARABLE_AES = ("rnn", "lstm", "lstm_vae")
 #: The latent size below which the thesis found every model struggling (section 4.3.1).
@@ -115,7 +112,7 @@ def random_state_first_frames(tables: Tables) -> pd.Series:
     """Per LSTM decoder and seed of the init-state comparison: log10(mse_first / mse_rest)
     when decoding from a random initial state minus the same from zeros."""
     rows = ae_values(tables, "init_state", ["mse_first", "mse_rest"])
-    rows = having(rows, "model", list(LSTM_DECODERS), "the init-state runs")
+    rows = having(rows, "model", list(DECODER_PAIRS), "the init-state runs")
     rows = having(rows, "init_state", ["random", "zeros"], "the init-state runs")
     wide = rows.pivot_table(index=["model", "seed", "init_state"], columns="metric",
                             values="value")  # fmt: skip
@@ -160,7 +157,7 @@ def rnn_first_frames(tables: Tables) -> pd.Series:
 
 def lstm_first_frames(tables: Tables) -> pd.Series:
     """Per LSTM decoder and seed: log10 of its first frames' MSE over the rest's."""
-    return first_frame_excess(tables, list(LSTM_DECODERS)).stack()
+    return first_frame_excess(tables, list(DECODER_PAIRS)).stack()
 
 
 def decode_spread(tables: Tables) -> pd.Series:

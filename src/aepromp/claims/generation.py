@@ -16,6 +16,7 @@ from ..models.registry import GENERATION_BASELINES, RECURRENT_DECODERS
 from .autoencoders import rank_correlation
 from .prediction import VAE_PAIRS
 from .rows import (
+    DECODER_PAIRS,
     generation_seconds,
     generation_values,
     having,
@@ -31,9 +32,6 @@ from .rule import FRAMES, RANK, RATIO, TIME, Claim, NotMeasured, Tables
 THROW = "A007"
 #: The selfie action (section 4.5: some of its generated samples look seated).
 SELFIE = "A032"
-#: Each autoencoder with a linear decoder and the one with the LSTM decoder on the same LSTM
-#: encoder (thesis figure 3.1).
-LINEAR_DECODER_PAIRS = {"lstm_ae_linear": "lstm", "lstm_vae_linear": "lstm_vae"}
 
 
 def faster_than_lstm3lr(tables: Tables) -> pd.Series:
@@ -173,12 +171,11 @@ def lstm3lr_inhuman_with_lstm_decoder(tables: Tables) -> pd.Series:
     """Per LSTM/linear decoder pair and AE seed: log10 of LSTM-3LR's bone-length deviation
     in the LSTM-decoder space over that in the linear-decoder counterpart's."""
     values = baseline_values(tables, "bone_length_deviation", "lstm3lr")
-    pairs = {lstm: linear for linear, lstm in LINEAR_DECODER_PAIRS.items()}
-    missing = [s for s in [*pairs, *pairs.values()] if s not in values]
+    missing = [s for s in [*DECODER_PAIRS, *DECODER_PAIRS.values()] if s not in values]
     if missing:
         raise NotMeasured(f"LSTM-3LR generated no motion in the spaces {missing}")
     return pd.concat({lstm: log_ratio(values[lstm], values[linear])
-                      for lstm, linear in pairs.items()}, names=["pair"])  # fmt: skip
+                      for lstm, linear in DECODER_PAIRS.items()}, names=["pair"])  # fmt: skip
 
 
 def lstm_encoder_body_size(tables: Tables) -> pd.Series:
@@ -223,14 +220,14 @@ def linear_conservative(tables: Tables) -> pd.Series:
 def linear_first_frames(tables: Tables) -> pd.Series:
     """Per LSTM/linear decoder pair on one encoder and AE seed: log10 of the start speed
     ratio of the LSTM-decoder AE-ProMP's generated motion over the linear-decoder one's."""
-    pairs = {lstm: linear for linear, lstm in LINEAR_DECODER_PAIRS.items()}
-    return paired(tables, "start_speed_ratio", pairs)
+    return paired(tables, "start_speed_ratio", DECODER_PAIRS)
 
 
 def linear_stretch(tables: Tables) -> pd.Series:
     """Per linear/LSTM decoder pair and AE seed: log10 of the linear decoder's bone-length
     deviation over the LSTM decoder's."""
-    return paired(tables, "bone_length_deviation", LINEAR_DECODER_PAIRS)
+    linear_first = {linear: lstm for lstm, linear in DECODER_PAIRS.items()}
+    return paired(tables, "bone_length_deviation", linear_first)
 
 
 CLAIMS: tuple[Claim, ...] = (

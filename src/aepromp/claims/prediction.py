@@ -16,6 +16,7 @@ import pandas as pd
 
 from ..models.registry import PREDICTION_BASELINES
 from .rows import (
+    DECODER_PAIRS,
     log_ratio,
     mean_errors,
     observed_bounds,
@@ -26,10 +27,6 @@ from .rule import COMPARABLE, RATIO, Claim, NotMeasured, Tables
 
 #: Each VAE with the AE of the same architecture (thesis figure 3.1).
 VAE_PAIRS = {"lstm_vae": "lstm", "lstm_vae_linear": "lstm_ae_linear"}
-
-
-#: Each LSTM decoder with its linear-decoder counterpart on the same encoder (figure 3.1).
-DECODER_PAIRS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
 
 
 #: The actions the thesis found hardest to predict: hand waving and taking a selfie.

@@ -16,6 +16,10 @@ from ..grid import RUN_PARAMS, experiment_rows
 from ..prediction.compare import common_trajectories
 from .rule import NotMeasured, Tables
 
+#: Each autoencoder with an LSTM decoder and its linear-decoder counterpart on the same LSTM
+#: encoder (thesis figure 3.1).
+DECODER_PAIRS = {"lstm": "lstm_ae_linear", "lstm_vae": "lstm_vae_linear"}
+
 
 def table(tables: Tables, name: str, columns: Sequence[str]) -> pd.DataFrame:
     """The table ``name`` of ``tables``; ValueError naming the ``columns`` it lacks."""
