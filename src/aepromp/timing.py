@@ -11,8 +11,8 @@ so that their ratios, which the claims read, do not drift with the machine's loa
 
 from __future__ import annotations
 
-from collections.abc import Callable, Hashable, Mapping, Sequence
-from typing import Any, TypeVar
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -33,10 +33,8 @@ from .prediction.predictors import (
 from .prediction.protocol import predict
 from .promp import ProMP
 from .spaces import PrompSettings, Space, stream_seed
-from .stopwatch import time_calls
+from .stopwatch import K, time_calls
 from .tables import GENERATION_TIMING, PREDICTION_TIMING
-
-K = TypeVar("K", bound=Hashable)
 
 # ---------------------------------------------------------------- prediction (figure 4.8)
 
