@@ -40,7 +40,7 @@ split:
   # they stay training performers: the autoencoders train on them, ProMP demos may be theirs)
   validation_performers: [34, 35, 38]
   n_promp_demos: 25 # per action (thesis 3, 4.4.1); one view each of distinct recordings (ours)
-  seed: 2020
+  seed: 2020 # draws the demonstrations: split.parquet's (figure A.1) and each replicate's (AE seed)
 
 baselines:
   # Learned baselines of prediction (thesis section 4.4.4: lstm3lr, gru) and generation (4.5:

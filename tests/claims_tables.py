@@ -95,10 +95,11 @@ def prediction_table(
 
 
 def groups(spaces: Sequence[str], methods: Sequence[str], seeds=SEEDS, **extra) -> list[dict]:
-    """Every space x method x seed (the joint space: one NA seed)."""
+    """Every space x method x seed (the joint space's ProMP in every replicate, its velocity
+    baselines, which draw nothing, at one NA seed)."""
     return [{"space": space, "method": method, "seed": seed, **extra}
             for space in spaces for method in methods
-            for seed in ([None] if space == "joint" else seeds)]  # fmt: skip
+            for seed in ([None] if space == "joint" and method != "promp" else seeds)]  # fmt: skip
 
 
 def timing_table(seconds: dict[tuple[str, str], Sequence[float]]) -> pd.DataFrame:

@@ -216,6 +216,13 @@ def data_arguments(files: Files) -> list[object]:
     return ["--trajectories", files["trajectories"], "--split", files["split"]]
 
 
+def replicate_arguments(files: Files, replicate: int | None = None) -> list[object]:
+    """The data options of a step that draws its replicate's ProMP demonstrations: the
+    shipped test config's split seed and, for a space without a run, ``--replicate``."""
+    chosen = [] if replicate is None else ["--replicate", replicate]
+    return [*data_arguments(files), "--split-seed", shipped("test.yaml")["split"]["seed"], *chosen]
+
+
 @pytest.fixture(scope="session")
 def cli_ae(cli_data: Files) -> Files:
     """The autoencoder commands: train-ae (one job of a recurrent and a latent-2 run),
@@ -255,13 +262,14 @@ def cli_prediction(cli_ae: Files) -> Files:
     files = cli_ae
     promp = as_json(shipped()["promp"])
     run_json = as_json({k: str(v) for k, v in RUN.items()})
-    common = [*data_arguments(files), "--promp", promp, "--prediction", as_json(PREDICTION)]
+    sections = ["--promp", promp, "--prediction", as_json(PREDICTION)]
+    common = [*replicate_arguments(files), *sections]
     run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
         "--out", files.add("promp", "prediction/ae/promp.parquet"), "--calibrate",
         "--noise-out", files.add("noise", "prediction/ae/noise.parquet"))  # fmt: skip
     run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
         "--sweep", "--out", files.add("sweep", "prediction/ae/sweep.parquet"))  # fmt: skip
-    run("predict", *common, "--experiment", "main",
+    run("predict", *replicate_arguments(files, RUN["seed"]), *sections, "--experiment", "main",
         "--out", files.add("joint", "prediction/joint/promp.parquet"))  # fmt: skip
     baselines = {}
     for method in ("lstm3lr", "gru", "lstm3lr_action"):
@@ -289,7 +297,7 @@ def cli_prediction(cli_ae: Files) -> Files:
     )
     strips = [Strip("fig4_16", "A007", "joint-space ProMP", None),
               Strip("fig4_16", "A007", "LSTM AE", str(files["ae_model"]))]  # fmt: skip
-    run("predict-pictures", "--strips", arguments.dump(strips), *data_arguments(files),
+    run("predict-pictures", "--strips", arguments.dump(strips), *replicate_arguments(files),
         "--promp", promp, "--prediction", as_json(PREDICTION),
         "--out", files.add("pictures", "prediction_pictures.parquet"))  # fmt: skip
     run("time-prediction", "--spaces", arguments.dump([SpaceFiles(None, {}), space]), *common,
@@ -313,7 +321,8 @@ def cli_generation(cli_prediction: Files) -> Files:
         "--history", files.add("classifier_history", "classifier/history.parquet"),
         "--accuracy", files.add("classifier_accuracy", "classifier/accuracy.parquet"))  # fmt: skip
     sections = ["--promp", as_json(config["promp"]), "--generation", as_json(generation)]
-    common = ["--classifier", files["classifier"], *data_arguments(files), *sections]
+    common = ["--classifier", files["classifier"], *replicate_arguments(files, RUN["seed"]),
+              *sections]  # fmt: skip
     generating = {m: str(files[m]) for m in ("lstm3lr", "lstm3lr_action")}
     jobs = ("ae", "joint", "real")
     outputs = {name: [str(files.add(f"{name}_{part}", f"generation/{name}/{part}.parquet"))
@@ -334,7 +343,7 @@ def cli_generation(cli_prediction: Files) -> Files:
         "--out", files.add("metric_sensitivity", "metric_sensitivity.parquet"))  # fmt: skip
     space = SpaceFiles(str(files["ae_model"]), generating)
     run("time-generation", "--spaces", arguments.dump([SpaceFiles(None, {}), space]),
-        *data_arguments(files), *sections,
+        *replicate_arguments(files), *sections,
         "--out", files.add("generation_timing", "generation_timing.parquet"))  # fmt: skip
     return files
 

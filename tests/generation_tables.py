@@ -49,8 +49,8 @@ def motion(n_frames: int = N_FRAMES, seed: int = 0) -> np.ndarray:
 
 
 def seeds(model: str) -> list[int]:
-    """The AE seeds of a generator: none (0) for the joint space and real motion."""
-    return [0] if model in ("joint", "real") else [0, 1]
+    """The AE seeds of a generator: the replicates, the joint space's and real motion's too."""
+    return [0, 1]
 
 
 def quality_table(

@@ -11,7 +11,17 @@ import pytest
 
 from aepromp import arguments, cli
 from aepromp.arguments import BaselineTraining
-from conftest import BASELINES, CLI_GROUP, PREDICTION, RUN, Files, as_json, data_arguments, shipped
+from conftest import (
+    BASELINES,
+    CLI_GROUP,
+    PREDICTION,
+    RUN,
+    Files,
+    as_json,
+    data_arguments,
+    replicate_arguments,
+    shipped,
+)
 
 pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 
@@ -19,7 +29,7 @@ pytestmark = pytest.mark.xdist_group(CLI_GROUP)
 def _predict(files: Files, out: object, *extra: object) -> list[str]:
     run_json = as_json({k: str(v) for k, v in RUN.items()})
     argv = ["predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1,
-            *data_arguments(files), "--promp", as_json(shipped()["promp"]),
+            *replicate_arguments(files), "--promp", as_json(shipped()["promp"]),
             "--prediction", as_json(PREDICTION), "--out", out, *extra]  # fmt: skip
     return [str(arg) for arg in argv]
 

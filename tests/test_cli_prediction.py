@@ -16,7 +16,16 @@ from aepromp.tables import (
     PREDICTION_TIMING,
     PROMP_NOISE,
 )
-from conftest import ACTIONS, BASELINES, CLI_GROUP, RUN, Files, as_json, data_arguments, shipped
+from conftest import (
+    ACTIONS,
+    BASELINES,
+    CLI_GROUP,
+    RUN,
+    Files,
+    as_json,
+    replicate_arguments,
+    shipped,
+)
 from conftest import PREDICTION as PREDICTION_SETTINGS
 
 #: the command-line chain of the session fixtures is built once, on one worker
@@ -97,7 +106,8 @@ def test_pictures_read_the_noise_model_the_protocol_chose(cli_prediction: Files,
               Strip("fig4_16", "A007", "LSTM AE", str(cli_prediction["ae_model"]),
                     str(cli_prediction["noise"]))]  # fmt: skip
     out = tmp_path / "pictures.parquet"
-    argv = ["predict-pictures", "--strips", arguments.dump(strips), *data_arguments(cli_prediction),
+    argv = ["predict-pictures", "--strips", arguments.dump(strips),
+            *replicate_arguments(cli_prediction),
             "--promp", as_json(shipped()["promp"]), "--prediction", as_json(PREDICTION_SETTINGS),
             "--out", out]  # fmt: skip
     assert cli.main([str(a) for a in argv]) == 0
@@ -110,7 +120,8 @@ def test_pictures_read_the_noise_model_the_protocol_chose(cli_prediction: Files,
 
 def test_a_structured_argument_that_does_not_fit_names_the_fields(capsys) -> None:
     argv = ["time-prediction", "--spaces", '[{"model": null}]', "--trajectories", "t",
-            "--split", "s", "--promp", "{}", "--prediction", "{}", "--out", "o"]  # fmt: skip
+            "--split", "s", "--split-seed", "0", "--promp", "{}", "--prediction", "{}",
+            "--out", "o"]  # fmt: skip
     with pytest.raises(SystemExit):
         cli.main(argv)
     assert "SpaceFiles record 0: expected an object with the fields ['model', 'baselines']" in (

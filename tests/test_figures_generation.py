@@ -36,12 +36,12 @@ def _generators(rows) -> set[tuple[str, str, int]]:
 # ---------------------------------------------------------------- selection
 
 
-def test_generation_rows_of_one_ae_seed_keep_the_generators_without_one() -> None:
+def test_generation_rows_of_one_ae_seed_are_every_generator_of_its_replicate() -> None:
     table = quality_table()
     rows = generation_rows(table, seed=1)
-    assert set(rows["seed"]) == {0, 1}
-    assert set(rows.loc[rows["seed"] == 0, "model"]) == {"joint", "real"}
-    assert len(rows) == len(table[(table["seed"] == 1) | table["model"].isin(["joint", "real"])])
+    assert set(rows["seed"]) == {1}
+    assert {"joint", "real", "linear"} <= set(rows["model"])
+    assert len(rows) == len(table[table["seed"] == 1])
     assert generation_rows(table).equals(table)
 
 
@@ -54,7 +54,7 @@ def test_generation_rows_of_one_action() -> None:
     with pytest.raises(ValueError, match=r"no generation rows with action 'all' \(present: \["):
         generation_rows(table[table["action"] != "all"], action="all")
     with pytest.raises(ValueError, match=r"of AE seed 5 \(present: \[0, 1\]\)"):
-        generation_rows(table[~table["model"].isin(["joint", "real"])], seed=5)
+        generation_rows(table, seed=5)
     with pytest.raises(ValueError, match="lacks column.*'generation_seed'"):
         generation_rows(table.drop(columns="generation_seed"))
 
@@ -64,7 +64,7 @@ def test_example_rows_of_one_action_and_ae_seed() -> None:
     rows = example_rows(examples, 1, "A008")
     assert set(rows["action"]) == {"A008"}
     assert {(m, s) for m, _, s in _generators(rows)} == {
-        ("joint", 0), ("real", 0), ("linear", 1), ("lstm_vae", 1), ("lstm3lr", 1),
+        ("joint", 1), ("real", 1), ("linear", 1), ("lstm_vae", 1), ("lstm3lr", 1),
     }  # fmt: skip
     with pytest.raises(
         ValueError,
@@ -73,7 +73,7 @@ def test_example_rows_of_one_action_and_ae_seed() -> None:
     ):
         example_rows(examples, 1, "A001")
     with pytest.raises(ValueError, match=r"no generation_examples rows of AE seed 5 \(present"):
-        example_rows(examples[~examples["model"].isin(["joint", "real"])], 5, "A007")
+        example_rows(examples, 5, "A007")
     with pytest.raises(ValueError, match="lacks column.*'sample'"):
         example_rows(examples.drop(columns="sample"), 1, "A007")
 
@@ -114,8 +114,8 @@ def test_quality_draws_the_rows_of_all_actions() -> None:
     drawn = draw.quality(inputs)
     first = drawn.figure.axes[0]
     assert [t.get_text() for t in first.get_yticklabels()] == LABELS[:-1]
-    # the A007 rows are left out: 2 x 2 dots per AE generator, 2 for the joint space
-    assert [len(c.get_offsets()) for c in first.collections[: len(LABELS) - 1]] == [2, 4, 4, 4, 4]
+    # the A007 rows are left out: 2 AE seeds (replicates) x 2 generation seeds per generator
+    assert [len(c.get_offsets()) for c in first.collections[: len(LABELS) - 1]] == [4, 4, 4, 4, 4]
     found = facts_module.generation_quality_facts(inputs.tables["generation"], accuracy_table())
     assert drawn.facts == {**found, "k": 5}
     assert (found["val_accuracy"], found["test_accuracy"]) == ("0.970", "0.950")

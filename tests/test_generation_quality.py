@@ -20,6 +20,7 @@ from aepromp.generation.quality import ALL, DISTRIBUTION_METRICS, quality_rows, 
 from aepromp.intervals import seed_interval
 from aepromp.models.classifier import classifier_features
 from aepromp.split import performer_halves
+from aepromp.streams import replicate_seed
 from aepromp.tables import GENERATION_PART
 from generation_tables import (
     ACTIONS,
@@ -123,20 +124,26 @@ def test_generators_make_as_many_motions_as_the_measured_half_and_real_is_measur
     trajectories, split = data()
     model = classifier()
     recorders = {a: Recorder(AMPLITUDE[a]) for a in ACTIONS}
-    references = generation_references(model, trajectories, split, QUALITY)
-    quality, examples = generation_tables({"wave": recorders}, "joint", 0, model, references,
+    references = generation_references(model, trajectories, split, QUALITY, 3)
+    quality, examples = generation_tables({"wave": recorders}, "joint", 3, model, references,
                                           QUALITY)  # fmt: skip
     assert all(r.asked == [6, 6] for r in recorders.values())
     assert sorted(quality["generation_seed"].unique()) == [0, 1]
+    assert set(quality["seed"]) == {3} and set(examples["seed"]) == {3}
     assert len(examples) == len(ACTIONS) * T
-    real, _ = real_tables(model, trajectories, split, QUALITY)
+    real, _ = real_tables(model, trajectories, split, QUALITY, 3)
     GENERATION_PART.require(real)
     assert set(real["model"]) == {"real"} and sorted(real["generation_seed"].unique()) == [0, 1]
+    assert set(real["seed"]) == {3}
     for seed in (0, 1):
-        reference, measured = real_halves(model, trajectories, split, seed)
-        expected = quality_rows(measured, model, reference, QUALITY, seed)
+        # the replicate's stream of the generation seed draws the halves and the measures
+        stream = replicate_seed(seed, 3)
+        reference, measured = real_halves(model, trajectories, split, stream)
+        expected = quality_rows(measured, model, reference, QUALITY, stream)
         got = real[real["generation_seed"] == seed].reset_index(drop=True)
         pd.testing.assert_series_equal(got["value"], expected["value"], check_names=False)
+    other, _ = real_tables(model, trajectories, split, QUALITY, 4)
+    assert not np.allclose(other["value"], real["value"])
 
 
 def test_the_gathered_rows_carry_the_mean_and_interval_of_their_generator_action_and_metric():

@@ -96,16 +96,19 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     future_seeds = ae["future"].get("seeds", ae["seeds"])
     calibrated = [*[m for m in ae["models"] for _ in ae["seeds"]],
                   *[m for m in future for _ in future_seeds]]  # fmt: skip
-    assert sorted(chosen["space"]) == sorted(["joint", *calibrated])
+    # the joint space's noise model chosen in every replicate, like every AE space in its seed
+    assert sorted(chosen["space"]) == sorted([*["joint" for _ in ae["seeds"]], *calibrated])
+    joint = rows[(rows["space"] == "joint") & (rows["method"] == "promp")]
+    assert set(joint.loc[joint["experiment"] == "main", "seed"]) == set(ae["seeds"])
     # the future work's spaces: the protocol with all three variants of every seed
     predicted = calibration[calibration["experiment"] == "future"]
     assert set(zip(predicted["space"], predicted["seed"], predicted["variant"], strict=True)) == {
         (m, s, v) for m in future for s in future_seeds for v in ("raw", "model", "conformal")
     }
     main = main[main["method"] == "promp"]
-    keys = set(zip(main["space"], main["seed"].fillna(-1), main["sample_id"], main["observed"],
+    keys = set(zip(main["space"], main["seed"], main["sample_id"], main["observed"],
                    main["estimate"], strict=True))  # fmt: skip
-    spaces = [(m, s) for m in ae["models"] for s in ae["seeds"]] + [("joint", -1)]
+    spaces = [(m, s) for m in [*ae["models"], "joint"] for s in ae["seeds"]]
     expected = {(m, s, t, k, e) for m, s in spaces for t in tests for k in (4, 30)
                 for e in ("mean", "sample")}  # fmt: skip
     assert keys == expected and len(main) == len(expected)
@@ -141,8 +144,7 @@ def test_generation_table_holds_every_generator_action_seed_and_metric(pipeline_
     ae, generation = config["autoencoders"], config["generation"]
     rows = pd.read_parquet(pipeline_run / layout.result_table("generation"))
     actions = config["data"]["actions"]
-    generators = {("real", "real", 0), ("joint", "joint", 0)}
-    generators |= {(m, m, s) for m in ae["models"] for s in ae["seeds"]}
+    generators = {(m, m, s) for m in [*ae["models"], "joint", "real"] for s in ae["seeds"]}
     generators |= {(b, m, s) for b in ("lstm3lr", "lstm3lr_action")
                    for m in config["baselines"]["models"] for s in ae["seeds"]}  # fmt: skip
     keys = set(zip(rows["model"], rows["space"], rows["seed"], rows["generation_seed"],
@@ -267,7 +269,7 @@ def test_same_seed_gives_identical_tables(pipeline_run: Path, tmp_path: Path) ->
         layout.prediction_part(str(run), "promp"),
         layout.prediction_part(str(run), "baselines"),
         layout.generation_part(str(run), "quality"),
-        layout.generation_part("real", "quality"),
+        layout.generation_part("real/seed~0", "quality"),
         layout.classifier_file("history.parquet"),
         layout.classifier_file("accuracy.parquet"),
         layout.result_table("metric_sensitivity"),

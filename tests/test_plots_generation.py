@@ -125,9 +125,9 @@ def test_generation_quality_figure() -> None:
         assert len(dashed) == 1 and dashed[0].get_xdata()[0] == pytest.approx(real)
     # generators on y (real motion is the reference line, not a row)
     assert [t.get_text() for t in axes[0].get_yticklabels()] == LABELS[:-1]
-    # one dot per AE seed and generation seed: 2 x 2 for AE generators, 2 for the joint space
+    # one dot per AE seed (replicate, the joint space's too) and generation seed: 2 x 2
     dots = axes[0].collections[: len(LABELS) - 1]
-    assert [len(c.get_offsets()) for c in dots] == [2, 4, 4, 4, 4]
+    assert [len(c.get_offsets()) for c in dots] == [4, 4, 4, 4, 4]
     assert "95 % bootstrap CI" in " ".join(t.get_text() for t in fig.legends[0].get_texts())
     assert "real motion" in [t.get_text() for t in fig.legends[0].get_texts()]
 

@@ -13,6 +13,7 @@ from aepromp.split import (
     RECORDING,
     baseline_sets,
     baseline_tensors,
+    replicate_split,
     split_aligned_samples,
     split_samples,
 )
@@ -44,6 +45,29 @@ def test_split_is_cross_subject_and_deterministic() -> None:
     pd.testing.assert_frame_equal(split, again)
     other = split_samples(samples, [1, 2, 4, 5, 6], [6], 4, 4)
     assert set(other.loc[other["promp_demo"], "sample_id"]) != set(demos["sample_id"])
+
+
+def test_a_replicate_draws_its_own_demonstrations_from_the_same_performers() -> None:
+    samples = samples_grid(range(1, 11), ["A001", "A007"], replications=2)
+    split = split_samples(samples, [1, 2, 4, 5, 6], [6], n_promp_demos=4, seed=3)
+    drawn = {r: replicate_split(split, 3, r) for r in range(4)}
+    for replicate, ours in drawn.items():
+        pd.testing.assert_frame_equal(ours.drop(columns="promp_demo"),
+                                      split.drop(columns="promp_demo"))  # fmt: skip
+        demos = ours[ours["promp_demo"]][["sample_id"]].merge(samples, on="sample_id")
+        assert demos.groupby("action").size().to_dict() == {"A001": 4, "A007": 4}
+        assert set(demos["performer"]) <= {1, 2, 4, 5} and not demos.duplicated(RECORDING).any()
+        pd.testing.assert_frame_equal(ours, replicate_split(split.iloc[::-1], 3, replicate))
+    chosen = {r: frozenset(d.loc[d["promp_demo"], "sample_id"]) for r, d in drawn.items()}
+    assert len(set(chosen.values())) == 4
+    assert frozenset(split.loc[split["promp_demo"], "sample_id"]) not in set(chosen.values())
+    assert frozenset(replicate_split(split, 4, 0).query("promp_demo")["sample_id"]) != chosen[0]
+
+
+def test_a_split_without_demonstrations_has_no_replicate() -> None:
+    split = split_samples(samples_grid(range(1, 5), ["A001"]), [1, 2], [2], 1, 0)
+    with pytest.raises(ValueError, match="no ProMP demonstrations"):
+        replicate_split(split.assign(promp_demo=False), 0, 1)
 
 
 def test_demonstrations_are_one_view_of_distinct_recordings() -> None:

@@ -32,7 +32,8 @@ from torch import Tensor, nn
 
 from .models.autoencoders import Autoencoder, positive_int
 from .models.classifier import ActionClassifier, ClassifierConfig
-from .spaces import PrompSettings, encode, stream_seed
+from .spaces import PrompSettings, encode
+from .streams import stream_seed
 
 logger = logging.getLogger("aepromp.adversarial")
 

@@ -8,7 +8,7 @@ or the latent space of a trained autoencoder (``D`` = its latent size, thesis se
 
 A latent space owns the random initial states of its recurrent decoder (``init_state``
 "random", thesis sections 4.4.7, 4.4.8): every decode draws them with a generator seeded by
-:func:`stream_seed` of the space's seed, ``"decode"`` and the model
+:func:`aepromp.streams.stream_seed` of the space's seed, ``"decode"`` and the model
 (:func:`decode_generator`), so every table that decodes is the same for the same config.
 """
 
@@ -23,6 +23,7 @@ import torch
 
 from .arguments import SpaceFiles
 from .promp import ProMP
+from .streams import stream_seed
 
 
 @dataclass(frozen=True)
@@ -199,13 +200,3 @@ def load_space_files(
 
     baselines = {method: load_baseline(path) for method, path in files.baselines.items()}
     return load_space(files.model, seed), baselines
-
-
-def stream_seed(seed: int, *keys: int | str) -> int:
-    """One integer seed for ``seed`` and ``keys`` (numbers, or names such as a model),
-    independent of every other combination: a name enters as its length and UTF-8 bytes,
-    so that different names never share a stream."""
-    entropy = [seed]
-    for key in keys:
-        entropy += [key] if isinstance(key, int) else [len(key), *key.encode()]
-    return int(np.random.SeedSequence(entropy).generate_state(1)[0])

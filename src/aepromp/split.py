@@ -10,17 +10,23 @@ calibration set of the predictive distributions (:mod:`aepromp.prediction.uncert
 The autoencoders use the whole training split. The thesis (section 4.4) gives every ProMP 25
 demonstrations of its action, drawn here with a fixed seed from the training split without
 the validation performers, so that calibration and demonstrations never share a performer.
+Every replicate (an autoencoder seed, :func:`replicate_split`) draws its own demonstrations
+from the same performers, so that the spread over seeds covers the choice of demonstrations
+(not in the thesis, which draws one set).
 """
 
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from .frames import trajectory_tensor
+from .ntu.records import SampleName
+from .streams import stream_seed
 from .tables import SPLIT
 
 log = logging.getLogger(__name__)
@@ -79,17 +85,55 @@ def split_samples(
     out = samples[["sample_id", *RECORDING]].sort_values("sample_id").reset_index(drop=True)
     out["split"] = np.where(out["performer"].isin(train), "train", "test")
     out["validation"] = out["performer"].isin(held_out)
-    out["promp_demo"] = False
-    demonstrators = out[(out["split"] == "train") & ~out["validation"]]
-    for action, group in demonstrators.groupby("action", sort=True):
-        out.loc[_demonstrations(group, n_promp_demos, seed, str(action)), "promp_demo"] = True
-    missing = sorted(set(out["action"]) - set(demonstrators["action"]))
+    missing = sorted(set(out["action"]) - set(out.loc[_demonstrators(out), "action"]))
     if missing:
         raise ValueError(
             f"config key 'split.train_performers': no training samples outside"
             f" split.validation_performers for action(s) {', '.join(missing)}"
         )
+    counts = dict.fromkeys(sorted(set(out["action"])), n_promp_demos)
+    out["promp_demo"] = _drawn_demonstrations(out, counts, lambda action: [seed, action])
     return SPLIT.conform(out[list(SPLIT.columns)])
+
+
+def replicate_split(split: pd.DataFrame, split_seed: int, replicate: int) -> pd.DataFrame:
+    """``split`` with the ProMP demonstrations of replicate ``replicate`` (an autoencoder
+    seed): per action as many as ``split`` has, drawn like :func:`split_samples` from the
+    same recordings (the training split without the validation performers; a recording's
+    setup and replication read from its NTU sample name), with
+    ``numpy.random.default_rng(stream_seed(split_seed, "demonstrations", replicate,
+    action number))``; train, test and validation stay as they are."""
+    counts = split[split["promp_demo"]].groupby("action").size().to_dict()
+    if not counts:
+        raise ValueError("the split has no ProMP demonstrations to draw again")
+    out = split.sort_values("sample_id").reset_index(drop=True)
+    names = [SampleName.parse(str(sample_id)) for sample_id in out["sample_id"]]
+    out["setup"] = [name.setup for name in names]
+    out["replication"] = [name.replication for name in names]
+    out["promp_demo"] = _drawn_demonstrations(
+        out, counts, lambda action: stream_seed(split_seed, "demonstrations", replicate, action)
+    )
+    return SPLIT.conform(out[list(SPLIT.columns)])
+
+
+def _demonstrators(samples: pd.DataFrame) -> pd.Series:
+    """The samples a ProMP demonstration may be: training split, not a validation performer."""
+    return (samples["split"] == "train") & ~samples["validation"]
+
+
+def _drawn_demonstrations(
+    samples: pd.DataFrame, counts: dict[str, int], entropy: Callable[[int], Any]
+) -> np.ndarray:
+    """The ``promp_demo`` column of ``samples`` (sorted by sample id, a default index): per
+    action of ``counts`` that many demonstrations (:func:`_demonstrations`), drawn with
+    ``numpy.random.default_rng(entropy(action number))``."""
+    chosen = np.zeros(len(samples), dtype=bool)
+    demonstrators = samples[_demonstrators(samples)]
+    for action, group in demonstrators.groupby("action", sort=True):
+        if str(action) in counts:
+            rng = np.random.default_rng(entropy(int(str(action).lstrip("A"))))
+            chosen[_demonstrations(group, counts[str(action)], rng, str(action))] = True
+    return chosen
 
 
 def _validation_set(train: set[int], validation_performers: Iterable[int]) -> set[int]:
@@ -108,9 +152,11 @@ def _validation_set(train: set[int], validation_performers: Iterable[int]) -> se
     return held_out
 
 
-def _demonstrations(group: pd.DataFrame, n: int, seed: int, action: str) -> np.ndarray:
+def _demonstrations(
+    group: pd.DataFrame, n: int, rng: np.random.Generator, action: str
+) -> np.ndarray:
     """Index labels of ``n`` training samples of ``action`` (``group``, sorted by sample
-    id): ``n`` distinct recordings, then one view of each, all from one seeded stream."""
+    id): ``n`` distinct recordings, then one view of each, all from the stream ``rng``."""
     views = [rows.index.to_numpy() for _, rows in group.groupby(RECORDING, dropna=False)]
     if len(views) < n:
         raise ValueError(
@@ -119,7 +165,6 @@ def _demonstrations(group: pd.DataFrame, n: int, seed: int, action: str) -> np.n
             " split.validation_performers"
             f" ({len(group)} samples; a demonstration is one view of a distinct recording)"
         )
-    rng = np.random.default_rng([seed, int(action.lstrip("A"))])
     chosen = rng.choice(len(views), size=n, replace=False)
     return np.array([rng.choice(views[i]) for i in sorted(chosen)])
 

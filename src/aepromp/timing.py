@@ -32,8 +32,9 @@ from .prediction.predictors import (
 )
 from .prediction.protocol import predict
 from .promp import ProMP
-from .spaces import PrompSettings, Space, stream_seed
+from .spaces import PrompSettings, Space
 from .stopwatch import K, time_calls
+from .streams import stream_seed
 from .tables import GENERATION_TIMING, PREDICTION_TIMING
 
 # ---------------------------------------------------------------- prediction (figure 4.8)

@@ -101,6 +101,9 @@ TIMING_RUNS = Paramspace(
 GENERATION_TIMING_RUNS = Paramspace(
     runs_of(_AE_CFG, ["main"], seed=config["generation"]["timing"]["seed"])
 )
+#: The replicates (aepromp.streams): the autoencoder seeds of the main setting, in which the
+#: joint space and real motion are measured as every AE space is in its run's seed.
+REPLICATES = _AE_CFG["seeds"]
 #: (model, space) of every generator whose examples become GIFs, in figure order.
 GIF_GENERATORS = generator_keys(_AE_CFG["models"], config["baselines"]["models"])
 
@@ -314,6 +317,22 @@ DATA_FILES = {
 DATA_ARGUMENTS = [
     part for name, path in DATA_FILES.items() for part in (f"--{name}", path)
 ]
+
+
+def replicate_arguments(replicate=None):
+    """The data options of a step that draws its replicate's ProMP demonstrations
+    (aepromp.split.replicate_split): the data, `--split-seed` and, for a space without an
+    autoencoder run (the joint space, real motion), `--replicate`."""
+    chosen = [] if replicate is None else ["--replicate", str(replicate)]
+    return [*DATA_ARGUMENTS, "--split-seed", str(config["split"]["seed"]), *chosen]
+
+
+def replicate_space(space, replicate):
+    """The directory part of a space without an autoencoder run (joint, real) in a replicate,
+    named like a run's: `joint/seed~0`."""
+    return f"{space}/seed~{replicate}"
+
+
 #: The longest command line of a job (Linux takes at most 128 KiB in one argument).
 MAX_COMMAND_BYTES = 100_000
 
@@ -420,7 +439,7 @@ def predict_command(run, sweep=False):
     """
     out = layout.prediction_part(run, "sweep" if sweep else "promp")
     command = ["predict", "--model", ae_model(run), *run_arguments(run)]
-    command += ["--epochs", str(_AE_CFG["epochs"]), *DATA_ARGUMENTS]
+    command += ["--epochs", str(_AE_CFG["epochs"]), *replicate_arguments()]
     command += [*section_arguments("promp", "prediction"), "--out", out]
     command += ["--threads", str(config["prediction"]["threads"])]
     if sweep:
@@ -485,7 +504,8 @@ def strip_files(run):
     """model.pt of the run of a strip (None: the joint space) and its noise table, if the
     protocol chose its noise model (--calibrate)."""
     if run is None:
-        return None, layout.prediction_part("joint", "noise")
+        joint = replicate_space("joint", config["prediction"]["pictures"]["seed"])
+        return None, layout.prediction_part(joint, "noise")
     run_dir = get_run_dir(run)
     calibrated = run_dir in _CALIBRATED_RUN_DIRS
     noise = layout.prediction_part(run_dir, "noise") if calibrated else None
@@ -532,14 +552,17 @@ def generate_command(runs):
         )
         for run in runs
     ]
-    return generation_arguments(["--spaces", arguments.dump(records)])
+    return generation_arguments(
+        ["--spaces", arguments.dump(records), *replicate_arguments()]
+    )
 
 
 def generation_arguments(source):
     """`aepromp evaluate-generation` of `source` (its arguments: --spaces and the
-    GenerationRun records, or --real and its outputs)."""
+    GenerationRun records, or --real and its outputs, with the data options of
+    replicate_arguments)."""
     command = ["evaluate-generation", *source]
-    command += ["--classifier", layout.classifier_file("model.pt"), *DATA_ARGUMENTS]
+    command += ["--classifier", layout.classifier_file("model.pt")]
     command += section_arguments("promp", "generation")
     return [*command, "--threads", str(config["generation"]["threads"])]
 
@@ -559,8 +582,13 @@ def generation_parts(name, future=False):
     if future:
         spaces = FUTURE_RUNS.instance_patterns
     else:
-        spaces = [*MAIN_RUNS.instance_patterns, "joint", "real"]
+        spaces = [*MAIN_RUNS.instance_patterns, *replicate_spaces("joint", "real")]
     return [layout.generation_part(space, name) for space in spaces]
+
+
+def replicate_spaces(*spaces):
+    """The directory parts of `spaces` without an autoencoder run in every replicate."""
+    return [replicate_space(space, r) for space in spaces for r in REPLICATES]
 
 
 # ---------------------------------------------------------------- the per-run steps, listed (runs.smk)

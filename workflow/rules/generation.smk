@@ -35,12 +35,18 @@ rule generate_joint:
         trajectories=rules.gather_data.output.trajectories,
         split=rules.gather_data.output.split,
     output:
-        quality=layout.generation_part("joint", "quality"),
-        examples=layout.generation_part("joint", "examples"),
+        quality=layout.generation_part(
+            replicate_space("joint", "{replicate}"), "quality"
+        ),
+        examples=layout.generation_part(
+            replicate_space("joint", "{replicate}"), "examples"
+        ),
     log:
-        layout.log("generate_joint"),
+        layout.log("generate_joint", "seed~{replicate}"),
     benchmark:
-        layout.benchmark("generate_joint")
+        layout.benchmark("generate_joint", "seed~{replicate}")
+    wildcard_constraints:
+        replicate=r"\d+",
     threads: config["generation"]["threads"]
     resources:
         **RESOURCES["small"],
@@ -56,6 +62,7 @@ rule generate_joint:
                             )
                         ]
                     ),
+                    *replicate_arguments(wildcards.replicate),
                 ]
             )
         ),
@@ -65,16 +72,27 @@ rule generate_joint:
 
 use rule generate_joint as generation_real with:
     output:
-        quality=layout.generation_part("real", "quality"),
-        examples=layout.generation_part("real", "examples"),
+        quality=layout.generation_part(
+            replicate_space("real", "{replicate}"), "quality"
+        ),
+        examples=layout.generation_part(
+            replicate_space("real", "{replicate}"), "examples"
+        ),
     log:
-        layout.log("generation_real"),
+        layout.log("generation_real", "seed~{replicate}"),
     benchmark:
-        layout.benchmark("generation_real")
+        layout.benchmark("generation_real", "seed~{replicate}")
     params:
         command=lambda wildcards, output: shlex.join(
             generation_arguments(
-                ["--real", "--quality", output.quality, "--examples", output.examples]
+                [
+                    "--real",
+                    "--quality",
+                    output.quality,
+                    "--examples",
+                    output.examples,
+                    *replicate_arguments(wildcards.replicate),
+                ]
             )
         ),
 
@@ -160,6 +178,7 @@ rule time_generation:
             timed_spaces(GENERATION_TIMING_RUNS, GENERATION_BASELINES)
         ),
         settings=sections("promp", "generation"),
+        data=shlex.join(replicate_arguments()),
     shell:
-        "aepromp time-generation --spaces {params.spaces:q} --trajectories {input.trajectories}"
-        " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
+        "aepromp time-generation --spaces {params.spaces:q} {params.data}"
+        " {params.settings} --threads {threads} --out {output} 2> {log}"

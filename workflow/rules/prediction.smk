@@ -8,32 +8,38 @@ rule predict_joint:
         trajectories=rules.gather_data.output.trajectories,
         split=rules.gather_data.output.split,
     output:
-        rows=layout.prediction_part("joint", "promp"),
-        noise=layout.prediction_part("joint", "noise"),
+        rows=layout.prediction_part(replicate_space("joint", "{replicate}"), "promp"),
+        noise=layout.prediction_part(replicate_space("joint", "{replicate}"), "noise"),
     log:
-        layout.log("predict_joint"),
+        layout.log("predict_joint", "seed~{replicate}"),
     benchmark:
-        layout.benchmark("predict_joint")
+        layout.benchmark("predict_joint", "seed~{replicate}")
+    wildcard_constraints:
+        replicate=r"\d+",
     threads: config["prediction"]["threads"]
     resources:
         **RESOURCES["large"],
     params:
         settings=sections("promp", "prediction") + " --experiment main",
+        data=lambda wildcards: shlex.join(replicate_arguments(wildcards.replicate)),
         noise=lambda wildcards, output: f"--noise-out {output.noise} --calibrate",
     shell:
-        "aepromp predict --trajectories {input.trajectories} --split {input.split}"
-        " {params.settings} --threads {threads} --out {output.rows} {params.noise} 2> {log}"
+        "aepromp predict {params.data} {params.settings} --threads {threads}"
+        " --out {output.rows} {params.noise} 2> {log}"
 
 
 use rule predict_joint as sweep_joint with:
     output:
-        rows=layout.prediction_part("joint", "sweep"),
+        rows=layout.prediction_part(
+            replicate_space("joint", config["prediction"]["sweep"]["seed"]), "sweep"
+        ),
     log:
         layout.log("sweep_joint"),
     benchmark:
         layout.benchmark("sweep_joint")
     params:
         settings=sections("promp", "prediction") + " --sweep",
+        data=shlex.join(replicate_arguments(config["prediction"]["sweep"]["seed"])),
         noise="",
 
 
@@ -48,7 +54,10 @@ rule gather_prediction:
                 layout.prediction_part("{run}", "sweep"),
                 run=SWEEP_RUNS.instance_patterns,
             ),
-            rules.predict_joint.output.rows,
+            *expand(
+                layout.prediction_part("{space}", "promp"),
+                space=replicate_spaces("joint"),
+            ),
             rules.sweep_joint.output.rows,
             *expand(
                 layout.prediction_part("{run}", "baselines"),
@@ -61,7 +70,10 @@ rule gather_prediction:
                 layout.prediction_part("{run}", "noise"),
                 run=PREDICTION_RUNS.instance_patterns,
             ),
-            rules.predict_joint.output.noise,
+            *expand(
+                layout.prediction_part("{space}", "noise"),
+                space=replicate_spaces("joint"),
+            ),
         ],
         runs=rules.gather_ae.output.runs,
     output:
@@ -97,9 +109,10 @@ rule predict_pictures:
         strips=arguments.dump(picture_strips()),
         promp=settings("promp"),
         prediction=settings("prediction"),
+        data=shlex.join(replicate_arguments()),
     shell:
-        "aepromp predict-pictures --strips {params.strips:q} --trajectories {input.trajectories}"
-        " --split {input.split} --promp {params.promp:q} --prediction {params.prediction:q}"
+        "aepromp predict-pictures --strips {params.strips:q} {params.data}"
+        " --promp {params.promp:q} --prediction {params.prediction:q}"
         " --threads {threads} --out {output} 2> {log}"
 
 
@@ -120,9 +133,10 @@ rule time_prediction:
     params:
         spaces=arguments.dump(timed_spaces(TIMING_RUNS, PREDICTION_BASELINES)),
         settings=sections("promp", "prediction"),
+        data=shlex.join(replicate_arguments()),
     shell:
-        "aepromp time-prediction --spaces {params.spaces:q} --trajectories {input.trajectories}"
-        " --split {input.split} {params.settings} --threads {threads} --out {output} 2> {log}"
+        "aepromp time-prediction --spaces {params.spaces:q} {params.data}"
+        " {params.settings} --threads {threads} --out {output} 2> {log}"
 
 
 rule predict_joint_baselines:

@@ -133,28 +133,28 @@ def per_action(tables: Tables, metric: str) -> pd.DataFrame:
 
 def static_where_little_moves(tables: Tables) -> pd.Series:
     """Per AE-ProMP and AE seed: Spearman's rank correlation over the actions between real
-    motion's mean speed and the generated motion's mean speed relative to it."""
+    motion's mean speed and the generated motion's mean speed relative to it (real motion
+    of the seed's replicate: the same test-performer halves)."""
     speeds = per_action(tables, "mean_speed")
-    real = speeds.loc["real"].mean()
+    real = speeds.loc["real"]
     generated = speeds.drop(index=["real", "joint"], level="model", errors="ignore")
-    if generated.empty or len(real) < 3:
+    if generated.empty or real.shape[1] < 3:
         raise NotMeasured("fewer than 3 actions or no AE-ProMP's generated speeds")
-    relative = generated / real
-    return relative.apply(
-        lambda row: rank_correlation(pd.DataFrame({"real": real, "ratio": row})), axis=1
-    )
+    relative = generated.div(real, level="seed").dropna(how="all")
+    return relative.apply(lambda row: rank_correlation(pd.DataFrame(
+        {"real": real.loc[row.name[1]], "ratio": row})), axis=1)  # fmt: skip
 
 
 def selfie_seated(tables: Tables) -> pd.Series:
     """Per AE-ProMP and AE seed: the share of seated frames of its generated selfies (A032)
-    minus that of real selfies."""
+    minus that of real selfies (of the seed's replicate)."""
     seated = per_action(tables, "seated_share")
     require(seated.columns.to_frame(), "action", [SELFIE], "the seated_share rows")
-    real = seated.loc["real", SELFIE].mean()
+    real = seated.loc["real", SELFIE]
     generated = seated.drop(index=["real", "joint"], level="model", errors="ignore")[SELFIE]
     if generated.empty:
         raise NotMeasured("no AE-ProMP's generated selfies")
-    return generated - real
+    return generated.sub(real, level="seed").dropna()
 
 
 def baseline_values(tables: Tables, metric: str, baseline: str) -> pd.DataFrame:
@@ -205,16 +205,12 @@ TRAVEL = "hand_travel"
 
 def linear_conservative(tables: Tables) -> pd.Series:
     """Per linear-decoder AE-ProMP of the thesis' remark (Linear AE, LSTM AE Linear) and AE
-    seed: log10 of real motion's hand travel over the generated motion's."""
+    seed: log10 of real motion's hand travel (of the seed's replicate) over the generated
+    motion's."""
     models = ["linear", "lstm_ae_linear"]
-    values = generation_values(tables, TRAVEL, models)
-    rows = tables["generation"]
-    real = rows[(rows["model"] == "real") & (rows["action"] == "all")
-                & (rows["metric"] == TRAVEL)]["value"]  # fmt: skip
-    if real.empty:
-        raise NotMeasured("the real motion's hand travel was not measured")
-    return pd.concat({m: log_ratio(pd.Series(real.mean(), index=values.index), values[m])
-                      for m in models}, names=["model"])  # fmt: skip
+    values = generation_values(tables, TRAVEL, [*models, "real"])
+    return pd.concat({m: log_ratio(values["real"], values[m]) for m in models},
+                     names=["model"])  # fmt: skip
 
 
 def linear_first_frames(tables: Tables) -> pd.Series:

@@ -84,14 +84,15 @@ def promp_errors(tables: Tables, experiment: str = "main",
 
 def ae_promp_as_accurate(tables: Tables) -> pd.Series:
     """Per observed frames and seed: log10 of the joint-space ProMP's MSE over the best
-    AE-ProMP's (the lowest of the autoencoders' spaces)."""
+    AE-ProMP's (the lowest of the autoencoders' spaces), both of the seed's replicate
+    (:mod:`aepromp.streams`: the same demonstrations)."""
     means = promp_errors(tables).groupby(["space", "observed", "seed"], dropna=False).mean()
     require(means.reset_index(), "space", ["joint"], "the ProMP predictions")
-    joint = means.xs("joint", level="space").droplevel("seed")
+    joint = means.xs("joint", level="space")
     best = means.drop("joint", level="space").groupby(["observed", "seed"]).min()
     if best.empty:
         raise NotMeasured("no AE-ProMP predicted")
-    return log_ratio(joint.reindex(best.index, level="observed"), best)
+    return log_ratio(joint, best)
 
 
 def action_easier(easier: str, than: Sequence[str] | None = None):

@@ -145,8 +145,9 @@ def _labelled(values: pd.Series) -> tuple[tuple[str, float], ...]:
 def per_unit(values: pd.Series, unit: Sequence[str]) -> tuple[pd.Series, pd.Series]:
     """``values`` averaged over the conditions within each unit (the levels ``unit``), and
     over the units within each condition (the other levels; empty when there is one
-    condition only). A condition without a unit (NaN in every ``unit`` level: the joint
-    space, which has no AE seed) enters every unit."""
+    condition only). A condition without a unit (NaN in every ``unit`` level: a velocity
+    baseline of the joint space, which draws nothing and has no replicate) enters every
+    unit."""
     missing = [level for level in unit if level not in values.index.names]
     if missing:
         raise ValueError(f"the measure's index has no level {missing} (it has "

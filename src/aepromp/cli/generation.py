@@ -52,9 +52,12 @@ from .options import (
     add_threads,
     command,
     json_object,
+    read_data,
     records,
+    replicated,
     require_files,
     run_seed,
+    space_replicate,
 )
 
 log = logging.getLogger("aepromp")
@@ -92,7 +95,7 @@ def _evaluate_arguments(p: argparse.ArgumentParser) -> None:
                    help="JSON: the spaces of this job (AE and baselines, run, files)")  # fmt: skip
     p.add_argument("--real", action="store_true", help="measure real test motion instead")
     p.add_argument("--classifier", required=True, help="model.pt of the action classifier")
-    add_data(p)
+    add_data(p, replicates=True)
     add_sections(p, "promp", "generation")
     add_threads(p)
     p.add_argument("--quality", help="output of --real: quality rows (.parquet)")
@@ -106,20 +109,33 @@ def evaluate_generation(args: argparse.Namespace) -> None:
     if args.real == bool(args.spaces) or args.real != bool(args.quality and args.examples):
         raise ValueError("evaluate-generation needs --spaces, or --real with --quality and"
                          " --examples")  # fmt: skip
+    if args.replicate is None and (args.real or any(r.run is None for r in args.spaces)):
+        raise ValueError("evaluate-generation: real motion and the joint space need --replicate")
     torch.set_num_threads(args.threads)
     classifier = load_classifier(args.classifier)
-    trajectories, split = read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT)
+    trajectories, split = read_data(args, None)
     meta = {"step": "evaluate_generation", "generation": args.generation}
     if args.real:
-        quality, examples = real_tables(classifier, trajectories, split, args.generation)
+        quality, examples = real_tables(classifier, trajectories,
+                                        replicated(args, split, args.replicate),
+                                        args.generation, args.replicate)  # fmt: skip
         _write_generation(quality, examples, args.quality, args.examples, meta)
         return
-    references = generation_references(classifier, trajectories, split, args.generation)
+    replicates: dict[int, tuple[pd.DataFrame, dict]] = {}
     for record in args.spaces:
-        seed = run_seed(typed_run(record.run) if record.run else None)
-        space, learned = load_space_files(SpaceFiles(record.model, record.baselines), seed)
-        quality, examples = space_tables(space, learned, seed, classifier, trajectories, split,
-                                         args.promp, args.generation, references)  # fmt: skip
+        run = typed_run(record.run) if record.run else None
+        replicate = space_replicate(args, run)
+        if replicate not in replicates:  # what the spaces of one replicate share
+            ours = replicated(args, split, replicate)
+            replicates[replicate] = (
+                ours,
+                generation_references(classifier, trajectories, ours, args.generation, replicate),
+            )
+        ours, references = replicates[replicate]
+        space, learned = load_space_files(SpaceFiles(record.model, record.baselines),
+                                          run_seed(run))  # fmt: skip
+        quality, examples = space_tables(space, learned, replicate, classifier, trajectories,
+                                         ours, args.promp, args.generation, references)  # fmt: skip
         _write_generation(quality, examples, record.quality, record.examples,
                           {**meta, "run": record.run})  # fmt: skip
 
@@ -188,7 +204,7 @@ def metric_sensitivity(args: argparse.Namespace) -> None:
 
 def _timing_arguments(p: argparse.ArgumentParser) -> None:
     add_spaces(p)
-    add_data(p)
+    add_data(p, replicates=True)
     add_sections(p, "promp", "generation")
     add_threads(p, "torch threads (the timing's)")
     p.add_argument("--out", required=True, help="output: generation_timing.parquet")
@@ -198,10 +214,10 @@ def _timing_arguments(p: argparse.ArgumentParser) -> None:
          _timing_arguments)  # fmt: skip
 def time_generation(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
+    seed = args.generation["timing"]["seed"]
     table = generation_timing_table(
-        [load_space_files(files, args.generation["timing"]["seed"]) for files in args.spaces],
-        read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT), args.promp,
-        args.generation, args.threads,
+        [load_space_files(files, seed) for files in args.spaces], *read_data(args, seed),
+        args.promp, args.generation, args.threads,
     )  # fmt: skip
     write_table(table, args.out, GENERATION_TIMING, step="time_generation",
                 timing=args.generation["timing"])  # fmt: skip

@@ -10,8 +10,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
+
 from .. import arguments
 from ..arguments import SpaceFiles
+from ..split import replicate_split
+from ..tables import SPLIT, TRAJECTORIES, read_table
 
 Handler = Callable[[argparse.Namespace], None]
 
@@ -80,10 +84,50 @@ def table_argument(text: str) -> tuple[str, str]:
     return name, path
 
 
-def add_data(parser: argparse.ArgumentParser) -> None:
-    """``--trajectories`` and ``--split``: the data every experiment reads."""
+def add_data(parser: argparse.ArgumentParser, *, replicates: bool = False) -> None:
+    """``--trajectories`` and ``--split``: the data every experiment reads; with
+    ``replicates`` also ``--split-seed`` and ``--replicate``, for a step that draws the
+    ProMP demonstrations of its replicate (:func:`read_data`)."""
     parser.add_argument("--trajectories", required=True, help="trajectories.parquet")
     parser.add_argument("--split", required=True, help="split.parquet")
+    if replicates:
+        parser.add_argument(
+            "--split-seed",
+            type=int,
+            required=True,
+            help="split.seed: draws each replicate's ProMP demonstrations",
+        )
+        parser.add_argument("--replicate", type=int,
+                            help="the replicate (an autoencoder seed) of a space without an"
+                            " autoencoder run (the joint space, real motion); a run's is its"
+                            " seed")  # fmt: skip
+
+
+def read_data(args: argparse.Namespace, replicate: int | None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The trajectories and the split of ``args`` (:func:`add_data`), the split with the
+    ProMP demonstrations of ``replicate`` (:func:`aepromp.split.replicate_split`; None:
+    the split's own)."""
+    return read_table(args.trajectories, TRAJECTORIES), replicated(
+        args, read_table(args.split, SPLIT), replicate
+    )
+
+
+def replicated(
+    args: argparse.Namespace, split: pd.DataFrame, replicate: int | None
+) -> pd.DataFrame:
+    """``split`` with the ProMP demonstrations of ``replicate`` (drawn with ``--split-seed``;
+    None: ``split`` itself)."""
+    return split if replicate is None else replicate_split(split, args.split_seed, replicate)
+
+
+def space_replicate(args: argparse.Namespace, run: Mapping[str, Any] | None) -> int | None:
+    """The replicate of a space: the seed of its autoencoder ``run``, else ``--replicate``."""
+    if run is not None:
+        if args.replicate is not None and args.replicate != int(run["seed"]):
+            raise ValueError(f"--replicate {args.replicate} is not the run's seed {run['seed']}:"
+                             " an autoencoder run's replicate is its seed")  # fmt: skip
+        return int(run["seed"])
+    return args.replicate
 
 
 def add_threads(parser: argparse.ArgumentParser, what: str = "torch threads") -> None:

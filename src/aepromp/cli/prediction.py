@@ -14,7 +14,7 @@ from ..grid import typed_run
 from ..models.autoencoders import load_model
 from ..models.baselines import save_baseline
 from ..models.registry import ACTION_CONDITIONED
-from ..prediction.experiments import baseline_table, prediction_table
+from ..prediction.experiments import baseline_table, prediction_table, replicate_prediction
 from ..prediction.pictures import pictures_table
 from ..prediction.rows import PREDICTION_EXPERIMENTS, label_experiments
 from ..spaces import load_space, load_space_files
@@ -41,8 +41,10 @@ from .options import (
     add_threads,
     command,
     json_object,
+    read_data,
     records,
     run_seed,
+    space_replicate,
 )
 
 log = logging.getLogger("aepromp")
@@ -57,7 +59,7 @@ def _add_run(p: argparse.ArgumentParser) -> None:
 def _predict_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
     _add_run(p)
-    add_data(p)
+    add_data(p, replicates=True)
     add_sections(p, "promp", "prediction")
     p.add_argument("--sweep", action="store_true", help="the basis sweep (figure 4.7)")
     p.add_argument("--experiment", help="experiment label (default: from ae_runs when gathered)")
@@ -75,10 +77,11 @@ def _predict_arguments(p: argparse.ArgumentParser) -> None:
 def predict(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     run = typed_run(args.run) if args.run else None
+    replicate = space_replicate(args, run)
     rows, choices = prediction_table(
-        load_space(args.model, run_seed(run)), read_table(args.trajectories, TRAJECTORIES),
-        read_table(args.split, SPLIT), args.promp, args.prediction, sweep=args.sweep,
-        calibrate=args.calibrate, experiment=args.experiment, run=run, epochs=args.epochs,
+        load_space(args.model, run_seed(run)), *read_data(args, replicate), args.promp,
+        args.prediction, sweep=args.sweep, calibrate=args.calibrate,
+        experiment=args.experiment, run=run, epochs=args.epochs, replicate=replicate,
     )  # fmt: skip
     meta = {"step": "predict", "run": args.run, "promp": args.promp, "prediction": args.prediction}
     write_table(rows, args.out, PREDICTION, **meta)
@@ -187,7 +190,7 @@ def gather_prediction(args: argparse.Namespace) -> None:
 def _pictures_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--strips", type=records(Strip), required=True,
                    help="JSON: the strips (figure, action, label, model.pt or null)")  # fmt: skip
-    add_data(p)
+    add_data(p, replicates=True)
     add_sections(p, "promp", "prediction")
     add_threads(p)
     p.add_argument("--out", required=True, help="output: prediction_pictures.parquet")
@@ -198,8 +201,9 @@ def _pictures_arguments(p: argparse.ArgumentParser) -> None:
 def predict_pictures(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     noise = {s.noise: read_table(s.noise, PROMP_NOISE) for s in args.strips if s.noise}
-    table = pictures_table(args.strips, read_table(args.trajectories, TRAJECTORIES),
-                           read_table(args.split, SPLIT), args.promp, args.prediction,
+    replicate = args.prediction["pictures"]["seed"]
+    table = pictures_table(args.strips, *read_data(args, replicate), args.promp,
+                           replicate_prediction(args.prediction, replicate),
                            noise=noise)  # fmt: skip
     write_table(table, args.out, PREDICTION_PICTURES, step="predict_pictures",
                 prediction=args.prediction)  # fmt: skip
@@ -207,7 +211,7 @@ def predict_pictures(args: argparse.Namespace) -> None:
 
 def _timing_arguments(p: argparse.ArgumentParser) -> None:
     add_spaces(p)
-    add_data(p)
+    add_data(p, replicates=True)
     add_sections(p, "promp", "prediction")
     add_threads(p, "torch threads (the timing's)")
     p.add_argument("--out", required=True, help="output: prediction_timing.parquet")
@@ -217,10 +221,10 @@ def _timing_arguments(p: argparse.ArgumentParser) -> None:
          _timing_arguments)  # fmt: skip
 def time_prediction(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
+    seed = args.prediction["timing"]["seed"]
     table = prediction_timing_table(
-        [load_space_files(files, args.prediction["timing"]["seed"]) for files in args.spaces],
-        read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT), args.promp,
-        args.prediction, args.threads,
+        [load_space_files(files, seed) for files in args.spaces], *read_data(args, seed),
+        args.promp, args.prediction, args.threads,
     )  # fmt: skip
     write_table(table, args.out, PREDICTION_TIMING, step="time_prediction",
                 timing=args.prediction["timing"])  # fmt: skip

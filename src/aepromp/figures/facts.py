@@ -39,7 +39,6 @@ from ..plots.estimates import common_count, common_within, percent
 from ..plots.style import interval_text
 from ..prediction.calibration import LEVELS
 from ..prediction.compare import failure_rates
-from .select import SEEDLESS_GENERATORS
 
 
 def models_text(models: Sequence[str]) -> str:
@@ -370,10 +369,9 @@ def generation_quality_facts(rows: pd.DataFrame, accuracy: pd.DataFrame) -> dict
     every = rows[rows["action"] == "all"]
     real = every[every["model"] == "real"].drop_duplicates("metric").set_index("metric")
     pairs = every[every["metric"] == "diversity"]["n"]
-    seeded = rows[~rows["model"].isin(SEEDLESS_GENERATORS)]
     classifier = accuracy.set_index(["part", "metric"])["value"]
     return {
-        "seeds": count_text(seeded.groupby(["model", "space"])["seed"].nunique(), "AE seed"),
+        "seeds": count_text(rows.groupby(["model", "space"])["seed"].nunique(), "AE seed"),
         "generation_seeds": rows["generation_seed"].nunique(),
         "actions": actions_text(distinct(rows["action"]) - {"all"}),
         "val_accuracy": f"{classifier[('validation', 'accuracy')]:.3f}",

@@ -32,9 +32,6 @@ from ..tables import (
 if TYPE_CHECKING:
     from .draw import FigureInputs
 
-#: The generators that have no autoencoder seed (their rows belong to every AE seed).
-SEEDLESS_GENERATORS: tuple[str, ...] = ("joint", "real")
-
 
 def matching(table: pd.DataFrame, what: str, name: str, **conditions: object) -> pd.DataFrame:
     """The rows of ``table`` (named ``name``) whose columns equal ``conditions`` (applied
@@ -154,8 +151,8 @@ def picture_rows(pictures: pd.DataFrame, figure_id: str) -> pd.DataFrame:
 def generation_rows(
     table: pd.DataFrame, seed: int | None = None, action: str | None = None
 ) -> pd.DataFrame:
-    """The ``generation`` rows (of AE seed ``seed`` and the generators without one, and of
-    ``action``, if given)."""
+    """The ``generation`` rows (of AE seed ``seed``, every generator's of that replicate, and
+    of ``action``, if given)."""
     GENERATION.require(table)
     rows = table
     if seed is not None:
@@ -164,17 +161,17 @@ def generation_rows(
 
 
 def example_rows(examples: pd.DataFrame, seed: int, action: str) -> pd.DataFrame:
-    """The ``generation_examples`` rows of ``action`` at AE seed ``seed`` (and of the
-    generators without one)."""
+    """The ``generation_examples`` rows of ``action`` at AE seed ``seed`` (the joint space's
+    and real motion's of that replicate, :mod:`aepromp.streams`)."""
     GENERATION_EXAMPLES.require(examples)
     rows = _of_seed(examples, seed, "generation_examples")
     return matching(rows, "generation_examples", "generation_examples", action=action)
 
 
 def _of_seed(rows: pd.DataFrame, seed: int, name: str) -> pd.DataFrame:
-    """The rows of AE seed ``seed`` and of the generators without one; ValueError naming the
-    seeds present if there are none."""
-    chosen = rows[(rows["seed"] == seed) | rows["model"].isin(SEEDLESS_GENERATORS)]
+    """The rows of AE seed ``seed`` (every generator's of that replicate); ValueError naming
+    the seeds present if there are none."""
+    chosen = rows[rows["seed"] == seed]
     if chosen.empty:
         present = sorted(rows["seed"].dropna().unique().tolist())
         raise ValueError(f"no {name} rows of AE seed {seed} (present: {present})")

@@ -28,8 +28,8 @@ import numpy as np
 import pandas as pd
 
 from ..models.classifier import classifier_features, feature_labels
-from ..spaces import stream_seed
 from ..split import motions_by_action, performer_halves
+from ..streams import stream_seed
 from ..tables import COORD_COLUMNS
 from . import metrics
 from .distribution import kernel_distance, manifold_metrics

@@ -19,8 +19,8 @@ import numpy as np
 import pandas as pd
 
 from ..intervals import seed_interval
-from ..spaces import stream_seed
 from ..split import motions_by_action
+from ..streams import stream_seed
 from ..tables import METRIC_SENSITIVITY
 from .corruptions import CORRUPTIONS, corrupt
 from .quality import ALL, quality_rows, real_halves

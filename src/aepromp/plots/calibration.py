@@ -9,8 +9,9 @@ selected by :func:`aepromp.figures.select.prediction_rows` (which adds the boole
 ``ok``: status ok and a finite value), checks them (:func:`aepromp.plots.prediction.
 checked_rows`) and returns a matplotlib Figure. Only ok rows enter a mean: per seed the mean
 over the test trajectories, then the mean over seeds with the interval of
-:func:`aepromp.plots.style.seed_interval` (:func:`seed_cells`; the joint space has one
-"seed"). A ``predictive`` row's ``variant`` (:data:`VARIANTS`) names its distribution:
+:func:`aepromp.plots.style.seed_interval` (:func:`seed_cells`; the joint space's ProMP
+has the replicates' seeds, its velocity baselines one "seed"). A ``predictive`` row's
+``variant`` (:data:`VARIANTS`) names its distribution:
 ``raw`` (the ProMP's posterior as the thesis fits it; a deterministic method's rows say it has
 none, status ``deterministic``), ``model`` (the ProMP with its observation noise) or
 ``conformal`` (split-conformal intervals, for every method); its metrics are those of

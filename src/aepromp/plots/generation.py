@@ -10,10 +10,10 @@ random first latent frame; ``lstm3lr_action`` for its variant told the action) a
 in both for real test motion. Their names and order
 are :func:`aepromp.names.generator_label` and :func:`aepromp.names.generator_order`.
 
-``generation`` has one row per generator x ``seed`` (the autoencoder's; 0 for the joint space
-and real motion) x ``generation_seed`` x ``action`` (an action id, or ``all`` for the whole
-set) x ``metric`` (:data:`aepromp.generation.metrics.METRICS`): ``value`` and ``n`` (the
-samples or pairs it used).
+``generation`` has one row per generator x ``seed`` (the autoencoder's: the replicate, that
+of the joint space and real motion too) x ``generation_seed`` x ``action`` (an action id,
+or ``all`` for the whole set) x ``metric`` (:data:`aepromp.generation.metrics.METRICS`):
+``value`` and ``n`` (the samples or pairs it used).
 
 ``generation_examples`` holds the generated motions to draw: per generator, ``seed``,
 ``action`` and ``sample`` the ``frame`` and the 75 coordinates of

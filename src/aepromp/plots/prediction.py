@@ -13,7 +13,8 @@ pictures (4.14-4.17) :mod:`aepromp.plots.pictures`.
 
 ``prediction`` (:data:`aepromp.tables.PREDICTION`) has one row per test trajectory x method
 x observed x seed x metric: ``experiment``, ``space`` (``joint`` or an autoencoder model id),
-``method``, the autoencoder run parameters (missing for the joint space), ``action``,
+``method``, the autoencoder run parameters (the joint space has only the ``seed`` of its
+ProMP's replicate), ``action``,
 ``sample_id``, ``observed`` (frames k), ``observed_fraction``, ``estimate``, ``variant`` (of a
 ``predictive`` row: ``raw``, ``model`` or ``conformal``), the ProMP basis (``promp_basis``,
 ``n_basis``, ``width``), ``metric``, ``frame`` (``mse_frame`` only), ``value`` and ``status``

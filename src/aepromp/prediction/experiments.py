@@ -24,7 +24,8 @@ from tqdm import tqdm
 
 from ..frames import trajectory_tensor
 from ..promp import ProMP
-from ..spaces import JointSpace, PrompSettings, Space, stream_seed
+from ..spaces import JointSpace, PrompSettings, Space
+from ..streams import replicate_seed, stream_seed
 from .calibration import CALIBRATION_METRICS, calibration, conformal_metrics
 from .cases import Case, encode_cases
 from .predictors import (
@@ -41,6 +42,7 @@ from .rows import (
     failed_rows,
     metric_rows,
     noise_choice_keys,
+    replicate_run,
     score_rows,
     typed,
     with_keys,
@@ -331,17 +333,23 @@ def prediction_table(
     experiment: str | None = None,
     run: Mapping[str, Any] | None = None,
     epochs: int | None = None,
+    replicate: int | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame | None]:
     """The per-trajectory rows of one space (``aepromp predict``): the protocol with the
     ``promp`` and ``prediction`` config sections, or with ``sweep`` the basis sweep of
     ``prediction.sweep`` (experiment "basis_sweep"), keyed by :func:`with_keys`; and the
     protocol's choice of the noise model on the calibration trajectories with ``calibrate``
     (:func:`aepromp.prediction.uncertainty.choose_noise`, keyed like the rows; None without,
-    for the sweep and for a latent space with fewer than 2 posterior samples)."""
+    for the sweep and for a latent space with fewer than 2 posterior samples).
+
+    ``split`` holds the demonstrations of ``replicate`` (the run's seed, or the joint
+    space's replicate, its rows' ``seed``), whose posterior samples draw from streams of
+    their own (:func:`aepromp.streams.replicate_seed`)."""
     ids, tensor = trajectory_tensor(trajectories)
     cases = encode_cases(space, ids, tensor, split, prediction["observed"])
     settings = PrompSettings(**promp)
     divergence_m = prediction["divergence_m"]
+    prediction = replicate_prediction(prediction, replicate)
     choices = None
     if sweep:
         grid = sweep_settings(settings, prediction["sweep"])
@@ -358,9 +366,15 @@ def prediction_table(
         rows = evaluate_promp(space, cases, settings, n_samples=prediction["n_samples"],
                               seed=prediction["seed"], divergence_m=divergence_m,
                               uncertainty=uncertainty)  # fmt: skip
-    keys = {"space": space.name, "run": run, "epochs": epochs}
+    keys = {"space": space.name, "run": replicate_run(run, replicate), "epochs": epochs}
     rows = with_keys(rows, experiment=experiment, method="promp", **keys)
     return rows, None if choices is None else noise_choice_keys(choices, **keys)
+
+
+def replicate_prediction(prediction: Mapping[str, Any], replicate: int | None) -> dict[str, Any]:
+    """The ``prediction`` config section with the seed of its posterior samples in
+    ``replicate`` (:func:`aepromp.streams.replicate_seed`)."""
+    return {**prediction, "seed": replicate_seed(prediction["seed"], replicate)}
 
 
 def promp_uncertainty(

@@ -155,14 +155,23 @@ def with_keys(
     epochs: int | None = None,
 ) -> pd.DataFrame:
     """``rows`` with the :data:`KEY_COLUMNS` in front (the prediction table,
-    :data:`aepromp.tables.PREDICTION`); ``run`` holds the autoencoder
-    run parameters (None for the joint space) and ``experiment`` may be left null for the
-    gather step to fill in (:func:`label_experiments`)."""
+    :data:`aepromp.tables.PREDICTION`); ``run`` holds the autoencoder run parameters (for
+    the joint space None, or its replicate's seed: :func:`replicate_run`) and
+    ``experiment`` may be left null for the gather step to fill in
+    (:func:`label_experiments`)."""
     keys = dict.fromkeys(KEY_COLUMNS)
     keys.update(run or {})
     keys.update(experiment=experiment, space=space, method=method, epochs=epochs if run else None)
     front = pd.DataFrame({name: [value] * len(rows) for name, value in keys.items()})
     return PREDICTION.conform(pd.concat([front, rows.reset_index(drop=True)], axis=1))
+
+
+def replicate_run(run: Mapping[str, Any] | None, replicate: int | None) -> dict[str, Any] | None:
+    """The run keys of a space's rows: its autoencoder ``run``, or for the joint space only
+    the ``seed`` of its replicate (None outside the replicates)."""
+    if run is not None or replicate is None:
+        return None if run is None else dict(run)
+    return {"seed": replicate}
 
 
 def noise_choice_keys(

@@ -36,7 +36,8 @@ import pandas as pd
 import torch
 
 from ..promp import ProMP
-from ..spaces import JointSpace, PrompSettings, Space, stream_seed
+from ..spaces import JointSpace, PrompSettings, Space
+from ..streams import stream_seed
 from .calibration import MIN_VARIANCE, ConformalBands, conformal_bands
 from .cases import Case
 from .protocol import complete_samples, first_problem, prediction_status
