@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def copy_workflow(dest: Path) -> Path:
     dest.mkdir(parents=True, exist_ok=True)
     shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
-    for folder in ("workflow", "config"):
+    for folder in ("workflow", "config", "profiles"):
         shutil.copytree(ROOT / folder, dest / folder)
     return dest
 

@@ -170,7 +170,9 @@ rule time_generation:
         layout.log("time_generation"),
     benchmark:
         layout.benchmark("time_generation")
-    threads: 1  # the timing's own: medians of one-thread generations
+    # 1 on a cluster; every core of a local run (set-threads in profiles/default), so that
+    # no job runs beside the timing; the timed generations use one thread
+    threads: 1
     resources:
         **RESOURCES["small"],
     params:
@@ -181,4 +183,4 @@ rule time_generation:
         data=shlex.join(replicate_arguments()),
     shell:
         "aepromp time-generation --spaces {params.spaces:q} {params.data}"
-        " {params.settings} --threads {threads} --out {output} 2> {log}"
+        " {params.settings} --threads 1 --out {output} 2> {log}"

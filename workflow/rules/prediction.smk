@@ -127,7 +127,9 @@ rule time_prediction:
         layout.log("time_prediction"),
     benchmark:
         layout.benchmark("time_prediction")
-    threads: 1  # the timing's own: medians of one-thread predictions
+    # 1 on a cluster; every core of a local run (set-threads in profiles/default), so that
+    # no job runs beside the timing; the timed predictions use one thread
+    threads: 1
     resources:
         **RESOURCES["small"],
     params:
@@ -136,7 +138,7 @@ rule time_prediction:
         data=shlex.join(replicate_arguments()),
     shell:
         "aepromp time-prediction --spaces {params.spaces:q} {params.data}"
-        " {params.settings} --threads {threads} --out {output} 2> {log}"
+        " {params.settings} --threads 1 --out {output} 2> {log}"
 
 
 rule predict_joint_baselines:
