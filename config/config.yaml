@@ -83,7 +83,7 @@ realism:
 
 promp:
   # The ProMP of the movement prediction (thesis section 4.4: Gaussian bases, 25 per dimension,
-  # width 0.001); aepromp.prediction.PrompSettings, aepromp.promp.ProMP.
+  # width 0.001); aepromp.spaces.PrompSettings, aepromp.promp.ProMP.
   basis: gaussian
   n_basis: 25
   width: 0.001

@@ -104,11 +104,20 @@ def test_ingest_gives_each_action_its_own_frames_one_action_at_a_time(tmp_path) 
     (tmp_path / "notes.skeleton").write_text("1\r\n0\r\n")
     written = {}
 
-    samples, frames = ingest_directory(tmp_path, ["A001", "A007", "A023"], "ntu",
+    samples, frames = ingest_directory(tmp_path, ["A007", "A001"], "ntu",
                                        write_frames=written.__setitem__)  # fmt: skip
 
-    assert frames is None and list(written) == ["A001", "A007", "A023"]
-    assert {a: sorted(set(f["body_id"])) for a, f in written.items()} == {
-        "A001": [2], "A007": [1], "A023": []}  # fmt: skip
-    assert written["A023"].columns.tolist() == written["A001"].columns.tolist()
+    assert frames is None and list(written) == ["A007", "A001"]
+    assert {a: sorted(set(f["body_id"])) for a, f in written.items()} == {"A001": [2], "A007": [1]}
+    assert written["A007"].columns.tolist() == written["A001"].columns.tolist()
     assert len(samples) == 3 and samples["status"].str.startswith("bad_name").sum() == 1
+
+
+def test_an_action_without_a_file_is_named_at_ingest(tmp_path: Path) -> None:
+    write(tmp_path, "S001C001P001R001A001", [body(2, np.arange(10))])
+    with pytest.raises(
+        FileNotFoundError,
+        match=r"config key 'data.actions': no .skeleton file"
+        r" of action\(s\) A007, A023 in .* S001C001P001R001A007.skeleton",
+    ):
+        ingest_directory(tmp_path, ["A001", "A007", "A023"], "ntu")

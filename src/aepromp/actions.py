@@ -59,14 +59,8 @@ ACTION_NAMES: dict[str, str] = {
         start=1,
     )
 }  # fmt: skip
-#: The mutual (two-person) actions.
-MUTUAL_ACTIONS: frozenset[str] = frozenset(
-    f"A{number:03d}" for number in (*range(50, 61), *range(106, 121))
-)
 #: The actions of the thesis (section 4.1), in its order.
 THESIS_ACTIONS: tuple[str, ...] = ("A001", "A007", "A023", "A032", "A038")
-
-_ACTION_ID = re.compile(r"A\d{3}")
 
 
 def action_name(action: str) -> str:
@@ -91,8 +85,3 @@ def action_slug(action: str) -> str:
     """The action name as a file-name part: ``"A023"`` -> ``"hand_waving"``."""
     name = action_name(action).split(" (")[0]
     return re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
-
-
-def is_action_id(text: str) -> bool:
-    """Whether ``text`` is one of the 120 action ids."""
-    return bool(_ACTION_ID.fullmatch(text)) and text in ACTION_NAMES

@@ -131,7 +131,8 @@ def ingest_by_action(
     """Ingest every file of ``directory`` for ``actions``, one action at a time: (action,
     its samples rows, its frames) for each of ``actions`` in order, then (None, the rows of
     the files whose name is not a sample name, no frames). Only one action's frames are in
-    memory at a time; the duplicates of a sample id are rows (:func:`duplicate_files`)."""
+    memory at a time; the duplicates of a sample id are rows (:func:`duplicate_files`). An
+    action without a file is an error that names it."""
     files = skeleton_files(directory, actions)
     if not files:
         raise FileNotFoundError(
@@ -147,6 +148,13 @@ def ingest_by_action(
             )
         else:
             by_action.setdefault(file_action(path), []).append(path)
+    absent = [action for action in actions if action not in by_action]
+    if absent:
+        raise FileNotFoundError(
+            f"config key 'data.actions': no .skeleton file of action(s) {', '.join(absent)} in"
+            f" {directory} (looked for files named SsssCcccPpppRrrr<action>.skeleton, e.g."
+            f" S001C001P001R001{absent[0]}.skeleton)"
+        )
     order = [*actions, None]
     parsed = parallel_map(partial(ingest_file, source=source),
                           [path for action in order for path in by_action.get(action, [])],

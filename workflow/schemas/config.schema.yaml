@@ -314,7 +314,7 @@ properties:
             minItems: 1
             uniqueItems: true
   promp:
-    description: The ProMP of the movement prediction (aepromp.prediction.PrompSettings; thesis section 4.4)
+    description: The ProMP of the movement prediction (aepromp.spaces.PrompSettings; thesis section 4.4)
     type: object
     additionalProperties: false
     required: [basis, n_basis, width, noise, shrinkage, ridge]

@@ -14,7 +14,7 @@ from .. import layout
 from ..arguments import GenerationRun, SpaceFiles
 from ..classifier_training import accuracy_rows, train_action_classifier
 from ..config import load_config
-from ..generation.examples import write_motions
+from ..generation.examples import motion_frames
 from ..generation.experiments import (
     generation_references,
     real_tables,
@@ -22,6 +22,7 @@ from ..generation.experiments import (
     with_intervals,
 )
 from ..generation.generators import sample_action
+from ..generation.quality import joint_positions
 from ..generation.sensitivity import responses, sensitivity_table
 from ..grid import typed_run
 from ..models.classifier import load_classifier, save_classifier
@@ -30,6 +31,7 @@ from ..split import motions_by_action
 from ..tables import (
     CLASSIFIER_ACCURACY,
     CLASSIFIER_HISTORY,
+    FRAMES,
     GENERATION,
     GENERATION_EXAMPLES,
     GENERATION_FUTURE,
@@ -254,8 +256,13 @@ def generate(args: argparse.Namespace) -> None:
         space, read_table(data[0], TRAJECTORIES), read_table(data[1], SPLIT), config["promp"],
         config["generation"], args.action, args.n, args.seed,
     )  # fmt: skip
-    write_motions(motion, args.out, name=f"{args.action}_generated_seed{args.seed}",
-                  fps=config["generation"]["fps"],
-                  title=f"{args.action} from {space.name}, seed {args.seed}", step="generate",
-                  run=args.run, action=args.action, seed=args.seed)  # fmt: skip
+    if Path(args.out).suffix == ".parquet":
+        write_table(motion_frames(motion, f"{args.action}_generated_seed{args.seed}"), args.out,
+                    FRAMES, step="generate", run=args.run, action=args.action,
+                    seed=args.seed)  # fmt: skip
+    else:  # the motions side by side
+        from ..plots.skeleton import write_motion_gif
+
+        write_motion_gif(joint_positions(motion), args.out, fps=config["generation"]["fps"],
+                         title=f"{args.action} from {space.name}, seed {args.seed}")  # fmt: skip
     log.info("%d motions of %s from %s written to %s", args.n, args.action, space.name, args.out)

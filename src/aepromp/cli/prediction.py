@@ -144,11 +144,6 @@ def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:
     add_sections(p, "prediction")
     add_threads(p)
     p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
-    p.add_argument("--calibrate", action="store_true",
-                   help="choose the noise model on the calibration performers and score the"
-                   " model and conformal variants of the predictive distribution")  # fmt: skip
-    p.add_argument("--noise-out", help="output: the noise model's candidates and choice"
-                   " (.parquet; empty without --calibrate)")  # fmt: skip
 
 
 @command(COMMANDS, "predict-baselines", "the prediction baselines in one space",

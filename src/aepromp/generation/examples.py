@@ -1,10 +1,9 @@
-"""Generated motions as tables and files: the example rows of ``generation_examples``, a
-frames table of generated motion (the format of ``results/data/frames.parquet``) and the
-files of ``aepromp generate``."""
+"""Generated motions as tables: the example rows of ``generation_examples`` and a frames
+table of generated motion (the format of ``results/data/frames.parquet``, which ``aepromp
+generate`` writes; its GIFs are drawn by :mod:`aepromp.plots.skeleton`)."""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -12,7 +11,7 @@ import pandas as pd
 
 from ..frames import frames_table
 from ..ntu import Body
-from ..tables import COORD_COLUMNS, FRAMES, write_table
+from ..tables import COORD_COLUMNS
 from .quality import joint_positions
 
 
@@ -37,16 +36,3 @@ def motion_frames(motion: np.ndarray, prefix: str) -> pd.DataFrame:
         [frames_table(f"{prefix}_{i:03d}", [Body(0, np.arange(n_frames), joints[i], tracked)])
          for i in range(n)], ignore_index=True,
     )  # fmt: skip
-
-
-def write_motions(motion: np.ndarray, path: str | Path, *, name: str, fps: float,
-                  title: str, **provenance: Any) -> None:  # fmt: skip
-    """Write motions ``(n, T, 75)`` to ``path``: a frames table (:func:`motion_frames`,
-    samples ``<name>_<i>``) if it ends in ``.parquet``, else an animated GIF of the motions
-    side by side (:func:`aepromp.plots.skeleton.write_motion_gif`)."""
-    if Path(path).suffix == ".parquet":
-        write_table(motion_frames(motion, name), path, FRAMES, **provenance)
-        return
-    from ..plots.skeleton import write_motion_gif
-
-    write_motion_gif(joint_positions(motion), path, fps=fps, title=title)
