@@ -14,6 +14,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from .methods import METHODS
+
 #: Autoencoder model ids in display order, with the names the thesis uses for them.
 MODEL_NAMES: dict[str, str] = {
     "linear": "Linear AE",
@@ -30,17 +32,8 @@ MODEL_NAMES: dict[str, str] = {
 }
 #: Spaces in display order (the joint space first, then the autoencoders) and their names.
 SPACE_NAMES: dict[str, str] = {"joint": "Joint space", **MODEL_NAMES}
-#: Prediction methods in display order and their names; last the action-conditioned
-#: LSTM-3LR, a generation baseline only (there: a method's place fixes its colour).
-METHOD_NAMES: dict[str, str] = {
-    "promp": "ProMP",
-    "lstm3lr": "LSTM-3LR",
-    "gru": "GRU",
-    "zero_velocity": "zero velocity",
-    "constant_velocity": "constant velocity",
-    "movement_primitives": "movement_primitives\n(reference)",
-    "lstm3lr_action": "LSTM-3LR (action)",
-}
+#: Prediction methods in display order and their names (:data:`aepromp.methods.METHODS`).
+METHOD_NAMES: dict[str, str] = {method: spec.name for method, spec in METHODS.items()}
 #: ProMP basis functions in display order and their names.
 BASIS_NAMES: dict[str, str] = {"gaussian": "Gaussian", "vonmises": "Von Mises"}
 #: Kinds of generator in display order: the joint-space ProMP, the AE-ProMPs, the LSTM-3LR

@@ -12,6 +12,7 @@ import pandas as pd
 
 from ..actions import action_label
 from ..grid import RUN_SETTINGS
+from ..methods import SAMPLED, method_spec
 from ..names import (
     METHOD_NAMES,
     METRIC_NAMES,
@@ -127,8 +128,7 @@ def prediction_facts(rows: pd.DataFrame) -> dict[str, Any]:
     per_trajectory = rows.drop_duplicates(["space", "method", "seed", "sample_id", "observed",
                                            "n_basis", "width", "promp_basis", "kl_factor",
                                            "estimate", "variant"])  # fmt: skip
-    methods = ordered(rows["method"].unique(), ["promp", "lstm3lr", "gru", "zero_velocity",
-                                                "constant_velocity"])  # fmt: skip
+    methods = ordered(rows["method"].unique(), list(METHOD_NAMES))
     return {
         "spaces": join("joint space" if s == "joint" else model_label(s) for s in spaces),
         "observed": join(sorted(rows["observed"].unique())),
@@ -162,7 +162,7 @@ def group_label(group: Mapping[str, Any]) -> str:
         parts.append("joint space" if group["space"] == "joint" else model_label(group["space"]))
     if "kl_factor" in group:
         parts.append(f"KL factor {number_text(float(group['kl_factor']))}")
-    if "estimate" in group and group.get("method", "promp") == "promp":
+    if "estimate" in group and group.get("method", SAMPLED[0]) in SAMPLED:
         parts.append(ESTIMATE_WORDS.get(str(group["estimate"]), str(group["estimate"])))
     return " ".join(parts)
 
@@ -257,7 +257,8 @@ def sharpness_facts(rows: pd.DataFrame) -> dict[str, Any]:
     :data:`aepromp.plots.calibration.COVERAGE_TOLERANCE` of 0.95."""
     cells = sharpness_cells(rows)
     facts = prediction_facts(rows[rows["status"] != "deterministic"])
-    baselines = ordered(distinct(cells["method"]) - {"promp"}, list(METHOD_NAMES))
+    probabilistic = {m for m in distinct(cells["method"]) if method_spec(m).probabilistic}
+    baselines = ordered(distinct(cells["method"]) - probabilistic, list(METHOD_NAMES))
     facts["baselines"] = join(method_label(m).replace("\n", " ") for m in baselines) or "none"
     facts["interval"] = interval_text(cells["n_seeds"])
     low, high = SHARPNESS_LEVEL - COVERAGE_TOLERANCE, SHARPNESS_LEVEL + COVERAGE_TOLERANCE

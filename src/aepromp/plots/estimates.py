@@ -19,6 +19,7 @@ from collections.abc import Callable, Sequence
 
 import pandas as pd
 
+from ..methods import SAMPLED
 from ..names import distinct
 from ..prediction.compare import TRAJECTORY, common_trajectories, failure_rates
 
@@ -27,21 +28,20 @@ ESTIMATES: dict[str, str] = {
     "sample": "sampled estimate (thesis)",
     "mean": "posterior mean (ours)",
 }
-#: The method whose estimates are shown apart; every other method is deterministic.
-PROMP = "promp"
 
 
 def with_estimates(rows: pd.DataFrame, what: str) -> pd.DataFrame:
-    """``rows`` with the column ``Estimate`` (a label of :data:`ESTIMATES`): the ProMP's
-    rows under their own estimate, the rows of every other (deterministic) method once
-    under each estimate the ProMP has (its ``mean`` alone if the ProMP has none). Raises
-    ValueError naming an estimate outside :data:`ESTIMATES` or a deterministic method with
-    another estimate than ``mean``."""
+    """``rows`` with the column ``Estimate`` (a label of :data:`ESTIMATES`): the rows of a
+    method with sampled estimates (:data:`aepromp.methods.SAMPLED`: the ProMP) under their
+    own estimate, the rows of every other (deterministic) method once under each estimate
+    the sampled methods have (``mean`` alone if they have none). Raises ValueError naming an
+    estimate outside :data:`ESTIMATES` or a deterministic method with another estimate than
+    ``mean``."""
     unknown = sorted({str(v) for v in distinct(rows["estimate"])} - set(ESTIMATES))
     if unknown:
         raise ValueError(f"{what}: estimates {unknown}, expected some of {list(ESTIMATES)}")
-    promp = rows[rows["method"] == PROMP]
-    others = rows[rows["method"] != PROMP]
+    sampled = rows["method"].isin(SAMPLED)
+    promp, others = rows[sampled], rows[~sampled]
     if (others["estimate"] != "mean").any():
         raise ValueError(f"{what}: a deterministic method with an estimate other than 'mean'")
     estimates = distinct(promp["estimate"])

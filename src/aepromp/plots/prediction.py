@@ -35,6 +35,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 
 from ..grid import RUN_SETTINGS
+from ..methods import method_spec
 from ..names import (
     METHOD_NAMES,
     SPACE_NAMES,
@@ -407,12 +408,12 @@ def fig_prediction_horizon(rows: pd.DataFrame, fps: float = 30.0) -> Figure:
     # only what the lines draw: the masks below then copy four columns, not the table's 30
     ok = ok[["observed_fraction", "horizon", "value", "Space", "Method", "space", "method"]]
     methods = ordered(rows["method"], list(METHOD_NAMES))
-    first = "promp" if "promp" in methods else methods[0]
+    first = next((m for m in methods if method_spec(m).kind == "primitive"), methods[0])
     spaces = ordered(ok.loc[ok["method"] == first, "space"], list(SPACE_NAMES))
     shared = set.intersection(*(distinct(rows.loc[rows["method"] == m, "space"]) for m in methods))
     shared_names = ", ".join(space_label(s) for s in ordered(shared, list(SPACE_NAMES)))
     fractions = sorted(rows["observed_fraction"].unique())
-    panel_rows = [("ProMP per space", rows[rows["method"] == first], "Space",
+    panel_rows = [(f"{_method_name(first)} per space", rows[rows["method"] == first], "Space",
                    space_palette(spaces))]  # fmt: skip
     if len(methods) > 1 and not ok[ok["space"].isin(shared)].empty:
         panel_rows.append((f"every method in {shared_names}", rows[rows["space"].isin(shared)],

@@ -20,6 +20,7 @@ from matplotlib.lines import Line2D
 from seaborn.utils import relative_luminance
 
 from ..intervals import MIN_SEEDS_FOR_CI, seed_interval
+from ..methods import method_spec
 from ..names import (
     METHOD_NAMES,
     MODEL_NAMES,
@@ -58,13 +59,21 @@ def space_palette(spaces: Sequence[str]) -> dict[str, tuple]:
 
 
 def method_palette(methods: Sequence[str]) -> dict[str, tuple]:
-    """A colour per method label, fixed by the method's place in :data:`METHOD_NAMES`."""
-    colours = sns.color_palette("Set2", 8)
-    known = list(METHOD_NAMES)
-    return {
-        method_label(m).replace("\n", " "): colours[known.index(m) if m in known else i % 8]
-        for i, m in enumerate(methods)
-    }
+    """A colour per method label, fixed by the method's place in :data:`METHOD_NAMES` (the
+    registry :data:`aepromp.methods.METHODS`: a distinct colour for each of its methods);
+    ValueError naming a method that is not registered."""
+    for method in methods:
+        method_spec(method)  # ValueError naming a method that is not registered
+    colours, known = method_colours(), list(METHOD_NAMES)
+    return {method_label(m).replace("\n", " "): colours[known.index(m)] for m in methods}
+
+
+def method_colours() -> list[tuple]:
+    """One distinct colour per registered method, in registry order: Set2, then Dark2."""
+    colours = sns.color_palette("Set2", 8) + sns.color_palette("Dark2", 8)
+    if len(METHOD_NAMES) > len(colours):
+        raise ValueError(f"{len(METHOD_NAMES)} methods, but {len(colours)} method colours")
+    return colours[: len(METHOD_NAMES)]
 
 
 def generator_palette(generators: Iterable[tuple[str, str]]) -> dict[str, object]:
