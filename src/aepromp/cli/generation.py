@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+from functools import partial
 from pathlib import Path
 
 import pandas as pd
@@ -49,9 +50,10 @@ from ..timing import generation_timing_table
 from .options import (
     Command,
     add_data,
+    add_replicate,
     add_sections,
-    add_spaces,
     add_threads,
+    add_timing,
     command,
     json_object,
     read_data,
@@ -98,6 +100,7 @@ def _evaluate_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--real", action="store_true", help="measure real test motion instead")
     p.add_argument("--classifier", required=True, help="model.pt of the action classifier")
     add_data(p, replicates=True)
+    add_replicate(p)
     add_sections(p, "promp", "generation")
     add_threads(p)
     p.add_argument("--quality", help="output of --real: quality rows (.parquet)")
@@ -204,16 +207,8 @@ def metric_sensitivity(args: argparse.Namespace) -> None:
              checked.to_string(index=False))  # fmt: skip
 
 
-def _timing_arguments(p: argparse.ArgumentParser) -> None:
-    add_spaces(p)
-    add_data(p, replicates=True)
-    add_sections(p, "promp", "generation")
-    add_threads(p, "torch threads (the timing's)")
-    p.add_argument("--out", required=True, help="output: generation_timing.parquet")
-
-
 @command(COMMANDS, "time-generation", "generation time per generator (figure 4.18)",
-         _timing_arguments)  # fmt: skip
+         partial(add_timing, section="generation", table="generation_timing.parquet"))  # fmt: skip
 def time_generation(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     seed = args.generation["timing"]["seed"]

@@ -86,8 +86,8 @@ def table_argument(text: str) -> tuple[str, str]:
 
 def add_data(parser: argparse.ArgumentParser, *, replicates: bool = False) -> None:
     """``--trajectories`` and ``--split``: the data every experiment reads; with
-    ``replicates`` also ``--split-seed`` and ``--replicate``, for a step that draws the
-    ProMP demonstrations of its replicate (:func:`read_data`)."""
+    ``replicates`` also ``--split-seed``, for a step that draws the ProMP demonstrations of
+    its replicate (:func:`read_data`)."""
     parser.add_argument("--trajectories", required=True, help="trajectories.parquet")
     parser.add_argument("--split", required=True, help="split.parquet")
     if replicates:
@@ -97,10 +97,15 @@ def add_data(parser: argparse.ArgumentParser, *, replicates: bool = False) -> No
             required=True,
             help="split.seed: draws each replicate's ProMP demonstrations",
         )
-        parser.add_argument("--replicate", type=int,
-                            help="the replicate (an autoencoder seed) of a space without an"
-                            " autoencoder run (the joint space, real motion); a run's is its"
-                            " seed")  # fmt: skip
+
+
+def add_replicate(parser: argparse.ArgumentParser) -> None:
+    """``--replicate``: the replicate of a space without an autoencoder run
+    (:func:`space_replicate`)."""
+    parser.add_argument("--replicate", type=int,
+                        help="the replicate (an autoencoder seed) of a space without an"
+                        " autoencoder run (the joint space, real motion); a run's is its"
+                        " seed")  # fmt: skip
 
 
 def read_data(args: argparse.Namespace, replicate: int | None) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -132,6 +137,17 @@ def space_replicate(args: argparse.Namespace, run: Mapping[str, Any] | None) -> 
 
 def add_threads(parser: argparse.ArgumentParser, what: str = "torch threads") -> None:
     parser.add_argument("--threads", type=int, default=1, help=what)
+
+
+def add_timing(parser: argparse.ArgumentParser, section: str, table: str) -> None:
+    """The options of a timing command: the spaces, the data (of the timing seed's
+    replicate), the ``promp`` and ``section`` config sections, the threads and ``--out``
+    (``table``)."""
+    add_spaces(parser)
+    add_data(parser, replicates=True)
+    add_sections(parser, "promp", section)
+    add_threads(parser, "torch threads (the timing's)")
+    parser.add_argument("--out", required=True, help=f"output: {table}")
 
 
 def add_sections(parser: argparse.ArgumentParser, *names: str) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+from functools import partial
 
 import torch
 
@@ -36,9 +37,11 @@ from ..timing import prediction_timing_table
 from .options import (
     Command,
     add_data,
+    add_replicate,
     add_sections,
     add_spaces,
     add_threads,
+    add_timing,
     command,
     json_object,
     read_data,
@@ -60,6 +63,7 @@ def _predict_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
     _add_run(p)
     add_data(p, replicates=True)
+    add_replicate(p)
     add_sections(p, "promp", "prediction")
     p.add_argument("--sweep", action="store_true", help="the basis sweep (figure 4.7)")
     p.add_argument("--experiment", help="experiment label (default: from ae_runs when gathered)")
@@ -204,16 +208,8 @@ def predict_pictures(args: argparse.Namespace) -> None:
                 prediction=args.prediction)  # fmt: skip
 
 
-def _timing_arguments(p: argparse.ArgumentParser) -> None:
-    add_spaces(p)
-    add_data(p, replicates=True)
-    add_sections(p, "promp", "prediction")
-    add_threads(p, "torch threads (the timing's)")
-    p.add_argument("--out", required=True, help="output: prediction_timing.parquet")
-
-
 @command(COMMANDS, "time-prediction", "prediction time per space (figure 4.8)",
-         _timing_arguments)  # fmt: skip
+         partial(add_timing, section="prediction", table="prediction_timing.parquet"))  # fmt: skip
 def time_prediction(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     seed = args.prediction["timing"]["seed"]
