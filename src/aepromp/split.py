@@ -240,7 +240,7 @@ def _part(rows: pd.DataFrame, which: str) -> pd.Series:
         "train": lambda: rows["split"] == "train",
         "test": lambda: rows["split"] == "test",
         "demos": lambda: rows["promp_demo"],
-        "fit": lambda: (rows["split"] == "train") & ~rows["validation"],
+        "fit": lambda: _demonstrators(rows),
         "validation": lambda: (rows["split"] == "train") & rows["validation"],
     }
     if which not in parts:
