@@ -160,6 +160,16 @@ class ProMP:
             raise ValueError(f"demos need T >= 2 frames and D >= 1, got {tuple(demos.shape)}")
         if not bool(torch.isfinite(demos).all()):
             raise ValueError("demos contain NaN or Inf")
+        weights, residual = self._regress(demos)
+        self._set_weights(weights.reshape(n_demos, -1), n_frames)
+        self.residual_variance = residual.clamp_min(self.min_variance)
+        return self
+
+    def _regress(self, demos: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The ridge regression of every demonstration and dimension onto the basis:
+        weights ``(N, D, n_basis)`` and the mean squared residual per dimension ``(D,)``
+        (``N (T - n_basis)`` degrees of freedom)."""
+        n_demos, n_frames, n_dims = demos.shape
         phi = self._basis(n_frames)
         gram = phi.T @ phi
         gram = gram + self.ridge * float(gram.diagonal().mean()) * torch.eye(
@@ -171,16 +181,19 @@ class ProMP:
         fitted = torch.einsum("ti,ndi->ntd", phi, weights)
         # degrees of freedom: T - n_basis residual frames per demonstration and dimension
         dof = n_demos * max(n_frames - self.n_basis, 1)
-        residual = (demos - fitted).square().sum(dim=(0, 1)) / dof
-        weights = weights.reshape(n_demos, n_dims * self.n_basis)
+        return weights, (demos - fitted).square().sum(dim=(0, 1)) / dof
+
+    def _set_weights(self, weights: torch.Tensor, n_frames: int) -> None:
+        """The weight distribution of the demonstrations' weights ``(N, K)``: their mean
+        and their shrunk sample covariance (the ``shrinkage`` of the class docstring),
+        kept as ``Sigma_w = F F^T + s I``."""
+        n_demos = weights.shape[0]
         mean = weights.mean(dim=0)
         # S = C^T C / (N - 1) is kept as its factor: Sigma_w = F F^T + s I
         centred = (weights - mean).T * math.sqrt((1.0 - self.shrinkage) / (n_demos - 1))
         nu = float((weights - mean).square().sum()) / ((n_demos - 1) * weights.shape[1])
         iso = self.shrinkage * max(nu, self.min_variance)
         self._set(mean, None, n_frames, lowrank=(centred, iso))
-        self.residual_variance = residual.clamp_min(self.min_variance)
-        return self
 
     def _set(
         self,
@@ -233,6 +246,12 @@ class ProMP:
     def _basis(self, n_frames: int | None) -> torch.Tensor:
         """:meth:`basis_matrix`, shared from a cache (read only)."""
         return cached_basis(self._horizon(n_frames), self.n_basis, self.width, self.basis)
+
+    def _output_basis(self, n_frames: int | None) -> torch.Tensor:
+        """The basis of the trajectories that the moments, the samples and the mean
+        predictor give: the observations' own (:meth:`_basis`; a subclass may roll the
+        weights out on another, :mod:`aepromp.primitives.prodmp`)."""
+        return self._basis(n_frames)
 
     # ------------------------------------------------------------------ conditioning
 
@@ -303,8 +322,8 @@ class ProMP:
             )
         check_noise(noise)
         n_frames = self._horizon(T)
-        phi = self._basis(n_frames)
-        basis_rows = phi[predictor_frames(frames, n_frames)]
+        basis_rows = self._basis(n_frames)[predictor_frames(frames, n_frames)]
+        phi = self._output_basis(n_frames)
         n_obs, n_dims = basis_rows.shape[0], self.n_dims
         # compression (r, k): the observations' (linear) map onto the design's rows
         design, compression, _ = compress(basis_rows, torch.eye(n_obs, dtype=DTYPE))
@@ -347,7 +366,7 @@ class ProMP:
 
     def mean(self, T: int | None = None) -> torch.Tensor:
         """Mean trajectory ``Psi_t^T mu_w``: ``(T, D)``, or ``(B, T, D)`` for a batch."""
-        phi = self._basis(T)
+        phi = self._output_basis(T)
         weights = self.weight_mean.reshape(*self.batch_shape, self.n_dims, self.n_basis)
         return phi @ weights.transpose(-1, -2)
 
@@ -355,12 +374,12 @@ class ProMP:
         """Marginal variance per frame and dimension, ``Psi_t^T Sigma_w Psi_t``: ``(T, D)``;
         with ``noise`` (a variance, or one per dimension ``(D,)``) the observation term of
         eq. 2.13 is added, ``Psi_t^T Sigma_w Psi_t + Sigma_y``."""
-        phi = self._basis(T)
+        phi = self._output_basis(T)
         return torch.einsum("ti,dij,tj->td", phi, self._diagonal_blocks(), phi) + self._noise(noise)
 
     def cov(self, T: int | None = None) -> torch.Tensor:
         """Full trajectory covariance ``(T D, T D)``, time-major (index ``t * D + d``)."""
-        phi = self._basis(T)
+        phi = self._output_basis(T)
         full = torch.einsum("ti,diej,sj->tdse", phi, self._cov_blocks(), phi)
         size = phi.shape[0] * self.n_dims
         return full.reshape(size, size)
@@ -393,7 +412,7 @@ class ProMP:
         else:
             draws = dense_draws(self.weight_cov, count, generator)
         weights = self.weight_mean[..., None, :] + draws.reshape(*self.batch_shape, n, -1)
-        phi = self._basis(T)
+        phi = self._output_basis(T)
         weights = weights.reshape(*weights.shape[:-1], self.n_dims, self.n_basis)
         trajectories = phi @ weights.transpose(-1, -2)
         if noise is None:
