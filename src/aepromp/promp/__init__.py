@@ -12,6 +12,8 @@ Files:
   shared input checks (:func:`check_noise`);
 - ``model.py``: :class:`ProMP` (fit, condition, mean predictor, moments, samples,
   likelihood);
+- ``fitting.py``: the ridge regression onto the basis and the shrunk Gaussian of the
+  demonstrations' weights;
 - ``conditioning.py``: the conditioning step: the dense and the low-rank (Woodbury)
   innovation, the lossless compression of observed frames, the observed frame indices and
   :class:`MeanPredictor`.

@@ -36,13 +36,13 @@ from .conditioning import (
     frame_indices,
     predictor_frames,
 )
+from .fitting import regress, shrunk_gaussian
 from .linalg import (
     DTYPE,
     as_float64,
     check_noise,
     dense_draws,
     low_rank_draws,
-    robust_cholesky,
 )
 
 #: An observation noise variance ``Sigma_y`` (eq. 2.13): one for every dimension, one per
@@ -166,34 +166,14 @@ class ProMP:
         return self
 
     def _regress(self, demos: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """The ridge regression of every demonstration and dimension onto the basis:
-        weights ``(N, D, n_basis)`` and the mean squared residual per dimension ``(D,)``
-        (``N (T - n_basis)`` degrees of freedom)."""
-        n_demos, n_frames, n_dims = demos.shape
-        phi = self._basis(n_frames)
-        gram = phi.T @ phi
-        gram = gram + self.ridge * float(gram.diagonal().mean()) * torch.eye(
-            self.n_basis, dtype=DTYPE
-        )
-        rhs = phi.T @ demos.permute(1, 0, 2).reshape(n_frames, n_demos * n_dims)
-        coef = torch.cholesky_solve(rhs, robust_cholesky(gram, "the basis Gram matrix"))
-        weights = coef.reshape(self.n_basis, n_demos, n_dims).permute(1, 2, 0)
-        fitted = torch.einsum("ti,ndi->ntd", phi, weights)
-        # degrees of freedom: T - n_basis residual frames per demonstration and dimension
-        dof = n_demos * max(n_frames - self.n_basis, 1)
-        return weights, (demos - fitted).square().sum(dim=(0, 1)) / dof
+        """:func:`~aepromp.promp.fitting.regress` of ``demos`` onto this basis."""
+        return regress(self._basis(demos.shape[1]), demos, self.ridge)
 
     def _set_weights(self, weights: torch.Tensor, n_frames: int) -> None:
-        """The weight distribution of the demonstrations' weights ``(N, K)``: their mean
-        and their shrunk sample covariance (the ``shrinkage`` of the class docstring),
-        kept as ``Sigma_w = F F^T + s I``."""
-        n_demos = weights.shape[0]
-        mean = weights.mean(dim=0)
-        # S = C^T C / (N - 1) is kept as its factor: Sigma_w = F F^T + s I
-        centred = (weights - mean).T * math.sqrt((1.0 - self.shrinkage) / (n_demos - 1))
-        nu = float((weights - mean).square().sum()) / ((n_demos - 1) * weights.shape[1])
-        iso = self.shrinkage * max(nu, self.min_variance)
-        self._set(mean, None, n_frames, lowrank=(centred, iso))
+        """The shrunk Gaussian of the demonstrations' weights ``(N, K)``
+        (:func:`~aepromp.promp.fitting.shrunk_gaussian`)."""
+        mean, lowrank = shrunk_gaussian(weights, self.shrinkage, self.min_variance)
+        self._set(mean, None, n_frames, lowrank=lowrank)
 
     def _set(
         self,
