@@ -93,6 +93,25 @@ promp:
   shrinkage: 1.0e-3 # of the weight covariance towards a scaled identity
   ridge: 1.0e-6 # of the per-demonstration weight regression
 
+primitives:
+  # The movement primitives of the prediction beside the ProMP (ours, not the thesis'; issue 32,
+  # aepromp.primitives): each predicts, with both estimates and calibration, in the joint space
+  # and in every space of the main setting, and is timed. The KL grid, the future work's
+  # spaces, the basis sweep and the pictures keep the ProMP alone (the time budget).
+  run: [promp, prodmp] # the ProMP (its settings: the promp section) first, always
+  prodmp:
+    # aepromp.primitives.prodmp.ProdmpSettings (Li et al. 2023): mp_pytorch's defaults of the
+    # basis and time constants (10 forcing bases of bandwidth factor 3, alpha 25, phase decay
+    # 3), basis integrals on 10 substeps per frame; noise, shrinkage and ridge as the ProMP's
+    n_basis: 10
+    alpha: 25.0
+    alpha_phase: 3.0
+    bandwidth: 3.0
+    substeps: 10
+    noise: 1.0e-6
+    shrinkage: 1.0e-3
+    ridge: 1.0e-6
+
 prediction:
   # Thesis section 4.4; models and seeds are those of the autoencoders' main setting and KL grid.
   observed: [0.08, 0.6] # fractions of align_trim.seq_len observed (4 and 30 of 50 frames)

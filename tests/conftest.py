@@ -264,13 +264,15 @@ def cli_prediction(cli_ae: Files) -> Files:
     run_json = as_json({k: str(v) for k, v in RUN.items()})
     sections = ["--promp", promp, "--prediction", as_json(PREDICTION)]
     common = [*replicate_arguments(files), *sections]
-    run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
-        "--out", files.add("promp", "prediction/ae/promp.parquet"), "--calibrate",
+    fps = ["--fps", 30]
+    primitives = ["--primitives", as_json(shipped()["primitives"])]
+    run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common, *fps,
+        *primitives, "--out", files.add("promp", "prediction/ae/promp.parquet"), "--calibrate",
         "--noise-out", files.add("noise", "prediction/ae/noise.parquet"))  # fmt: skip
-    run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common,
+    run("predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1, *common, *fps,
         "--sweep", "--out", files.add("sweep", "prediction/ae/sweep.parquet"))  # fmt: skip
-    run("predict", *replicate_arguments(files, RUN["seed"]), *sections, "--experiment", "main",
-        "--out", files.add("joint", "prediction/joint/promp.parquet"))  # fmt: skip
+    run("predict", *replicate_arguments(files, RUN["seed"]), *sections, *fps, "--experiment",
+        "main", "--out", files.add("joint", "prediction/joint/promp.parquet"))  # fmt: skip
     baselines = {}
     for method in ("lstm3lr", "gru", "lstm3lr_action"):
         baselines[method] = str(files.add(method, f"baselines/{method}/model.pt"))
@@ -282,7 +284,7 @@ def cli_prediction(cli_ae: Files) -> Files:
     # the prediction baselines (the action-conditioned LSTM-3LR generates only)
     space = SpaceFiles(str(files["ae_model"]), {m: baselines[m] for m in ("lstm3lr", "gru")})
     run("predict-baselines", "--space", arguments.dump_record(space), "--run", run_json,
-        "--epochs", 1, *data_arguments(files), "--prediction", as_json(PREDICTION),
+        "--epochs", 1, *data_arguments(files), "--prediction", as_json(PREDICTION), *fps,
         "--out", files.add("baselines", "prediction/ae/baselines.parquet"))  # fmt: skip
     run(
         "gather-prediction",

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from aepromp.prediction.cases import encode_cases
-from aepromp.prediction.experiments import evaluate_promp
+from aepromp.prediction.experiments import evaluate_primitive
 from aepromp.spaces import JointSpace, PrompSettings
 
 T, D = 50, 6
@@ -46,6 +46,6 @@ def run_protocol(n_samples: int = 3) -> tuple[pd.DataFrame, pd.DataFrame]:
     base = smooth_trajectory(rng)
     trajectories = base + 0.01 * rng.standard_normal((len(ids), T, D))
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08, 0.6])
-    rows = evaluate_promp(JointSpace(), cases, SETTINGS, n_samples=n_samples, seed=0,
-                          divergence_m=5.0)  # fmt: skip
+    rows = evaluate_primitive(JointSpace(), cases, SETTINGS, n_samples=n_samples, seed=0,
+                          divergence_m=5.0, fps=30.0)  # fmt: skip
     return rows, split

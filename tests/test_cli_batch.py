@@ -30,7 +30,8 @@ def _predict(files: Files, out: object, *extra: object) -> list[str]:
     run_json = as_json({k: str(v) for k, v in RUN.items()})
     argv = ["predict", "--model", files["ae_model"], "--run", run_json, "--epochs", 1,
             *replicate_arguments(files), "--promp", as_json(shipped()["promp"]),
-            "--prediction", as_json(PREDICTION), "--out", out, *extra]  # fmt: skip
+            "--primitives", as_json(shipped()["primitives"]), "--prediction",
+            as_json(PREDICTION), "--fps", 30, "--out", out, *extra]  # fmt: skip
     return [str(arg) for arg in argv]
 
 

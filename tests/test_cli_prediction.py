@@ -40,9 +40,19 @@ def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_predi
         "mean", "sample", "predictive"}  # fmt: skip
     predictive = promp[promp["estimate"] == "predictive"]
     assert set(predictive["variant"]) == {"raw", "model", "conformal"}
+    # every primitive of the config on the same trajectories, estimates and variants
+    assert list(promp["method"].unique()) == ["promp", "prodmp"]
+    keys = ["sample_id", "observed", "estimate", "variant", "metric", "frame"]
+    by_method = {m: rows[keys].sort_values(keys, ignore_index=True)
+                 for m, rows in promp.groupby("method")}  # fmt: skip
+    pd.testing.assert_frame_equal(by_method["promp"], by_method["prodmp"])
+    assert set(promp.loc[promp["method"] == "prodmp", "n_basis"]) == {10}
+    assert promp.loc[promp["method"] == "prodmp", "width"].isna().all()
     noise = pd.read_parquet(cli_prediction["noise"])
-    assert list(noise.columns) == list(PROMP_NOISE.columns) and noise["chosen"].sum() == 1
-    assert len(noise) == 4 and set(noise["space"]) == {"lstm"}  # 2 shrinkages x 2 noise scales
+    assert list(noise.columns) == list(PROMP_NOISE.columns) and set(noise["space"]) == {"lstm"}
+    # per primitive 2 shrinkages x 2 noise scales, one chosen
+    assert noise.groupby("method")["chosen"].agg(["size", "sum"]).to_dict("index") == {
+        "promp": {"size": 4, "sum": 1}, "prodmp": {"size": 4, "sum": 1}}  # fmt: skip
     sweep = pd.read_parquet(cli_prediction["sweep"])
     assert set(sweep["experiment"]) == {"basis_sweep"} and set(sweep["n_basis"]) == {5, 25}
     joint = pd.read_parquet(cli_prediction["joint"])
@@ -72,7 +82,8 @@ def test_predict_baselines_refuses_the_action_conditioned_baseline(cli_predictio
     space = SpaceFiles(str(files["ae_model"]), {"lstm3lr_action": str(files["lstm3lr_action"])})
     argv = ["predict-baselines", "--space", arguments.dump_record(space), "--trajectories",
             files["trajectories"], "--split", files["split"], "--prediction",
-            as_json(PREDICTION_SETTINGS), "--out", files.root / "refused.parquet"]  # fmt: skip
+            as_json(PREDICTION_SETTINGS), "--fps", 30, "--out",
+            files.root / "refused.parquet"]  # fmt: skip
     code = cli.main([str(arg) for arg in argv])
     assert code != 0 and "not prediction baselines" in caplog.text
 
@@ -114,8 +125,9 @@ def test_pictures_read_the_noise_model_the_protocol_chose(cli_prediction: Files,
     chosen, expected = (pd.read_parquet(path).drop(columns="seconds")
                         for path in (out, cli_prediction["pictures"]))  # fmt: skip
     pd.testing.assert_frame_equal(chosen, expected, check_exact=True)
-    noise = pd.read_parquet(cli_prediction["noise"])
-    assert noise["chosen"].sum() == 1 and len(noise) > 1
+    noise = pd.read_parquet(cli_prediction["noise"])  # the ProMP's choice among others'
+    promp = noise[noise["method"] == "promp"]
+    assert promp["chosen"].sum() == 1 and len(promp) > 1 and len(noise) > len(promp)
 
 
 def test_a_structured_argument_that_does_not_fit_names_the_fields(capsys) -> None:

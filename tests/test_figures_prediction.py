@@ -13,6 +13,7 @@ from matplotlib.colors import to_rgba
 from aepromp.figures import prediction as fp
 from aepromp.figures.draw import FigureInputs, draw_figure
 from aepromp.figures.select import action_half, prediction_rows
+from aepromp.methods import THESIS_COMPARISON
 from aepromp.plots.skeleton import SPACING
 from aepromp.plots.style import OBSERVED_COLOR
 from aepromp.skeleton import BONES
@@ -82,7 +83,7 @@ def test_the_draw_functions_select_their_experiment():
     assert drawn.facts["spaces"] == "LSTM VAE"
     with pytest.raises(ValueError, match=r"space 'lstm_vae_linear'.*present: \['lstm_vae'\]"):
         fp.kl(inputs("fig4_13", prediction=table), "lstm_vae_linear")
-    with pytest.raises(ValueError, match="metric 'mse_frame' among the rows with experiment"):
+    with pytest.raises(ValueError, match=r"metric \('mse_frame', .*\) among the rows with"):
         fp.horizon(inputs("fig_prediction_horizon", prediction=table))
     with pytest.raises(ValueError, match="fig4_7: no prediction rows with experiment 'basis"):
         fp.basis_sweep(inputs("fig4_7", prediction=prediction_table()))
@@ -283,15 +284,17 @@ def test_the_plot_command_reads_only_the_declared_rows_and_draws_the_same(tmp_pa
     table = pd.concat([horizon, *others], ignore_index=True)
     write_table(table, tmp_path / "prediction.parquet", PREDICTION)
     reads = figure_reads("fig_prediction_horizon")
-    assert reads == {"prediction": {"experiment": "main", "metric": "mse_frame",
-                                    "estimate": "mean"}}  # fmt: skip
+    metrics = ("mse_frame", "start_jump", "velocity_jump")
+    assert reads == {"prediction": {"experiment": "main", "metric": metrics, "estimate": "mean"}}
     read = read_tables({"prediction": tmp_path / "prediction.parquet"}, reads)["prediction"]
     assert len(read) == len(horizon) < len(table)
     assert set(zip(read["experiment"], read["metric"], read["estimate"], strict=True)) == {
         ("main", "mse_frame", "mean")}  # fmt: skip
     whole = draw_figure("fig_prediction_horizon", {"prediction": table}, {})[1]
     assert draw_figure("fig_prediction_horizon", {"prediction": read}, {})[1] == whole
-    assert figure_reads("fig4_8") == {}  # the timing table: every row
+    # the timing table: the thesis' methods (not our primitives)
+    assert figure_reads("fig4_8") == {"prediction_timing": {"method": THESIS_COMPARISON}}
+    assert "prodmp" not in THESIS_COMPARISON and "movement_primitives" in THESIS_COMPARISON
 
 
 def test_a_declared_selection_that_leaves_nothing_names_it():

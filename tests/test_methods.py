@@ -11,6 +11,7 @@ from aepromp.names import METHOD_NAMES
 from aepromp.plots.estimates import ESTIMATES, with_estimates
 from aepromp.plots.style import method_colours, method_palette
 from aepromp.prediction.predictors import VELOCITY_BASELINES
+from aepromp.primitives import PRIMITIVES, primitive_settings
 
 
 def _of_kind(kind: str) -> list[str]:
@@ -23,7 +24,7 @@ def test_the_registry_holds_every_method_the_code_runs() -> None:
     assert _of_kind("learned") == list(BASELINES)
     assert [m for m in BASELINES if not METHODS[m].predicts] == list(ACTION_CONDITIONED)
     assert [m for m in BASELINES if METHODS[m].predicts] == list(PREDICTION_BASELINES)
-    assert _of_kind("primitive") == ["promp"] and SAMPLED == ("promp",)
+    assert _of_kind("primitive") == list(PRIMITIVES) and SAMPLED == ("promp", "prodmp")
     assert all(METHODS[m].probabilistic for m in SAMPLED)
     assert {e for spec in METHODS.values() for e in spec.estimates} <= set(ESTIMATES)
     assert list(METHOD_NAMES) == list(METHODS)
@@ -34,10 +35,10 @@ def test_every_registered_method_has_a_colour_of_its_own_and_others_are_refused(
     assert len(colours) == len(METHODS) == len(set(colours))
     palette = method_palette(list(reversed(METHODS)))
     assert palette["ProMP"] == colours[0] and palette["LSTM-3LR (action)"] == colours[-1]
-    with pytest.raises(ValueError, match="unknown prediction method 'dmp'.*'promp'"):
-        method_palette(["promp", "dmp"])
+    with pytest.raises(ValueError, match="unknown prediction method 'spline'.*'promp'"):
+        method_palette(["promp", "spline"])
     with pytest.raises(ValueError, match="unknown prediction method"):
-        method_spec("dmp")
+        method_spec("spline")
 
 
 def test_a_sampled_method_keeps_its_estimates_and_the_others_join_each() -> None:
@@ -52,3 +53,14 @@ def test_a_sampled_method_keeps_its_estimates_and_the_others_join_each() -> None
         ESTIMATES["sample"], ESTIMATES["mean"]]  # fmt: skip
     with pytest.raises(ValueError, match="deterministic method"):
         with_estimates(rows.assign(method="gru"), "rows")
+
+
+def test_a_primitive_reads_its_settings_from_its_config_section() -> None:
+    promp = {"basis": "gaussian", "n_basis": 5, "width": 0.01, "noise": 1e-6,
+             "shrinkage": 0.1, "ridge": 0.0}  # fmt: skip
+    primitives = {"run": ["promp", "prodmp"], "prodmp": {"n_basis": 4, "alpha": 20.0}}
+    assert primitive_settings("promp", promp, primitives).basis_columns == ("gaussian", 5, 0.01)
+    prodmp = primitive_settings("prodmp", promp, primitives)
+    assert (prodmp.alpha, prodmp.basis_columns) == (20.0, (None, 4, None))
+    with pytest.raises(ValueError, match="unknown primitive 'spline'; expected one of"):
+        primitive_settings("spline", promp, primitives)

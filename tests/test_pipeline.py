@@ -78,11 +78,13 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     main = rows[(rows["experiment"] == "main") & (rows["metric"] == "mse")]
     methods = main.groupby("method")["space"].unique().map(set).to_dict()
     velocity = {*ae["models"], "joint"}
-    assert methods == {"promp": velocity, "zero_velocity": velocity, "constant_velocity": velocity,
+    # every primitive of primitives.run in the joint space and the main setting's spaces
+    assert methods == {**dict.fromkeys(config["primitives"]["run"], velocity),
+                       "zero_velocity": velocity, "constant_velocity": velocity,
                        "lstm3lr": set(config["baselines"]["models"]),
                        "gru": set(config["baselines"]["models"])}  # fmt: skip
     calibration = rows[rows["estimate"] == "predictive"]
-    baselines = calibration[calibration["method"] != "promp"]
+    baselines = calibration[~calibration["method"].isin(config["primitives"]["run"])]
     assert (baselines.loc[baselines["variant"] == "raw", "status"] == "deterministic").all()
     assert set(baselines["variant"]) == {"raw", "conformal"}  # no model of their noise
     promp = calibration[(calibration["method"] == "promp") & (calibration["experiment"] == "main")]
@@ -91,7 +93,12 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
         (space, variant) for space in velocity for variant in ("raw", "model", "conformal")
     }
     noise = pd.read_parquet(pipeline_run / layout.result_table("promp_noise"))
-    chosen = noise[noise["chosen"]]
+    chosen = noise[noise["chosen"] & (noise["method"] == "promp")]
+    # the primitives beside the ProMP: chosen in the joint space and the main spaces
+    others = len(config["primitives"]["run"]) - 1
+    ours = noise[noise["chosen"] & (noise["method"] != "promp")]
+    spaces = [space for space in ("joint", *ae["models"]) for _ in ae["seeds"]]
+    assert sorted(ours["space"]) == sorted(spaces * others)
     future = ae["future"]["models"]
     future_seeds = ae["future"].get("seeds", ae["seeds"])
     calibrated = [*[m for m in ae["models"] for _ in ae["seeds"]],

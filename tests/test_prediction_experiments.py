@@ -11,7 +11,7 @@ from aepromp.prediction.cases import encode_cases
 from aepromp.prediction.experiments import (
     Sampling,
     evaluate_predictor,
-    evaluate_promp,
+    evaluate_primitive,
     sweep_promp,
     sweep_settings,
 )
@@ -37,7 +37,11 @@ def test_the_table_has_a_row_per_test_trajectory_fraction_estimate_and_metric() 
     assert set(zip(per_trajectory["sample_id"], per_trajectory["observed"],
                    per_trajectory["estimate"], strict=True)) == expected  # fmt: skip
     assert len(per_trajectory) == len(expected)
-    assert set(rows["metric"]) == {"mse", "mse_frame", *CALIBRATION_METRICS}  # no latent
+    assert set(rows["metric"]) == {"mse", "mse_frame", "start_jump", "velocity_jump",
+                                   *CALIBRATION_METRICS}  # no latent  # fmt: skip
+    for jump in ("start_jump", "velocity_jump"):  # per trajectory, fraction and estimate
+        jumps = rows[rows["metric"] == jump]
+        assert len(jumps) == len(expected) and (jumps["value"] > 0).all()
     calibration = rows[rows["estimate"] == "predictive"]
     assert set(calibration["metric"]) == set(CALIBRATION_METRICS)
     assert len(calibration) == len(CALIBRATION_METRICS) * len(tests) * 2
@@ -76,17 +80,17 @@ def test_a_setting_that_cannot_be_fitted_is_recorded_as_failed_and_the_sweep_goe
     trajectories[0, 5, 0] = np.nan  # a demonstration with NaN: the ProMP cannot be fitted
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08])
     grid = sweep_settings(SETTINGS, {"basis": ["gaussian"], "n_basis": [5], "width": [0.01]})
-    rows = sweep_promp(JointSpace(), cases, grid, Sampling(0, 0, 5.0))
+    rows = sweep_promp(JointSpace(), cases, grid, Sampling(0, 0, 5.0, 30.0))
     assert rows["status"].str.startswith("failed: demos contain NaN").all()
     assert rows["value"].isna().all() and len(rows) == 2  # two test trajectories, one metric
-    rows = sweep_promp(JointSpace(), cases, grid, Sampling(2, 0, 5.0))
+    rows = sweep_promp(JointSpace(), cases, grid, Sampling(2, 0, 5.0, 30.0))
     assert rows["status"].str.startswith("failed").all()
     assert rows.groupby("estimate").size().to_dict() == {"mean": 2, "sample": 2}
     trajectories[0, 5, 0] = 0.0
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08])
     grid = sweep_settings(SETTINGS, {"basis": ["gaussian", "vonmises"], "n_basis": [3, 5],
                                      "width": [0.01]})  # fmt: skip
-    rows = sweep_promp(JointSpace(), cases, grid, Sampling(0, 0, 5.0))
+    rows = sweep_promp(JointSpace(), cases, grid, Sampling(0, 0, 5.0, 30.0))
     assert rows.groupby(["promp_basis", "n_basis"]).size().to_dict() == {
         ("gaussian", 3): 2, ("gaussian", 5): 2, ("vonmises", 3): 2, ("vonmises", 5): 2,
     }  # fmt: skip
@@ -99,11 +103,11 @@ def test_the_sweep_samples_like_the_protocol() -> None:
     rng = np.random.default_rng(2)
     trajectories = smooth_trajectory(rng) + 0.01 * rng.standard_normal((len(ids), T, D))
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08, 0.6])
-    protocol = evaluate_promp(JointSpace(), cases, SETTINGS, n_samples=4, seed=0,
-                              divergence_m=5.0)  # fmt: skip
+    protocol = evaluate_primitive(JointSpace(), cases, SETTINGS, n_samples=4, seed=0,
+                              divergence_m=5.0, fps=30.0)  # fmt: skip
     grid = sweep_settings(SETTINGS, {"basis": [SETTINGS.basis], "n_basis": [SETTINGS.n_basis],
                                      "width": [SETTINGS.width]})  # fmt: skip
-    swept = sweep_promp(JointSpace(), cases, grid, Sampling(4, 0, 5.0))
+    swept = sweep_promp(JointSpace(), cases, grid, Sampling(4, 0, 5.0, 30.0))
     assert swept.groupby("estimate").size().to_dict() == {"mean": 10, "sample": 10}
     assert set(swept["metric"]) == {"mse"} and swept["frame"].isna().all()
     expected = protocol[
@@ -122,7 +126,7 @@ def test_a_deterministic_baseline_says_it_has_no_predictive_distribution() -> No
     ids, split = split_table({"A007": (3, 4)})
     trajectories = np.random.default_rng(6).normal(size=(len(ids), T, D)) * 0.01
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08, 0.6])
-    rows = evaluate_predictor(JointSpace(), cases, zero_velocity, divergence_m=5.0)
+    rows = evaluate_predictor(JointSpace(), cases, zero_velocity, divergence_m=5.0, fps=30.0)
     calibration = rows[rows["estimate"] == "predictive"]
     assert (calibration["status"] == "deterministic").all() and calibration["value"].isna().all()
     assert set(calibration["metric"]) == set(CALIBRATION_METRICS)

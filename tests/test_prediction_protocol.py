@@ -8,8 +8,15 @@ from dataclasses import dataclass, field
 import numpy as np
 import pytest
 
-from aepromp.prediction.predictors import promp_predictor
-from aepromp.prediction.protocol import Prediction, frame_errors, predict, prediction_status, score
+from aepromp.prediction.predictors import primitive_predictor
+from aepromp.prediction.protocol import (
+    Prediction,
+    frame_errors,
+    predict,
+    prediction_status,
+    score,
+    start_jumps,
+)
 from aepromp.spaces import JointSpace
 from prediction_cases import SETTINGS, D, T, smooth_trajectory
 
@@ -29,7 +36,7 @@ def test_prediction_from_noisy_copies_of_one_trajectory_is_near_the_noise() -> N
     promp = SETTINGS.fit(demos)
     space = JointSpace()
     for k in (4, 30):
-        prediction = predict(space, promp_predictor(promp, k, T, SETTINGS.noise), test, k)
+        prediction = predict(space, primitive_predictor(promp, k, T, SETTINGS.noise), test, k)
         to_base = frame_errors(prediction.joints, np.repeat(base[None], len(test), 0), k)
         assert to_base.mean() < (0.5 * noise) ** 2  # the mean of the demos, not their noise
         mse = frame_errors(prediction.joints, test, k).mean()
@@ -75,16 +82,16 @@ def test_observed_and_predicted_frames_are_decoded_together_and_only_the_predict
     result = predict(space, predictor, trajectories, k)
     np.testing.assert_allclose(seen[0], 2.0 * trajectories[:, :k])  # only observed frames
     np.testing.assert_allclose(space.decoded[0], np.concatenate([seen[0], predicted], axis=1))
-    scores = score(result, trajectories, space.encode(trajectories), k, divergence_m=5.0)
+    scores = score(result, trajectories, space.encode(trajectories), k, divergence_m=5.0, fps=30.0)
     np.testing.assert_allclose(scores.mse, 0.01)
     np.testing.assert_allclose(scores.mse_latent, 0.04)
     assert scores.mse_frame.shape == (3, 10 - k) and (scores.status == "ok").all()
     spoilt = RecordingSpace(spoil=2)  # garbage in decoded observed frames is not scored ...
     result = predict(spoilt, predictor, trajectories, k)
     np.testing.assert_allclose(score(result, trajectories, space.encode(trajectories), k,
-                                     divergence_m=5e3).mse, 0.01)  # fmt: skip
+                                     divergence_m=5e3, fps=30.0).mse, 0.01)  # fmt: skip
     # ... but still counts for the divergence detector, which checks the whole sequence
-    assert (score(result, trajectories, trajectories, k, 5.0).status == "diverged").all()
+    assert (score(result, trajectories, trajectories, k, 5.0, 30.0).status == "diverged").all()
 
 
 def test_the_divergence_detector_tells_nan_far_joints_and_ok_apart() -> None:
@@ -95,6 +102,26 @@ def test_the_divergence_detector_tells_nan_far_joints_and_ok_apart() -> None:
     joints[0, 2, 0] = np.inf
     assert prediction_status(joints, 5.0).tolist() == ["nan", "nan", "diverged", "ok"]
     scores = score(Prediction(joints, joints), np.zeros_like(joints), np.zeros_like(joints), 2,
-                   5.0)  # fmt: skip
+                   5.0, 30.0)  # fmt: skip
     assert np.isnan(scores.mse[:3]).all() and np.isfinite(scores.mse[3])
+    assert np.isnan(scores.start_jump[:3]).all() and np.isnan(scores.velocity_jump[:3]).all()
     assert np.isnan(scores.mse_frame[:3]).all()
+
+
+def test_the_start_jump_is_the_step_and_the_velocity_change_at_the_first_predicted_frame():
+    """Two joints moving along x at 1 cm per frame; the prediction's first frame moves one
+    joint 3 cm (a 2 cm jump of the step, 0.6 m/s at 30 fps) and the other 4 cm along y."""
+    truth = np.zeros((1, 6, 25, 3))
+    truth[..., 0] = 0.01 * np.arange(6)[None, :, None]
+    predicted = truth.copy()
+    predicted[0, 3, 0, 0] = truth[0, 2, 0, 0] + 0.03
+    predicted[0, 3, 1] = truth[0, 2, 1] + [0.0, 0.04, 0.0]
+    jump, velocity = start_jumps(predicted.reshape(1, 6, 75), truth.reshape(1, 6, 75), 3, 30.0)
+    step = np.full(25, 0.01)
+    step[:2] = 0.03, 0.04  # distance from the last observed frame
+    change = np.zeros(25)
+    change[:2] = 0.02, np.hypot(0.01, 0.04)  # against the last observed step (0.01, 0, 0)
+    np.testing.assert_allclose(jump, [step.mean()])
+    np.testing.assert_allclose(velocity, [change.mean() * 30.0])
+    one, still = start_jumps(predicted.reshape(1, 6, 75), truth.reshape(1, 6, 75), 1, 30.0)
+    np.testing.assert_allclose(one, still / 30.0)  # from a single frame: velocity 0 before

@@ -16,7 +16,7 @@ from aepromp.prediction.experiments import (
     UNCALIBRATED,
     Uncertainty,
     evaluate_predictor,
-    evaluate_promp,
+    evaluate_primitive,
     prediction_table,
 )
 from aepromp.prediction.predictors import zero_velocity
@@ -82,8 +82,9 @@ def test_the_model_variant_covers_a_known_promp_at_its_nominal_rates() -> None:
     model, choices = choose_noise(calibration, SETTINGS, grid)
     assert model.noise_scale == 1.0 and choices["chosen"].sum() == 1
     sampling = ModelSampling(0, 0, 1e9, decoder_variance(calibration))
-    rows = evaluate_promp(space, cases, SETTINGS, n_samples=0, seed=0, divergence_m=1e9,
-                          uncertainty=Uncertainty(calibration, model, sampling))  # fmt: skip
+    uncertainty = Uncertainty(calibration, model, sampling)
+    rows = evaluate_primitive(space, cases, SETTINGS, n_samples=0, seed=0, divergence_m=1e9,
+                              fps=30.0, uncertainty=uncertainty)  # fmt: skip
     means = rows[rows["estimate"] == "predictive"].groupby(["variant", "metric"])["value"].mean()
     for level in LEVELS:
         metric = coverage_metric(level)
@@ -107,7 +108,8 @@ def test_the_choice_never_reads_the_test_split() -> None:
         "calibration": {"shrinkage": [1e-3, 0.1], "noise_scale": [1, 100, 1e4]},
     }
     tables = [prediction_table(JointSpace(), frames_table(ids, x), split, asdict(SETTINGS),
-                               prediction, calibrate=True) for x in (clean, poisoned)]  # fmt: skip
+                               prediction, fps=30.0, calibrate=True)
+              for x in (clean, poisoned)]  # fmt: skip
     assert tables[0][1]["chosen"].sum() == 1
     pd.testing.assert_frame_equal(tables[0][1], tables[1][1])
     mse = [rows.loc[rows["metric"] == "mse", "value"].mean() for rows, _ in tables]
@@ -128,7 +130,7 @@ def test_conformal_bands_of_a_deterministic_method_cover_its_absolute_errors() -
     space = JointSpace()
     cases = encode_cases(space, ids, data, split, [0.08])
     calibration = encode_cases(space, ids, data, split, [0.08], part="calibration")
-    rows = evaluate_predictor(space, cases, zero_velocity, divergence_m=1e9,
+    rows = evaluate_predictor(space, cases, zero_velocity, divergence_m=1e9, fps=30.0,
                               uncertainty=Uncertainty(calibration, None, None))  # fmt: skip
     conformal = rows[rows["variant"] == "conformal"]
     assert set(rows.loc[rows["variant"] == "raw", "status"]) == {"deterministic"}
@@ -158,7 +160,8 @@ def test_a_method_without_an_ok_calibration_prediction_is_uncalibrated_not_a_sto
     space = JointSpace()
     cases = encode_cases(space, ids, data, split, [0.08])
     calibration = encode_cases(space, ids, data, split, [0.08], part="calibration")
-    rows = evaluate_predictor(space, cases, zero_velocity, divergence_m=1e-9,  # all diverge
+    # every prediction diverges
+    rows = evaluate_predictor(space, cases, zero_velocity, divergence_m=1e-9, fps=30.0,
                               uncertainty=Uncertainty(calibration, None, None))  # fmt: skip
     conformal = rows[rows["variant"] == "conformal"]
     assert len(conformal) and set(conformal["status"]) == {UNCALIBRATED}

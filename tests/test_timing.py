@@ -53,7 +53,7 @@ def test_the_full_path_conditions_and_samples_on_every_call_the_cached_map_gives
     promp = PrompSettings(**PROMP).fit(demos)
     observed = demos[:2, :4] + 0.01
     predictors = timed_predictors(
-        promp, {}, 4, 20, PROMP["noise"], torch.Generator().manual_seed(0)
+        {"promp": (promp, PROMP["noise"], torch.Generator().manual_seed(0))}, {}, 4, 20
     )
     assert set(predictors) == {
         ("promp", "full"),
@@ -80,14 +80,19 @@ def test_the_timing_table_has_the_promp_on_both_paths_and_the_baselines_on_the_f
                      "constant_velocity": ["full"]}  # fmt: skip
     assert len(table) == 4 * 2 and (table["seconds"] > 0).all()  # 4 predictors x 2 modes
     assert set(table["observed"]) == {4}
+    primitives = {"run": ["promp", "prodmp"], "prodmp": {"n_basis": 5}}
+    both = prediction_timing_table([(JointSpace(), {})], _trajectories(ids), split, PROMP,
+                                   prediction, threads=1, primitives=primitives)  # fmt: skip
+    paths = both.groupby("method")["path"].unique().map(sorted).to_dict()
+    assert paths["prodmp"] == paths["promp"] == ["cached", "full"] and len(both) == 6 * 2
 
 
 def test_timing_refuses_the_action_conditioned_lstm3lr_as_a_predictor() -> None:
     promp = PrompSettings(**PROMP).fit(np.zeros((3, 20, 4)) + np.arange(20)[None, :, None])
     model = build_baseline(BaselineConfig("lstm3lr_action", latent=4, actions=("A007",)))
     with pytest.raises(ValueError, match="not prediction baselines"):
-        timed_predictors(promp, {"lstm3lr_action": model}, 4, 20, PROMP["noise"],
-                         torch.Generator())  # fmt: skip
+        timed_predictors({"promp": (promp, PROMP["noise"], torch.Generator())},
+                         {"lstm3lr_action": model}, 4, 20)  # fmt: skip
 
 
 def test_generation_timing_times_both_lstm3lr_baselines_of_a_space() -> None:

@@ -1,17 +1,20 @@
-"""The prediction methods by id: what each one is, in display order (a torch-free leaf, read
-by the names, the plots, the caption facts and the claims).
+"""The prediction methods by id: what each one is, in display order (torch-free, read by the
+names, the plots, the caption facts and the claims).
 
-A method is a movement primitive (the ProMP of thesis section 2.2, which predicts by
-conditioning on the observed frames), a learned next-frame baseline (section 4.4.4: LSTM-3LR,
-GRU; and, for generation only, LSTM-3LR told the action), a velocity baseline (ours: zero and
-constant velocity, Martinez et al. 2017) or the frame-by-frame reference of the timing
-(``movement_primitives``, Fabisch 2021). Its place in :data:`METHODS` fixes its order in
-figures and legends and its colour (:func:`aepromp.plots.style.method_palette`).
+A method is a movement primitive (:mod:`aepromp.primitives`: the ProMP of thesis section
+2.2, which predicts by conditioning on the observed frames, and ours beside it), a learned
+next-frame baseline (section 4.4.4: LSTM-3LR, GRU; and, for generation only, LSTM-3LR told
+the action), a velocity baseline (ours: zero and constant velocity, Martinez et al. 2017)
+or the frame-by-frame reference of the timing (``movement_primitives``, Fabisch 2021). Its
+place in :data:`METHODS` fixes its order in figures and legends and its colour
+(:func:`aepromp.plots.style.method_palette`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+from .primitives import PRIMITIVES, Primitive
 
 #: The kinds of method, in display order.
 KINDS: tuple[str, ...] = ("primitive", "learned", "velocity", "reference")
@@ -33,9 +36,16 @@ class Method:
     predicts: bool = True
 
 
-#: Every method in display order.
+def _primitive_method(spec: Primitive) -> Method:
+    """The method of a primitive: a probabilistic one has the sampled estimate too."""
+    estimates = ("mean", "sample") if spec.probabilistic else ("mean",)
+    return Method(spec.name, "primitive", probabilistic=spec.probabilistic, estimates=estimates)
+
+
+#: Every method in display order: the primitives of :data:`aepromp.primitives.PRIMITIVES`
+#: first (the probabilistic ones with the sampled estimate too), then the baselines.
 METHODS: dict[str, Method] = {
-    "promp": Method("ProMP", "primitive", probabilistic=True, estimates=("mean", "sample")),
+    **{primitive: _primitive_method(spec) for primitive, spec in PRIMITIVES.items()},
     "lstm3lr": Method("LSTM-3LR", "learned"),
     "gru": Method("GRU", "learned"),
     "zero_velocity": Method("zero velocity", "velocity"),
@@ -43,6 +53,11 @@ METHODS: dict[str, Method] = {
     "movement_primitives": Method("movement_primitives\n(reference)", "reference"),
     "lstm3lr_action": Method("LSTM-3LR (action)", "learned", predicts=False),
 }
+#: The methods of the thesis' comparison figures (4.10, 4.11, A.4-A.7): all but our
+#: primitives, which have figures of their own.
+THESIS_COMPARISON: tuple[str, ...] = tuple(
+    m for m in METHODS if m not in PRIMITIVES or PRIMITIVES[m].thesis
+)
 #: The methods whose rows come under more than one estimate (the thesis' sampled one too).
 SAMPLED: tuple[str, ...] = tuple(m for m, spec in METHODS.items() if "sample" in spec.estimates)
 

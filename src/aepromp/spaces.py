@@ -46,6 +46,11 @@ class PrompSettings:
         )
         return promp.fit(demos)
 
+    @property
+    def basis_columns(self) -> tuple[str | None, int | None, float | None]:
+        """The ``promp_basis``, ``n_basis`` and ``width`` of its prediction rows."""
+        return self.basis, self.n_basis, self.width
+
 
 class Space(Protocol):
     """Where the ProMP lives: ``encode`` maps ``(N, T, 75)`` trajectories to ``(N, T, D)``,

@@ -136,7 +136,7 @@ PREDICTION = Schema("prediction", {
     "value": "float64", "status": "string",
 })  # fmt: skip
 PROMP_NOISE = Schema("promp_noise", {
-    "space": "string", "model": "string", "latent": "Int64", "hidden": "Int64",
+    "method": "string", "space": "string", "model": "string", "latent": "Int64", "hidden": "Int64",
     "batch_size": "Int64", "seq_len": "Int64", "kl_factor": "Float64", "init_state": "string",
     "seed": "Int64", "epochs": "Int64", "shrinkage": "float64", "noise_scale": "float64",
     "nll": "float64", "chosen": "bool",

@@ -27,12 +27,13 @@ from .prediction.predictors import (
     Predictor,
     check_prediction_baselines,
     learned_predictor,
-    promp_predictor,
-    promp_sampler,
+    primitive_predictor,
+    primitive_sampler,
 )
 from .prediction.protocol import predict
+from .primitives import run_settings
 from .promp import ProMP
-from .spaces import PrompSettings, Space
+from .spaces import Space
 from .stopwatch import K, time_calls
 from .streams import stream_seed
 from .tables import GENERATION_TIMING, PREDICTION_TIMING
@@ -72,24 +73,23 @@ def reference_predictor(promp: ProMP, n_frames: int, noise: float) -> Predictor 
 
 
 def timed_predictors(
-    promp: ProMP,
+    primitives: Mapping[str, tuple[Any, float, torch.Generator]],
     learned: Mapping[str, Any],
     k: int,
     n_frames: int,
-    noise: float,
-    generator: torch.Generator,
 ) -> dict[tuple[str, str], Predictor]:
-    """The predictors of figure 4.8 given ``k`` frames, by (method, path): the ProMP's
-    "full" path (condition on the observed frames, then draw one posterior sample: the
-    thesis' prediction and its timing, section 4.4), its "cached" affine map of the
-    posterior mean (:func:`promp_predictor`, ours), and the "full" rollouts of the velocity
-    baselines and of the ``learned`` ones (method -> trained model, of
+    """The predictors of figure 4.8 given ``k`` frames, by (method, path): of every fitted
+    primitive of ``primitives`` (id -> (model, its conditioning noise, the generator of its
+    samples)) the "full" path (condition on the observed frames, then draw one posterior
+    sample: the thesis' prediction and its timing, section 4.4) and the "cached" affine
+    map of the posterior mean (:func:`primitive_predictor`, ours), and the "full" rollouts
+    of the velocity baselines and of the ``learned`` ones (method -> trained model, of
     :data:`aepromp.models.registry.PREDICTION_BASELINES`)."""
     check_prediction_baselines(learned)
-    predictors = {
-        ("promp", "full"): promp_sampler(promp, n_frames, noise, generator),
-        ("promp", "cached"): promp_predictor(promp, k, n_frames, noise),
-    }
+    predictors = {}
+    for primitive, (model, noise, generator) in primitives.items():
+        predictors[primitive, "full"] = primitive_sampler(model, n_frames, noise, generator)
+        predictors[primitive, "cached"] = primitive_predictor(model, k, n_frames, noise)
     predictors.update({(m, "full"): build(n_frames) for m, build in VELOCITY_BASELINES.items()})
     predictors.update({(m, "full"): learned_predictor(model, n_frames)
                        for m, model in learned.items()})  # fmt: skip
@@ -103,14 +103,17 @@ def prediction_timing_table(
     promp: Mapping[str, Any],
     prediction: Mapping[str, Any],
     threads: int,
+    primitives: Mapping[str, Any] | None = None,
 ) -> pd.DataFrame:
     """Thesis figure 4.8: per space and number of observed frames, the seconds to predict
     one 50-frame trajectory (:func:`time_prediction`: encode the observed frames, predict,
-    decode), for the test trajectories of the first action, with the ProMP fitted on its
-    demonstrations: every predictor of :func:`timed_predictors` (``spaces``: (space, method
-    -> trained baseline)), and the movement_primitives reference (path "full", single
-    predictions, ``timing.reference_repeats`` of them, no warm-up). The ProMP's samples
-    come from a generator seeded by ``(prediction.seed, "timing", k)``.
+    decode), for the test trajectories of the first action, with every primitive of
+    ``primitives["run"]`` (the ``primitives`` config section; None: the ProMP alone) fitted
+    on its demonstrations: every predictor of :func:`timed_predictors` (``spaces``: (space,
+    method -> trained baseline)), and the movement_primitives reference of the ProMP (path
+    "full", single predictions, ``timing.reference_repeats`` of them, no warm-up). The
+    ProMP's samples come from a generator seeded by ``(prediction.seed, "timing", k)``, the
+    other primitives' by that and their id.
 
     Columns: ``method``, ``space``, ``action``, ``path``, ``mode``, ``observed``,
     ``seconds``, ``repeats``, ``n_trajectories``, ``threads``.
@@ -118,18 +121,19 @@ def prediction_timing_table(
     config = prediction["timing"]
     ids, tensor = trajectory_tensor(trajectories)
     demos, batch = next(iter(action_batches(ids, tensor, split)))
-    settings = PrompSettings(**promp)
+    settings = run_settings(promp, primitives)
     n_frames = tensor.shape[1]
     timed: dict[tuple[str, str, str, int], tuple[Space, Predictor, int]] = {}
     references: dict[tuple[str, str, str, int], tuple[Space, Predictor, int]] = {}
     for space, learned in spaces:
-        fitted = settings.fit(space.encode(demos))
+        fitted = {p: s.fit(space.encode(demos)) for p, s in settings.items()}
         reference = None
         if config["reference_repeats"]:
-            reference = reference_predictor(fitted, n_frames, settings.noise)
+            reference = reference_predictor(fitted["promp"], n_frames, settings["promp"].noise)
         for k in observed_frames(prediction["observed"], n_frames):
-            generator = torch.Generator().manual_seed(stream_seed(prediction["seed"], "timing", k))
-            predictors = timed_predictors(fitted, learned, k, n_frames, settings.noise, generator)
+            models = {p: (model, settings[p].noise, _timing_generator(prediction["seed"], k, p))
+                      for p, model in fitted.items()}  # fmt: skip
+            predictors = timed_predictors(models, learned, k, n_frames)
             timed.update({(method, space.name, path, k): (space, predictor, k)
                           for (method, path), predictor in predictors.items()})  # fmt: skip
             if reference is not None:
@@ -145,6 +149,12 @@ def prediction_timing_table(
     return PREDICTION_TIMING.conform(
         pd.DataFrame(rows).assign(action=batch.action, threads=threads)
     )
+
+
+def _timing_generator(seed: int, k: int, primitive: str) -> torch.Generator:
+    """The generator of a primitive's timed posterior samples given ``k`` frames."""
+    keys = (seed, "timing", k) if primitive == "promp" else (seed, "timing", k, primitive)
+    return torch.Generator().manual_seed(stream_seed(*keys))
 
 
 # ---------------------------------------------------------------- generation (figure 4.18)

@@ -415,7 +415,10 @@ def ae_model(run):
 
 # ---------------------------------------------------------------- movement prediction (prediction.smk)
 
-_CALIBRATED_RUN_DIRS = {*MAIN_RUNS.instance_patterns, *FUTURE_RUNS.instance_patterns}
+_MAIN_RUN_DIRS = set(MAIN_RUNS.instance_patterns)
+#: The frame rate of the trajectories, of the velocity jump at the start of a prediction.
+FPS_ARGUMENTS = ["--fps", str(config["align_trim"]["fps"])]
+_CALIBRATED_RUN_DIRS = {*_MAIN_RUN_DIRS, *FUTURE_RUNS.instance_patterns}
 
 
 def run_baselines(run, methods):
@@ -436,14 +439,18 @@ def predict_command(run, sweep=False):
     """`aepromp predict` in the space of an AE run: the protocol, with the noise model's
     candidates and, for the main and future runs (whose predictive distributions the
     figures and claims judge; the KL grid's are not), --calibrate; or the basis sweep.
+    The primitives of `primitives.run` predict in the main setting's spaces, the ProMP
+    alone in the others (config.yaml, primitives).
     """
     out = layout.prediction_part(run, "sweep" if sweep else "promp")
     command = ["predict", "--model", ae_model(run), *run_arguments(run)]
     command += ["--epochs", str(_AE_CFG["epochs"]), *replicate_arguments()]
-    command += [*section_arguments("promp", "prediction"), "--out", out]
+    command += [*section_arguments("promp", "prediction"), *FPS_ARGUMENTS, "--out", out]
     command += ["--threads", str(config["prediction"]["threads"])]
     if sweep:
         return [*command, "--sweep"]
+    if run in _MAIN_RUN_DIRS:
+        command += section_arguments("primitives")
     calibrate = ["--calibrate"] if run in _CALIBRATED_RUN_DIRS else []
     return [*command, "--noise-out", layout.prediction_part(run, "noise"), *calibrate]
 
@@ -482,7 +489,7 @@ def predict_baselines_command(run):
         str(_AE_CFG["epochs"]),
         *DATA_ARGUMENTS,
     ]
-    command += [*section_arguments("prediction")]
+    command += [*section_arguments("prediction"), *FPS_ARGUMENTS]
     command += ["--threads", str(config["prediction"]["threads"])]
     return [*command, "--out", layout.prediction_part(run, "baselines")]
 

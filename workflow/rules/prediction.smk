@@ -1,4 +1,4 @@
-# Movement prediction (thesis section 4.4): the ProMP protocol in every space, the basis
+# Movement prediction (thesis section 4.4): the primitives' protocol in every space, the basis
 # sweep, the learned and velocity baselines, timing and the prediction pictures
 # (aepromp.prediction, aepromp.timing); the per-run steps in the AE spaces are in runs.smk.
 
@@ -20,7 +20,10 @@ rule predict_joint:
     resources:
         **RESOURCES["large"],
     params:
-        settings=sections("promp", "prediction") + " --experiment main",
+        settings=shlex.join(
+            [*section_arguments("promp", "primitives", "prediction"), *FPS_ARGUMENTS]
+        )
+        + " --experiment main",
         data=lambda wildcards: shlex.join(replicate_arguments(wildcards.replicate)),
         noise=lambda wildcards, output: f"--noise-out {output.noise} --calibrate",
     shell:
@@ -38,7 +41,10 @@ use rule predict_joint as sweep_joint with:
     benchmark:
         layout.benchmark("sweep_joint")
     params:
-        settings=sections("promp", "prediction") + " --sweep",
+        settings=shlex.join(
+            [*section_arguments("promp", "prediction"), *FPS_ARGUMENTS]
+        )
+        + " --sweep",
         data=shlex.join(replicate_arguments(config["prediction"]["sweep"]["seed"])),
         noise="",
 
@@ -134,7 +140,7 @@ rule time_prediction:
         **RESOURCES["small"],
     params:
         spaces=arguments.dump(timed_spaces(TIMING_RUNS, PREDICTION_BASELINES)),
-        settings=sections("promp", "prediction"),
+        settings=sections("promp", "primitives", "prediction"),
         data=shlex.join(replicate_arguments()),
     shell:
         "aepromp time-prediction --spaces {params.spaces:q} {params.data}"
@@ -153,7 +159,7 @@ rule predict_joint_baselines:
         **RESOURCES["small"],
     params:
         space=shlex.quote(arguments.dump_record(SpaceFiles(None, {}))),
-        prediction=settings("prediction"),
+        prediction=shlex.join([*section_arguments("prediction"), *FPS_ARGUMENTS]),
     shell:
         "aepromp predict-baselines --space {params.space} --trajectories {input.trajectories}"
-        " --split {input.split} --prediction {params.prediction:q} --out {output} 2> {log}"
+        " --split {input.split} {params.prediction} --out {output} 2> {log}"

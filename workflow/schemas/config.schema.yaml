@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the aepromp pipeline (config/config.yaml, config/test.yaml, config/paper.yaml)
 type: object
 additionalProperties: false
-required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, prediction, baselines, generation]
+required: [data, synthetic, filter, align_trim, split, realism, autoencoders, promp, primitives, prediction, baselines, generation]
 $defs:
   action_id:
     description: an NTU RGB-D 120 action id, A001..A120 (names in aepromp.actions)
@@ -328,6 +328,33 @@ properties:
         exclusiveMinimum: 0
       shrinkage: {type: number, minimum: 0, maximum: 1}
       ridge: {type: number, minimum: 0}
+  primitives:
+    description: >-
+      The movement primitives of the prediction (aepromp.primitives): which run in the joint
+      space and the main setting's spaces (the ProMP always), and the settings of the others
+    type: object
+    additionalProperties: false
+    required: [run, prodmp]
+    properties:
+      run:
+        type: array
+        items: {enum: [promp, prodmp]}
+        contains: {const: promp}
+        uniqueItems: true
+      prodmp:
+        description: The ProDMP (aepromp.primitives.prodmp.ProdmpSettings; Li et al. 2023)
+        type: object
+        additionalProperties: false
+        required: [n_basis, alpha, alpha_phase, bandwidth, substeps, noise, shrinkage, ridge]
+        properties:
+          n_basis: {type: integer, minimum: 1, maximum: 200}
+          alpha: {type: number, exclusiveMinimum: 0, maximum: 100}
+          alpha_phase: {type: number, exclusiveMinimum: 0, maximum: 20}
+          bandwidth: {type: number, exclusiveMinimum: 0}
+          substeps: {type: integer, minimum: 1, maximum: 100}
+          noise: {type: number, exclusiveMinimum: 0}
+          shrinkage: {type: number, minimum: 0, maximum: 1}
+          ridge: {type: number, minimum: 0}
   baselines:
     description: >-
       Learned baselines (aepromp.models.baselines): of prediction (thesis section 4.4.4) and

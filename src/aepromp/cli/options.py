@@ -150,6 +150,14 @@ def add_timing(parser: argparse.ArgumentParser, section: str, table: str) -> Non
     parser.add_argument("--out", required=True, help=f"output: {table}")
 
 
+def add_primitives(parser: argparse.ArgumentParser) -> None:
+    """``--primitives``: the ``primitives`` config section (which primitives run and the
+    settings of those beside the ProMP); omitted, the ProMP alone."""
+    parser.add_argument("--primitives", type=json_object,
+                        help="JSON: the primitives config section (which primitives run, their"
+                        " settings; omit: the ProMP alone)")  # fmt: skip
+
+
 def add_sections(parser: argparse.ArgumentParser, *names: str) -> None:
     """``--<name>``: a config section as a JSON object, for each of ``names``."""
     for name in names:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-from functools import partial
 
 import torch
 
@@ -37,6 +36,7 @@ from ..timing import prediction_timing_table
 from .options import (
     Command,
     add_data,
+    add_primitives,
     add_replicate,
     add_sections,
     add_spaces,
@@ -59,12 +59,20 @@ def _add_run(p: argparse.ArgumentParser) -> None:
     p.add_argument("--epochs", type=int, help="the run's training epochs (with --model)")
 
 
+def _add_fps(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--fps", type=float, required=True,
+                   help="the trajectories' frames per second (align_trim.fps), of the velocity"
+                   " jump at the start of a prediction")  # fmt: skip
+
+
 def _predict_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", help="model.pt of the autoencoder run (omit: the joint space)")
     _add_run(p)
     add_data(p, replicates=True)
     add_replicate(p)
     add_sections(p, "promp", "prediction")
+    _add_fps(p)
+    add_primitives(p)
     p.add_argument("--sweep", action="store_true", help="the basis sweep (figure 4.7)")
     p.add_argument("--experiment", help="experiment label (default: from ae_runs when gathered)")
     add_threads(p)
@@ -76,7 +84,7 @@ def _predict_arguments(p: argparse.ArgumentParser) -> None:
                    " (.parquet; empty without --calibrate)")  # fmt: skip
 
 
-@command(COMMANDS, "predict", "ProMP movement prediction in one space (section 4.4)",
+@command(COMMANDS, "predict", "movement prediction by the primitives in one space (section 4.4)",
          _predict_arguments)  # fmt: skip
 def predict(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
@@ -84,23 +92,20 @@ def predict(args: argparse.Namespace) -> None:
     replicate = space_replicate(args, run)
     rows, choices = prediction_table(
         load_space(args.model, run_seed(run)), *read_data(args, replicate), args.promp,
-        args.prediction, sweep=args.sweep, calibrate=args.calibrate,
+        args.prediction, fps=args.fps, primitives=args.primitives, sweep=args.sweep,
+        calibrate=args.calibrate,
         experiment=args.experiment, run=run, epochs=args.epochs, replicate=replicate,
     )  # fmt: skip
-    meta = {"step": "predict", "run": args.run, "promp": args.promp, "prediction": args.prediction}
+    meta = {"step": "predict", "run": args.run, "promp": args.promp,
+            "primitives": args.primitives, "prediction": args.prediction}  # fmt: skip
     write_table(rows, args.out, PREDICTION, **meta)
     if args.noise_out:
         write_table(PROMP_NOISE.empty() if choices is None else choices, args.noise_out,
                     PROMP_NOISE, **meta)  # fmt: skip
-    if choices is not None:
-        chosen = choices[choices["chosen"]].iloc[0]
-        log.info(
-            "%s: noise model shrinkage %g, noise scale %g (calibration NLL %.3g)",
-            chosen["space"],
-            chosen["shrinkage"],
-            chosen["noise_scale"],
-            chosen["nll"],
-        )
+    chosen = choices[choices["chosen"]] if choices is not None else choices
+    for row in [] if chosen is None else chosen.itertuples():
+        log.info("%s, %s: noise model shrinkage %g, noise scale %g (calibration NLL %.3g)",
+                 row.space, row.method, row.shrinkage, row.noise_scale, row.nll)  # fmt: skip
     statuses = rows.loc[rows["metric"] == "mse", "status"].value_counts().to_dict()
     log.info("%s: %d rows; predictions %s", rows["space"].iloc[0], len(rows), statuses)
 
@@ -146,6 +151,7 @@ def _predict_baselines_arguments(p: argparse.ArgumentParser) -> None:
     _add_run(p)
     add_data(p)
     add_sections(p, "prediction")
+    _add_fps(p)
     add_threads(p)
     p.add_argument("--out", required=True, help="output: per-trajectory rows (.parquet)")
 
@@ -158,7 +164,7 @@ def predict_baselines(args: argparse.Namespace) -> None:
     space, learned = load_space_files(args.space, run_seed(run))
     rows = baseline_table(
         space, read_table(args.trajectories, TRAJECTORIES), read_table(args.split, SPLIT),
-        args.prediction, learned, run=run, epochs=args.epochs,
+        args.prediction, learned, fps=args.fps, run=run, epochs=args.epochs,
     )  # fmt: skip
     write_table(rows, args.out, PREDICTION, step="predict_baselines", run=args.run)
     log.info("baselines %s: %d rows", sorted(set(rows["method"])), len(rows))
@@ -208,14 +214,19 @@ def predict_pictures(args: argparse.Namespace) -> None:
                 prediction=args.prediction)  # fmt: skip
 
 
+def _time_prediction_arguments(p: argparse.ArgumentParser) -> None:
+    add_timing(p, "prediction", "prediction_timing.parquet")
+    add_primitives(p)
+
+
 @command(COMMANDS, "time-prediction", "prediction time per space (figure 4.8)",
-         partial(add_timing, section="prediction", table="prediction_timing.parquet"))  # fmt: skip
+         _time_prediction_arguments)  # fmt: skip
 def time_prediction(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     seed = args.prediction["timing"]["seed"]
     table = prediction_timing_table(
         [load_space_files(files, seed) for files in args.spaces], *read_data(args, seed),
-        args.promp, args.prediction, args.threads,
+        args.promp, args.prediction, args.threads, args.primitives,
     )  # fmt: skip
     write_table(table, args.out, PREDICTION_TIMING, step="time_prediction",
                 timing=args.prediction["timing"])  # fmt: skip

@@ -9,15 +9,18 @@ from collections.abc import Sequence
 import pandas as pd
 
 from ..actions import action_label
+from ..methods import THESIS_COMPARISON
 from ..plots import calibration as calibration_plots
 from ..plots import prediction as plots
 from ..plots.estimates import ESTIMATES, SAME_AUTOENCODER
 from ..plots.pictures import PICTURE_POSES, picture_strips
+from ..plots.primitives import JUMP_METRICS
 from ..plots.skeleton import strips_figure
 from ..plots.sweep import fig4_7_basis_sweep
 from ..plots.timing import fig4_8_timing
 from . import facts
 from .draw import Drawn, FigureInputs
+from .primitives import jump_facts
 from .select import action_half, picture_rows, prediction_rows, reads
 
 #: Prediction times the thesis measured (section 4.4.2), drawn as reference marks (s).
@@ -59,7 +62,7 @@ def kl(inputs: FigureInputs, model: str) -> Drawn:
                  facts.comparison_facts(rows, ["kl_factor", "estimate"]))  # fmt: skip
 
 
-@reads("prediction", experiment="main", metric="mse")
+@reads("prediction", experiment="main", metric="mse", method=THESIS_COMPARISON)
 def comparison(
     inputs: FigureInputs, spaces: Sequence[str], per_action: bool, half: int | None
 ) -> Drawn:
@@ -74,11 +77,13 @@ def comparison(
     return Drawn(figure, facts.comparison_facts(rows, ["method", "estimate"], SAME_AUTOENCODER))
 
 
-@reads("prediction", experiment="main", metric="mse_frame", estimate="mean")
+@reads("prediction", experiment="main", metric=("mse_frame", *JUMP_METRICS), estimate="mean")
 def horizon(inputs: FigureInputs) -> Drawn:
-    """The prediction MSE per predicted frame."""
+    """The prediction MSE per predicted frame; the caption names every method's start jump."""
     rows = _rows(inputs)
-    return Drawn(plots.fig_prediction_horizon(rows), facts.prediction_facts(rows))
+    frames = rows[rows["metric"] == "mse_frame"]
+    return Drawn(plots.fig_prediction_horizon(frames),
+                 {**facts.prediction_facts(frames), **jump_facts(rows)})  # fmt: skip
 
 
 @reads("prediction", experiment="main", estimate="predictive")
@@ -103,6 +108,7 @@ def sharpness(inputs: FigureInputs) -> Drawn:
     return Drawn(calibration_plots.fig_sharpness(rows), facts.sharpness_facts(rows))
 
 
+@reads("prediction_timing", method=THESIS_COMPARISON)
 def timing(inputs: FigureInputs) -> Drawn:
     """Thesis figure 4.8: the full paths (the thesis') and the ProMP's cached map (ours)."""
     table = inputs.tables["prediction_timing"]

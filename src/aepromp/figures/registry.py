@@ -35,6 +35,7 @@ from .spec import (
     generation_picture_spec,
     latent2d_spec,
     picture_spec,
+    primitive_specs,
 )
 
 __all__ = ["FIGURES", "SECTION_AUTOENCODERS", "SECTION_DATA", "SECTION_FUTURE",
@@ -418,8 +419,11 @@ FIGURES: dict[str, FigureSpec] = {
             "after observing {fractions} of the frames; mean over actions, test trajectories "
             "and seeds with a 95 % band (mean +- 1.96 standard errors: hundreds of values per "
             "point, where a bootstrap band is the same). The motion-prediction literature "
-            "reports this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps).",
+            "reports this curve (Martinez et al. 2017: 80-400 ms, that is 2-12 frames at 30 fps). "
+            "Start jumps (the first predicted frame against the last observed one, "
+            "fig_start_jump; means over spaces, seeds and fractions): {jumps}.",
         ),
+        *primitive_specs(),
         *future_specs(),
         FigureSpec(
             "claims", "fig_claims", "Claims of the thesis", ("claims",), "claims.claims",

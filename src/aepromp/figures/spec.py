@@ -16,6 +16,7 @@ SECTION_AUTOENCODERS = "4.3 Autoencoders"
 SECTION_PREDICTION = "4.4 Movement prediction"
 SECTION_GENERATION = "4.5 Motion generation"
 SECTION_FUTURE = "Future work (thesis chapters 5 and 6)"
+SECTION_PRIMITIVES = "Movement primitives side by side (ours)"
 
 
 @dataclass(frozen=True)
@@ -120,6 +121,27 @@ def latent2d_spec(figure_id: str, number: str, finding: str) -> FigureSpec:
         "first and black triangles the last frame. No error bars: every trajectory is drawn. "
         + finding,
         single_action=True,
+    )  # fmt: skip
+
+
+def primitive_specs() -> tuple[FigureSpec, ...]:
+    """The figures of the report's section on the primitives side by side (ours,
+    :mod:`aepromp.figures.primitives`)."""
+    return (
+        FigureSpec(
+            "fig_start_jump", "fig_start_jump", SECTION_PRIMITIVES, ("prediction",),
+            "primitives.start_jump",
+            "Not a thesis figure: what a robot that follows a prediction would feel at its "
+            "start, per method and space ({spaces}; {seeds}), after observing {fractions} of "
+            "the frames: the start jump, the mean over the 25 joints of the distance from "
+            "the last observed frame to the first predicted one (m; a frame of the motion "
+            "itself moves the joints too), and the velocity jump, the change of velocity "
+            "there (m/s, frame differences at align_trim.fps). Posterior mean or deterministic "
+            "prediction; a dot per seed (the mean over its ok test trajectories and "
+            "actions), diamonds at the mean over seeds. The ProDMP rolls out from the last "
+            "observed position and velocity. Means over spaces, seeds and fractions: "
+            "{jumps}.",
+        ),
     )  # fmt: skip
 
 

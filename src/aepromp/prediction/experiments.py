@@ -1,10 +1,12 @@
-"""The prediction experiments of thesis section 4.4 in one space: the ProMP protocol (the
-posterior mean, thesis eq. 2.14, and posterior samples, eq. 2.15, with calibration rows),
-the deterministic baselines and the basis sweep (thesis figure 4.7), and the tables of the
+"""The prediction experiments of thesis section 4.4 in one space: the protocol of a movement
+primitive (the ProMP's posterior mean, thesis eq. 2.14, and posterior samples, eq. 2.15,
+with calibration rows; the same for every primitive of :mod:`aepromp.primitives`), the
+deterministic baselines and the basis sweep (thesis figure 4.7), and the tables of the
 pipeline steps ``aepromp predict`` and ``aepromp predict-baselines``.
 
-Per action, a ProMP (:mod:`aepromp.promp`) is fitted on the action's ProMP demonstrations
-encoded into a space (:mod:`aepromp.spaces`). Every test trajectory of the action is
+Per action, a primitive (the ProMP of :mod:`aepromp.promp`, or another one of
+:mod:`aepromp.primitives`) is fitted on the action's ProMP demonstrations encoded into a
+space (:mod:`aepromp.spaces`). Every test trajectory of the action is
 encoded, the first ``k`` frames are observed, and a predictor continues them to ``T``
 frames (:mod:`aepromp.prediction.protocol`); only the predicted frames are scored against
 the true aligned skeleton.
@@ -23,6 +25,7 @@ import torch
 from tqdm import tqdm
 
 from ..frames import trajectory_tensor
+from ..primitives import PrimitiveSettings, run_settings
 from ..promp import ProMP
 from ..spaces import JointSpace, PrompSettings, Space
 from ..streams import replicate_seed, stream_seed
@@ -33,8 +36,8 @@ from .predictors import (
     Predictor,
     check_prediction_baselines,
     learned_predictor,
-    promp_predictor,
-    promp_samples,
+    primitive_predictor,
+    primitive_samples,
 )
 from .protocol import Scores, complete, prediction_status, sample_scores, score
 from .rows import (
@@ -60,18 +63,20 @@ from .uncertainty import (
 )
 
 
-def evaluate_promp(
+def evaluate_primitive(
     space: Space,
     cases: Sequence[Case],
-    settings: PrompSettings,
+    settings: PrimitiveSettings,
     *,
     n_samples: int,
     seed: int,
     divergence_m: float,
+    fps: float,
     uncertainty: Uncertainty | None = None,
 ) -> pd.DataFrame:
-    """The ProMP prediction protocol in ``space`` (module docstring) for encoded ``cases``
-    (:func:`encode_cases`): per action and number of observed frames, the posterior mean
+    """The prediction protocol of the primitive of ``settings`` in ``space`` (module
+    docstring) for encoded ``cases`` (:func:`encode_cases`) of ``fps`` frames per second:
+    per action and number of observed frames, the posterior mean
     (``estimate`` "mean", with per-frame rows) and the mean error of ``n_samples``
     posterior samples ("sample"; none if 0).
 
@@ -91,9 +96,9 @@ def evaluate_promp(
         truth = batch.trajectories
         promp = settings.fit(case.demos)
         for k, observed in case.observed.items():
-            predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
+            predicted = primitive_predictor(promp, k, n_frames, settings.noise)(observed)
             prediction = complete(case.space, observed, predicted, truth[:, :k])
-            scores = score(prediction, truth, case.truth, k, divergence_m)
+            scores = score(prediction, truth, case.truth, k, divergence_m, fps)
             parts += score_rows(batch, k, "mean", settings, scores, latent_metric=latent)
             if not latent:  # the joint-space posterior gives each coordinate a variance
                 posterior = promp.condition(observed, noise=settings.noise, T=n_frames)
@@ -105,7 +110,7 @@ def evaluate_promp(
             if not n_samples:
                 continue
             sampled, decoded = _sampled(space, promp, case, k, settings.noise,
-                                        Sampling(n_samples, seed, divergence_m))  # fmt: skip
+                                        Sampling(n_samples, seed, divergence_m, fps))  # fmt: skip
             parts += (score_rows(batch, k, "sample", settings, sampled, latent_metric=latent,
                                     per_frame=False))  # fmt: skip
             if latent:  # an AE-ProMP's predictive distribution: its decoded samples
@@ -134,7 +139,7 @@ class Uncertainty:
 
 
 def _promp_predictive(
-    space: Space, model: NoiseModel, promps: Mapping[str, ProMP], sampling: ModelSampling,
+    space: Space, model: NoiseModel, promps: Mapping[str, Any], sampling: ModelSampling,
     case: Case, k: int, part: str,
 ) -> Gaussian:  # fmt: skip
     promp = promps[case.batch.action]
@@ -144,7 +149,7 @@ def _promp_predictive(
 def _variant_rows(
     cases: Sequence[Case],
     uncertainty: Uncertainty,
-    settings: PrompSettings | None,
+    settings: PrimitiveSettings | None,
     predictive: Callable[[Case, int, str], Gaussian],
 ) -> list[Rows]:
     """Per observed fraction: split-conformal bands from the calibration cases' predictions
@@ -179,15 +184,17 @@ UNCALIBRATED = "uncalibrated: no calibration prediction is ok"
 class Sampling:
     """Prediction by sampling (thesis section 4.4: condition the ProMP on the first frames,
     then sample from it): ``n_samples`` posterior draws per trajectory from generators
-    seeded by ``seed``, scored with the divergence bound ``divergence_m``."""
+    seeded by ``seed``, scored with the divergence bound ``divergence_m`` at ``fps`` frames
+    per second."""
 
     n_samples: int
     seed: int
     divergence_m: float
+    fps: float
 
 
 def _sampled(
-    space: Space, promp: ProMP, case: Case, k: int, noise: float, sampling: Sampling
+    space: Space, promp: Any, case: Case, k: int, noise: float, sampling: Sampling
 ) -> tuple[Scores, np.ndarray]:
     """The mean errors of ``sampling.n_samples`` posterior draws given the first ``k``
     frames of ``case`` (:func:`sample_scores`), and the decoded draws. The generator is
@@ -195,10 +202,10 @@ def _sampled(
     normal for every setting of a sweep."""
     batch = case.batch
     generator = torch.Generator().manual_seed(stream_seed(sampling.seed, int(batch.action[1:]), k))
-    draws = promp_samples(promp, case.observed[k], batch.trajectories.shape[1], noise,
+    draws = primitive_samples(promp, case.observed[k], batch.trajectories.shape[1], noise,
                           sampling.n_samples, generator)  # fmt: skip
     return sample_scores(case.space, case.observed[k], draws, batch.trajectories, case.truth,
-                         sampling.divergence_m)  # fmt: skip
+                         sampling.divergence_m, sampling.fps)  # fmt: skip
 
 
 def evaluate_predictor(
@@ -207,9 +214,11 @@ def evaluate_predictor(
     predictor: Callable[[int], Predictor],
     *,
     divergence_m: float,
+    fps: float,
     uncertainty: Uncertainty | None = None,
 ) -> pd.DataFrame:
-    """The protocol for a deterministic ``predictor`` (built per trajectory length): the
+    """The protocol for a deterministic ``predictor`` (built per trajectory length) on cases
+    of ``fps`` frames per second: the
     ``mean`` estimate with per-frame rows, and calibration rows that say it has no
     predictive distribution (variant "raw": NaN values, status "deterministic"); with
     ``uncertainty`` the split-conformal variant's rows (scores not normalised)."""
@@ -221,7 +230,7 @@ def evaluate_predictor(
         for k, observed in case.observed.items():
             prediction = complete(case.space, observed, predict_frames(observed),
                                   batch.trajectories[:, :k])  # fmt: skip
-            scores = score(prediction, batch.trajectories, case.truth, k, divergence_m)
+            scores = score(prediction, batch.trajectories, case.truth, k, divergence_m, fps)
             tested[batch.action, k] = Gaussian(prediction.joints[:, k:], np.ones(1), scores.status)
             parts += score_rows(batch, k, "mean", None, scores, latent_metric=latent)
             none = np.full(len(batch.sample_ids), np.nan)
@@ -311,14 +320,14 @@ def _sweep_rows(
                 scores, _ = _sampled(space, promp, case, k, settings.noise, sampling)
             else:
                 n_frames = batch.trajectories.shape[1]
-                predicted = promp_predictor(promp, k, n_frames, settings.noise)(observed)
+                predicted = primitive_predictor(promp, k, n_frames, settings.noise)(observed)
                 prediction = complete(case.space, observed, predicted, batch.trajectories[:, :k])
                 scores = score(prediction, batch.trajectories, case.truth, k,
-                               sampling.divergence_m)  # fmt: skip
+                               sampling.divergence_m, sampling.fps)  # fmt: skip
     except ValueError as error:
         return failed_rows(batch, k, settings, error, estimate, latent_metric=latent)
     return score_rows(batch, k, estimate, settings, scores, latent_metric=latent,
-                      per_frame=False)  # fmt: skip
+                      per_frame=False, jumps=False)  # fmt: skip
 
 
 def prediction_table(
@@ -328,6 +337,8 @@ def prediction_table(
     promp: Mapping[str, Any],
     prediction: Mapping[str, Any],
     *,
+    fps: float,
+    primitives: Mapping[str, Any] | None = None,
     sweep: bool = False,
     calibrate: bool = False,
     experiment: str | None = None,
@@ -335,10 +346,14 @@ def prediction_table(
     epochs: int | None = None,
     replicate: int | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame | None]:
-    """The per-trajectory rows of one space (``aepromp predict``): the protocol with the
-    ``promp`` and ``prediction`` config sections, or with ``sweep`` the basis sweep of
-    ``prediction.sweep`` (experiment "basis_sweep"), keyed by :func:`with_keys`; and the
-    protocol's choice of the noise model on the calibration trajectories with ``calibrate``
+    """The per-trajectory rows of one space (``aepromp predict``): the protocol of every
+    primitive of ``primitives["run"]`` (the ``primitives`` config section; None: the ProMP
+    alone) with its settings (the ``promp`` section, or its own of ``primitives``) and the
+    ``prediction`` config section on trajectories of ``fps`` frames per second, or with
+    ``sweep`` the ProMP's basis sweep of
+    ``prediction.sweep`` (experiment "basis_sweep"), keyed by :func:`with_keys` with the
+    primitive as ``method``; and each primitive's choice of the noise model on the
+    calibration trajectories with ``calibrate``
     (:func:`aepromp.prediction.uncertainty.choose_noise`, keyed like the rows; None without,
     for the sweep and for a latent space with fewer than 2 posterior samples).
 
@@ -347,28 +362,32 @@ def prediction_table(
     their own (:func:`aepromp.streams.replicate_seed`)."""
     ids, tensor = trajectory_tensor(trajectories)
     cases = encode_cases(space, ids, tensor, split, prediction["observed"])
-    settings = PrompSettings(**promp)
     divergence_m = prediction["divergence_m"]
     prediction = replicate_prediction(prediction, replicate)
-    choices = None
+    keys = {"space": space.name, "run": replicate_run(run, replicate), "epochs": epochs}
     if sweep:
-        grid = sweep_settings(settings, prediction["sweep"])
-        sampling = Sampling(prediction["sweep"]["n_samples"], prediction["seed"], divergence_m)
+        grid = sweep_settings(PrompSettings(**promp), prediction["sweep"])
+        sampling = Sampling(prediction["sweep"]["n_samples"], prediction["seed"], divergence_m,
+                            fps)  # fmt: skip
         rows = sweep_promp(space, cases, grid, sampling,
                            progress=lambda g: tqdm(g, desc=f"sweep {space.name}",
                                                    disable=None))  # fmt: skip
-        experiment = "basis_sweep"
-    else:
+        return with_keys(rows, experiment="basis_sweep", method="promp", **keys), None
+    calibrated = calibrate and (isinstance(space, JointSpace) or prediction["n_samples"] >= 2)
+    parts, noise = [], []
+    for primitive, settings in run_settings(promp, primitives).items():
         uncertainty = None
-        if calibrate and (isinstance(space, JointSpace) or prediction["n_samples"] >= 2):
+        if calibrated:
             uncertainty, choices = promp_uncertainty(space, ids, tensor, split, settings,
                                                      prediction)  # fmt: skip
-        rows = evaluate_promp(space, cases, settings, n_samples=prediction["n_samples"],
-                              seed=prediction["seed"], divergence_m=divergence_m,
-                              uncertainty=uncertainty)  # fmt: skip
-    keys = {"space": space.name, "run": replicate_run(run, replicate), "epochs": epochs}
-    rows = with_keys(rows, experiment=experiment, method="promp", **keys)
-    return rows, None if choices is None else noise_choice_keys(choices, **keys)
+            noise.append(noise_choice_keys(choices, method=primitive, **keys))
+        rows = evaluate_primitive(space, cases, settings, n_samples=prediction["n_samples"],
+                                  seed=prediction["seed"], divergence_m=divergence_m,
+                                  fps=fps, uncertainty=uncertainty)  # fmt: skip
+        parts.append(with_keys(rows, experiment=experiment, method=primitive, **keys))
+    return pd.concat(parts, ignore_index=True), pd.concat(
+        noise, ignore_index=True
+    ) if noise else None
 
 
 def replicate_prediction(prediction: Mapping[str, Any], replicate: int | None) -> dict[str, Any]:
@@ -379,7 +398,8 @@ def replicate_prediction(prediction: Mapping[str, Any], replicate: int | None) -
 
 def promp_uncertainty(
     space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame,
-    settings: PrompSettings, prediction: Mapping[str, Any], chosen: pd.DataFrame | None = None,
+    settings: PrimitiveSettings, prediction: Mapping[str, Any],
+    chosen: pd.DataFrame | None = None,
 ) -> tuple[Uncertainty, pd.DataFrame]:  # fmt: skip
     """The calibration cases of ``space``, the noise model chosen on them for the observed
     fractions of ``prediction`` (or the one of the table ``chosen``, the candidates that
@@ -405,6 +425,7 @@ def baseline_table(
     prediction: Mapping[str, Any],
     learned: Mapping[str, Any],
     *,
+    fps: float,
     run: Mapping[str, Any] | None = None,
     epochs: int | None = None,
 ) -> pd.DataFrame:
@@ -425,7 +446,7 @@ def baseline_table(
     parts = [
         with_keys(
             evaluate_predictor(space, cases, predictor, divergence_m=prediction["divergence_m"],
-                               uncertainty=uncertainty),
+                               fps=fps, uncertainty=uncertainty),
             experiment="main", space=space.name, method=method, run=run, epochs=epochs,
         )
         for method, predictor in predictors.items()

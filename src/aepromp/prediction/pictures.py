@@ -25,7 +25,7 @@ from ..tables import BAND_JOINTS, COORD_COLUMNS, PREDICTION_PICTURES
 from .calibration import central_half_width
 from .cases import Batch, Case, action_batches, observed_frames
 from .experiments import Uncertainty, promp_uncertainty
-from .predictors import promp_predictor
+from .predictors import primitive_predictor
 from .protocol import frame_errors, predict
 from .uncertainty import model_predictive
 
@@ -67,7 +67,7 @@ def picture_rows(
     strips = [("ground truth", x[0], np.nan, np.nan, no_band)]
     batch = Batch(action, [sample_id], x)
     for label, space, uncertainty in variants:
-        predictor = promp_predictor(settings.fit(space.encode(demos)), k, len(trajectory),
+        predictor = primitive_predictor(settings.fit(space.encode(demos)), k, len(trajectory),
                                     settings.noise)  # fmt: skip
         joints = predict(space, predictor, x, k).joints
         seconds = median_seconds(lambda s=space, p=predictor: predict(s, p, x, k), warmup=1,
@@ -130,7 +130,8 @@ def pictures_table(
     demos = {batch.action: d for d, batch in action_batches(ids, tensor, split)}
     (k,) = observed_frames([config["observed"]], tensor.shape[1])
     settings = PrompSettings(**promp)
-    chosen = {strip.model: (noise or {})[strip.noise] for strip in strips if strip.noise}
+    chosen = {strip.model: _promp_rows((noise or {})[strip.noise]) for strip in strips
+              if strip.noise}  # fmt: skip
     models = dict.fromkeys(strip.model for strip in strips)
     spaces = {model: load(model, config["seed"]) for model in models}
     bands = {model: promp_uncertainty(space, ids, tensor, split, settings, prediction,
@@ -150,3 +151,8 @@ def pictures_table(
                                   tensor[ids.index(sample_id)], settings, k,
                                   action=action, repeats=config["repeats"]))  # fmt: skip
     return PREDICTION_PICTURES.conform(pd.concat(parts, ignore_index=True))
+
+
+def _promp_rows(choices: pd.DataFrame) -> pd.DataFrame:
+    """The ProMP's candidates of a space's noise models (the pictures show the ProMP)."""
+    return choices[choices["method"] == "promp"]

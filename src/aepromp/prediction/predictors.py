@@ -1,9 +1,10 @@
 """Predictors of movement prediction (thesis section 4.4): ``(B, k, D)`` observed latent
 frames -> ``(B, T - k, D)`` predicted ones.
 
-The ProMP's posterior mean (thesis eq. 2.14) and posterior samples (eq. 2.15), and the
-baselines: zero and constant velocity (Martinez et al. 2017) and the learned next-frame
-predictors of :mod:`aepromp.models.baselines` rolled out from the observation.
+A primitive's posterior mean (the ProMP's: thesis eq. 2.14) and posterior samples (eq.
+2.15), for every primitive of :mod:`aepromp.primitives`, and the baselines: zero and
+constant velocity (Martinez et al. 2017) and the learned next-frame predictors of
+:mod:`aepromp.models.baselines` rolled out from the observation.
 """
 
 from __future__ import annotations
@@ -15,17 +16,17 @@ import numpy as np
 import torch
 
 from ..models.registry import PREDICTION_BASELINES
-from ..promp import ProMP
 
 #: ``(B, k, D)`` observed latent frames -> ``(B, T - k, D)`` predicted latent frames.
 Predictor = Callable[[np.ndarray], np.ndarray]
 
 
-def promp_predictor(promp: ProMP, k: int, n_frames: int, noise: float) -> Predictor:
-    """The ProMP's posterior mean given the first ``k`` frames (thesis eq. 2.14).
+def primitive_predictor(promp: Any, k: int, n_frames: int, noise: float) -> Predictor:
+    """A fitted primitive's posterior mean given the first ``k`` frames (thesis eq. 2.14).
 
-    The map from the observations to the posterior mean is computed once
-    (:meth:`aepromp.promp.ProMP.mean_predictor`); each call is then a matrix product.
+    The map from the observations to the posterior mean is computed once (its
+    ``mean_predictor``, :meth:`aepromp.promp.ProMP.mean_predictor`); each call is then a
+    few matrix products.
     """
     mean = promp.mean_predictor(k, noise=noise, T=n_frames)
 
@@ -35,8 +36,8 @@ def promp_predictor(promp: ProMP, k: int, n_frames: int, noise: float) -> Predic
     return predict_mean
 
 
-def promp_samples(
-    promp: ProMP,
+def primitive_samples(
+    promp: Any,
     observed: np.ndarray,
     n_frames: int,
     noise: float,
@@ -50,16 +51,16 @@ def promp_samples(
     return posterior.sample(n_samples, n_frames, generator=generator).numpy()[:, :, k:]
 
 
-def promp_sampler(
-    promp: ProMP, n_frames: int, noise: float, generator: torch.Generator
+def primitive_sampler(
+    promp: Any, n_frames: int, noise: float, generator: torch.Generator
 ) -> Predictor:
     """The thesis' prediction (section 4.4: "condition it on the first n frames and then
-    sample from it"): on every call the ProMP is conditioned on the observed frames (eq.
+    sample from it"): on every call the fitted primitive is conditioned on the observed frames (eq.
     2.14) and one trajectory is drawn from the posterior (eq. 2.15), the predicted frames
     ``(B, T - k, D)``. Nothing is cached between calls (the path timed in figure 4.8)."""
 
     def predict_sample(observed: np.ndarray) -> np.ndarray:
-        return promp_samples(promp, observed, n_frames, noise, 1, generator)[:, 0]
+        return primitive_samples(promp, observed, n_frames, noise, 1, generator)[:, 0]
 
     return predict_sample
 

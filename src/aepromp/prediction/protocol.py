@@ -97,12 +97,34 @@ def frame_errors(predicted: np.ndarray, truth: np.ndarray, k: int) -> np.ndarray
 class Scores:
     """The errors of a batch of predictions (NaN where ``status`` is not "ok"):
     ``mse`` and ``mse_latent`` ``(B,)`` over the predicted frames, ``mse_frame``
-    ``(B, T - k)`` per predicted frame (joint space), ``status`` ``(B,)``."""
+    ``(B, T - k)`` per predicted frame (joint space), ``status`` ``(B,)``, and the jump at
+    the start of the prediction ``(B,)`` (:func:`start_jumps`): ``start_jump`` (m) and
+    ``velocity_jump`` (m/s)."""
 
     mse: np.ndarray
     mse_latent: np.ndarray
     mse_frame: np.ndarray
     status: np.ndarray
+    start_jump: np.ndarray
+    velocity_jump: np.ndarray
+
+
+def start_jumps(
+    joints: np.ndarray, trajectories: np.ndarray, k: int, fps: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """What a robot that follows a prediction would feel at its start (ours; issue 32):
+    per trajectory the mean over the 25 joints of the distance from the last observed
+    frame ``trajectories[:, k - 1]`` to the first predicted one ``joints[:, k]`` (m), and
+    of the change from the last observed velocity to the first predicted one, both as
+    frame differences times ``fps`` (m/s; a single observed frame has velocity 0)."""
+    truth, predicted = np.asarray(trajectories), np.asarray(joints)
+    last, first = truth[:, k - 1], predicted[:, k]
+    observed = last - truth[:, k - 2] if k > 1 else np.zeros_like(last)
+    with np.errstate(invalid="ignore", over="ignore"):
+        step = (first - last).reshape(len(last), -1, 3)
+        change = (first - last - observed).reshape(len(last), -1, 3)
+        return (np.linalg.norm(step, axis=-1).mean(axis=1),
+                np.linalg.norm(change, axis=-1).mean(axis=1) * fps)  # fmt: skip
 
 
 def score(
@@ -111,17 +133,20 @@ def score(
     latent_truth: np.ndarray,
     k: int,
     divergence_m: float,
+    fps: float,
 ) -> Scores:
     """Score the predicted frames ``k..T-1`` of ``prediction`` against the true
-    ``trajectories`` and their encoding ``latent_truth``."""
+    ``trajectories`` and their encoding ``latent_truth``, and its start jumps at ``fps``
+    frames per second (:func:`start_jumps`)."""
     status = prediction_status(prediction.joints, divergence_m)
     bad = status != "ok"
     with np.errstate(invalid="ignore", over="ignore"):
         per_frame = frame_errors(prediction.joints, trajectories, k)
         latent = frame_errors(prediction.latent, latent_truth, k).mean(axis=1)
-    per_frame[bad] = np.nan
-    latent[bad] = np.nan
-    return Scores(per_frame.mean(axis=1), latent, per_frame, status)
+    jump, velocity_jump = start_jumps(prediction.joints, trajectories, k, fps)
+    for values in (per_frame, latent, jump, velocity_jump):
+        values[bad] = np.nan
+    return Scores(per_frame.mean(axis=1), latent, per_frame, status, jump, velocity_jump)
 
 
 def sample_scores(
@@ -131,6 +156,7 @@ def sample_scores(
     trajectories: np.ndarray,
     latent_truth: np.ndarray,
     divergence_m: float,
+    fps: float,
 ) -> tuple[Scores, np.ndarray]:
     """The mean errors of posterior samples ``(B, S, T - k, D)`` continuing ``observed``
     ``(B, k, D)``: each sample is decoded and scored like a prediction, then the errors
@@ -145,6 +171,7 @@ def sample_scores(
         np.repeat(latent_truth, n_samples, axis=0),
         k,
         divergence_m,
+        fps,
     )
     status = first_problem(scores.status.reshape(n, n_samples))
     # a sample that is not ok has NaN errors, so its trajectory's means are NaN too
@@ -153,6 +180,8 @@ def sample_scores(
         scores.mse_latent.reshape(n, n_samples).mean(axis=1),
         scores.mse_frame.reshape(n, n_samples, -1).mean(axis=1),
         status,
+        scores.start_jump.reshape(n, n_samples).mean(axis=1),
+        scores.velocity_jump.reshape(n, n_samples).mean(axis=1),
     )
     return means, decoded.joints.reshape(n, n_samples, *decoded.joints.shape[1:])
 

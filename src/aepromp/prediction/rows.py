@@ -13,7 +13,7 @@ import pandas as pd
 
 from ..actions import action_name
 from ..grid import RUN_PARAMS, experiment_rows
-from ..spaces import PrompSettings
+from ..primitives import PrimitiveSettings
 from ..tables import PREDICTION, PROMP_NOISE
 from .cases import Batch
 from .protocol import Scores
@@ -39,17 +39,20 @@ def score_rows(
     batch: Batch,
     k: int,
     estimate: str,
-    settings: PrompSettings | None,
+    settings: PrimitiveSettings | None,
     scores: Scores,
     *,
     latent_metric: bool = True,
     per_frame: bool = True,
+    jumps: bool = True,
 ) -> list[Rows]:
     """Tidy rows of one batch: per trajectory ``mse`` (and ``mse_latent`` when
-    ``latent_metric``) and, when ``per_frame``, one ``mse_frame`` row per predicted frame
-    with its frame index. ``settings`` None: not a ProMP (null ``promp_basis``, ``n_basis``,
-    ``width``)."""
+    ``latent_metric``; ``start_jump`` and ``velocity_jump`` when ``jumps``) and, when
+    ``per_frame``, one ``mse_frame`` row per predicted frame with its frame index.
+    ``settings`` None: not a primitive (null ``promp_basis``, ``n_basis``, ``width``)."""
     metrics = {"mse": scores.mse, **({"mse_latent": scores.mse_latent} if latent_metric else {})}
+    if jumps:
+        metrics.update(start_jump=scores.start_jump, velocity_jump=scores.velocity_jump)
     parts = metric_rows(batch, k, estimate, settings, metrics, scores.status)
     if per_frame:
         frames = np.arange(k, batch.trajectories.shape[1])
@@ -62,7 +65,7 @@ def metric_rows(
     batch: Batch,
     k: int,
     estimate: str,
-    settings: PrompSettings | None,
+    settings: PrimitiveSettings | None,
     metrics: Mapping[str, np.ndarray],
     status: np.ndarray,
     variant: str | None = None,
@@ -81,7 +84,7 @@ def _rows(
     batch: Batch,
     k: int,
     estimate: str,
-    settings: PrompSettings | None,
+    settings: PrimitiveSettings | None,
     metric: str,
     values: np.ndarray,
     frames: np.ndarray | None,
@@ -91,9 +94,7 @@ def _rows(
     """Rows of one metric: ``values`` ``(B, F)`` for ``F`` frames (or one value, F = 1)."""
     n, width = values.shape
     n_frames = batch.trajectories.shape[1]
-    basis = (None, None, None) if settings is None else (
-        settings.basis, settings.n_basis, settings.width
-    )  # fmt: skip
+    basis = (None, None, None) if settings is None else settings.basis_columns
     return Rows(n * width, {
         "action": batch.action, "action_name": action_name(batch.action),
         "sample_id": np.repeat(np.asarray(batch.sample_ids, dtype=object), width),
@@ -107,7 +108,7 @@ def _rows(
 def failed_rows(
     batch: Batch,
     k: int,
-    settings: PrompSettings,
+    settings: PrimitiveSettings,
     error: Exception,
     estimate: str = "mean",
     *,
@@ -118,9 +119,9 @@ def failed_rows(
     n = len(batch.sample_ids)
     status = np.full(n, f"failed: {error}", dtype=object)
     nan = np.full(n, np.nan)
-    scores = Scores(nan, nan, nan[:, None], status)
+    scores = Scores(nan, nan, nan[:, None], status, nan, nan)
     return score_rows(batch, k, estimate, settings, scores, latent_metric=latent_metric,
-                      per_frame=False)  # fmt: skip
+                      per_frame=False, jumps=False)  # fmt: skip
 
 
 #: The columns of :class:`Rows`, in the order of the prediction table.
@@ -177,14 +178,15 @@ def replicate_run(run: Mapping[str, Any] | None, replicate: int | None) -> dict[
 def noise_choice_keys(
     choices: pd.DataFrame,
     *,
+    method: str,
     space: str,
     run: Mapping[str, Any] | None = None,
     epochs: int | None = None,
 ) -> pd.DataFrame:
-    """The candidates of a space's noise model (:func:`~aepromp.prediction.uncertainty.
-    choose_noise`) with the space and its autoencoder run in front
-    (:data:`aepromp.tables.PROMP_NOISE`)."""
-    keys = {**dict.fromkeys(RUN_PARAMS), **(run or {}), "space": space,
+    """The candidates of the noise model of primitive ``method`` in a space
+    (:func:`~aepromp.prediction.uncertainty.choose_noise`) with the primitive, the space and
+    its autoencoder run in front (:data:`aepromp.tables.PROMP_NOISE`)."""
+    keys = {**dict.fromkeys(RUN_PARAMS), **(run or {}), "method": method, "space": space,
             "epochs": epochs if run else None}  # fmt: skip
     front = pd.DataFrame({name: [value] * len(choices) for name, value in keys.items()})
     return PROMP_NOISE.conform(pd.concat([front, choices.reset_index(drop=True)], axis=1))

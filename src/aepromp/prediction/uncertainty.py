@@ -1,7 +1,8 @@
-"""The ProMP's predictive distribution with its noise, its hyper-parameters chosen on the
-calibration performers, and split-conformal bands for every method (not in the thesis: it
-never looks at the predicted distribution; neither movement_primitives nor mp_pytorch
-calibrates one).
+"""The ProMP's predictive distribution (and that of every primitive of
+:mod:`aepromp.primitives`, on the same weight machinery) with its noise, its
+hyper-parameters chosen on the calibration performers, and split-conformal bands for every
+method (not in the thesis: it never looks at the predicted distribution; neither
+movement_primitives nor mp_pytorch calibrates one).
 
 Three variants of a predictive distribution are scored (the ``variant`` of the prediction
 table's ``predictive`` rows):
@@ -30,13 +31,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 import pandas as pd
 import torch
 
-from ..promp import ProMP
-from ..spaces import JointSpace, PrompSettings, Space
+from ..primitives import PrimitiveSettings
+from ..spaces import JointSpace, Space
 from ..streams import stream_seed
 from .calibration import MIN_VARIANCE, ConformalBands, conformal_bands
 from .cases import Case
@@ -54,19 +56,20 @@ class NoiseGrid:
 
 @dataclass(frozen=True)
 class NoiseModel:
-    """A ProMP of ``settings`` with the observation noise ``noise_scale * R`` (eq. 2.13)."""
+    """A primitive of ``settings`` (the ProMP, or another of :mod:`aepromp.primitives`) with
+    the observation noise ``noise_scale * R`` (eq. 2.13)."""
 
-    settings: PrompSettings
+    settings: PrimitiveSettings
     noise_scale: float
 
-    def fit(self, demos: np.ndarray) -> ProMP:
+    def fit(self, demos: np.ndarray) -> Any:
         return self.settings.fit(demos)
 
-    def observation_noise(self, promp: ProMP) -> torch.Tensor:
+    def observation_noise(self, promp: Any) -> torch.Tensor:
         """``Sigma_y``'s diagonal ``(D,)`` of a ProMP fitted by :meth:`fit`."""
         return self.noise_scale * promp.residual_variance
 
-    def posterior(self, promp: ProMP, observed: np.ndarray, n_frames: int) -> ProMP:
+    def posterior(self, promp: Any, observed: np.ndarray, n_frames: int) -> Any:
         """``promp`` conditioned on ``observed`` ``(B, k, D)`` with ``Sigma_y``'s mean level."""
         noise = float(self.observation_noise(promp).mean())
         return promp.condition(observed, noise=noise, T=n_frames)
@@ -87,7 +90,7 @@ class Gaussian:
 
 
 def space_predictive(
-    model: NoiseModel, promp: ProMP, observed: np.ndarray, n_frames: int
+    model: NoiseModel, promp: Any, observed: np.ndarray, n_frames: int
 ) -> tuple[np.ndarray, np.ndarray]:
     """The ``model``'s predictive mean ``(B, T, D)`` and variance ``(T, D)`` in the ProMP's
     own space: the posterior's ``Psi Sigma_w' Psi^T + Sigma_y`` (eq. 2.13, 2.15)."""
@@ -103,7 +106,7 @@ def gaussian_nll(mean: np.ndarray, variance: np.ndarray, truth: np.ndarray) -> n
 
 
 def choose_noise(
-    cases: Sequence[Case], settings: PrompSettings, grid: NoiseGrid
+    cases: Sequence[Case], settings: PrimitiveSettings, grid: NoiseGrid
 ) -> tuple[NoiseModel, pd.DataFrame]:
     """The shrinkage and noise scale of ``grid`` whose ProMPs give the calibration ``cases``'
     predicted frames (every action and observed fraction) the lowest mean Gaussian negative
@@ -125,7 +128,7 @@ def choose_noise(
     return chosen_noise(table, settings), table
 
 
-def chosen_noise(choices: pd.DataFrame, settings: PrompSettings) -> NoiseModel:
+def chosen_noise(choices: pd.DataFrame, settings: PrimitiveSettings) -> NoiseModel:
     """The noise model that :func:`choose_noise` chose in ``choices`` (its table: the row
     with ``chosen``), for ProMPs of ``settings``."""
     chosen = choices[choices["chosen"].astype(bool)]
@@ -180,7 +183,7 @@ class ModelSampling:
 
 
 def model_predictive(
-    space: Space, model: NoiseModel, promp: ProMP, case: Case, k: int, sampling: ModelSampling,
+    space: Space, model: NoiseModel, promp: Any, case: Case, k: int, sampling: ModelSampling,
     part: str,
 ) -> Gaussian:  # fmt: skip
     """The ``model`` variant's joint-space predictive distribution of the frames after the

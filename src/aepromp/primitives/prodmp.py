@@ -41,6 +41,7 @@ from __future__ import annotations
 import copy
 import functools
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -50,22 +51,26 @@ from ..promp import ProMP
 from ..promp.conditioning import MeanPredictor
 from ..promp.linalg import as_float64
 
+#: How the last forcing basis function gets its width: from a centre one step further
+#: (``mp_pytorch``) or the width of the one before it (``movement_primitives``).
+LAST_WIDTHS = ("extrapolated", "repeated")
+
 
 @functools.lru_cache(maxsize=32)
 def prodmp_basis(
     n_frames: int, n_basis: int, alpha: float, alpha_phase: float, bandwidth: float,
-    substeps: int,
+    substeps: int, last_width: str = "extrapolated",
 ) -> tuple[torch.Tensor, ...]:  # fmt: skip
     """The ProDMP's functions at the ``n_frames`` frames (Li et al. 2023, eq. 5-11):
     ``y1, y2, dy1, dy2`` ``(T,)`` (derivatives per unit of ``s``) and the bases ``H``,
     ``dH`` ``(T, n_basis + 1)`` of the forcing weights and the goal. The forcing basis is
-    ``mp_pytorch``'s normalised RBF in the phase (centres at equal times, bandwidth
-    ``bandwidth / spacing^2`` in phase units); ``p1, p2`` are integrated by the trapezoid
-    rule on ``substeps`` steps per frame (cached, read only)."""
+    the normalised RBF in the phase of :func:`_rbf`; ``p1, p2`` are integrated by the
+    trapezoid rule on ``substeps`` steps per frame (cached, read only)."""
     if n_frames < 2:
         raise ValueError(f"a ProDMP needs T >= 2 frames, got {n_frames}")
     s = np.linspace(0.0, 1.0, (n_frames - 1) * substeps + 1)
-    forcing = np.exp(-alpha_phase * s)[:, None] * _rbf(s, n_basis, alpha_phase, bandwidth)
+    rbf = _rbf(s, n_basis, alpha_phase, bandwidth, last_width)
+    forcing = np.exp(-alpha_phase * s)[:, None] * rbf
     grow = np.exp(0.5 * alpha * s)
     p1 = cumulative_trapezoid((s * grow)[:, None] * forcing, s, axis=0, initial=0.0)
     p2 = cumulative_trapezoid(grow[:, None] * forcing, s, axis=0, initial=0.0)
@@ -82,14 +87,24 @@ def prodmp_basis(
                  for part in (y1, y2, dy1, dy2, basis, velocity))  # fmt: skip
 
 
-def _rbf(s: np.ndarray, n_basis: int, alpha_phase: float, bandwidth: float) -> np.ndarray:
-    """``mp_pytorch``'s normalised RBF basis in the phase ``x = exp(-alpha_phase s)``:
-    centres at the phases of ``n_basis`` equally spaced times in ``[0, 1]``, each of width
-    ``bandwidth / (x_{i+1} - x_i)^2`` (the last one towards a centre one step further)."""
+def _rbf(
+    s: np.ndarray, n_basis: int, alpha_phase: float, bandwidth: float, last_width: str
+) -> np.ndarray:
+    """The normalised RBF basis in the phase ``x = exp(-alpha_phase s)`` of ``mp_pytorch``
+    and ``movement_primitives``: ``exp(-bandwidth (x - c_i)^2 / (2 d_i^2))`` with centres
+    ``c_i`` at the phases of ``n_basis`` equally spaced times in ``[0, 1]`` and ``d_i`` the
+    distance to the next centre; the last one's ``d`` is that to a centre one step further
+    (``last_width`` "extrapolated") or the one before it ("repeated").
+    ``movement_primitives``' overlap ``o`` is ``bandwidth = -2 ln o``."""
+    if last_width not in LAST_WIDTHS:
+        raise ValueError(f"last_width must be one of {LAST_WIDTHS}, got {last_width!r}")
     times = np.linspace(0.0, 1.0, n_basis)
     step = times[1] - times[0] if n_basis > 1 else 1.0
     centres = np.exp(-alpha_phase * np.append(times, times[-1] + step))
-    widths = bandwidth / np.diff(centres) ** 2 if n_basis > 1 else np.ones(1)
+    distances = np.diff(centres)
+    if last_width == "repeated" and n_basis > 1:
+        distances[-1] = distances[-2]
+    widths = bandwidth / distances**2 if n_basis > 1 else np.ones(1)
     x = np.exp(-alpha_phase * s)[:, None]
     values = np.exp(-0.5 * widths * (x - centres[:-1]) ** 2)
     return values / values.sum(axis=1, keepdims=True) if n_basis > 1 else values
@@ -184,12 +199,13 @@ class ProDMP:
         bandwidth: ``mp_pytorch``'s ``basis_bandwidth_factor`` of the forcing basis.
         substeps: integration steps per frame of the basis integrals.
         ridge, shrinkage: as for :class:`aepromp.promp.ProMP`.
+        last_width: the width rule of the last forcing basis function (:func:`_rbf`).
     """
 
     def __init__(
         self, n_basis: int = 10, alpha: float = 25.0, alpha_phase: float = 3.0,
         bandwidth: float = 3.0, substeps: int = 10, *, ridge: float = 1e-6,
-        shrinkage: float = 1e-3,
+        shrinkage: float = 1e-3, last_width: str = "extrapolated",
     ) -> None:  # fmt: skip
         if int(n_basis) != n_basis or n_basis < 1:
             raise ValueError(f"n_basis must be an integer >= 1, got {n_basis}")
@@ -202,6 +218,9 @@ class ProDMP:
         self.n_basis, self.alpha, self.alpha_phase = int(n_basis), float(alpha), float(alpha_phase)
         self.bandwidth, self.substeps = float(bandwidth), int(substeps)
         self.ridge, self.shrinkage = float(ridge), float(shrinkage)
+        if last_width not in LAST_WIDTHS:
+            raise ValueError(f"last_width must be one of {LAST_WIDTHS}, got {last_width!r}")
+        self.last_width = last_width
         #: the Gaussian over ``(theta, y_0, y'_0)`` per dimension, with the basis
         #: ``(A_0, xi1, xi2)`` of the start state at frame 0 (:meth:`fit`)
         self.generative: _BasisProMP | None = None
@@ -211,7 +230,7 @@ class ProDMP:
     def functions(self, n_frames: int) -> tuple[torch.Tensor, ...]:
         """:func:`prodmp_basis` of these settings for ``n_frames`` frames."""
         return prodmp_basis(n_frames, self.n_basis, self.alpha, self.alpha_phase,
-                            self.bandwidth, self.substeps)  # fmt: skip
+                            self.bandwidth, self.substeps, self.last_width)  # fmt: skip
 
     def boundary(self, n_frames: int, frame: int) -> tuple[torch.Tensor, ...]:
         """:func:`boundary_terms` at ``frame`` of a trajectory of ``n_frames`` frames."""
@@ -342,3 +361,31 @@ class ProDMP:
     def mean(self, T: int | None = None) -> torch.Tensor:
         """The trajectory of the mean weights and start state ``(T, D)``."""
         return self._fitted().mean(T)
+
+
+@dataclass(frozen=True)
+class ProdmpSettings:
+    """The ProDMP of a prediction (the ``primitives.prodmp`` config section; ours, no thesis
+    setting): the basis and time constants of :class:`ProDMP` (defaults: ``mp_pytorch``'s),
+    and, as for the ProMP (:class:`aepromp.spaces.PrompSettings`), the observation
+    ``noise`` variance of the conditioning, ``shrinkage`` and ``ridge``."""
+
+    n_basis: int = 10
+    alpha: float = 25.0
+    alpha_phase: float = 3.0
+    bandwidth: float = 3.0
+    substeps: int = 10
+    noise: float = 1e-6
+    shrinkage: float = 1e-3
+    ridge: float = 1e-6
+
+    def fit(self, demos: np.ndarray) -> ProDMP:
+        """A ProDMP of these settings fitted on demonstrations ``(N, T, D)``."""
+        prodmp = ProDMP(self.n_basis, self.alpha, self.alpha_phase, self.bandwidth,
+                        self.substeps, ridge=self.ridge, shrinkage=self.shrinkage)  # fmt: skip
+        return prodmp.fit(demos)
+
+    @property
+    def basis_columns(self) -> tuple[str | None, int | None, float | None]:
+        """The ``promp_basis``, ``n_basis`` and ``width`` of its prediction rows."""
+        return None, self.n_basis, None
