@@ -141,3 +141,26 @@ def generation_timing(seconds: dict[tuple[str, str], float]) -> pd.DataFrame:
             for (model, space), value in seconds.items()
             for mode, time in (("single", value), ("batched", 1 / value))]  # fmt: skip
     return full("generation_timing", rows)
+
+
+def primitive_table(value: Callable[[dict], float]) -> dict[str, pd.DataFrame]:
+    """``prediction`` rows of the ProMP and the ProDMP in the joint space and two AE spaces
+    x seeds x actions x observed frames x samples: the mse of both estimates and the start
+    jumps of the posterior mean, valued ``value(row)``; the mse of the posterior mean comes
+    as the opposite trend (1 / value), which the claims must not read."""
+    rows = []
+    for space, method, seed, action, observed, sample, metric in itertools.product(
+        ("joint", "linear", "lstm"), ("promp", "prodmp"), SEEDS, ACTIONS[:2], OBSERVED,
+        range(2), ("mse", "start_jump", "velocity_jump"),
+    ):  # fmt: skip
+        row = {"experiment": "main", "space": space, "method": method, "seed": seed,
+               "model": None if space == "joint" else space, "action": action,
+               "sample_id": f"S{sample}{action}", "observed": observed,
+               "observed_fraction": observed / 50, "metric": metric, "status": "ok"}  # fmt: skip
+        row["value"] = value(row)
+        if metric == "mse":
+            rows += [{**row, "estimate": "sample"},
+                     {**row, "estimate": "mean", "value": 1 / row["value"]}]  # fmt: skip
+        else:
+            rows.append({**row, "estimate": "mean"})
+    return {"prediction": full("prediction", rows)}

@@ -25,6 +25,7 @@ from claims_tables import (
     groups,
     main_runs,
     prediction_table,
+    primitive_table,
     timing_table,
 )
 
@@ -403,7 +404,16 @@ MAIN_CLAIMS = ("ae_linear_lowest", "ae_lstm_ae_linear_next", "ae_lstm_first_fram
                "ae_decode_spread", "ae_lstm_ae_linear_beats_lstm",
                "ae_rnn_first_frames")  # fmt: skip
 FOUR_SPACES = ["lstm", "lstm_vae", "lstm_ae_linear", "lstm_vae_linear"]
+
+
 #: claim id -> tables from the per-unit ratios.
+def promp_larger(metric: str):
+    """A case of the primitives' claims: the ProMP's ``metric`` is the effect, the ProDMP's 1."""
+    return lambda e: primitive_table(
+        lambda r: effect(e, r["seed"]) if (r["method"], r["metric"]) == ("promp", metric) else 1.0
+    )
+
+
 CASES = {
     **dict.fromkeys(MAIN_CLAIMS, main_case),
     "ae_small_latent_worse": lambda e: ratio_runs(
@@ -565,6 +575,14 @@ CASES = {
          **{(s, s): effect(e, i) for i, s in enumerate(("rnn", "lstm", "lstm_vae"))}})},
     "gen_static_where_little_moves": static_case,
     "gen_selfie_seated": seated_case,
+    # ours: the ProMP's start jumps and errors over the ProDMP's are the effects
+    "prim_prodmp_starts_at_the_motion": promp_larger("start_jump"),
+    "prim_prodmp_keeps_the_velocity": promp_larger("velocity_jump"),
+    "prim_prodmp_more_accurate": promp_larger("mse"),
+    # the ProDMP gains the effect from the latent spaces, the ProMP nothing
+    "prim_latent_helps_prodmp_alike": lambda e: primitive_table(
+        lambda r: effect(e, r["seed"]) if (r["method"], r["space"]) == ("prodmp", "joint")
+        else 1.0),
 }  # fmt: skip
 
 

@@ -24,7 +24,7 @@ import pandas as pd
 
 from ..tables import CLAIM_UNITS, SCHEMAS, read_table
 from ..tables import CLAIMS as CLAIMS_SCHEMA
-from . import autoencoders, basis, future, generation, kl, prediction, speed
+from . import autoencoders, basis, future, generation, kl, prediction, primitives, speed
 from .rows import LATENT_METRIC, PREDICTION_COLUMNS, PREDICTION_METRIC
 from .rule import INCONCLUSIVE, VERDICTS, Claim, Measured, NotMeasured, Tables
 
@@ -48,6 +48,7 @@ CLAIMS: dict[str, Claim] = {
             *basis.CLAIMS,
             *speed.CLAIMS,
             *prediction.CLAIMS,
+            *primitives.CLAIMS,
             *kl.CLAIMS,
             *generation.CLAIMS,
             *future.CLAIMS,
@@ -63,7 +64,7 @@ CLAIM_TABLES: tuple[str, ...] = ("ae_grid", "ae_runs", "prediction", "prediction
 #: ``columns`` of :func:`aepromp.tables.read_table`): of the prediction table only the error
 #: rows and the columns the claims compare.
 TABLE_ROWS: dict[str, dict[str, list[object]]] = {
-    "prediction": {"metric": [PREDICTION_METRIC, LATENT_METRIC]}
+    "prediction": {"metric": [PREDICTION_METRIC, LATENT_METRIC, *primitives.JUMPS]}
 }
 TABLE_COLUMNS: dict[str, tuple[str, ...]] = {"prediction": PREDICTION_COLUMNS}
 
