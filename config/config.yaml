@@ -98,7 +98,7 @@ primitives:
   # aepromp.primitives): each predicts, with both estimates and calibration, in the joint space
   # and in every space of the main setting, and is timed. The KL grid, the future work's
   # spaces, the basis sweep and the pictures keep the ProMP alone (the time budget).
-  run: [promp, prodmp] # the ProMP (its settings: the promp section) first, always
+  run: [promp, prodmp, dmp] # the ProMP (its settings: the promp section) first, always
   prodmp:
     # aepromp.primitives.prodmp.ProdmpSettings (Li et al. 2023): mp_pytorch's defaults of the
     # basis and time constants (10 forcing bases of bandwidth factor 3, alpha 25, phase decay
@@ -109,6 +109,18 @@ primitives:
     bandwidth: 3.0
     substeps: 10
     noise: 1.0e-6
+    shrinkage: 1.0e-3
+    ridge: 1.0e-6
+  dmp:
+    # aepromp.primitives.dmp.DmpSettings (Ijspeert et al. 2013), deterministic: it predicts
+    # towards the demonstrations' mean goal and has split-conformal bands like the baselines.
+    # movement_primitives' defaults (10 forcing bases overlapping at 0.8, alpha 25, phase 0.01
+    # at the end); basis integrals on 50 substeps per frame (within 1e-6 of the integration)
+    n_basis: 10
+    alpha: 25.0
+    goal_phase: 0.01
+    overlap: 0.8
+    substeps: 50
     shrinkage: 1.0e-3
     ridge: 1.0e-6
 

@@ -41,16 +41,20 @@ def test_predict_labels_the_space_and_run_and_the_sweep_its_experiment(cli_predi
     predictive = promp[promp["estimate"] == "predictive"]
     assert set(predictive["variant"]) == {"raw", "model", "conformal"}
     # every primitive of the config on the same trajectories, estimates and variants
-    assert list(promp["method"].unique()) == ["promp", "prodmp"]
+    assert list(promp["method"].unique()) == ["promp", "prodmp", "dmp"]
     keys = ["sample_id", "observed", "estimate", "variant", "metric", "frame"]
     by_method = {m: rows[keys].sort_values(keys, ignore_index=True)
                  for m, rows in promp.groupby("method")}  # fmt: skip
     pd.testing.assert_frame_equal(by_method["promp"], by_method["prodmp"])
+    dmp = promp[promp["method"] == "dmp"]  # deterministic: the mean, conformal bands only
+    assert set(dmp["estimate"]) == {"mean", "predictive"}
+    assert set(dmp["variant"].dropna()) == {"raw", "conformal"}
+    assert (dmp.loc[dmp["variant"] == "raw", "status"] == "deterministic").all()
     assert set(promp.loc[promp["method"] == "prodmp", "n_basis"]) == {10}
     assert promp.loc[promp["method"] == "prodmp", "width"].isna().all()
     noise = pd.read_parquet(cli_prediction["noise"])
     assert list(noise.columns) == list(PROMP_NOISE.columns) and set(noise["space"]) == {"lstm"}
-    # per primitive 2 shrinkages x 2 noise scales, one chosen
+    # per probabilistic primitive 2 shrinkages x 2 noise scales, one chosen
     assert noise.groupby("method")["chosen"].agg(["size", "sum"]).to_dict("index") == {
         "promp": {"size": 4, "sum": 1}, "prodmp": {"size": 4, "sum": 1}}  # fmt: skip
     sweep = pd.read_parquet(cli_prediction["sweep"])

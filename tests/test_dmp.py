@@ -91,3 +91,17 @@ def test_bad_settings_are_named():
         DMP(goal_phase=1.5)
     with pytest.raises(ValueError, match=r"overlap must lie in \(0, 1\)"):
         DMP(overlap=0.0)
+
+
+def test_the_schemas_extreme_settings_give_finite_predictions():
+    """The narrowest and sharpest bases the config schema accepts (phase 1e-6 at the end,
+    overlap 1e-3; ProDMP: phase decay 20, bandwidth factor 1e3) stay finite: the bases are
+    normalised in log space."""
+    from aepromp.primitives.prodmp import ProDMP
+
+    observed = demos(3, seed=7)[:, :4]
+    sharpest = ProDMP(N_BASIS, alpha=100.0, alpha_phase=20.0, bandwidth=1e3, substeps=5)
+    for model in (DMP(N_BASIS, goal_phase=1e-6, overlap=1e-3, substeps=5), sharpest):
+        model.fit(demos(10, seed=6))
+        assert bool(torch.isfinite(model.mean_predictor(4, T=T)(observed)).all())
+        assert bool(torch.isfinite(model.sample(3, T, torch.Generator().manual_seed(0))).all())

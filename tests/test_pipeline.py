@@ -20,6 +20,7 @@ from aepromp.figures.registry import FIGURES, wanted_figures
 from aepromp.grid import RUN_PARAMS, unique_runs
 from aepromp.plots import LEGIBILITY_KEY, REFERENCE_DPI, legibility_problems
 from aepromp.prediction.experiments import UNCALIBRATED
+from aepromp.primitives import PRIMITIVES
 from aepromp.tables import COORD_COLUMNS, read_provenance, table_differences
 from conftest import PIPELINE_GROUP
 from shipped import shipped_config
@@ -94,8 +95,8 @@ def test_prediction_table_holds_every_test_trajectory_space_seed_and_fraction(
     }
     noise = pd.read_parquet(pipeline_run / layout.result_table("promp_noise"))
     chosen = noise[noise["chosen"] & (noise["method"] == "promp")]
-    # the primitives beside the ProMP: chosen in the joint space and the main spaces
-    others = len(config["primitives"]["run"]) - 1
+    # the probabilistic primitives beside the ProMP: chosen in the joint and the main spaces
+    others = sum(PRIMITIVES[p].probabilistic for p in config["primitives"]["run"]) - 1
     ours = noise[noise["chosen"] & (noise["method"] != "promp")]
     spaces = [space for space in ("joint", *ae["models"]) for _ in ae["seeds"]]
     assert sorted(ours["space"]) == sorted(spaces * others)

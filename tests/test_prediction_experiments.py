@@ -15,7 +15,7 @@ from aepromp.prediction.experiments import (
     sweep_promp,
     sweep_settings,
 )
-from aepromp.prediction.predictors import zero_velocity
+from aepromp.prediction.predictors import per_length, zero_velocity
 from aepromp.spaces import JointSpace
 from prediction_cases import (
     ROW_COLUMNS,
@@ -126,7 +126,9 @@ def test_a_deterministic_baseline_says_it_has_no_predictive_distribution() -> No
     ids, split = split_table({"A007": (3, 4)})
     trajectories = np.random.default_rng(6).normal(size=(len(ids), T, D)) * 0.01
     cases = encode_cases(JointSpace(), ids, trajectories, split, [0.08, 0.6])
-    rows = evaluate_predictor(JointSpace(), cases, zero_velocity, divergence_m=5.0, fps=30.0)
+    rows = evaluate_predictor(
+        JointSpace(), cases, per_length(zero_velocity), divergence_m=5.0, fps=30.0
+    )
     calibration = rows[rows["estimate"] == "predictive"]
     assert (calibration["status"] == "deterministic").all() and calibration["value"].isna().all()
     assert set(calibration["metric"]) == set(CALIBRATION_METRICS)

@@ -19,7 +19,7 @@ from aepromp.prediction.experiments import (
     evaluate_primitive,
     prediction_table,
 )
-from aepromp.prediction.predictors import zero_velocity
+from aepromp.prediction.predictors import per_length, zero_velocity
 from aepromp.prediction.uncertainty import (
     Gaussian,
     ModelSampling,
@@ -130,7 +130,7 @@ def test_conformal_bands_of_a_deterministic_method_cover_its_absolute_errors() -
     space = JointSpace()
     cases = encode_cases(space, ids, data, split, [0.08])
     calibration = encode_cases(space, ids, data, split, [0.08], part="calibration")
-    rows = evaluate_predictor(space, cases, zero_velocity, divergence_m=1e9, fps=30.0,
+    rows = evaluate_predictor(space, cases, per_length(zero_velocity), divergence_m=1e9, fps=30.0,
                               uncertainty=Uncertainty(calibration, None, None))  # fmt: skip
     conformal = rows[rows["variant"] == "conformal"]
     assert set(rows.loc[rows["variant"] == "raw", "status"]) == {"deterministic"}
@@ -161,7 +161,7 @@ def test_a_method_without_an_ok_calibration_prediction_is_uncalibrated_not_a_sto
     cases = encode_cases(space, ids, data, split, [0.08])
     calibration = encode_cases(space, ids, data, split, [0.08], part="calibration")
     # every prediction diverges
-    rows = evaluate_predictor(space, cases, zero_velocity, divergence_m=1e-9, fps=30.0,
+    rows = evaluate_predictor(space, cases, per_length(zero_velocity), divergence_m=1e-9, fps=30.0,
                               uncertainty=Uncertainty(calibration, None, None))  # fmt: skip
     conformal = rows[rows["variant"] == "conformal"]
     assert len(conformal) and set(conformal["status"]) == {UNCALIBRATED}

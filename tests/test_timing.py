@@ -80,11 +80,13 @@ def test_the_timing_table_has_the_promp_on_both_paths_and_the_baselines_on_the_f
                      "constant_velocity": ["full"]}  # fmt: skip
     assert len(table) == 4 * 2 and (table["seconds"] > 0).all()  # 4 predictors x 2 modes
     assert set(table["observed"]) == {4}
-    primitives = {"run": ["promp", "prodmp"], "prodmp": {"n_basis": 5}}
-    both = prediction_timing_table([(JointSpace(), {})], _trajectories(ids), split, PROMP,
-                                   prediction, threads=1, primitives=primitives)  # fmt: skip
-    paths = both.groupby("method")["path"].unique().map(sorted).to_dict()
-    assert paths["prodmp"] == paths["promp"] == ["cached", "full"] and len(both) == 6 * 2
+    primitives = {"run": ["promp", "prodmp", "dmp"], "prodmp": {"n_basis": 5},
+                  "dmp": {"n_basis": 5}}  # fmt: skip
+    every = prediction_timing_table([(JointSpace(), {})], _trajectories(ids), split, PROMP,
+                                    prediction, threads=1, primitives=primitives)  # fmt: skip
+    paths = every.groupby("method")["path"].unique().map(sorted).to_dict()
+    assert paths["prodmp"] == paths["dmp"] == paths["promp"] == ["cached", "full"]
+    assert len(every) == 8 * 2  # 3 primitives x 2 paths + 2 velocity baselines, 2 modes
 
 
 def test_timing_refuses_the_action_conditioned_lstm3lr_as_a_predictor() -> None:

@@ -29,9 +29,10 @@ from .prediction.predictors import (
     learned_predictor,
     primitive_predictor,
     primitive_sampler,
+    rollout_predictor,
 )
 from .prediction.protocol import predict
-from .primitives import run_settings
+from .primitives import PRIMITIVES, run_settings
 from .promp import ProMP
 from .spaces import Space
 from .stopwatch import K, time_calls
@@ -81,14 +82,18 @@ def timed_predictors(
     """The predictors of figure 4.8 given ``k`` frames, by (method, path): of every fitted
     primitive of ``primitives`` (id -> (model, its conditioning noise, the generator of its
     samples)) the "full" path (condition on the observed frames, then draw one posterior
-    sample: the thesis' prediction and its timing, section 4.4) and the "cached" affine
+    sample: the thesis' prediction and its timing, section 4.4; a deterministic primitive's
+    rollout built on the call) and the "cached" affine
     map of the posterior mean (:func:`primitive_predictor`, ours), and the "full" rollouts
     of the velocity baselines and of the ``learned`` ones (method -> trained model, of
     :data:`aepromp.models.registry.PREDICTION_BASELINES`)."""
     check_prediction_baselines(learned)
     predictors = {}
     for primitive, (model, noise, generator) in primitives.items():
-        predictors[primitive, "full"] = primitive_sampler(model, n_frames, noise, generator)
+        predictors[primitive, "full"] = (
+            primitive_sampler(model, n_frames, noise, generator)
+            if PRIMITIVES[primitive].probabilistic else rollout_predictor(model, n_frames)
+        )  # fmt: skip
         predictors[primitive, "cached"] = primitive_predictor(model, k, n_frames, noise)
     predictors.update({(m, "full"): build(n_frames) for m, build in VELOCITY_BASELINES.items()})
     predictors.update({(m, "full"): learned_predictor(model, n_frames)

@@ -334,11 +334,11 @@ properties:
       space and the main setting's spaces (the ProMP always), and the settings of the others
     type: object
     additionalProperties: false
-    required: [run, prodmp]
+    required: [run, prodmp, dmp]
     properties:
       run:
         type: array
-        items: {enum: [promp, prodmp]}
+        items: {enum: [promp, prodmp, dmp]}
         contains: {const: promp}
         uniqueItems: true
       prodmp:
@@ -353,6 +353,19 @@ properties:
           bandwidth: {type: number, exclusiveMinimum: 0}
           substeps: {type: integer, minimum: 1, maximum: 100}
           noise: {type: number, exclusiveMinimum: 0}
+          shrinkage: {type: number, minimum: 0, maximum: 1}
+          ridge: {type: number, minimum: 0}
+      dmp:
+        description: The DMP (aepromp.primitives.dmp.DmpSettings; Ijspeert et al. 2013)
+        type: object
+        additionalProperties: false
+        required: [n_basis, alpha, goal_phase, overlap, substeps, shrinkage, ridge]
+        properties:
+          n_basis: {type: integer, minimum: 2, maximum: 200}
+          alpha: {type: number, exclusiveMinimum: 0, maximum: 100}
+          goal_phase: {type: number, minimum: 1.0e-6, exclusiveMaximum: 1}
+          overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          substeps: {type: integer, minimum: 1, maximum: 200}
           shrinkage: {type: number, minimum: 0, maximum: 1}
           ridge: {type: number, minimum: 0}
   baselines:

@@ -25,7 +25,7 @@ import torch
 from tqdm import tqdm
 
 from ..frames import trajectory_tensor
-from ..primitives import PrimitiveSettings, run_settings
+from ..primitives import PRIMITIVES, PrimitiveSettings, run_settings
 from ..promp import ProMP
 from ..spaces import JointSpace, PrompSettings, Space
 from ..streams import replicate_seed, stream_seed
@@ -35,7 +35,9 @@ from .predictors import (
     VELOCITY_BASELINES,
     Predictor,
     check_prediction_baselines,
+    fitted_predictor,
     learned_predictor,
+    per_length,
     primitive_predictor,
     primitive_samples,
 )
@@ -211,41 +213,43 @@ def _sampled(
 def evaluate_predictor(
     space: Space,
     cases: Sequence[Case],
-    predictor: Callable[[int], Predictor],
+    predictor: Callable[[Case], Predictor],
     *,
     divergence_m: float,
     fps: float,
     uncertainty: Uncertainty | None = None,
+    settings: PrimitiveSettings | None = None,
 ) -> pd.DataFrame:
-    """The protocol for a deterministic ``predictor`` (built per trajectory length) on cases
-    of ``fps`` frames per second: the
-    ``mean`` estimate with per-frame rows, and calibration rows that say it has no
+    """The protocol for a deterministic ``predictor`` (built per case: a baseline per
+    trajectory length, a deterministic primitive of ``settings`` fitted on the case's
+    demonstrations) on cases of ``fps`` frames per second: the ``mean`` estimate with
+    per-frame rows, and calibration rows that say it has no
     predictive distribution (variant "raw": NaN values, status "deterministic"); with
     ``uncertainty`` the split-conformal variant's rows (scores not normalised)."""
     latent = not isinstance(space, JointSpace)
     parts, tested = [], {}
     for case in cases:
-        batch, n_frames = case.batch, case.batch.trajectories.shape[1]
-        predict_frames = predictor(n_frames)
+        batch = case.batch
+        predict_frames = predictor(case)
         for k, observed in case.observed.items():
             prediction = complete(case.space, observed, predict_frames(observed),
                                   batch.trajectories[:, :k])  # fmt: skip
             scores = score(prediction, batch.trajectories, case.truth, k, divergence_m, fps)
             tested[batch.action, k] = Gaussian(prediction.joints[:, k:], np.ones(1), scores.status)
-            parts += score_rows(batch, k, "mean", None, scores, latent_metric=latent)
+            parts += score_rows(batch, k, "mean", settings, scores, latent_metric=latent)
             none = np.full(len(batch.sample_ids), np.nan)
             status = np.full(len(batch.sample_ids), "deterministic")
-            parts += (metric_rows(batch, k, "predictive", None,
+            parts += (metric_rows(batch, k, "predictive", settings,
                                      dict.fromkeys(CALIBRATION_METRICS, none), status,
                                      "raw"))  # fmt: skip
     if uncertainty is not None:
-        parts += _variant_rows(cases, uncertainty, None, partial(
+        parts += _variant_rows(cases, uncertainty, settings, partial(
             _point_predictive, space, predictor, divergence_m, tested))  # fmt: skip
     return typed(parts)
 
 
 def _point_predictive(
-    space: Space, predictor: Callable[[int], Predictor], divergence_m: float,
+    space: Space, predictor: Callable[[Case], Predictor], divergence_m: float,
     tested: Mapping[tuple[str, int], Gaussian], case: Case, k: int, part: str,
 ) -> Gaussian:  # fmt: skip
     """A deterministic prediction as a "Gaussian" of unit scale (its conformal scores are
@@ -253,9 +257,8 @@ def _point_predictive(
     action and ``k``), the calibration ones are predicted here."""
     if part == "test":
         return tested[case.batch.action, k]
-    observed, n_frames = case.observed[k], case.truth.shape[1]
-    seen = case.batch.trajectories[:, :k]
-    joints = complete(case.space, observed, predictor(n_frames)(observed), seen).joints
+    observed, seen = case.observed[k], case.batch.trajectories[:, :k]
+    joints = complete(case.space, observed, predictor(case)(observed), seen).joints
     return Gaussian(joints[:, k:], np.ones(1), prediction_status(joints, divergence_m))
 
 
@@ -376,6 +379,11 @@ def prediction_table(
     calibrated = calibrate and (isinstance(space, JointSpace) or prediction["n_samples"] >= 2)
     parts, noise = [], []
     for primitive, settings in run_settings(promp, primitives).items():
+        if not PRIMITIVES[primitive].probabilistic:
+            rows = _deterministic_rows(space, ids, tensor, split, cases, settings, prediction,
+                                       fps, calibrate)  # fmt: skip
+            parts.append(with_keys(rows, experiment=experiment, method=primitive, **keys))
+            continue
         uncertainty = None
         if calibrated:
             uncertainty, choices = promp_uncertainty(space, ids, tensor, split, settings,
@@ -388,6 +396,24 @@ def prediction_table(
     return pd.concat(parts, ignore_index=True), pd.concat(
         noise, ignore_index=True
     ) if noise else None
+
+
+def _deterministic_rows(
+    space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame,
+    cases: Sequence[Case], settings: PrimitiveSettings, prediction: Mapping[str, Any],
+    fps: float, calibrate: bool,
+) -> pd.DataFrame:  # fmt: skip
+    """The rows of a deterministic primitive (the DMP): its protocol as a predictor's
+    (:func:`evaluate_predictor`), with ``calibrate`` split-conformal bands from the
+    calibration cases like the baselines'."""
+    uncertainty = None
+    if calibrate:
+        calibration = encode_cases(space, ids, tensor, split, prediction["observed"],
+                                   part="calibration")  # fmt: skip
+        uncertainty = Uncertainty(calibration, None, None)
+    return evaluate_predictor(space, cases, fitted_predictor(settings),
+                              divergence_m=prediction["divergence_m"], fps=fps,
+                              uncertainty=uncertainty, settings=settings)  # fmt: skip
 
 
 def replicate_prediction(prediction: Mapping[str, Any], replicate: int | None) -> dict[str, Any]:
@@ -439,9 +465,9 @@ def baseline_table(
     cases = encode_cases(space, ids, tensor, split, fractions)
     calibration = encode_cases(space, ids, tensor, split, fractions, part="calibration")
     uncertainty = Uncertainty(calibration, None, None)
-    predictors = {**VELOCITY_BASELINES}
+    predictors = {method: per_length(build) for method, build in VELOCITY_BASELINES.items()}
     predictors.update(
-        {method: partial(learned_predictor, model) for method, model in learned.items()}
+        {method: per_length(partial(learned_predictor, model)) for method, model in learned.items()}
     )
     parts = [
         with_keys(

@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from ..models.registry import PREDICTION_BASELINES
+from .cases import Case
 
 #: ``(B, k, D)`` observed latent frames -> ``(B, T - k, D)`` predicted latent frames.
 Predictor = Callable[[np.ndarray], np.ndarray]
@@ -63,6 +64,41 @@ def primitive_sampler(
         return primitive_samples(promp, observed, n_frames, noise, 1, generator)[:, 0]
 
     return predict_sample
+
+
+def fitted_predictor(settings: Any) -> Callable[[Case], Predictor]:
+    """A deterministic primitive of ``settings`` (the DMP) fitted on each case's
+    demonstrations: it predicts from however many frames it observes, with its cached map
+    of ``k`` frames (``mean_predictor``) built once per ``k``."""
+
+    def fit(case: Case) -> Predictor:
+        model, n_frames, maps = settings.fit(case.demos), case.truth.shape[1], {}
+
+        def predict_rollout(observed: np.ndarray) -> np.ndarray:
+            k = observed.shape[1]
+            if k not in maps:
+                maps[k] = model.mean_predictor(k, noise=settings.noise, T=n_frames)
+            return maps[k](observed).numpy()[:, k:]
+
+        return predict_rollout
+
+    return fit
+
+
+def rollout_predictor(model: Any, n_frames: int) -> Predictor:
+    """A fitted deterministic primitive's prediction with nothing cached between calls (its
+    "full" path of the timing): the rollout from the observation built on every call."""
+
+    def predict_rollout(observed: np.ndarray) -> np.ndarray:
+        k = observed.shape[1]
+        return model.mean_predictor(k, T=n_frames)(observed).numpy()[:, k:]
+
+    return predict_rollout
+
+
+def per_length(build: Callable[[int], Predictor]) -> Callable[[Case], Predictor]:
+    """The predictor of a baseline of each case, built for its trajectory length."""
+    return lambda case: build(case.truth.shape[1])
 
 
 def zero_velocity(n_frames: int) -> Predictor:

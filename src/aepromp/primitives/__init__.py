@@ -14,7 +14,12 @@ the demonstrations' variance around its fit (the noise model of
   config section;
 - the ProDMP (Li et al., RA-L 2023; ours): ``prodmp.py``, checked against the authors'
   library ``mp_pytorch`` 0.1.4 (``tests/test_prodmp.py``), the ``primitives.prodmp``
-  config section.
+  config section;
+- the DMP (Ijspeert et al. 2013; ours), deterministic: ``dmp.py``, the ProDMP's closed form
+  on ``movement_primitives``' basis, checked against its integration
+  (``tests/test_dmp.py``), the ``primitives.dmp`` config section. A deterministic
+  primitive predicts with its ``mean_predictor`` and gets split-conformal bands, like the
+  baselines.
 
 To add a primitive: its module here with its model and settings (the ProDMP is the
 example: it reuses the ProMP's weight Gaussian through a basis of its own), an entry of
@@ -61,6 +66,7 @@ class Primitive:
 PRIMITIVES: dict[str, Primitive] = {
     "promp": Primitive("ProMP", "promp", "aepromp.spaces:PrompSettings", thesis=True),
     "prodmp": Primitive("ProDMP", "prodmp", "aepromp.primitives.prodmp:ProdmpSettings"),
+    "dmp": Primitive("DMP", "dmp", "aepromp.primitives.dmp:DmpSettings", probabilistic=False),
 }
 
 

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 from scipy.integrate import cumulative_trapezoid
+from scipy.special import softmax
 
 from ..promp import ProMP
 from ..promp.conditioning import MeanPredictor
@@ -106,8 +107,10 @@ def _rbf(
         distances[-1] = distances[-2]
     widths = bandwidth / distances**2 if n_basis > 1 else np.ones(1)
     x = np.exp(-alpha_phase * s)[:, None]
-    values = np.exp(-0.5 * widths * (x - centres[:-1]) ** 2)
-    return values / values.sum(axis=1, keepdims=True) if n_basis > 1 else values
+    log_values = -0.5 * widths * (x - centres[:-1]) ** 2
+    # normalised in log space (a softmax), so that narrow bases far from every centre do not
+    # underflow to 0 / 0 (as the ProMP's bases, aepromp.promp.bases)
+    return softmax(log_values, axis=1) if n_basis > 1 else np.exp(log_values)
 
 
 def boundary_terms(
@@ -311,15 +314,19 @@ class ProDMP:
         model.rolled_out = rolled_out
         return model
 
+    def _state_weights(self, n_frames: int, frame: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """``xi1, xi2`` ``(T,)`` of the boundary at ``frame``, 0 before it (the frames that
+        keep the fit from the start, :meth:`_rolled_out_from`)."""
+        xi1, xi2, _ = self.boundary(n_frames, frame)
+        xi1, xi2 = xi1.clone(), xi2.clone()
+        xi1[:frame], xi2[:frame] = 0.0, 0.0
+        return xi1, xi2
+
     def _boundary_offset(self, obs: torch.Tensor, n_frames: int) -> torch.Tensor:
         """``xi1 y_b + xi2 y'_b`` ``(..., T, D)`` of the boundary at the last of the
         observed frames ``obs`` ``(..., k, D)``, from that frame on (0 before it)."""
-        frame = obs.shape[-2] - 1
-        xi1, xi2, _ = self.boundary(n_frames, frame)
-        position, velocity = state_at(obs, n_frames)
-        offset = _state_terms(xi1, xi2, position, velocity)
-        offset[..., :frame, :] = 0.0
-        return offset
+        xi1, xi2 = self._state_weights(n_frames, obs.shape[-2] - 1)
+        return _state_terms(xi1, xi2, *state_at(obs, n_frames))
 
     def condition(self, obs: torch.Tensor | np.ndarray, noise: float = 1e-6,
                   T: int | None = None) -> _BasisProMP:  # fmt: skip
@@ -343,11 +350,12 @@ class ProDMP:
         n_frames = self.n_frames if T is None else T
         weights: MeanPredictor = self._rolled_out_from(k - 1).mean_predictor(
             k, noise=noise, T=n_frames)  # fmt: skip
+        xi1, xi2 = self._state_weights(n_frames, k - 1)
 
         def predict(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
             obs = as_float64(obs, "obs")
             _check_observed(obs, n_frames)
-            return weights(obs) + self._boundary_offset(obs, n_frames)
+            return weights(obs) + _state_terms(xi1, xi2, *state_at(obs, n_frames))
 
         return predict
 
