@@ -376,44 +376,30 @@ def prediction_table(
                            progress=lambda g: tqdm(g, desc=f"sweep {space.name}",
                                                    disable=None))  # fmt: skip
         return with_keys(rows, experiment="basis_sweep", method="promp", **keys), None
-    calibrated = calibrate and (isinstance(space, JointSpace) or prediction["n_samples"] >= 2)
+    # the calibration cases, and the decoder's error on them, once for every primitive
+    calibration = None if not calibrate else encode_cases(
+        space, ids, tensor, split, prediction["observed"], part="calibration")  # fmt: skip
+    sampled = calibrate and (isinstance(space, JointSpace) or prediction["n_samples"] >= 2)
+    decoder = decoder_variance(calibration) if sampled else None
     parts, noise = [], []
     for primitive, settings in run_settings(promp, primitives).items():
-        if not PRIMITIVES[primitive].probabilistic:
-            rows = _deterministic_rows(space, ids, tensor, split, cases, settings, prediction,
-                                       fps, calibrate)  # fmt: skip
+        if not PRIMITIVES[primitive].probabilistic:  # conformal bands, like the baselines'
+            uncertainty = None if calibration is None else Uncertainty(calibration, None, None)
+            rows = evaluate_predictor(space, cases, fitted_predictor(settings),
+                                      divergence_m=divergence_m, fps=fps,
+                                      uncertainty=uncertainty, settings=settings)  # fmt: skip
             parts.append(with_keys(rows, experiment=experiment, method=primitive, **keys))
             continue
         uncertainty = None
-        if calibrated:
-            uncertainty, choices = promp_uncertainty(space, ids, tensor, split, settings,
-                                                     prediction)  # fmt: skip
+        if sampled:
+            uncertainty, choices = noise_uncertainty(calibration, decoder, settings, prediction)
             noise.append(noise_choice_keys(choices, method=primitive, **keys))
         rows = evaluate_primitive(space, cases, settings, n_samples=prediction["n_samples"],
                                   seed=prediction["seed"], divergence_m=divergence_m,
                                   fps=fps, uncertainty=uncertainty)  # fmt: skip
         parts.append(with_keys(rows, experiment=experiment, method=primitive, **keys))
-    return pd.concat(parts, ignore_index=True), pd.concat(
-        noise, ignore_index=True
-    ) if noise else None
-
-
-def _deterministic_rows(
-    space: Space, ids: list[str], tensor: np.ndarray, split: pd.DataFrame,
-    cases: Sequence[Case], settings: PrimitiveSettings, prediction: Mapping[str, Any],
-    fps: float, calibrate: bool,
-) -> pd.DataFrame:  # fmt: skip
-    """The rows of a deterministic primitive (the DMP): its protocol as a predictor's
-    (:func:`evaluate_predictor`), with ``calibrate`` split-conformal bands from the
-    calibration cases like the baselines'."""
-    uncertainty = None
-    if calibrate:
-        calibration = encode_cases(space, ids, tensor, split, prediction["observed"],
-                                   part="calibration")  # fmt: skip
-        uncertainty = Uncertainty(calibration, None, None)
-    return evaluate_predictor(space, cases, fitted_predictor(settings),
-                              divergence_m=prediction["divergence_m"], fps=fps,
-                              uncertainty=uncertainty, settings=settings)  # fmt: skip
+    choices = pd.concat(noise, ignore_index=True) if noise else None
+    return pd.concat(parts, ignore_index=True), choices
 
 
 def replicate_prediction(prediction: Mapping[str, Any], replicate: int | None) -> dict[str, Any]:
@@ -427,12 +413,20 @@ def promp_uncertainty(
     settings: PrimitiveSettings, prediction: Mapping[str, Any],
     chosen: pd.DataFrame | None = None,
 ) -> tuple[Uncertainty, pd.DataFrame]:  # fmt: skip
-    """The calibration cases of ``space``, the noise model chosen on them for the observed
-    fractions of ``prediction`` (or the one of the table ``chosen``, the candidates that
-    :func:`~aepromp.prediction.uncertainty.choose_noise` gave in this space before) and how
-    its latent-space distribution is sampled."""
+    """:func:`noise_uncertainty` on the calibration cases of ``space``, encoded here."""
     cases = encode_cases(space, ids, tensor, split, prediction["observed"], part="calibration")
-    decoder = decoder_variance(cases)
+    return noise_uncertainty(cases, decoder_variance(cases), settings, prediction, chosen)
+
+
+def noise_uncertainty(
+    cases: list[Case], decoder: np.ndarray, settings: PrimitiveSettings,
+    prediction: Mapping[str, Any], chosen: pd.DataFrame | None = None,
+) -> tuple[Uncertainty, pd.DataFrame]:  # fmt: skip
+    """The calibration ``cases`` with the decoder's error variance on them (``decoder``,
+    :func:`~aepromp.prediction.uncertainty.decoder_variance`), the noise model chosen on
+    them for the observed fractions of ``prediction`` (or the one of the table ``chosen``,
+    the candidates that :func:`~aepromp.prediction.uncertainty.choose_noise` gave in this
+    space before) and how its latent-space distribution is sampled."""
     if chosen is None:
         grid = NoiseGrid(**{key: tuple(values) for key, values in
                             prediction["calibration"].items()})  # fmt: skip
