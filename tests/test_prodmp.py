@@ -113,7 +113,7 @@ def test_bad_settings_and_inputs_are_named():
         ProDMP(n_basis=0)
     with pytest.raises(ValueError, match="call fit"):
         ProDMP().sample(1, T)
-    with pytest.raises(ValueError, match=r"demos must have shape \(N >= 2"):
+    with pytest.raises(ValueError, match="fit needs at least 2 demos to estimate a covariance"):
         ProDMP().fit(np.zeros((1, T, 2)))
     with pytest.raises(ValueError, match="NaN or Inf"):
         ProDMP().fit(np.full((3, T, 2), np.nan))

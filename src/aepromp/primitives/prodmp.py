@@ -127,7 +127,7 @@ def boundary_terms(
     return xi1, xi2, design
 
 
-def _state_terms(xi1: torch.Tensor, xi2: torch.Tensor, position: torch.Tensor,
+def state_terms(xi1: torch.Tensor, xi2: torch.Tensor, position: torch.Tensor,
                  velocity: torch.Tensor) -> torch.Tensor:  # fmt: skip
     """``xi1 y_b + xi2 y'_b``: the trajectories ``(..., T, D)`` of the boundary state."""
     return xi1[:, None] * position[..., None, :] + xi2[:, None] * velocity[..., None, :]
@@ -160,7 +160,8 @@ class _BasisProMP(ProMP):
         return self.rolled_out(self._horizon(n_frames))
 
     def mean(self, T: int | None = None) -> torch.Tensor:
-        return _shifted(super().mean(T), self.offset)
+        mean = super().mean(T)
+        return mean if self.offset is None else mean + self.offset
 
     def sample(self, n: int, T: int | None = None, generator: torch.Generator | None = None,
                noise: object = None) -> torch.Tensor:  # fmt: skip
@@ -169,10 +170,6 @@ class _BasisProMP(ProMP):
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(n_basis={self.n_basis}, n_frames={self.n_frames})"
-
-
-def _shifted(trajectories: torch.Tensor, offset: torch.Tensor | None) -> torch.Tensor:
-    return trajectories if offset is None else trajectories + offset
 
 
 def _check_observed(obs: torch.Tensor, n_frames: int) -> None:
@@ -263,21 +260,15 @@ class ProDMP:
         ``frame``."""
         xi1, xi2, design = self.boundary(n_frames, frame)
         forced = torch.einsum("ti,...di->...td", design, as_float64(weights, "weights"))
-        return forced + _state_terms(xi1, xi2, position, velocity)
+        return forced + state_terms(xi1, xi2, position, velocity)
 
     # ------------------------------------------------------------------ fit
 
     def fit(self, demos: torch.Tensor | np.ndarray) -> ProDMP:
-        """The Gaussian of the demonstrations ``(N, T, D)`` (module docstring); ``self``."""
-        demos = as_float64(demos, "demos")
-        if demos.ndim != 3 or demos.shape[0] < 2 or demos.shape[1] < 2:
-            raise ValueError(f"demos must have shape (N >= 2, T >= 2, D), got {tuple(demos.shape)}")
-        if not bool(torch.isfinite(demos).all()):
-            raise ValueError("demos contain NaN or Inf")
-        self.generative = self._weights_model(self._start_basis, self.n_basis + 3)
-        weights, residual = self.generative._regress(demos)
-        self.generative._set_weights(weights.reshape(len(demos), -1), demos.shape[1])
-        self.generative.residual_variance = residual.clamp_min(self.generative.min_variance)
+        """The Gaussian of the demonstrations ``(N, T, D)`` (module docstring): the ProMP's
+        fit (:meth:`aepromp.promp.ProMP.fit`, its checks of ``demos`` too) on the basis of
+        the start at frame 0; ``self``."""
+        self.generative = self._weights_model(self._start_basis, self.n_basis + 3).fit(demos)
         return self
 
     def _weights_model(self, basis: Callable[[int], torch.Tensor], size: int) -> _BasisProMP:
@@ -326,7 +317,7 @@ class ProDMP:
         """``xi1 y_b + xi2 y'_b`` ``(..., T, D)`` of the boundary at the last of the
         observed frames ``obs`` ``(..., k, D)``, from that frame on (0 before it)."""
         xi1, xi2 = self._state_weights(n_frames, obs.shape[-2] - 1)
-        return _state_terms(xi1, xi2, *state_at(obs, n_frames))
+        return state_terms(xi1, xi2, *state_at(obs, n_frames))
 
     def condition(self, obs: torch.Tensor | np.ndarray, noise: float = 1e-6,
                   T: int | None = None) -> _BasisProMP:  # fmt: skip
@@ -355,7 +346,7 @@ class ProDMP:
         def predict(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
             obs = as_float64(obs, "obs")
             _check_observed(obs, n_frames)
-            return weights(obs) + _state_terms(xi1, xi2, *state_at(obs, n_frames))
+            return weights(obs) + state_terms(xi1, xi2, *state_at(obs, n_frames))
 
         return predict
 
@@ -371,8 +362,20 @@ class ProDMP:
         return self._fitted().mean(T)
 
 
+class ForcingBasisColumns:
+    """The prediction rows' basis columns of a primitive of a DMP's forcing basis: no
+    ``promp_basis`` or ``width``, its ``n_basis``."""
+
+    n_basis: int
+
+    @property
+    def basis_columns(self) -> tuple[str | None, int | None, float | None]:
+        """The ``promp_basis``, ``n_basis`` and ``width`` of its prediction rows."""
+        return None, self.n_basis, None
+
+
 @dataclass(frozen=True)
-class ProdmpSettings:
+class ProdmpSettings(ForcingBasisColumns):
     """The ProDMP of a prediction (the ``primitives.prodmp`` config section; ours, no thesis
     setting): the basis and time constants of :class:`ProDMP` (defaults: ``mp_pytorch``'s),
     and, as for the ProMP (:class:`aepromp.spaces.PrompSettings`), the observation
@@ -392,8 +395,3 @@ class ProdmpSettings:
         prodmp = ProDMP(self.n_basis, self.alpha, self.alpha_phase, self.bandwidth,
                         self.substeps, ridge=self.ridge, shrinkage=self.shrinkage)  # fmt: skip
         return prodmp.fit(demos)
-
-    @property
-    def basis_columns(self) -> tuple[str | None, int | None, float | None]:
-        """The ``promp_basis``, ``n_basis`` and ``width`` of its prediction rows."""
-        return None, self.n_basis, None

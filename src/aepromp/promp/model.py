@@ -160,20 +160,12 @@ class ProMP:
             raise ValueError(f"demos need T >= 2 frames and D >= 1, got {tuple(demos.shape)}")
         if not bool(torch.isfinite(demos).all()):
             raise ValueError("demos contain NaN or Inf")
-        weights, residual = self._regress(demos)
-        self._set_weights(weights.reshape(n_demos, -1), n_frames)
-        self.residual_variance = residual.clamp_min(self.min_variance)
-        return self
-
-    def _regress(self, demos: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """:func:`~aepromp.promp.fitting.regress` of ``demos`` onto this basis."""
-        return regress(self._basis(demos.shape[1]), demos, self.ridge)
-
-    def _set_weights(self, weights: torch.Tensor, n_frames: int) -> None:
-        """The shrunk Gaussian of the demonstrations' weights ``(N, K)``
-        (:func:`~aepromp.promp.fitting.shrunk_gaussian`)."""
+        weights, residual = regress(self._basis(n_frames), demos, self.ridge)
+        weights = weights.reshape(n_demos, -1)
         mean, lowrank = shrunk_gaussian(weights, self.shrinkage, self.min_variance)
         self._set(mean, None, n_frames, lowrank=lowrank)
+        self.residual_variance = residual.clamp_min(self.min_variance)
+        return self
 
     def _set(
         self,
