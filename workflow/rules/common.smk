@@ -416,8 +416,15 @@ def ae_model(run):
 # ---------------------------------------------------------------- movement prediction (prediction.smk)
 
 _MAIN_RUN_DIRS = set(MAIN_RUNS.instance_patterns)
-#: The frame rate of the trajectories, of the velocity jump at the start of a prediction.
-FPS_ARGUMENTS = ["--fps", str(config["align_trim"]["fps"])]
+
+
+def scoring_arguments(*names):
+    """The config sections ``names`` as `aepromp` arguments (:func:`section_arguments`)
+    and the trajectories' frame rate `--fps` (align_trim.fps, of the velocity jump at the
+    start of a prediction): the options of a step that scores predictions."""
+    return [*section_arguments(*names), "--fps", str(config["align_trim"]["fps"])]
+
+
 _CALIBRATED_RUN_DIRS = {*_MAIN_RUN_DIRS, *FUTURE_RUNS.instance_patterns}
 
 
@@ -445,7 +452,7 @@ def predict_command(run, sweep=False):
     out = layout.prediction_part(run, "sweep" if sweep else "promp")
     command = ["predict", "--model", ae_model(run), *run_arguments(run)]
     command += ["--epochs", str(_AE_CFG["epochs"]), *replicate_arguments()]
-    command += [*section_arguments("promp", "prediction"), *FPS_ARGUMENTS, "--out", out]
+    command += [*scoring_arguments("promp", "prediction"), "--out", out]
     command += ["--threads", str(config["prediction"]["threads"])]
     if sweep:
         return [*command, "--sweep"]
@@ -489,7 +496,7 @@ def predict_baselines_command(run):
         str(_AE_CFG["epochs"]),
         *DATA_ARGUMENTS,
     ]
-    command += [*section_arguments("prediction"), *FPS_ARGUMENTS]
+    command += scoring_arguments("prediction")
     command += ["--threads", str(config["prediction"]["threads"])]
     return [*command, "--out", layout.prediction_part(run, "baselines")]
 

@@ -20,9 +20,7 @@ rule predict_joint:
     resources:
         **RESOURCES["large"],
     params:
-        settings=shlex.join(
-            [*section_arguments("promp", "primitives", "prediction"), *FPS_ARGUMENTS]
-        )
+        settings=shlex.join(scoring_arguments("promp", "primitives", "prediction"))
         + " --experiment main",
         data=lambda wildcards: shlex.join(replicate_arguments(wildcards.replicate)),
         noise=lambda wildcards, output: f"--noise-out {output.noise} --calibrate",
@@ -41,10 +39,7 @@ use rule predict_joint as sweep_joint with:
     benchmark:
         layout.benchmark("sweep_joint")
     params:
-        settings=shlex.join(
-            [*section_arguments("promp", "prediction"), *FPS_ARGUMENTS]
-        )
-        + " --sweep",
+        settings=shlex.join(scoring_arguments("promp", "prediction")) + " --sweep",
         data=shlex.join(replicate_arguments(config["prediction"]["sweep"]["seed"])),
         noise="",
 
@@ -159,7 +154,7 @@ rule predict_joint_baselines:
         **RESOURCES["small"],
     params:
         space=shlex.quote(arguments.dump_record(SpaceFiles(None, {}))),
-        prediction=shlex.join([*section_arguments("prediction"), *FPS_ARGUMENTS]),
+        prediction=shlex.join(scoring_arguments("prediction")),
     shell:
         "aepromp predict-baselines --space {params.space} --trajectories {input.trajectories}"
         " --split {input.split} {params.prediction} --out {output} 2> {log}"

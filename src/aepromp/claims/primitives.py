@@ -37,12 +37,17 @@ def jump_rows(tables: Tables, metric: str) -> pd.DataFrame:
     return having(rows, "method", PRIMITIVES, f"the main {metric} rows")
 
 
-def per_primitive(rows: pd.DataFrame) -> pd.DataFrame:
-    """Per seed (rows) the mean over spaces and observed frames of each primitive's mean
-    value (columns) on the trajectories both primitives scored in every space and seed."""
+def common_means(rows: pd.DataFrame) -> pd.Series:
+    """Each primitive's mean value per space, observed frames and seed on the trajectories
+    both primitives scored in every space and seed."""
     rows = rows[rows["method"].isin(PRIMITIVES)]
-    means = mean_errors(rows, ["space", "method", "seed"], ["method", "space", "observed", "seed"])
-    return means.groupby(["method", "seed"]).mean().unstack("method")
+    return mean_errors(rows, ["space", "method", "seed"], ["method", "space", "observed", "seed"])
+
+
+def per_primitive(rows: pd.DataFrame) -> pd.DataFrame:
+    """Per seed (rows) the mean over spaces and observed frames of each primitive's
+    :func:`common_means` (columns)."""
+    return common_means(rows).groupby(["method", "seed"]).mean().unstack("method")
 
 
 def prodmp_lower(metric: str | None):
@@ -63,8 +68,7 @@ def latent_gain_alike(tables: Tables) -> pd.Series:
     """Per seed: the ProDMP's gain from the latent spaces minus the ProMP's, each the mean
     over the autoencoders' spaces and observed fractions of log10 of the joint-space MSE over
     the latent space's."""
-    rows = prediction_rows(tables, "main", PRIMITIVES)
-    means = mean_errors(rows, ["space", "method", "seed"], ["method", "space", "observed", "seed"])
+    means = common_means(prediction_rows(tables, "main", PRIMITIVES))
     if "joint" not in means.index.get_level_values("space"):
         raise NotMeasured("the primitives did not predict in the joint space")
     joint = means.xs("joint", level="space")

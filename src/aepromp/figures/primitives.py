@@ -28,8 +28,9 @@ def jump_facts(rows: pd.DataFrame) -> dict[str, Any]:
     :data:`~aepromp.plots.primitives.JUMP_METRICS`, in method order."""
     ok = rows[rows["ok"] & rows["metric"].isin(list(JUMP_METRICS))]
     means = ok.groupby(["method", "metric"])["value"].mean().unstack("metric")
-    methods = ordered(means.index, list(METHOD_NAMES))
-    return {"jumps": join(
-        f"{method_label(m).replace(chr(10), ' ')} {100 * means.loc[m, 'start_jump']:.2g} cm, "
-        f"{means.loc[m, 'velocity_jump']:.2g} m/s" for m in methods
-    ) or "none"}  # fmt: skip
+    parts = []
+    for method in ordered(means.index, list(METHOD_NAMES)):
+        name = method_label(method).replace("\n", " ")
+        jump, velocity = means.loc[method, "start_jump"], means.loc[method, "velocity_jump"]
+        parts.append(f"{name} {100 * jump:.2g} cm, {velocity:.2g} m/s")
+    return {"jumps": join(parts) or "none"}

@@ -31,7 +31,7 @@ import numpy as np
 import torch
 
 from ..promp.linalg import as_float64
-from .prodmp import ProDMP, state_at
+from .prodmp import ForcingBasisColumns, ProDMP, state_at, state_terms
 
 
 class DMP:
@@ -86,9 +86,7 @@ class DMP:
         forced = design @ self._mean_weights()  # (T, D)
 
         def predict(obs: torch.Tensor | np.ndarray) -> torch.Tensor:
-            position, velocity = state_at(as_float64(obs, "obs"), n_frames)
-            state = xi1[:, None] * position[..., None, :] + xi2[:, None] * velocity[..., None, :]
-            return forced + state
+            return forced + state_terms(xi1, xi2, *state_at(as_float64(obs, "obs"), n_frames))
 
         return predict
 
@@ -105,7 +103,7 @@ class DMP:
 
 
 @dataclass(frozen=True)
-class DmpSettings:
+class DmpSettings(ForcingBasisColumns):
     """The DMP of a prediction (the ``primitives.dmp`` config section; ours, no thesis
     setting): its basis and time constants (defaults: ``movement_primitives``'), ``ridge``
     and ``shrinkage`` as the ProMP's; ``noise`` (unused: a DMP conditions on nothing) keeps
@@ -125,8 +123,3 @@ class DmpSettings:
         dmp = DMP(self.n_basis, self.alpha, self.goal_phase, self.overlap, self.substeps,
                   ridge=self.ridge, shrinkage=self.shrinkage)  # fmt: skip
         return dmp.fit(demos)
-
-    @property
-    def basis_columns(self) -> tuple[str | None, int | None, float | None]:
-        """The ``promp_basis``, ``n_basis`` and ``width`` of its prediction rows."""
-        return None, self.n_basis, None
